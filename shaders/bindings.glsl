@@ -1,0 +1,18 @@
+// The one descriptor set that both compute passes use (src/renderer.cpp
+// writes every binding, also those a pass does not read).
+#ifndef ILLUM_BINDINGS_GLSL
+#define ILLUM_BINDINGS_GLSL
+
+layout(std140, set = 0, binding = 0) uniform FrameBlock { Frame frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Vertices { Vertex vertices[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Indices { uint indices[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materials[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Lights { Light lights[]; };
+// Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular.
+layout(std430, set = 0, binding = 5) buffer PointLighting { vec4 pointLighting[]; };
+layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D visibility;
+layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D outputImage;
+layout(std430, set = 0, binding = 8) readonly buffer Texels { uint texels[]; };
+layout(std430, set = 0, binding = 9) readonly buffer Textures { TextureInfo textures[]; };
+
+#endif

@@ -1,0 +1,79 @@
+// The illumination model of shared/docs/illumination.md, once, in GLSL.
+// src/reference_model.cpp is the same model in C++ (double precision); the
+// tests compare the two.
+//
+// lightSums() returns the two sums the model multiplies by k_d and k_s:
+//   diffuse  = sum_l f_rad f_ang I_l (N.L)
+//   specular = sum_l f_rad f_ang I_l (V.R)^n_s   or   (N.H)^n_s
+// so that a texture can scale k_d per pixel after Gouraud interpolation.
+// Needs the specialization constant SPECULAR declared before inclusion.
+#ifndef ILLUM_ILLUMINATION_GLSL
+#define ILLUM_ILLUMINATION_GLSL
+
+// pow() is undefined for x <= 0 in GLSL; the model wants 0^n = 0 (n > 0), x^0 = 1.
+float powNonNegative(float x, float n) {
+    if (n == 0.0) return 1.0;
+    return x > 0.0 ? pow(x, n) : 0.0;
+}
+
+float radialAttenuation(Light light, float d) {
+    vec4 a = light.attenuationRange;
+    float f = 1.0 / (a.x + a.y * d + a.z * d * d);
+    if (a.w > 0.0) {
+        float ratio = d / a.w;
+        float window = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
+        f *= window * window;
+    }
+    return f;
+}
+
+struct LightSums {
+    vec3 diffuse;
+    vec3 specular;
+};
+
+void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    int type = int(light.positionType.w);
+    vec3 L;
+    float attenuation = 1.0;
+    if (type == ILLUM_LIGHT_DIRECTIONAL) {
+        L = -light.directionCosCutoff.xyz;
+    } else {
+        vec3 toLight = light.positionType.xyz - P;
+        float d = length(toLight);
+        L = toLight / d;
+        attenuation = radialAttenuation(light, d);
+        if (type == ILLUM_LIGHT_SPOT) {
+            float cosAlpha = dot(-L, light.directionCosCutoff.xyz);
+            attenuation *= cosAlpha < light.directionCosCutoff.w
+                               ? 0.0
+                               : powNonNegative(cosAlpha, light.intensityExponent.w);
+        }
+    }
+    float NdotL = dot(N, L);
+    if (NdotL <= 0.0) return;  // no diffuse and no specular from behind
+    float specular;
+    if (SPECULAR == ILLUM_SPECULAR_PHONG) {
+        vec3 R = 2.0 * NdotL * N - L;
+        specular = powNonNegative(dot(V, R), ns);
+        if (dot(V, R) <= 0.0) specular = 0.0;
+    } else {
+        vec3 H = normalize(L + V);
+        specular = powNonNegative(max(0.0, dot(N, H)), ns);
+    }
+    vec3 I = attenuation * light.intensityExponent.rgb;
+    sums.diffuse += I * NdotL;
+    sums.specular += I * specular;
+}
+
+LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    uint count = frame.counts.z;
+    for (uint l = 0; l < count; ++l) addLight(lights[l], P, N, V, ns, sums);
+    return sums;
+}
+
+// V points from the surface to the eye, under either camera.
+vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
+
+#endif

@@ -1,0 +1,55 @@
+#version 460
+// The shading pass: one invocation per pixel. Flat and Gouraud read the sums
+// light_points.comp left per face or per vertex; Phong evaluates the lights
+// here, with the normal interpolated and renormalised.
+#extension GL_GOOGLE_include_directive : require
+#include "shared_types.h"
+layout(constant_id = 0) const int SHADING = ILLUM_SHADING_PHONG;
+layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
+
+#include "bindings.glsl"
+#include "illumination.glsl"
+#include "surface.glsl"
+
+void main() {
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
+    uint id = imageLoad(visibility, ivec2(pixel)).r;
+    if (id == 0u) {
+        imageStore(outputImage, ivec2(pixel), vec4(frame.background.rgb, 1.0));
+        return;
+    }
+    uint triangle = id - 1u;
+    Triangle t = loadTriangle(triangle);
+    vec3 origin, direction;
+    cameraRay(pixel, origin, direction);
+    vec3 b = rayBarycentrics(t, origin, direction);
+
+    Material m = materials[triangleMaterial(t)];
+    vec2 uv = b.x * vertices[t.index[0]].texcoord.xy + b.y * vertices[t.index[1]].texcoord.xy +
+              b.z * vertices[t.index[2]].texcoord.xy;
+    vec3 surfaceColour = sampleTexture(m.baseColorTexture.x, uv);
+
+    LightSums sums;
+    if (SHADING == ILLUM_SHADING_FLAT) {
+        sums.diffuse = pointLighting[2 * triangle].rgb;
+        sums.specular = pointLighting[2 * triangle + 1].rgb;
+    } else if (SHADING == ILLUM_SHADING_GOURAUD) {
+        sums = LightSums(vec3(0.0), vec3(0.0));
+        for (int k = 0; k < 3; ++k) {
+            sums.diffuse += b[k] * pointLighting[2 * t.index[k]].rgb;
+            sums.specular += b[k] * pointLighting[2 * t.index[k] + 1].rgb;
+        }
+    } else {
+        vec3 P = b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
+        vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz +
+                           b.y * vertices[t.index[1]].normal.xyz +
+                           b.z * vertices[t.index[2]].normal.xyz);
+        sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
+    }
+    // The sum of the model, unclamped (clamping happens only at 8-bit output).
+    vec3 colour = m.emission.rgb + m.ka.rgb * surfaceColour * frame.ambient.rgb +
+                  m.kd.rgb * surfaceColour * sums.diffuse + m.ksShininess.rgb * sums.specular;
+    imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
+}

@@ -1,0 +1,77 @@
+// Structs and constants shared by the C++ host code and the GLSL shaders.
+// Every struct is laid out for std430 (storage buffers) and std140 (the frame
+// uniform) alike: only vec4/mat4/uvec4 members, so both layouts agree with
+// C++ and the static_asserts in src/gpu_types.h hold.
+#ifndef ILLUM_SHARED_TYPES_H
+#define ILLUM_SHARED_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace illum::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#endif
+
+// Specialization constant values (shade.comp, light_points.comp).
+#define ILLUM_SHADING_FLAT 0
+#define ILLUM_SHADING_GOURAUD 1
+#define ILLUM_SHADING_PHONG 2
+#define ILLUM_SPECULAR_BLINN 0
+#define ILLUM_SPECULAR_PHONG 1
+
+#define ILLUM_LIGHT_POINT 0
+#define ILLUM_LIGHT_SPOT 1
+#define ILLUM_LIGHT_DIRECTIONAL 2
+
+#define ILLUM_NO_TEXTURE 0xffffffffu
+
+// Compute workgroup sizes.
+#define ILLUM_SHADE_GROUP_X 8
+#define ILLUM_SHADE_GROUP_Y 8
+#define ILLUM_POINTS_GROUP 64
+
+// One vertex, in world space (the loader applies the object transforms).
+struct Vertex {
+    vec4 position;  // xyz; w unused (1)
+    vec4 normal;    // xyz unit normal; w: material index (as float, exact below 2^24)
+    vec4 texcoord;  // xy TEXCOORD_0; zw unused
+};
+
+struct Light {
+    vec4 positionType;        // xyz position (point, spot); w: ILLUM_LIGHT_* as float
+    vec4 directionCosCutoff;  // xyz unit direction of travel (spot, directional); w: cos(theta_l)
+    vec4 intensityExponent;   // rgb I_l; w: spot exponent a_l
+    vec4 attenuationRange;    // a0, a1, a2; w: range (0: no window)
+};
+
+struct Material {
+    vec4 ka;                 // rgb; w unused
+    vec4 kd;                 // rgb; w unused
+    vec4 ksShininess;        // rgb k_s; w: n_s
+    vec4 emission;           // rgb I_e; w unused
+    uvec4 baseColorTexture;  // x: texture index or ILLUM_NO_TEXTURE; yzw unused
+};
+
+// A texture inside the texel buffer: RGBA8, sRGB-encoded, rows top to bottom.
+struct TextureInfo {
+    uvec4 offsetSize;  // x: first texel, y: width, z: height, w unused
+};
+
+struct Frame {
+    mat4 viewProjection;
+    vec4 eye;            // xyz camera position; w: 1 orthographic, 0 perspective
+    vec4 forward;        // xyz unit view direction
+    vec4 right;          // xyz: camera right, scaled to half the view width at distance 1 (ortho: in world units)
+    vec4 up;             // xyz: camera up, scaled likewise
+    vec4 ambient;        // rgb I_a
+    vec4 background;     // rgb
+    uvec4 counts;        // x: width, y: height, z: light count, w: triangle count
+    uvec4 counts2;       // x: vertex count; yzw unused
+};
+
+#ifdef __cplusplus
+}  // namespace illum::gpu
+#endif
+#endif

@@ -1,0 +1,22 @@
+// Procedural meshes, named in scenes as builtin:NAME?key=value&...
+//   sphere   segments (>= 3, default 32), rings (>= 2, default 16); radius 1
+//   plane    subdivisions (>= 1, default 1): a 2 x 2 square in y = 0, facing +y
+//   cube     edge 2, centred, one normal per face
+//   torus    segments (>= 3, default 48), sides (>= 3, default 24); radii 1 and 0.35
+#pragma once
+
+#include <string>
+
+#include "model.h"
+
+namespace illum {
+
+// Throws Error naming `spec` for an unknown mesh, parameter or value.
+Model builtinMesh(const std::string& spec);
+
+MeshPart makeSphere(int segments, int rings);
+MeshPart makePlane(int subdivisions);
+MeshPart makeCube();
+MeshPart makeTorus(int segments, int sides);
+
+}  // namespace illum

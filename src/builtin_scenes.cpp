@@ -1,0 +1,113 @@
+#include "builtin_scenes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "builtin_meshes.h"
+#include "errors.h"
+#include "scene_builder.h"
+
+namespace illum {
+namespace {
+
+Model single(MeshPart part) {
+    Model model;
+    model.parts.push_back(std::move(part));
+    return model;
+}
+
+glm::mat4 place(glm::vec3 at, float scale) {
+    return glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(scale));
+}
+
+Material material(glm::vec3 colour, float ks, float ns) {
+    Material m;
+    m.ka = colour * 0.3f;
+    m.kd = colour;
+    m.ks = glm::vec3(ks);
+    m.ns = ns;
+    return m;
+}
+
+Scene defaultScene() {
+    SceneBuilder builder;
+    builder.addModel(single(makeSphere(8, 6)), place({-1.3f, 1.0f, 0.0f}, 1.0f),
+                     material({0.8f, 0.25f, 0.2f}, 0.6f, 40.0f));
+    builder.addModel(single(makeSphere(64, 32)), place({1.3f, 1.0f, 0.0f}, 1.0f),
+                     material({0.2f, 0.45f, 0.85f}, 0.6f, 40.0f));
+    // Two triangles, corners at +-4: the spot's highlight lands far from any vertex.
+    builder.addModel(single(makePlane(1)), place({0.0f, 0.0f, 0.0f}, 4.0f),
+                     material({0.7f, 0.7f, 0.65f}, 0.8f, 24.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 3.2f, 7.5f};
+    scene.camera.target = {0.0f, 0.6f, 0.0f};
+    scene.camera.fovYDeg = 40.0f;
+    scene.ambient = glm::vec3(0.08f);
+
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {0.0f, 4.0f, 2.2f};
+    spot.direction = glm::normalize(glm::vec3(0.0f, -1.0f, 0.05f));
+    spot.cutoffDeg = 25.0f;
+    spot.exponent = 10.0f;
+    spot.intensity = {1.0f, 0.95f, 0.85f};
+    spot.attenuation = {1.0f, 0.0f, 0.02f};
+    scene.lights.push_back(spot);
+
+    Light key;
+    key.type = LightType::Point;
+    key.position = {3.0f, 4.0f, 4.0f};
+    key.intensity = {0.7f, 0.7f, 0.7f};
+    key.attenuation = {1.0f, 0.0f, 0.01f};
+    scene.lights.push_back(key);
+
+    Light fill;
+    fill.type = LightType::Directional;
+    fill.direction = glm::normalize(glm::vec3(1.0f, -0.6f, -0.5f));
+    fill.intensity = {0.25f, 0.25f, 0.3f};
+    scene.lights.push_back(fill);
+    return scene;
+}
+
+Scene shapesScene() {
+    SceneBuilder builder;
+    builder.addModel(single(makeCube()), place({-2.2f, 0.7f, 0.0f}, 0.7f), material({0.85f, 0.6f, 0.2f}, 0.5f, 16.0f));
+    builder.addModel(single(makeTorus(48, 24)), place({0.0f, 0.5f, 0.0f}, 0.9f),
+                     material({0.3f, 0.75f, 0.35f}, 0.7f, 64.0f));
+    builder.addModel(single(makeSphere(24, 12)), place({2.2f, 0.8f, 0.0f}, 0.8f),
+                     material({0.6f, 0.3f, 0.8f}, 0.9f, 96.0f));
+    builder.addModel(single(makePlane(16)), place({0.0f, 0.0f, 0.0f}, 5.0f), material({0.6f, 0.6f, 0.6f}, 0.3f, 8.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 3.5f, 7.0f};
+    scene.camera.target = {0.0f, 0.4f, 0.0f};
+
+    Light point;
+    point.position = {-1.0f, 2.5f, 2.0f};
+    point.intensity = {1.0f, 0.9f, 0.8f};
+    point.attenuation = {1.0f, 0.1f, 0.05f};
+    point.range = 8.0f;
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {2.2f, 4.0f, 1.0f};
+    spot.direction = glm::normalize(glm::vec3(0.0f, -1.0f, -0.25f));
+    spot.cutoffDeg = 20.0f;
+    spot.exponent = 4.0f;
+    spot.intensity = {0.6f, 0.7f, 1.0f};
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::vec3(-0.5f, -1.0f, -0.3f));
+    sun.intensity = glm::vec3(0.35f);
+    scene.lights = {point, spot, sun};
+    return scene;
+}
+
+}  // namespace
+
+Scene builtinScene(const std::string& name) {
+    if (name == "builtin:default") return defaultScene();
+    if (name == "builtin:shapes") return shapesScene();
+    throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes)");
+}
+
+}  // namespace illum

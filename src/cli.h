@@ -1,0 +1,38 @@
+// The command line: `illum render`, `illum devices`, and their --help.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "image_output.h"
+#include "renderer.h"
+
+namespace illum {
+
+struct RenderCommand {
+    std::string scene = "builtin:default";
+    RenderSettings settings;
+    std::optional<uint32_t> proceduralLights;  // --lights N
+    uint64_t seed = 1;
+    std::string output = "illum.png";
+    Encoding encoding = Encoding::Srgb;
+    std::string device;
+    bool validation = false;
+};
+
+struct DevicesCommand {
+    bool validation = false;
+};
+
+// Each parse function throws UsageError naming the flag; `help` is set when
+// --help was asked for (nothing else is then read).
+RenderCommand parseRender(const std::vector<std::string>& args, bool& help);
+DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help);
+
+extern const char* const kMainHelp;
+extern const char* const kRenderHelp;
+extern const char* const kDevicesHelp;
+
+}  // namespace illum

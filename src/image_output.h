@@ -1,0 +1,30 @@
+// Writes a render to a file, all or nothing: the bytes go to a temporary file
+// beside the target, which is renamed over it only when complete.
+//   .png  8-bit RGBA: the linear value clamped to [0, 1], sRGB-encoded unless
+//         `encoding` is Linear
+//   .pfm  32-bit float RGB, linear and unclamped (rows stored bottom to top,
+//         as the format wants)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+enum class Encoding { Srgb, Linear };
+
+// Throws Error naming the file for an unknown extension or a failed write.
+void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
+                Encoding encoding);
+
+// True for the extensions writeImage takes (checked before rendering).
+bool isSupportedImagePath(const std::string& path);
+
+// 8-bit value of one linear channel, as the PNG stores it.
+uint8_t encodeChannel(float linear, Encoding encoding);
+
+// Reads a PFM that writeImage wrote (for tests and tools): RGB floats, row 0 at the top.
+bool readPfm(const std::string& path, uint32_t& width, uint32_t& height, std::vector<float>& rgb);
+
+}  // namespace illum

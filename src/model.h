@@ -1,0 +1,43 @@
+// A mesh source before it is placed in a scene: what a glTF file or a
+// built-in mesh yields. scene_builder.h places models into a Scene.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace illum {
+
+struct MeshPart {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;    // empty: computed when placed (averaged face normals)
+    std::vector<glm::vec2> texcoords;  // empty: all (0, 0)
+    std::vector<uint32_t> indices;     // triangle list, each below positions.size()
+    int material = -1;                 // into Model::materials; -1: the default material
+};
+
+struct Model {
+    std::vector<MeshPart> parts;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;    // Material::baseColorTexture indexes these
+    std::vector<Light> lights;        // KHR_lights_punctual, in model space
+    std::optional<Camera> camera;     // the first glTF camera, in model space
+};
+
+// Applies `transform` to positions and normals (by the inverse transpose);
+// a mirroring transform reverses the winding so faces keep their facing.
+void transformPart(MeshPart& part, const glm::mat4& transform);
+
+// Per-vertex normals as the model defines them for meshes without normals:
+// the normalised sum of the unit normals of the faces around each vertex.
+std::vector<glm::vec3> averagedFaceNormals(const std::vector<glm::vec3>& positions,
+                                           const std::vector<uint32_t>& indices);
+
+Light transformLight(Light light, const glm::mat4& transform);
+Camera transformCamera(Camera camera, const glm::mat4& transform);
+
+}  // namespace illum

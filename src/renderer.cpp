@@ -1,0 +1,490 @@
+#include "renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <string>
+
+#include "camera.h"
+#include "errors.h"
+#include "gpu_types.h"
+#include "shader_modules.h"
+#include "vk_check.h"
+
+namespace illum {
+namespace {
+
+constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_UINT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr uint64_t kMaxPixels = 1ull << 26;  // 8192 x 8192: ~3 GiB of targets and readback
+
+enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterShade, kTimestampCount };
+
+enum Binding : uint32_t {
+    kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
+    kTexels, kTextureInfos, kBindingCount
+};
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkImageLayout oldLayout,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout newLayout) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = srcStage;
+    barrier.srcAccessMask = srcAccess;
+    barrier.dstStageMask = dstStage;
+    barrier.dstAccessMask = dstAccess;
+    barrier.oldLayout = oldLayout;
+    barrier.newLayout = newLayout;
+    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = srcStage;
+    barrier.srcAccessMask = srcAccess;
+    barrier.dstStageMask = dstStage;
+    barrier.dstAccessMask = dstAccess;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+template <typename T>
+Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
+    return uploadBuffer(context, data.data(), data.size() * sizeof(T), usage);
+}
+
+void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
+    if (bytes > context.properties.limits.maxStorageBufferRange)
+        throw Error(what + " need " + std::to_string(bytes) + " bytes, over the device's storage buffer limit of " +
+                    std::to_string(context.properties.limits.maxStorageBufferRange));
+}
+
+}  // namespace
+
+const char* shadingName(Shading shading) {
+    switch (shading) {
+        case Shading::Flat: return "flat";
+        case Shading::Gouraud: return "gouraud";
+        default: return "phong";
+    }
+}
+
+const char* specularName(Specular specular) { return specular == Specular::Blinn ? "blinn" : "phong"; }
+
+Renderer::Renderer(const VulkanContext& context, const Scene& scene) : context_(context), scene_(scene) {
+    if (scene.vertices.size() >= (1u << 24))
+        throw Error("the scene has " + std::to_string(scene.vertices.size()) + " vertices; illum takes at most 16,777,215");
+    if (scene.materials.size() >= (1u << 24)) throw Error("the scene has too many materials");
+    vertexCount_ = uint32_t(scene.vertices.size());
+    indexCount_ = uint32_t(scene.indices.size());
+    checkBufferRange(context, uint64_t(scene.lights.size()) * sizeof(gpu::Light), std::to_string(scene.lights.size()) + " lights");
+    checkBufferRange(context, uint64_t(vertexCount_) * sizeof(gpu::Vertex), "the vertices");
+    uint64_t points = std::max<uint64_t>(vertexCount_, indexCount_ / 3);
+    checkBufferRange(context, points * 2 * sizeof(glm::vec4), "the per-vertex light sums");
+    try {
+        constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+        vertices_ = upload(context, gpuVertices(scene), storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        materials_ = upload(context, gpuMaterials(scene.materials), storage);
+        lights_ = upload(context, gpuLights(scene.lights), storage);
+        GpuTextures textures = gpuTextures(scene.textures);
+        checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
+        texels_ = upload(context, textures.texels, storage);
+        textureInfos_ = upload(context, textures.infos, storage);
+        pointLighting_ = Buffer(context, points * 2 * sizeof(glm::vec4), storage, MemoryUse::DeviceLocal);
+        frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
+        createLayouts();
+        createGbufferPipeline();
+        if (context.timestampsSupported) {
+            VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            info.queryCount = kTimestampCount;
+            VK_CHECK(vkCreateQueryPool(context.device, &info, nullptr, &queries_));
+        }
+    } catch (...) {
+        destroy();
+        throw;
+    }
+}
+
+Renderer::~Renderer() { destroy(); }
+
+void Renderer::destroy() {
+    VkDevice device = context_.device;
+    vkDeviceWaitIdle(device);
+    if (queries_) vkDestroyQueryPool(device, queries_, nullptr);
+    for (auto& [_, p] : computePipelines_) {
+        if (p.lightPoints) vkDestroyPipeline(device, p.lightPoints, nullptr);
+        if (p.shade) vkDestroyPipeline(device, p.shade, nullptr);
+    }
+    computePipelines_.clear();
+    if (gbufferPipeline_) vkDestroyPipeline(device, gbufferPipeline_, nullptr);
+    if (gbufferLayout_) vkDestroyPipelineLayout(device, gbufferLayout_, nullptr);
+    if (computeLayout_) vkDestroyPipelineLayout(device, computeLayout_, nullptr);
+    if (descriptorPool_) vkDestroyDescriptorPool(device, descriptorPool_, nullptr);
+    if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
+    queries_ = VK_NULL_HANDLE;
+    gbufferPipeline_ = VK_NULL_HANDLE;
+    gbufferLayout_ = computeLayout_ = VK_NULL_HANDLE;
+    descriptorPool_ = VK_NULL_HANDLE;
+    setLayout_ = VK_NULL_HANDLE;
+    target_ = Target{};
+}
+
+void Renderer::createLayouts() {
+    std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
+    for (uint32_t b = 0; b < kBindingCount; ++b) {
+        bindings[b].binding = b;
+        bindings[b].descriptorCount = 1;
+        bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+        bindings[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    }
+    bindings[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    bindings[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    bindings[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    layoutInfo.bindingCount = kBindingCount;
+    layoutInfo.pBindings = bindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
+
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 3},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 3;
+    poolInfo.pPoolSizes = sizes;
+    VK_CHECK(vkCreateDescriptorPool(context_.device, &poolInfo, nullptr, &descriptorPool_));
+    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocInfo.descriptorPool = descriptorPool_;
+    allocInfo.descriptorSetCount = 1;
+    allocInfo.pSetLayouts = &setLayout_;
+    VK_CHECK(vkAllocateDescriptorSets(context_.device, &allocInfo, &descriptorSet_));
+
+    VkPipelineLayoutCreateInfo computeInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    computeInfo.setLayoutCount = 1;
+    computeInfo.pSetLayouts = &setLayout_;
+    VK_CHECK(vkCreatePipelineLayout(context_.device, &computeInfo, nullptr, &computeLayout_));
+
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
+    VkPipelineLayoutCreateInfo gbufferInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    gbufferInfo.pushConstantRangeCount = 1;
+    gbufferInfo.pPushConstantRanges = &push;
+    VK_CHECK(vkCreatePipelineLayout(context_.device, &gbufferInfo, nullptr, &gbufferLayout_));
+}
+
+void Renderer::createGbufferPipeline() {
+    VkShaderModule vert = loadShaderModule(context_.device, "gbuffer.vert");
+    VkShaderModule frag = VK_NULL_HANDLE;
+    try {
+        frag = loadShaderModule(context_.device, "gbuffer.frag");
+    } catch (...) {
+        vkDestroyShaderModule(context_.device, vert, nullptr);
+        throw;
+    }
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main"};
+
+    VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription position{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)};
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = 1;
+    vertexInput.pVertexAttributeDescriptions = &position;
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;  // the model has no back-face rule; depth decides
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    VkPipelineColorBlendAttachmentState attachment{};
+    attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = 1;
+    blend.pAttachments = &attachment;
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &kVisibilityFormat;
+    rendering.depthAttachmentFormat = kDepthFormat;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = gbufferLayout_;
+    VkResult result = vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &gbufferPipeline_);
+    vkDestroyShaderModule(context_.device, vert, nullptr);
+    vkDestroyShaderModule(context_.device, frag, nullptr);
+    VK_CHECK(result);
+}
+
+// One pipeline per (shading, specular), made from the same shader with
+// different specialization constants, once, and kept.
+const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular) {
+    auto key = std::make_pair(shading, specular);
+    if (auto it = computePipelines_.find(key); it != computePipelines_.end()) return it->second;
+
+    struct Constants {
+        int32_t shading;
+        int32_t specular;
+    } constants{int32_t(shading), int32_t(specular)};
+    VkSpecializationMapEntry entries[] = {{0, offsetof(Constants, shading), sizeof(int32_t)},
+                                          {1, offsetof(Constants, specular), sizeof(int32_t)}};
+    VkSpecializationInfo specialization{2, entries, sizeof(constants), &constants};
+
+    auto make = [&](const char* shaderName) {
+        VkShaderModule module = loadShaderModule(context_.device, shaderName);
+        VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                      module, "main", &specialization};
+        info.layout = computeLayout_;
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        VkResult result = vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+        vkDestroyShaderModule(context_.device, module, nullptr);
+        VK_CHECK(result);
+        return pipeline;
+    };
+    Pipelines& pipelines = computePipelines_[key];
+    if (shading != Shading::Phong) pipelines.lightPoints = make("light_points.comp");
+    pipelines.shade = make("shade.comp");
+    return pipelines;
+}
+
+void Renderer::prepareTarget(uint32_t width, uint32_t height) {
+    if (width == 0 || height == 0) throw Error("image size must be at least 1x1");
+    uint32_t maxSide = context_.properties.limits.maxImageDimension2D;
+    if (width > maxSide || height > maxSide)
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " is over the device's limit of " + std::to_string(maxSide) + " per side");
+    if (uint64_t(width) * height > kMaxPixels)
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is over illum's limit of 67,108,864 pixels");
+    if (target_.width == width && target_.height == height) return;
+    target_ = Target{};
+    target_.visibility = Image(context_, width, height, kVisibilityFormat,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT);
+    target_.depth = Image(context_, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                          VK_IMAGE_ASPECT_DEPTH_BIT);
+    target_.colour = Image(context_, width, height, kColourFormat,
+                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    uint64_t pixels = uint64_t(width) * height;
+    target_.colourReadback = Buffer(context_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    target_.idReadback = Buffer(context_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    target_.width = width;
+    target_.height = height;
+    writeDescriptors();
+}
+
+// Every binding is written (lavapipe 22.3 can crash on one left unwritten).
+void Renderer::writeDescriptors() {
+    std::array<VkDescriptorBufferInfo, kBindingCount> buffers{};
+    auto whole = [](const Buffer& b) { return VkDescriptorBufferInfo{b.handle(), 0, VK_WHOLE_SIZE}; };
+    buffers[kFrame] = whole(frame_);
+    buffers[kVertices] = whole(vertices_);
+    buffers[kIndices] = whole(indices_);
+    buffers[kMaterials] = whole(materials_);
+    buffers[kLights] = whole(lights_);
+    buffers[kPointLighting] = whole(pointLighting_);
+    buffers[kTexels] = whole(texels_);
+    buffers[kTextureInfos] = whole(textureInfos_);
+    VkDescriptorImageInfo visibility{VK_NULL_HANDLE, target_.visibility.view(), VK_IMAGE_LAYOUT_GENERAL};
+    VkDescriptorImageInfo output{VK_NULL_HANDLE, target_.colour.view(), VK_IMAGE_LAYOUT_GENERAL};
+
+    std::array<VkWriteDescriptorSet, kBindingCount> writes{};
+    for (uint32_t b = 0; b < kBindingCount; ++b) {
+        writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[b].dstSet = descriptorSet_;
+        writes[b].dstBinding = b;
+        writes[b].descriptorCount = 1;
+        writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[b].pBufferInfo = &buffers[b];
+    }
+    writes[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    writes[kVisibility].pBufferInfo = nullptr;
+    writes[kVisibility].pImageInfo = &visibility;
+    writes[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    writes[kOutput].pBufferInfo = nullptr;
+    writes[kOutput].pImageInfo = &output;
+    vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
+}
+
+RenderResult Renderer::render(const RenderSettings& settings) {
+    prepareTarget(settings.width, settings.height);
+    const Pipelines& pipelines = computePipelines(settings.shading, settings.specular);
+
+    CameraRays camera = cameraRays(scene_.camera, settings.width, settings.height);
+    gpu::Frame frame{};
+    frame.viewProjection = glm::mat4(camera.viewProjection);
+    frame.eye = glm::vec4(glm::vec3(camera.eye), camera.orthographic ? 1.0f : 0.0f);
+    frame.forward = glm::vec4(glm::vec3(camera.forward), 0.0f);
+    frame.right = glm::vec4(glm::vec3(camera.right), 0.0f);
+    frame.up = glm::vec4(glm::vec3(camera.up), 0.0f);
+    frame.ambient = glm::vec4(scene_.ambient, 0.0f);
+    frame.background = glm::vec4(scene_.background, 1.0f);
+    frame.counts = glm::uvec4(settings.width, settings.height, uint32_t(scene_.lights.size()), indexCount_ / 3);
+    frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
+    std::memcpy(frame_.mapped(), &frame, sizeof(frame));
+
+    context_.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, settings, pipelines); });
+
+    RenderResult result;
+    result.width = settings.width;
+    result.height = settings.height;
+    size_t pixels = size_t(settings.width) * settings.height;
+    result.rgba.resize(pixels * 4);
+    result.triangleIds.resize(pixels);
+    std::memcpy(result.rgba.data(), target_.colourReadback.mapped(), pixels * 16);
+    std::memcpy(result.triangleIds.data(), target_.idReadback.mapped(), pixels * 4);
+
+    if (queries_) {
+        std::array<uint64_t, kTimestampCount> ticks{};
+        VK_CHECK(vkGetQueryPoolResults(context_.device, queries_, 0, kTimestampCount, sizeof(ticks), ticks.data(),
+                                       sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
+        auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
+        result.times.gbuffer = span(kStart, kAfterGbuffer);
+        result.times.lightPoints = span(kAfterGbuffer, kAfterLightPoints);
+        result.times.shade = span(kAfterLightPoints, kAfterShade);
+        result.times.total = span(kStart, kAfterShade);
+    }
+    return result;
+}
+
+void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines) {
+    const uint32_t width = settings.width, height = settings.height;
+    auto timestamp = [&](VkPipelineStageFlags2 stage, Timestamp which) {
+        if (queries_) vkCmdWriteTimestamp2(cmd, stage, queries_, which);
+    };
+    if (queries_) vkCmdResetQueryPool(cmd, queries_, 0, kTimestampCount);
+    // Orders this frame after everything an earlier frame did with the same resources.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, kStart);
+
+    // G-buffer pass: the nearest triangle's id per pixel.
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    imageBarrier(cmd, target_.depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colour.imageView = target_.visibility.view();
+    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colour.clearValue.color.uint32[0] = 0;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target_.depth.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil.depth = 1.0f;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {width, height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &colour;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    if (indexCount_ > 0) {
+        VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+        VkRect2D scissor{{0, 0}, {width, height}};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbufferPipeline_);
+        glm::mat4 viewProjection = glm::mat4(cameraRays(scene_.camera, width, height).viewProjection);
+        vkCmdPushConstants(cmd, gbufferLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(viewProjection), &viewProjection);
+        VkDeviceSize offset = 0;
+        VkBuffer vertexBuffer = vertices_.handle();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+        vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    timestamp(VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, kAfterGbuffer);
+
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_, 0, 1, &descriptorSet_, 0, nullptr);
+
+    // Lights per face (flat) or per vertex (Gouraud).
+    if (pipelines.lightPoints) {
+        uint32_t points = settings.shading == Shading::Flat ? indexCount_ / 3 : vertexCount_;
+        uint32_t groups = (points + ILLUM_POINTS_GROUP - 1) / ILLUM_POINTS_GROUP;
+        uint32_t maxX = context_.properties.limits.maxComputeWorkGroupCount[0];
+        uint32_t groupsX = std::min(groups, maxX), groupsY = (groups + groupsX - 1) / std::max(groupsX, 1u);
+        if (groups > 0) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.lightPoints);
+            vkCmdDispatch(cmd, groupsX, groupsY, 1);
+        }
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    }
+    timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterLightPoints);
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.shade);
+    vkCmdDispatch(cmd, (width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,
+                  (height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
+    timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterShade);
+
+    // Read back the image and the visibility buffer.
+    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width, height, 1};
+    vkCmdCopyImageToBuffer(cmd, target_.colour.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           target_.colourReadback.handle(), 1, &region);
+    vkCmdCopyImageToBuffer(cmd, target_.visibility.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           target_.idReadback.handle(), 1, &region);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                  VK_ACCESS_2_HOST_READ_BIT);
+}
+
+}  // namespace illum

@@ -1,0 +1,137 @@
+#include "scene_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
+                            const std::optional<Material>& override) {
+    uint32_t textureBase = uint32_t(geometry_.textures.size());
+    uint32_t materialBase = uint32_t(geometry_.materials.size());
+    if (override) {
+        geometry_.materials.push_back(*override);
+    } else {
+        geometry_.textures.insert(geometry_.textures.end(), model.textures.begin(), model.textures.end());
+        for (Material m : model.materials) {
+            if (m.baseColorTexture >= 0) m.baseColorTexture += int(textureBase);
+            geometry_.materials.push_back(m);
+        }
+        geometry_.materials.push_back(Material{});  // for parts without a material
+    }
+    uint32_t defaultMaterial = uint32_t(geometry_.materials.size()) - 1;
+
+    for (const MeshPart& source : model.parts) {
+        MeshPart part = source;
+        transformPart(part, transform);
+        if (part.normals.empty()) part.normals = averagedFaceNormals(part.positions, part.indices);
+        uint32_t material = (override || part.material < 0) ? defaultMaterial
+                                                            : materialBase + uint32_t(part.material);
+        uint32_t base = uint32_t(geometry_.vertices.size());
+        for (size_t i = 0; i < part.positions.size(); ++i) {
+            Vertex v;
+            v.position = part.positions[i];
+            v.normal = part.normals[i];
+            v.texcoord = part.texcoords.empty() ? glm::vec2(0.0f) : part.texcoords[i];
+            v.material = material;
+            geometry_.vertices.push_back(v);
+        }
+        for (uint32_t index : part.indices) geometry_.indices.push_back(base + index);
+    }
+    for (const Light& light : model.lights) modelLights_.push_back(transformLight(light, transform));
+    if (model.camera && !modelCamera_) modelCamera_ = transformCamera(*model.camera, transform);
+}
+
+void SceneBuilder::finish(Scene& scene) {
+    scene.vertices = std::move(geometry_.vertices);
+    scene.indices = std::move(geometry_.indices);
+    scene.materials = std::move(geometry_.materials);
+    scene.textures = std::move(geometry_.textures);
+    if (scene.materials.empty()) scene.materials.push_back(Material{});
+    Bounds bounds;
+    if (!scene.vertices.empty()) {
+        bounds.min = bounds.max = scene.vertices.front().position;
+        for (const Vertex& v : scene.vertices) {
+            bounds.min = glm::min(bounds.min, v.position);
+            bounds.max = glm::max(bounds.max, v.position);
+        }
+    }
+    scene.bounds = bounds;
+}
+
+Scene sceneFromModel(const Model& model) {
+    SceneBuilder builder;
+    builder.addModel(model, glm::mat4(1.0f), std::nullopt);
+    Scene scene;
+    builder.finish(scene);
+    scene.camera = builder.modelCamera() ? *builder.modelCamera() : fitCamera(scene.bounds);
+    scene.lights = builder.modelLights();
+    if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
+    return scene;
+}
+
+Camera fitCamera(const Bounds& bounds) {
+    Camera camera;
+    float radius = std::max(bounds.radius(), 1e-3f);
+    camera.fovYDeg = 45.0f;
+    camera.target = bounds.centre();
+    // Far enough that the bounding sphere fits the vertical field of view.
+    float distance = radius / std::sin(glm::radians(camera.fovYDeg) * 0.5f) * 1.05f;
+    glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.35f, 1.0f));
+    camera.eye = camera.target + direction * distance;
+    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    camera.nearPlane = std::max(distance - radius * 1.5f, distance * 1e-3f);
+    camera.farPlane = distance + radius * 1.5f;
+    return camera;
+}
+
+Light defaultLight(const Camera& camera) {
+    glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+    glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+    glm::vec3 up = glm::cross(right, forward);
+    Light light;
+    light.type = LightType::Directional;
+    light.direction = glm::normalize(forward - 0.8f * up + 0.5f * right);
+    light.intensity = glm::vec3(1.0f);
+    return light;
+}
+
+namespace {
+
+// splitmix64: tiny, and the same sequence on every platform (unlike the
+// standard distributions, whose results the C++ standard leaves open).
+struct SeededRandom {
+    uint64_t state;
+    uint64_t next() {
+        uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    float uniform() { return float(next() >> 40) / float(1ull << 24); }  // [0, 1)
+};
+
+}  // namespace
+
+void addProceduralLights(Scene& scene, uint32_t count, uint64_t seed) {
+    SeededRandom random{seed};
+    glm::vec3 extent = glm::max(scene.bounds.max - scene.bounds.min, glm::vec3(1e-3f));
+    glm::vec3 low = scene.bounds.min - 0.1f * extent;
+    glm::vec3 high = scene.bounds.max + glm::vec3(0.1f, 0.5f, 0.1f) * extent;
+    float radius = std::max(scene.bounds.radius(), 1e-3f);
+    // The total stays about that of one unit light, whatever the count.
+    float share = 3.0f / float(std::max(count, 1u));
+    for (uint32_t i = 0; i < count; ++i) {
+        Light light;
+        light.type = LightType::Point;
+        light.position = glm::mix(low, high, glm::vec3(random.uniform(), random.uniform(), random.uniform()));
+        glm::vec3 colour(0.3f + 0.7f * random.uniform(), 0.3f + 0.7f * random.uniform(),
+                         0.3f + 0.7f * random.uniform());
+        light.intensity = colour * share;
+        light.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
+        light.range = radius;
+        scene.lights.push_back(light);
+    }
+}
+
+}  // namespace illum

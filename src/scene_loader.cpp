@@ -1,0 +1,265 @@
+#include "scene_loader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "builtin_meshes.h"
+#include "builtin_scenes.h"
+#include "errors.h"
+#include "gltf_loader.h"
+#include "scene_builder.h"
+
+namespace illum {
+namespace {
+
+using nlohmann::json;
+
+constexpr uintmax_t kMaxSceneFileBytes = 64ull << 20;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Reads one JSON object, remembering where it is, so every error can say
+// "<file>: objects[1].material.ns: must be >= 0".
+class Reader {
+public:
+    Reader(const json& value, std::string file, std::string where)
+        : value_(value), file_(std::move(file)), where_(std::move(where)) {
+        if (!value_.is_object()) fail("must be an object");
+    }
+
+    [[noreturn]] void fail(const std::string& problem) const {
+        throw Error(file_ + ": " + (where_.empty() ? "" : where_ + ": ") + problem);
+    }
+    [[noreturn]] void failAt(const char* key, const std::string& problem) const {
+        throw Error(file_ + ": " + path(key) + ": " + problem);
+    }
+
+    std::string path(const char* key) const { return where_.empty() ? key : where_ + "." + key; }
+    bool has(const char* key) const { return value_.contains(key); }
+    const json& raw(const char* key) const { return value_.at(key); }
+    Reader child(const char* key) const { return Reader(value_.at(key), file_, path(key)); }
+
+    void allowOnly(std::initializer_list<const char*> keys) const {
+        std::set<std::string> allowed(keys.begin(), keys.end());
+        for (const auto& [key, _] : value_.items())
+            if (!allowed.count(key)) fail("unknown key '" + key + "'");
+    }
+
+    double number(const char* key, double fallback) const {
+        if (!has(key)) return fallback;
+        const json& v = value_.at(key);
+        if (!v.is_number()) failAt(key, "must be a number");
+        double d = v.get<double>();
+        if (!std::isfinite(d)) failAt(key, "must be finite");
+        return d;
+    }
+    double required(const char* key) const {
+        if (!has(key)) fail("missing '" + std::string(key) + "'");
+        return number(key, 0.0);
+    }
+    glm::vec3 vec3(const char* key, glm::vec3 fallback) const {
+        if (!has(key)) return fallback;
+        const json& v = value_.at(key);
+        if (!v.is_array() || v.size() != 3) failAt(key, "must be an array of 3 numbers");
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) {
+            if (!v[i].is_number()) failAt(key, "must be an array of 3 numbers");
+            double d = v[i].get<double>();
+            if (!std::isfinite(d) || std::abs(d) > 3.0e38) failAt(key, "must hold finite numbers");
+            out[i] = float(d);
+        }
+        return out;
+    }
+    glm::vec3 nonNegative3(const char* key, glm::vec3 fallback) const {
+        glm::vec3 v = vec3(key, fallback);
+        if (v.x < 0 || v.y < 0 || v.z < 0) failAt(key, "must not be negative");
+        return v;
+    }
+    glm::vec3 direction(const char* key, glm::vec3 fallback) const {
+        glm::vec3 v = vec3(key, fallback);
+        if (!(glm::length(v) > 0.0f)) failAt(key, "must not be a zero vector");
+        return glm::normalize(v);
+    }
+    std::string string(const char* key) const {
+        if (!has(key)) fail("missing '" + std::string(key) + "'");
+        if (!value_.at(key).is_string()) failAt(key, "must be a string");
+        return value_.at(key).get<std::string>();
+    }
+
+private:
+    const json& value_;
+    std::string file_;
+    std::string where_;
+};
+
+Camera readCamera(const Reader& r) {
+    r.allowOnly({"eye", "target", "up", "fov_y_deg", "ortho_height", "near", "far"});
+    Camera c;
+    c.eye = r.vec3("eye", c.eye);
+    c.target = r.vec3("target", c.target);
+    c.up = r.direction("up", c.up);
+    if (!(glm::length(c.target - c.eye) > 0.0f)) r.fail("eye and target must differ");
+    if (glm::length(glm::cross(glm::normalize(c.target - c.eye), c.up)) < 1e-6f)
+        r.fail("up must not be parallel to the view direction");
+    c.fovYDeg = float(r.number("fov_y_deg", c.fovYDeg));
+    if (!(c.fovYDeg > 0.0f && c.fovYDeg < 180.0f)) r.failAt("fov_y_deg", "must be in (0, 180)");
+    c.orthoHeight = float(r.number("ortho_height", 0.0));
+    if (r.has("ortho_height") && !(c.orthoHeight > 0.0f)) r.failAt("ortho_height", "must be > 0");
+    c.nearPlane = float(r.number("near", c.nearPlane));
+    c.farPlane = float(r.number("far", c.farPlane));
+    if (!(c.nearPlane > 0.0f)) r.failAt("near", "must be > 0");
+    if (!(c.farPlane > c.nearPlane)) r.failAt("far", "must be greater than near");
+    return c;
+}
+
+Material readMaterial(const Reader& r) {
+    r.allowOnly({"ka", "kd", "ks", "ns", "emission"});
+    Material m;
+    m.ka = r.nonNegative3("ka", m.ka);
+    m.kd = r.nonNegative3("kd", m.kd);
+    m.ks = r.nonNegative3("ks", m.ks);
+    m.ns = float(r.number("ns", m.ns));
+    if (m.ns < 0.0f) r.failAt("ns", "must be >= 0");
+    m.emission = r.nonNegative3("emission", m.emission);
+    return m;
+}
+
+Light readLight(const Reader& r) {
+    std::string type = r.string("type");
+    Light l;
+    if (type == "directional") {
+        r.allowOnly({"type", "direction", "intensity"});
+        l.type = LightType::Directional;
+        l.direction = r.direction("direction", l.direction);
+        l.intensity = r.nonNegative3("intensity", l.intensity);
+        return l;
+    }
+    if (type == "point") {
+        r.allowOnly({"type", "position", "intensity", "attenuation", "range"});
+        l.type = LightType::Point;
+    } else if (type == "spot") {
+        r.allowOnly({"type", "position", "direction", "cutoff_deg", "exponent", "intensity",
+                     "attenuation", "range"});
+        l.type = LightType::Spot;
+        l.direction = r.direction("direction", l.direction);
+        l.cutoffDeg = float(r.number("cutoff_deg", l.cutoffDeg));
+        if (!(l.cutoffDeg > 0.0f && l.cutoffDeg <= 90.0f)) r.failAt("cutoff_deg", "must be in (0, 90]");
+        l.exponent = float(r.number("exponent", l.exponent));
+        if (l.exponent < 0.0f) r.failAt("exponent", "must be >= 0");
+    } else {
+        r.failAt("type", "unknown light type '" + type + "' (point, spot, directional)");
+    }
+    l.position = r.vec3("position", l.position);
+    l.intensity = r.nonNegative3("intensity", l.intensity);
+    l.attenuation = r.nonNegative3("attenuation", l.attenuation);
+    if (!(l.attenuation.x > 0.0f || l.attenuation.y > 0.0f || l.attenuation.z > 0.0f))
+        r.failAt("attenuation", "must not be all zero");
+    l.range = float(r.number("range", 0.0));
+    if (l.range < 0.0f) r.failAt("range", "must be >= 0");
+    return l;
+}
+
+glm::mat4 readTransform(const Reader& r) {
+    glm::vec3 translate = r.vec3("translate", glm::vec3(0.0f));
+    glm::vec3 rotate = r.vec3("rotate_deg", glm::vec3(0.0f));
+    glm::vec3 scale = r.vec3("scale", glm::vec3(1.0f));
+    if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) r.failAt("scale", "must not be zero");
+    // Rotations about x, then y, then z (degrees), applied after the scale.
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
+    m = glm::rotate(m, glm::radians(rotate.z), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(rotate.y), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(rotate.x), glm::vec3(1, 0, 0));
+    return glm::scale(m, scale);
+}
+
+Model loadMesh(const std::string& mesh, const std::filesystem::path& sceneDir) {
+    if (mesh.rfind("builtin:", 0) == 0) return builtinMesh(mesh);
+    std::filesystem::path path(mesh);
+    if (path.is_relative()) path = sceneDir / path;
+    return loadGltf(path.string());
+}
+
+}  // namespace
+
+Scene parseSceneJson(const std::string& text, const std::string& path) {
+    json document;
+    try {
+        document = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        throw Error(path + ": malformed JSON: " + what.substr(what.find(']') + 2));
+    }
+    Reader root(document, path, "");
+    root.allowOnly({"camera", "ambient", "background", "objects", "lights"});
+
+    Scene scene;
+    scene.ambient = root.nonNegative3("ambient", scene.ambient);
+    scene.background = root.nonNegative3("background", scene.background);
+
+    std::filesystem::path sceneDir = std::filesystem::path(path).parent_path();
+    SceneBuilder builder;
+    if (!root.has("objects") || !root.raw("objects").is_array())
+        root.fail("'objects' must be an array of objects");
+    const json& objects = root.raw("objects");
+    for (size_t i = 0; i < objects.size(); ++i) {
+        Reader object(objects[i], path, "objects[" + std::to_string(i) + "]");
+        object.allowOnly({"mesh", "translate", "rotate_deg", "scale", "material"});
+        std::string mesh = object.string("mesh");
+        std::optional<Material> material;
+        if (object.has("material")) material = readMaterial(object.child("material"));
+        glm::mat4 transform = readTransform(object);
+        Model model;
+        try {
+            model = loadMesh(mesh, sceneDir);
+        } catch (const Error& e) {
+            throw Error(path + ": objects[" + std::to_string(i) + "].mesh: " + e.what());
+        }
+        builder.addModel(model, transform, material);
+    }
+    builder.finish(scene);
+
+    if (root.has("camera"))
+        scene.camera = readCamera(root.child("camera"));
+    else
+        scene.camera = builder.modelCamera() ? *builder.modelCamera() : fitCamera(scene.bounds);
+
+    if (root.has("lights")) {
+        if (!root.raw("lights").is_array()) root.fail("'lights' must be an array");
+        const json& lights = root.raw("lights");
+        for (size_t i = 0; i < lights.size(); ++i)
+            scene.lights.push_back(readLight(Reader(lights[i], path, "lights[" + std::to_string(i) + "]")));
+    } else {
+        scene.lights = builder.modelLights();
+        if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
+    }
+    return scene;
+}
+
+Scene loadScene(const std::string& argument) {
+    if (argument.rfind("builtin:", 0) == 0) return builtinScene(argument);
+    std::string lower = argument;
+    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (endsWith(lower, ".gltf") || endsWith(lower, ".glb")) return sceneFromModel(loadGltf(argument));
+
+    std::error_code ec;
+    if (!std::filesystem::exists(argument, ec)) throw Error(argument + ": no such file");
+    if (!std::filesystem::is_regular_file(argument, ec)) throw Error(argument + ": not a regular file");
+    if (std::filesystem::file_size(argument, ec) > kMaxSceneFileBytes)
+        throw Error(argument + ": scene file larger than 64 MiB");
+    std::ifstream in(argument, std::ios::binary);
+    if (!in) throw Error(argument + ": cannot be read");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseSceneJson(text.str(), argument);
+}
+
+}  // namespace illum

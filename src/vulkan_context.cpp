@@ -1,0 +1,354 @@
+#include "vulkan_context.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+
+#include "errors.h"
+#include "vk_check.h"
+
+namespace illum {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+std::atomic<uint32_t> gValidationMessages{0};
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                              void*) {
+    ++gValidationMessages;
+    const char* level =
+        (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+    std::fprintf(stderr, "illum: validation %s: %s\n", level, data->pMessage);
+    return VK_FALSE;
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messengerInfo() {
+    VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    info.pfnUserCallback = onDebugMessage;
+    return info;
+}
+
+bool hasLayer(const char* name) {
+    uint32_t count = 0;
+    vkEnumerateInstanceLayerProperties(&count, nullptr);
+    std::vector<VkLayerProperties> layers(count);
+    vkEnumerateInstanceLayerProperties(&count, layers.data());
+    return std::any_of(layers.begin(), layers.end(),
+                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+std::string versionString(uint32_t v) {
+    return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) +
+           "." + std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+        default: return "other";
+    }
+}
+
+int typePreference(VkPhysicalDeviceType type) {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+        default: return 0;
+    }
+}
+
+bool findQueueFamily(VkPhysicalDevice device, uint32_t& family) {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+    for (uint32_t i = 0; i < count; ++i) {
+        VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+        if ((families[i].queueFlags & need) == need) {
+            family = i;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFlags features) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(device, format, &props);
+    return (props.optimalTilingFeatures & features) == features;
+}
+
+// Why a device can or cannot run illum; the first unmet need is the reason.
+DeviceReport examine(VkPhysicalDevice device, uint32_t index) {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(device, &props);
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    if (props.apiVersion >= VK_API_VERSION_1_2) vkGetPhysicalDeviceProperties2(device, &props2);
+
+    DeviceReport report;
+    report.index = index;
+    report.name = props.deviceName;
+    report.type = deviceTypeName(props.deviceType);
+    report.apiVersion = versionString(props.apiVersion);
+    report.driver = std::string(driver.driverName) + " " + driver.driverInfo;
+    report.preference = typePreference(props.deviceType);
+
+    auto refuse = [&](std::string why) {
+        report.usable = false;
+        report.reason = std::move(why);
+        return report;
+    };
+    if (props.apiVersion < VK_API_VERSION_1_3) return refuse("needs Vulkan 1.3, has " + report.apiVersion);
+    uint32_t family;
+    if (!findQueueFamily(device, family)) return refuse("no queue family with graphics and compute");
+
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    if (!features.features.geometryShader)
+        return refuse("no geometryShader feature (the G-buffer pass reads gl_PrimitiveID)");
+    if (!f13.dynamicRendering) return refuse("no dynamicRendering feature");
+    if (!f13.synchronization2) return refuse("no synchronization2 feature");
+    if (!f13.maintenance4) return refuse("no maintenance4 feature");
+    if (!formatSupports(device, VK_FORMAT_R32_UINT,
+                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+        return refuse("R32_UINT is not a storage colour attachment");
+    if (!formatSupports(device, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+        return refuse("R32G32B32A32_SFLOAT is not a storage image");
+    if (!formatSupports(device, VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+        return refuse("D32_SFLOAT is not a depth attachment");
+    report.usable = true;
+    report.reason = "meets every need";
+    return report;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> devices(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    return devices;
+}
+
+}  // namespace
+
+uint32_t validationMessageCount() { return gValidationMessages.load(); }
+
+VulkanContext::VulkanContext(const ContextOptions& options) {
+    try {
+        createInstance(options.validation);
+        selectDevice(options.device);
+        createDevice();
+    } catch (...) {
+        destroy();
+        throw;
+    }
+}
+
+VulkanContext::~VulkanContext() { destroy(); }
+
+void VulkanContext::destroy() {
+    if (device) {
+        vkDeviceWaitIdle(device);
+        if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
+        vkDestroyDevice(device, nullptr);
+        device = VK_NULL_HANDLE;
+    }
+    if (messenger_) {
+        auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+        destroyMessenger(instance, messenger_, nullptr);
+        messenger_ = VK_NULL_HANDLE;
+    }
+    if (instance) {
+        vkDestroyInstance(instance, nullptr);
+        instance = VK_NULL_HANDLE;
+    }
+}
+
+void VulkanContext::createInstance(bool validation) {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "illum";
+    app.pEngineName = "illum";
+    app.apiVersion = VK_API_VERSION_1_3;
+
+    std::vector<const char*> layers, extensions;
+    VkDebugUtilsMessengerCreateInfoEXT debugInfo = messengerInfo();
+    VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = enables;
+    if (validation) {
+        if (!hasLayer(kValidationLayer))
+            throw Error(
+                "--validation: the Khronos validation layer is not installed "
+                "(Debian: apt-get install vulkan-validationlayers)");
+        layers.push_back(kValidationLayer);
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+        // Chained so that vkCreateInstance and vkDestroyInstance are covered too.
+        debugInfo.pNext = &features;
+    }
+
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pNext = validation ? &debugInfo : nullptr;
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = uint32_t(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
+        throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
+    VK_CHECK(result);
+
+    if (validation) {
+        auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+        VkDebugUtilsMessengerCreateInfoEXT runtimeInfo = messengerInfo();
+        VK_CHECK(createMessenger(instance, &runtimeInfo, nullptr, &messenger_));
+    }
+}
+
+void VulkanContext::selectDevice(const std::string& wanted) {
+    std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+    if (devices.empty()) throw Error("no Vulkan device found (Debian: apt-get install mesa-vulkan-drivers)");
+    for (uint32_t i = 0; i < devices.size(); ++i) reports_.push_back(examine(devices[i], i));
+
+    std::vector<size_t> candidates;
+    if (wanted.empty()) {
+        for (size_t i = 0; i < reports_.size(); ++i) candidates.push_back(i);
+    } else {
+        bool isIndex = std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; });
+        for (size_t i = 0; i < reports_.size(); ++i) {
+            std::string name = reports_[i].name, needle = wanted;
+            std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+            std::transform(needle.begin(), needle.end(), needle.begin(), ::tolower);
+            if (isIndex ? std::to_string(i) == wanted : name.find(needle) != std::string::npos)
+                candidates.push_back(i);
+        }
+        if (candidates.empty())
+            throw Error("--device " + wanted + ": no such device (see 'illum devices')");
+    }
+    bool found = false;
+    for (size_t i : candidates) {
+        if (!reports_[i].usable) continue;
+        if (!found || reports_[i].preference > reports_[chosen_].preference) chosen_ = i;
+        found = true;
+    }
+    if (!found) {
+        const DeviceReport& first = reports_[candidates.front()];
+        throw Error((wanted.empty() ? std::string("no usable Vulkan device: ")
+                                    : "--device " + wanted + ": ") +
+                    first.name + " " + first.reason + " (see 'illum devices')");
+    }
+    physicalDevice = devices[chosen_];
+    vkGetPhysicalDeviceProperties(physicalDevice, &properties);
+    vkGetPhysicalDeviceMemoryProperties(physicalDevice, &memoryProperties);
+}
+
+void VulkanContext::createDevice() {
+    findQueueFamily(physicalDevice, queueFamily);
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, families.data());
+    timestampsSupported = families[queueFamily].timestampValidBits > 0 &&
+                          properties.limits.timestampPeriod > 0.0f;
+
+    float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = queueFamily;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    f13.maintenance4 = VK_TRUE;  // glslang's Vulkan 1.3 SPIR-V sizes workgroups with LocalSizeId
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    features.features.geometryShader = VK_TRUE;
+
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queueInfo;
+    VK_CHECK(vkCreateDevice(physicalDevice, &info, nullptr, &device));
+    vkGetDeviceQueue(device, queueFamily, 0, &queue);
+
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = queueFamily;
+    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
+}
+
+void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
+    VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    allocInfo.commandPool = commandPool;
+    allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocInfo.commandBufferCount = 1;
+    VkCommandBuffer cmd;
+    VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &cmd));
+    VkFence fence = VK_NULL_HANDLE;
+    try {
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+        record(cmd);
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+        VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmdInfo.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmdInfo;
+        VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
+        VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    } catch (...) {
+        vkDeviceWaitIdle(device);
+        if (fence) vkDestroyFence(device, fence, nullptr);
+        vkFreeCommandBuffers(device, commandPool, 1, &cmd);
+        throw;
+    }
+    vkDestroyFence(device, fence, nullptr);
+    vkFreeCommandBuffers(device, commandPool, 1, &cmd);
+}
+
+std::vector<DeviceReport> listDevices() {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "illum";
+    app.apiVersion = VK_API_VERSION_1_3;
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    VkInstance instance;
+    VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
+        throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
+    VK_CHECK(result);
+    std::vector<DeviceReport> reports;
+    try {
+        std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+        for (uint32_t i = 0; i < devices.size(); ++i) reports.push_back(examine(devices[i], i));
+    } catch (...) {
+        vkDestroyInstance(instance, nullptr);
+        throw;
+    }
+    vkDestroyInstance(instance, nullptr);
+    return reports;
+}
+
+}  // namespace illum

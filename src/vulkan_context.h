@@ -1,0 +1,74 @@
+// The Vulkan instance, the debug messenger, device selection and the one
+// queue illum uses. Created in the constructor, destroyed in the destructor in
+// reverse order.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+struct ContextOptions {
+    bool validation = false;  // VK_LAYER_KHRONOS_validation, synchronization validation included
+    std::string device;       // "" picks the best; else an index or part of a device name
+};
+
+// One physical device as `illum devices` reports it.
+struct DeviceReport {
+    uint32_t index = 0;
+    std::string name;
+    std::string type;        // "discrete GPU", "cpu", ...
+    std::string apiVersion;  // "1.3.230"
+    std::string driver;      // driver name and info
+    bool usable = false;
+    std::string reason;      // why it is usable or not
+    int preference = 0;      // higher is preferred among usable devices
+};
+
+// Messages the debug messenger has reported (warnings and errors) in this
+// process, for every context: tests assert it stays at zero.
+uint32_t validationMessageCount();
+
+class VulkanContext {
+public:
+    explicit VulkanContext(const ContextOptions& options);
+    ~VulkanContext();
+    VulkanContext(const VulkanContext&) = delete;
+    VulkanContext& operator=(const VulkanContext&) = delete;
+
+    // Every physical device with the reason it can or cannot run illum.
+    const std::vector<DeviceReport>& deviceReports() const { return reports_; }
+    const DeviceReport& chosenDevice() const { return reports_[chosen_]; }
+
+    // Records commands with `record`, submits them and waits for them.
+    void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    VkCommandPool commandPool = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties properties{};
+    VkPhysicalDeviceMemoryProperties memoryProperties{};
+    bool timestampsSupported = false;
+
+private:
+    void createInstance(bool validation);
+    void selectDevice(const std::string& wanted);
+    void createDevice();
+    void destroy();
+
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    std::vector<DeviceReport> reports_;
+    size_t chosen_ = 0;
+};
+
+// Lists the devices without creating a logical device (for `illum devices`).
+std::vector<DeviceReport> listDevices();
+
+}  // namespace illum
