@@ -110,7 +110,6 @@ void checkBufferLengths(const std::string& path, const std::string& json) {
 
 struct FileAccess {
     fs::path root;  // canonical folder of the model
-    std::string model;
 };
 
 bool insideRoot(const FileAccess& access, const std::string& file, fs::path* resolved) {
@@ -123,8 +122,11 @@ bool insideRoot(const FileAccess& access, const std::string& file, fs::path* res
     return fs::is_regular_file(p, ec);
 }
 
-bool fileExists(const std::string& file, void* user) {
-    return insideRoot(*static_cast<FileAccess*>(user), file, nullptr);
+// Says whether the file is there at all: readWholeFile then refuses one
+// outside the model's folder with a message that says so.
+bool fileExists(const std::string& file, void*) {
+    std::error_code ec;
+    return fs::is_regular_file(file, ec);
 }
 
 std::string expandFilePath(const std::string& file, void*) { return file; }
@@ -545,7 +547,7 @@ Model loadGltf(const std::string& path) {
     checkBufferLengths(path, json);
 
     std::error_code ec;
-    FileAccess access{fs::weakly_canonical(fs::absolute(path), ec).parent_path(), path};
+    FileAccess access{fs::weakly_canonical(fs::absolute(path), ec).parent_path()};
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, refuseWrite, &access});
     loader.SetImageLoader(keepImageBytes, nullptr);

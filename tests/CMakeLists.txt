@@ -1,1 +1,19 @@
+add_executable(illum_tests
+  cli_test.cpp
+  gltf_test.cpp
+  model_test.cpp
+  reference_render.cpp
+  shading_test.cpp)
+target_link_libraries(illum_tests PRIVATE illum_core GTest::gtest_main)
+target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+# ../shared (the real glTF models) sits beside the checkout; tests skip without it.
+get_filename_component(ILLUM_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(illum_tests PRIVATE
+  ILLUM_SHARED_DIR="${ILLUM_SHARED_DIR}"
+  ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
+add_dependencies(illum_tests illum)
 
+include(GoogleTest)
+gtest_discover_tests(illum_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")

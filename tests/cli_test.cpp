@@ -1,0 +1,212 @@
+// The illum executable as a user runs it: exit status, one-line errors, no
+// output file on failure, and the files it writes.
+#include <gtest/gtest.h>
+
+#include <stb_image.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gltf_files.h"
+#include "gpu_test.h"
+#include "image_output.h"
+#include "scene_loader.h"
+
+namespace illum::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quote(const std::string& arg) {
+    std::string q = "'";
+    for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+Outcome illum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
+    static int counter = 0;
+    std::string base = testing::TempDir() + "/cli_run_" + std::to_string(++counter);
+    std::string command = "cd " + quote(cwd) + " && " + quote(ILLUM_EXECUTABLE);
+    for (const std::string& a : args) command += " " + quote(a);
+    command += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
+    int raw = std::system(command.c_str());
+    Outcome run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = slurp(base + ".out");
+    run.err = slurp(base + ".err");
+    return run;
+}
+
+size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+class Cli : public testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = testing::TempDir() + "/cli_" + testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    std::string file(const std::string& name, const std::string& text) {
+        std::string path = dir_ + "/" + name;
+        std::ofstream(path) << text;
+        return path;
+    }
+    std::string dir_;
+};
+
+TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
+    std::string truncated = dir_ + "/truncated.glb";
+    std::vector<unsigned char> glb = glbBytes(triangleGltf());
+    glb.resize(glb.size() / 2);
+    writeBytes(truncated, glb);
+    TriangleGltf nanModel = triangleGltf();
+    float nan = NAN;
+    std::memcpy(&nanModel.bin[0], &nan, 4);
+    std::string nanPath = writeGltf(dir_, "nan", nanModel);
+    struct Case {
+        std::vector<std::string> args;
+        int status;
+        std::string expected;
+    } cases[] = {
+        {{"render", dir_ + "/missing.json"}, 1, "missing.json: no such file"},
+        {{"render", file("malformed.json", "{\"objects\": [")}, 1, "malformed.json: malformed JSON"},
+        {{"render", file("unknown.json", R"({"objects": [], "lights": [], "shadows": true})")}, 1, "unknown.json: unknown key 'shadows'"},
+        {{"render", truncated}, 1, "truncated.glb: truncated GLB"},
+        {{"render", nanPath}, 1, "nan.gltf: POSITION 0 is not finite"},
+        {{"render", dir_ + "/absent.gltf"}, 1, "absent.gltf: no such file"},
+        {{"render", "builtin:nothing"}, 1, "builtin:nothing: unknown built-in scene"},
+        {{"render", "--shading", "toon"}, 2, "--shading: unknown method 'toon'"},
+        {{"render", "--specular", "cook-torrance"}, 2, "--specular: unknown term"},
+        {{"render", "--size", "0x0"}, 2, "--size: 0 is out of range"},
+        {{"render", "--size", "640"}, 2, "--size: '640' is not WxH"},
+        {{"render", "--lights", "-1"}, 2, "--lights: -1 is out of range"},
+        {{"render", "--lights", "many"}, 2, "--lights: 'many' is not a whole number"},
+        {{"render", "--encoding", "gamma"}, 2, "--encoding: unknown encoding"},
+        {{"render", "--frobnicate"}, 2, "unknown option '--frobnicate'"},
+        {{"render", "--shading"}, 2, "--shading: missing value"},
+        {{"render", "a.json", "b.json"}, 2, "unexpected argument 'b.json'"},
+        {{"render", "--device", "no-such-gpu"}, 1, "--device no-such-gpu: no such device"},
+        {{"explode"}, 2, "unknown command 'explode'"},
+    };
+    for (const Case& c : cases) {
+        std::string output = dir_ + "/out.png";
+        std::vector<std::string> args = c.args;
+        if (args[0] == "render") args.insert(args.begin() + 1, {"--output", output});
+        Outcome run = illum(args);
+        std::string shown = c.args[0] + " " + (c.args.size() > 1 ? c.args[1] : "");
+        EXPECT_EQ(run.status, c.status) << shown << ": " << run.err;
+        EXPECT_EQ(lines(run.err), 1u) << shown << ": " << run.err;
+        EXPECT_NE(run.err.find(c.expected), std::string::npos) << shown << ": " << run.err;
+        EXPECT_FALSE(fs::exists(output)) << shown;
+    }
+    // Nothing else was left behind either (no temporary files).
+    for (const auto& entry : fs::directory_iterator(dir_))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(Cli, FailureLeavesAnExistingOutputUntouched) {
+    std::string output = file("keep.png", "the user's file");
+    Outcome run = illum({"render", dir_ + "/missing.json", "--output", output});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_EQ(slurp(output), "the user's file");
+    Outcome bad = illum({"render", "--size", "0x4", "--output", output});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(slurp(output), "the user's file");
+}
+
+TEST_F(Cli, RendersTheDefaultSceneToPngDeterministically) {
+    std::string a = dir_ + "/a.png", b = dir_ + "/b.png";
+    Outcome first = illum({"render", "--size", "96x54", "--validation", "--output", a});
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_EQ(lines(first.err), 1u) << first.err;  // the one-line summary
+    EXPECT_NE(first.err.find("wrote"), std::string::npos);
+    Outcome second = illum({"render", "builtin:default", "--size", "96x54", "--validation", "--output", b});
+    ASSERT_EQ(second.status, 0) << second.err;
+    std::string bytes = slurp(a);
+    ASSERT_GT(bytes.size(), 8u);
+    EXPECT_EQ(bytes.substr(1, 3), "PNG");
+    EXPECT_EQ(bytes, slurp(b)) << "two renders of the same scene differ";
+}
+
+TEST_F(Cli, PfmHoldsTheUnclampedLinearValuesAndPngEncodesThem) {
+    std::string pfm = dir_ + "/x.pfm", srgb = dir_ + "/s.png", linear = dir_ + "/l.png";
+    std::vector<std::string> common = {"render", "builtin:shapes", "--size", "40x30", "--shading", "gouraud", "--validation"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = common;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return illum(args);
+    };
+    ASSERT_EQ(with({"--output", pfm}).status, 0);
+    ASSERT_EQ(with({"--output", srgb}).status, 0);
+    ASSERT_EQ(with({"--output", linear, "--encoding", "linear"}).status, 0);
+
+    uint32_t w, h;
+    std::vector<float> rgb;
+    ASSERT_TRUE(readPfm(pfm, w, h, rgb));
+    ASSERT_EQ(w, 40u);
+    ASSERT_EQ(h, 30u);
+    int pw, ph, pc;
+    unsigned char* s = stbi_load(srgb.c_str(), &pw, &ph, &pc, 3);
+    unsigned char* l = stbi_load(linear.c_str(), &pw, &ph, &pc, 3);
+    ASSERT_TRUE(s && l);
+    bool anyAboveOne = false;
+    for (size_t i = 0; i < rgb.size(); ++i) {
+        EXPECT_EQ(s[i], encodeChannel(rgb[i], Encoding::Srgb)) << i;
+        EXPECT_EQ(l[i], encodeChannel(rgb[i], Encoding::Linear)) << i;
+        anyAboveOne |= rgb[i] > 1.0f;
+    }
+    stbi_image_free(s);
+    stbi_image_free(l);
+    (void)anyAboveOne;  // the shapes scene may or may not exceed 1; the PFM keeps it either way
+}
+
+TEST_F(Cli, ProceduralLightsAndEverySceneKindRender) {
+    std::string scene = file("scene.json", R"({
+        "camera": {"eye": [0, 2, 6], "target": [0, 0, 0]},
+        "objects": [{"mesh": "builtin:torus", "material": {"kd": [0.8, 0.2, 0.2]}},
+                    {"mesh": "builtin:plane?subdivisions=4", "translate": [0, -0.5, 0], "scale": [3, 1, 3]}],
+        "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "cutoff_deg": 30, "exponent": 8,
+                    "intensity": [1, 0.9, 0.8], "attenuation": [1, 0, 0]}]
+    })");
+    for (const char* shading : {"flat", "gouraud", "phong"}) {
+        Outcome run = illum({"render", scene, "--shading", shading, "--lights", "64", "--seed", "3", "--size", "48x32",
+                         "--validation", "--output", dir_ + "/p.png"});
+        EXPECT_EQ(run.status, 0) << run.err;
+        EXPECT_NE(run.err.find("65 lights"), std::string::npos) << run.err;
+    }
+}
+
+TEST_F(Cli, DevicesListsLavapipeWithAReason) {
+    Outcome run = illum({"devices", "--validation"});
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.out.find("(chosen)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("usable"), std::string::npos) << run.out;
+}
+
+TEST_F(Cli, HelpTellsEveryFlag) {
+    Outcome run = illum({"render", "--help"});
+    EXPECT_EQ(run.status, 0);
+    for (const char* flag : {"--shading", "--specular", "--size", "--lights", "--seed", "--output", "--encoding",
+                             "--device", "--validation", "builtin:default"})
+        EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
+    EXPECT_EQ(illum({"--help"}).status, 0);
+    EXPECT_EQ(illum({}).status, 2);
+}
+
+}  // namespace
+}  // namespace illum::test

@@ -1,0 +1,159 @@
+#include "reference_render.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "camera.h"
+#include "reference_model.h"
+
+namespace illum::test {
+namespace {
+
+using reference::LightSums;
+
+reference::SpecularTerm term(Specular s) {
+    return s == Specular::Phong ? reference::SpecularTerm::Phong : reference::SpecularTerm::Blinn;
+}
+
+glm::dvec3 position(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].position); }
+glm::dvec3 normal(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].normal); }
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+glm::dvec3 texel(const Texture& t, int x, int y) {
+    int w = int(t.width), h = int(t.height);
+    x = ((x % w) + w) % w;
+    y = ((y % h) + h) % h;
+    uint32_t packed = t.texels[size_t(y) * t.width + size_t(x)];
+    return {srgbToLinear((packed & 0xff) / 255.0), srgbToLinear(((packed >> 8) & 0xff) / 255.0),
+            srgbToLinear(((packed >> 16) & 0xff) / 255.0)};
+}
+
+// Bilinear, REPEAT, decoded to linear before filtering (as shaders/surface.glsl).
+glm::dvec3 sampleTexture(const Scene& scene, int index, glm::dvec2 uv) {
+    if (index < 0) return glm::dvec3(1.0);
+    const Texture& t = scene.textures[size_t(index)];
+    glm::dvec2 coord = uv * glm::dvec2(t.width, t.height) - 0.5;
+    glm::dvec2 base = glm::floor(coord), f = coord - base;
+    int x = int(base.x), y = int(base.y);
+    glm::dvec3 top = glm::mix(texel(t, x, y), texel(t, x + 1, y), f.x);
+    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1), texel(t, x + 1, y + 1), f.x);
+    return glm::mix(top, bottom, f.y);
+}
+
+LightSums sumsAt(const Scene& scene, const RenderSettings& settings, glm::dvec3 P, glm::dvec3 N, double ns) {
+    glm::dvec3 V = glm::normalize(glm::dvec3(scene.camera.eye) - P);
+    return reference::lightSums(scene.lights, P, N, V, ns, term(settings.specular));
+}
+
+}  // namespace
+
+glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle) {
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    glm::dvec3 origin, direction;
+    pixelRay(camera, settings.width, settings.height, x, y, origin, direction);
+    const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
+    glm::dvec3 p0 = position(scene, idx[0]), e1 = position(scene, idx[1]) - p0, e2 = position(scene, idx[2]) - p0;
+    glm::dvec3 p = glm::cross(direction, e2);
+    double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-300) return glm::dvec3(1.0 / 3.0);
+    glm::dvec3 s = origin - p0;
+    double u = glm::dot(s, p) / det, v = glm::dot(direction, glm::cross(s, e1)) / det;
+    return {1.0 - u - v, u, v};
+}
+
+double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle) {
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    glm::dvec2 screen[3];
+    for (int k = 0; k < 3; ++k) {
+        glm::dvec4 clip = camera.viewProjection * glm::dvec4(position(scene, scene.indices[3 * size_t(triangle) + k]), 1.0);
+        if (clip.w <= 0.0) return 0.0;  // behind the eye: clipped, not checked here
+        screen[k] = {(clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height};
+    }
+    glm::dvec2 p(x + 0.5, y + 0.5);
+    double area = (screen[1].x - screen[0].x) * (screen[2].y - screen[0].y) -
+                  (screen[1].y - screen[0].y) * (screen[2].x - screen[0].x);
+    double inside = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+        glm::dvec2 a = screen[k], b = screen[(k + 1) % 3];
+        double edge = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+        double length = glm::length(b - a);
+        if (length > 0.0) inside = std::min(inside, (area < 0.0 ? -edge : edge) / length);
+    }
+    return inside;
+}
+
+glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                          uint32_t triangleId) {
+    if (triangleId == 0) return glm::dvec3(scene.background);
+    uint32_t triangle = triangleId - 1;
+    const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
+    glm::dvec3 b = glm::max(rayBarycentrics(scene, settings, x, y, triangle), glm::dvec3(0.0));
+    b /= b.x + b.y + b.z;
+
+    const Material& m = scene.materials[scene.vertices[idx[0]].material];
+    glm::dvec2 uv(0.0);
+    for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord);
+    glm::dvec3 surface = sampleTexture(scene, m.baseColorTexture, uv);
+
+    LightSums sums;
+    if (settings.shading == Shading::Flat) {
+        glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
+        glm::dvec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+        if (glm::dot(n, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0) n = -n;
+        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, n, m.ns);
+    } else if (settings.shading == Shading::Gouraud) {
+        for (int k = 0; k < 3; ++k) {
+            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), normal(scene, idx[k]), m.ns);
+            sums.diffuse += b[k] * vertex.diffuse;
+            sums.specular += b[k] * vertex.specular;
+        }
+    } else {
+        glm::dvec3 P(0.0), N(0.0);
+        for (int k = 0; k < 3; ++k) {
+            P += b[k] * position(scene, idx[k]);
+            N += b[k] * normal(scene, idx[k]);
+        }
+        sums = sumsAt(scene, settings, P, glm::normalize(N), m.ns);
+    }
+    return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface);
+}
+
+Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {
+    Comparison c;
+    for (uint32_t y = 0; y < result.height; ++y)
+        for (uint32_t x = 0; x < result.width; ++x) {
+            size_t i = size_t(y) * result.width + x;
+            uint32_t id = result.triangleIds[i];
+            if (id != 0) {
+                ++c.covered;
+                if (pixelInsideTriangle(scene, settings, x, y, id - 1) < -0.01) ++c.badIds;
+            }
+            glm::dvec3 ref = referencePixel(scene, settings, x, y, id);
+            glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
+            for (int k = 0; k < 3; ++k) {
+                double error = std::abs(gpu[k] - ref[k]) / std::max(1.0, std::abs(ref[k]));
+                if (!(error <= c.maxError)) {  // also catches NaN
+                    c.maxError = std::isnan(error) ? INFINITY : error;
+                    c.worstX = x;
+                    c.worstY = y;
+                    c.worstGpu = gpu;
+                    c.worstReference = ref;
+                }
+            }
+        }
+    return c;
+}
+
+std::string Comparison::describe() const {
+    std::ostringstream out;
+    out << "max error " << maxError << " at (" << worstX << ", " << worstY << "): gpu (" << worstGpu.x << ", "
+        << worstGpu.y << ", " << worstGpu.z << ") reference (" << worstReference.x << ", " << worstReference.y
+        << ", " << worstReference.z << "); " << covered << " pixels covered, " << badIds << " with a doubtful id";
+    return out.str();
+}
+
+}  // namespace illum::test

@@ -1,0 +1,43 @@
+// The CPU reference image: for each pixel, the triangle the GPU's visibility
+// buffer names is intersected with the pixel's ray in double precision, and
+// the model (src/reference_model.h) is evaluated as each shading method says.
+// Comparing with it tests everything after rasterisation: reconstruction,
+// interpolation, textures, the lights and the sums.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+#include "renderer.h"
+#include "scene.h"
+
+namespace illum::test {
+
+// Reference RGB of pixel (x, y), given the id the GPU's visibility buffer holds there.
+glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                          uint32_t triangleId);
+
+// Unclamped barycentrics of the pixel's ray on that triangle (double precision).
+glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle);
+
+// How far inside the triangle's screen projection the pixel centre is, in
+// pixels (negative: outside). The rasteriser only covers centres inside, up
+// to its sub-pixel snapping (1/256 pixel here), so a right id gives > -0.01.
+double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle);
+
+struct Comparison {
+    double maxError = 0.0;   // max over pixels and channels of |gpu - ref| / max(1, |ref|)
+    uint32_t worstX = 0, worstY = 0;
+    glm::dvec3 worstGpu{0.0}, worstReference{0.0};
+    size_t covered = 0;      // pixels with a triangle
+    size_t badIds = 0;       // pixels more than 0.01 pixel outside their triangle
+    std::string describe() const;
+};
+
+Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result);
+
+}  // namespace illum::test

@@ -1,0 +1,279 @@
+// The GPU passes against the CPU reference of the model, pixel by pixel, for
+// every shading method, specular term and light type, and the facts that tell
+// the methods apart.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <map>
+#include <string>
+
+#include "camera.h"
+#include "gpu_test.h"
+#include "reference_render.h"
+#include "builtin_scenes.h"
+#include "test_scenes.h"
+
+namespace illum::test {
+namespace {
+
+// Relative to max(1, |reference|) per channel. The GPU works in float; the
+// worst seen on lavapipe is about 2e-5 (sharp highlights, ns = 24).
+constexpr double kTolerance = 1e-3;
+
+struct LightCase {
+    const char* name;
+    std::vector<Light> lights;
+    bool orthographic = false;
+};
+
+std::vector<LightCase> lightCases() {
+    return {
+        {"point_unattenuated", {pointLight({2.0f, 3.0f, 2.0f}, {0.9f, 0.8f, 0.7f})}},
+        {"point_radial", {pointLight({-1.5f, 2.5f, 1.5f}, {3.0f, 3.0f, 3.0f}, {0.5f, 0.3f, 0.2f})}},
+        {"point_range_window", {pointLight({0.5f, 1.5f, 1.5f}, {2.0f, 1.5f, 1.0f}, {1.0f, 0.0f, 0.1f}, 2.5f)}},
+        {"spot_exponent", {spotLight({0.0f, 4.0f, 1.0f}, {0.0f, -1.0f, -0.2f}, 30.0f, 8.0f, {1.5f, 1.4f, 1.2f},
+                                     {1.0f, 0.05f, 0.0f})}},
+        {"spot_hard_edge_range", {spotLight({1.0f, 3.0f, 2.0f}, {-0.3f, -1.0f, -0.6f}, 20.0f, 0.0f,
+                                            {1.0f, 1.0f, 1.0f}, {1.0f, 0.0f, 0.0f}, 5.0f)}},
+        {"directional", {directionalLight({-1.0f, -1.0f, -0.5f}, {0.8f, 0.8f, 0.9f})}},
+        {"three_types_orthographic",
+         {pointLight({2.0f, 3.0f, 2.0f}, {0.6f, 0.5f, 0.4f}, {1.0f, 0.0f, 0.05f}),
+          spotLight({0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 30.0f, 8.0f, {1.0f, 0.9f, 0.8f}),
+          directionalLight({-1.0f, -1.0f, -1.0f}, {0.3f, 0.3f, 0.3f})},
+         true},
+        {"no_lights_ambient_emission_only", {}},
+    };
+}
+
+struct ModelCase {
+    size_t light;
+    Shading shading;
+    Specular specular;
+};
+
+void PrintTo(const ModelCase& c, std::ostream* out) {
+    *out << lightCases()[c.light].name << ", " << shadingName(c.shading) << ", " << specularName(c.specular);
+}
+
+std::string caseName(const testing::TestParamInfo<ModelCase>& info) {
+    return std::string(lightCases()[info.param.light].name) + "_" + shadingName(info.param.shading) + "_" +
+           specularName(info.param.specular);
+}
+
+std::vector<ModelCase> allModelCases() {
+    std::vector<ModelCase> cases;
+    for (size_t l = 0; l < lightCases().size(); ++l)
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (Specular t : {Specular::Blinn, Specular::Phong}) cases.push_back({l, s, t});
+    return cases;
+}
+
+class ModelTest : public GpuTest, public testing::WithParamInterface<ModelCase> {};
+
+TEST_P(ModelTest, MatchesReferencePixelByPixel) {
+    const LightCase lc = lightCases()[GetParam().light];
+    Scene scene = sphereOnFloor(lc.lights, lc.orthographic);
+    RenderSettings settings{72, 48, GetParam().shading, GetParam().specular};
+    RenderResult result = render(scene, settings);
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_GT(c.covered, size_t(1000));
+    EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
+    EXPECT_LE(c.maxError, kTolerance) << c.describe();
+}
+
+INSTANTIATE_TEST_SUITE_P(AllLightsMethodsAndTerms, ModelTest, testing::ValuesIn(allModelCases()), caseName);
+
+class ShadingTest : public GpuTest {};
+
+// The reference comparison above would pass a shader that ignores the lights
+// if the reference did too; these pin the model's facts to hand-worked values.
+TEST_F(ShadingTest, BackFacingLightGivesAmbientAndEmissionOnly) {
+    // Light from straight below the floor: N.L < 0 everywhere on its top side.
+    Scene scene = sphereOnFloor({directionalLight({0.0f, 1.0f, 0.0f}, {5.0f, 5.0f, 5.0f})});
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        RenderSettings settings{48, 32, shading, Specular::Phong};
+        RenderResult result = render(scene, settings);
+        const Material& floor = scene.materials[1];
+        glm::vec3 expected = floor.emission + floor.ka * scene.ambient;
+        // Bottom-centre pixel: the floor.
+        size_t i = size_t(31) * 48 + 24;
+        ASSERT_NE(result.triangleIds[i], 0u);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(result.rgba[4 * i + k], expected[k], 1e-6) << shadingName(shading);
+    }
+}
+
+TEST_F(ShadingTest, HandWorkedDiffuseAndSpecular) {
+    // Orthographic view straight down onto the floor; a directional light at
+    // 60 degrees from the normal: N.L = 0.5; k_s = 0.
+    SceneBuilder builder;
+    builder.addModel(modelOf(makePlane(1)), glm::mat4(1.0f),
+                     testMaterial({0.8f, 0.4f, 0.2f}, {0.0f, 0.0f, 0.0f}, 10.0f, {0.5f, 0.5f, 0.5f}, {0.1f, 0.0f, 0.0f}));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 5.0f, 0.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    scene.camera.orthoHeight = 1.0f;
+    scene.ambient = {0.2f, 0.2f, 0.2f};
+    float s = std::sin(glm::radians(60.0f)), c = std::cos(glm::radians(60.0f));
+    scene.lights = {directionalLight({s, -c, 0.0f}, {1.0f, 1.0f, 1.0f})};
+    RenderResult result = render(scene, {8, 8, Shading::Phong, Specular::Blinn});
+    // I = Ie + ka Ia + kd (N.L) = (0.1 + 0.1 + 0.4, 0.1 + 0.2, 0.1 + 0.1)
+    size_t i = 4 * (4 * 8 + 4);
+    EXPECT_NEAR(result.rgba[i + 0], 0.6, 1e-5);
+    EXPECT_NEAR(result.rgba[i + 1], 0.3, 1e-5);
+    EXPECT_NEAR(result.rgba[i + 2], 0.2, 1e-5);
+}
+
+TEST_F(ShadingTest, FlatGivesExactlyOneColourPerTriangle) {
+    Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {1.0f, 1.0f, 1.0f}),
+                                 spotLight({0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 40.0f, 4.0f, {1.0f, 1.0f, 1.0f})});
+    RenderResult result = render(scene, {96, 64, Shading::Flat, Specular::Blinn});
+    std::map<uint32_t, glm::vec3> colours;
+    size_t checked = 0;
+    for (size_t i = 0; i < result.triangleIds.size(); ++i) {
+        uint32_t id = result.triangleIds[i];
+        if (id == 0) continue;
+        glm::vec3 c(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
+        auto [it, inserted] = colours.emplace(id, c);
+        if (!inserted) {
+            EXPECT_EQ(it->second, c) << "triangle " << id - 1 << " has two colours";
+            ++checked;
+        }
+    }
+    EXPECT_GT(colours.size(), size_t(50));
+    EXPECT_GT(checked, size_t(1000));
+}
+
+TEST_F(ShadingTest, GouraudLosesTheSpotHighlightBetweenFloorVerticesPhongShowsIt) {
+    Scene scene = builtinScene("builtin:default");
+    RenderSettings settings{160, 90, Shading::Gouraud, Specular::Blinn};
+    // Where the spot's axis meets the floor (y = 0), projected to a pixel.
+    const Light& spot = scene.lights.front();
+    ASSERT_EQ(spot.type, LightType::Spot);
+    glm::vec3 aim = spot.position + spot.direction * (-spot.position.y / spot.direction.y);
+    glm::dvec4 clip = cameraRays(scene.camera, settings.width, settings.height).viewProjection * glm::dvec4(aim, 1.0);
+    uint32_t px = uint32_t((clip.x / clip.w * 0.5 + 0.5) * settings.width);
+    uint32_t py = uint32_t((clip.y / clip.w * 0.5 + 0.5) * settings.height);
+    size_t i = size_t(py) * settings.width + px;
+
+    RenderResult gouraud = render(scene, settings);
+    settings.shading = Shading::Phong;
+    RenderResult phong = render(scene, settings);
+    ASSERT_EQ(gouraud.triangleIds[i], phong.triangleIds[i]);
+    double g = gouraud.rgba[4 * i + 1], p = phong.rgba[4 * i + 1];
+    // No floor vertex is inside the 25-degree cone: Gouraud has no spot at all there.
+    EXPECT_GT(p, g + 0.4) << "phong " << p << " gouraud " << g;
+    Comparison cg = compareWithReference(scene, {160, 90, Shading::Gouraud, Specular::Blinn}, gouraud);
+    EXPECT_LE(cg.maxError, kTolerance) << cg.describe();
+}
+
+// shared/docs/illumination.md's worked example: V1 = (2, 6) I = 0.9,
+// V2 = (0, 1) I = 0.1, V3 = (5, 0) I = 0.5; at P = (2, 3) the scanline
+// interpolation gives 49/90.
+TEST_F(ShadingTest, GouraudReproducesTheWorkedExampleInScreenSpace) {
+    const float intensities[3] = {0.9f, 0.1f, 0.5f};
+    MeshPart triangle;
+    triangle.positions = {{2.0f, 6.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {5.0f, 0.0f, 0.0f}};
+    // A light along -z and k_d = 1: tilting each normal so that N.L = I makes
+    // the model's vertex intensity exactly I.
+    for (float intensity : intensities)
+        triangle.normals.emplace_back(std::sqrt(1.0f - intensity * intensity), 0.0f, intensity);
+    triangle.indices = {0, 1, 2};
+    SceneBuilder builder;
+    builder.addModel(modelOf(triangle), glm::mat4(1.0f), testMaterial({1, 1, 1}, {0, 0, 0}, 1.0f, {0, 0, 0}));
+    Scene scene;
+    builder.finish(scene);
+    scene.ambient = glm::vec3(0.0f);
+    scene.lights = {directionalLight({0.0f, 0.0f, -1.0f}, {1.0f, 1.0f, 1.0f})};
+    // 16 x 16 pixels of 0.5 units over [-0.25, 7.75]^2: pixel centres at
+    // multiples of 0.5, so that (2, 3) is the centre of column 4, row 9.
+    scene.camera.eye = {3.75f, 3.75f, 5.0f};
+    scene.camera.target = {3.75f, 3.75f, 0.0f};
+    scene.camera.orthoHeight = 8.0f;
+    RenderResult result = render(scene, {16, 16, Shading::Gouraud, Specular::Blinn});
+    size_t p = 9 * 16 + 4;
+    ASSERT_NE(result.triangleIds[p], 0u);
+    EXPECT_NEAR(result.rgba[4 * p], 49.0 / 90.0, 1e-3);
+
+    // And at every covered pixel, the screen-space scanline formula.
+    size_t covered = 0;
+    for (int row = 0; row < 16; ++row)
+        for (int col = 0; col < 16; ++col) {
+            size_t i = size_t(row) * 16 + col;
+            if (!result.triangleIds[i]) continue;
+            ++covered;
+            double x = 0.5 * col, y = 7.5 - 0.5 * row;
+            // Barycentrics in screen space (the notes' two linear interpolations).
+            double det = (1 - 0) * (2 - 5) - (6 - 0) * (0 - 5);  // (y2-y3)(x1-x3) + (x3-x2)(y1-y3)
+            double b1 = ((1 - 0) * (x - 5) + (5 - 0) * (y - 0)) / det;
+            double b2 = ((0 - 6) * (x - 5) + (2 - 5) * (y - 0)) / det;
+            double expected = b1 * 0.9 + b2 * 0.1 + (1 - b1 - b2) * 0.5;
+            EXPECT_NEAR(result.rgba[4 * i], expected, 1e-3) << "pixel " << col << ", " << row;
+        }
+    EXPECT_GT(covered, size_t(40));
+}
+
+TEST_F(ShadingTest, BaseColourTextureScalesKdPerPixelInEveryMethod) {
+    Texture checker;
+    checker.width = 4;
+    checker.height = 4;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            checker.texels.push_back(((x + y) % 2) ? 0xff2040e0u : 0xffe0c040u);  // RGBA8, R in the low byte
+    Model model = modelOf(makePlane(2));
+    model.textures.push_back(checker);
+    Material m = testMaterial({0.9f, 0.9f, 0.9f}, {0.3f, 0.3f, 0.3f}, 16.0f, {0.4f, 0.4f, 0.4f});
+    m.baseColorTexture = 0;
+    model.materials.push_back(m);
+    model.parts[0].material = 0;
+    SceneBuilder builder;
+    builder.addModel(model, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)), std::nullopt);
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 3.0f, 3.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.lights = {pointLight({1.0f, 2.0f, 1.0f}, {1.0f, 1.0f, 1.0f}), directionalLight({0, -1, 0}, {0.3f, 0.3f, 0.3f})};
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        RenderSettings settings{64, 48, shading, Specular::Blinn};
+        RenderResult result = render(scene, settings);
+        Comparison c = compareWithReference(scene, settings, result);
+        EXPECT_GT(c.covered, size_t(1000));
+        EXPECT_LE(c.maxError, kTolerance) << shadingName(shading) << ": " << c.describe();
+    }
+}
+
+TEST_F(ShadingTest, SixtyFiveThousandLightsInOneBuffer) {
+    Scene scene = sphereOnFloor({});
+    addProceduralLights(scene, 65536, 7);
+    ASSERT_EQ(scene.lights.size(), size_t(65536));
+    RenderSettings settings{12, 8, Shading::Phong, Specular::Blinn};
+    RenderResult result = render(scene, settings);
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_LE(c.maxError, kTolerance) << c.describe();
+    EXPECT_GT(c.covered, size_t(50));
+}
+
+TEST_F(ShadingTest, SameRenderTwiceGivesIdenticalValues) {
+    Scene scene = builtinScene("builtin:shapes");
+    RenderSettings settings{80, 60, Shading::Phong, Specular::Phong};
+    RenderResult a = render(scene, settings);
+    RenderResult b = render(scene, settings);
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.triangleIds, b.triangleIds);
+}
+
+TEST_F(ShadingTest, EmptySceneGivesBackground) {
+    Scene scene;
+    scene.background = {0.25f, 0.5f, 0.75f};
+    scene.materials.push_back(Material{});
+    RenderResult result = render(scene, {8, 4, Shading::Gouraud, Specular::Blinn});
+    for (size_t i = 0; i < 32; ++i) {
+        EXPECT_EQ(result.triangleIds[i], 0u);
+        EXPECT_FLOAT_EQ(result.rgba[4 * i + 2], 0.75f);
+    }
+}
+
+}  // namespace
+}  // namespace illum::test
