@@ -29,7 +29,8 @@ void main() {
     Material m = materials[triangleMaterial(t)];
     vec2 uv = b.x * vertices[t.index[0]].texcoord.xy + b.y * vertices[t.index[1]].texcoord.xy +
               b.z * vertices[t.index[2]].texcoord.xy;
-    vec3 surfaceColour = sampleTexture(m.baseColorTexture.x, uv);
+    vec3 surfaceColour = sampleTexture(m.textures.x, uv);
+    vec3 emission = m.emission.rgb * sampleTexture(m.textures.y, uv);
 
     LightSums sums;
     if (SHADING == ILLUM_SHADING_FLAT) {
@@ -49,7 +50,7 @@ void main() {
         sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
     }
     // The sum of the model, unclamped (clamping happens only at 8-bit output).
-    vec3 colour = m.emission.rgb + m.ka.rgb * surfaceColour * frame.ambient.rgb +
+    vec3 colour = emission + m.ka.rgb * surfaceColour * frame.ambient.rgb +
                   m.kd.rgb * surfaceColour * sums.diffuse + m.ksShininess.rgb * sums.specular;
     imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
 }

@@ -51,7 +51,7 @@ struct Material {
     vec4 kd;                 // rgb; w unused
     vec4 ksShininess;        // rgb k_s; w: n_s
     vec4 emission;           // rgb I_e; w unused
-    uvec4 baseColorTexture;  // x: texture index or ILLUM_NO_TEXTURE; yzw unused
+    uvec4 textures;          // texture index or ILLUM_NO_TEXTURE: x base colour, y emission; zw unused
 };
 
 // A texture inside the texel buffer: RGBA8, sRGB-encoded, rows top to bottom.

@@ -29,9 +29,11 @@ own camera and lights, or a fitted camera and a default light), or
 builtin:NAME: builtin:default (the default) or builtin:shapes.
 
 options:
-  --shading flat|gouraud|phong  polygon shading method (default phong)
+  --shading flat|gouraud|phong  polygon shading method (default phong); a list
+                                such as flat,gouraud,phong renders each method
+                                and puts them side by side, left to right
   --specular blinn|phong        specular term: Blinn N.H or Phong V.R (default blinn)
-  --size WxH                    image size in pixels (default 1280x720)
+  --size WxH                    image size in pixels, of each panel (default 1280x720)
   --lights N                    add N seeded point lights spread over the scene
   --seed S                      seed for --lights (default 1)
   --output FILE                 .png (8-bit) or .pfm (32-bit float, linear,
@@ -116,11 +118,19 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
             help = true;
             return command;
         } else if (flag == "--shading") {
-            std::string v = in.value(flag);
-            if (v == "flat") command.settings.shading = Shading::Flat;
-            else if (v == "gouraud") command.settings.shading = Shading::Gouraud;
-            else if (v == "phong") command.settings.shading = Shading::Phong;
-            else throw UsageError("--shading: unknown method '" + v + "' (flat, gouraud, phong)");
+            std::string list = in.value(flag);
+            command.shadings.clear();
+            size_t start = 0;
+            while (true) {
+                size_t comma = list.find(',', start);
+                std::string v = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                if (v == "flat") command.shadings.push_back(Shading::Flat);
+                else if (v == "gouraud") command.shadings.push_back(Shading::Gouraud);
+                else if (v == "phong") command.shadings.push_back(Shading::Phong);
+                else throw UsageError("--shading: unknown method '" + v + "' (flat, gouraud, phong)");
+                if (comma == std::string::npos) break;
+                start = comma + 1;
+            }
         } else if (flag == "--specular") {
             std::string v = in.value(flag);
             if (v == "blinn") command.settings.specular = Specular::Blinn;

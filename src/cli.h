@@ -13,7 +13,8 @@ namespace illum {
 
 struct RenderCommand {
     std::string scene = "builtin:default";
-    RenderSettings settings;
+    RenderSettings settings;          // settings.shading is ignored: see shadings
+    std::vector<Shading> shadings = {Shading::Phong};  // several: panels side by side
     std::optional<uint32_t> proceduralLights;  // --lights N
     uint64_t seed = 1;
     std::string output = "illum.png";

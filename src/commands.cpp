@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "errors.h"
@@ -27,24 +28,46 @@ int runRender(const RenderCommand& command) {
     Scene scene = loadScene(command.scene);
     if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
 
+    const uint32_t panels = uint32_t(command.shadings.size());
+    if (uint64_t(command.settings.width) * panels > 65536)
+        throw UsageError("--size: " + std::to_string(panels) + " panels of width " +
+                         std::to_string(command.settings.width) + " are wider than 65536 pixels");
     uint32_t before = validationMessageCount();
-    RenderResult result;
+    std::vector<RenderResult> results;
     std::string deviceName;
     {
         VulkanContext context({command.validation, command.device});
         deviceName = context.chosenDevice().name;
         Renderer renderer(context, scene);
-        result = renderer.render(command.settings);
+        for (Shading shading : command.shadings) {
+            RenderSettings settings = command.settings;
+            settings.shading = shading;
+            results.push_back(renderer.render(settings));
+        }
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;
-    writeImage(command.output, result.width, result.height, result.rgba, command.encoding);
-    std::fprintf(stderr,
-                 "illum: wrote %s (%ux%u, %s shading, %s specular, %zu triangles, %zu lights) on %s; "
-                 "GPU %.2f ms (G-buffer %.2f, light points %.2f, shade %.2f)\n",
-                 command.output.c_str(), result.width, result.height, shadingName(command.settings.shading),
+
+    // Panels side by side, left to right, in the order given.
+    const uint32_t width = command.settings.width, height = command.settings.height;
+    std::vector<float> image(size_t(width) * panels * height * 4);
+    for (uint32_t p = 0; p < panels; ++p)
+        for (uint32_t y = 0; y < height; ++y)
+            std::copy_n(&results[p].rgba[size_t(y) * width * 4], size_t(width) * 4,
+                        &image[(size_t(y) * width * panels + size_t(p) * width) * 4]);
+    writeImage(command.output, width * panels, height, image, command.encoding);
+
+    std::string methods;
+    for (Shading shading : command.shadings) methods += std::string(methods.empty() ? "" : ",") + shadingName(shading);
+    std::fprintf(stderr, "illum: wrote %s (%ux%u, %s shading, %s specular, %zu triangles, %zu lights) on %s; GPU ms",
+                 command.output.c_str(), width * panels, height, methods.c_str(),
                  specularName(command.settings.specular), scene.triangleCount(), scene.lights.size(),
-                 deviceName.c_str(), result.times.total, result.times.gbuffer, result.times.lightPoints,
-                 result.times.shade);
+                 deviceName.c_str());
+    for (size_t p = 0; p < results.size(); ++p) {
+        const PassTimes& t = results[p].times;
+        std::fprintf(stderr, "%s %s %.2f (G-buffer %.2f, light points %.2f, shade %.2f)", p ? ";" : "",
+                     shadingName(command.shadings[p]), t.total, t.gbuffer, t.lightPoints, t.shade);
+    }
+    std::fprintf(stderr, "\n");
     return 0;
 }
 

@@ -481,12 +481,16 @@ private:
         out.ns = float(std::clamp(2.0 / r4 - 2.0, 1.0, 2048.0));
         if (m.emissiveFactor.size() == 3)
             out.emission = glm::clamp(glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]), 0.0f, 1e6f);
+        // One TEXCOORD set per material: the base colour's (the emissive texture shares it).
         int texCoord = 0;
         if (pbr.baseColorTexture.index >= 0) {
             out.baseColorTexture = textureFor(pbr.baseColorTexture.index);
             texCoord = pbr.baseColorTexture.texCoord;
-            if (texCoord < 0 || texCoord > 7) fail(path_, "material " + std::to_string(index) + " has an invalid texCoord");
+        } else if (m.emissiveTexture.index >= 0) {
+            texCoord = m.emissiveTexture.texCoord;
         }
+        if (m.emissiveTexture.index >= 0) out.emissionTexture = textureFor(m.emissiveTexture.index);
+        if (texCoord < 0 || texCoord > 7) fail(path_, "material " + std::to_string(index) + " has an invalid texCoord");
         texCoordSet_.push_back(texCoord);
         return out;
     }

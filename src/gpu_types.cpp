@@ -31,9 +31,10 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) 
     std::vector<gpu::Material> out;
     out.reserve(materials.size());
     for (const Material& m : materials) {
-        uint32_t texture = m.baseColorTexture < 0 ? ILLUM_NO_TEXTURE : uint32_t(m.baseColorTexture);
+        auto slot = [](int texture) { return texture < 0 ? ILLUM_NO_TEXTURE : uint32_t(texture); };
         out.push_back({glm::vec4(m.ka, 0.0f), glm::vec4(m.kd, 0.0f), glm::vec4(m.ks, m.ns),
-                       glm::vec4(m.emission, 0.0f), glm::uvec4(texture, 0, 0, 0)});
+                       glm::vec4(m.emission, 0.0f),
+                       glm::uvec4(slot(m.baseColorTexture), slot(m.emissionTexture), 0, 0)});
     }
     return out;
 }

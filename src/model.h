@@ -23,7 +23,7 @@ struct MeshPart {
 struct Model {
     std::vector<MeshPart> parts;
     std::vector<Material> materials;
-    std::vector<Texture> textures;    // Material::baseColorTexture indexes these
+    std::vector<Texture> textures;    // the materials' texture indices index these
     std::vector<Light> lights;        // KHR_lights_punctual, in model space
     std::optional<Camera> camera;     // the first glTF camera, in model space
 };

@@ -54,8 +54,8 @@ LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const
 }
 
 glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums,
-                     const glm::dvec3& surface) {
-    return glm::dvec3(m.emission) + glm::dvec3(m.ka) * surface * ambient +
+                     const glm::dvec3& surface, const glm::dvec3& glow) {
+    return glm::dvec3(m.emission) * glow + glm::dvec3(m.ka) * surface * ambient +
            glm::dvec3(m.kd) * surface * sums.diffuse + glm::dvec3(m.ks) * sums.specular;
 }
 

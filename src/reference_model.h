@@ -26,9 +26,10 @@ double angularAttenuation(const Light& light, const glm::dvec3& lightToPoint);
 LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const glm::dvec3& N,
                     const glm::dvec3& V, double ns, SpecularTerm term);
 
-// I = I_e + k_a I_a + k_d sum(diffuse) + k_s sum(specular); `surface` scales
-// k_a and k_d (the base colour texture; 1 without one).
+// I = I_e + k_a I_a + k_d sum(diffuse) + k_s sum(specular). `surface` scales
+// k_a and k_d (the base colour texture), `glow` scales I_e (the emission
+// texture); each is 1 without a texture.
 glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums,
-                     const glm::dvec3& surface = glm::dvec3(1.0));
+                     const glm::dvec3& surface = glm::dvec3(1.0), const glm::dvec3& glow = glm::dvec3(1.0));
 
 }  // namespace illum::reference

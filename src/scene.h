@@ -31,7 +31,8 @@ struct Material {
     glm::vec3 ks{0.5f};
     float ns = 32.0f;
     glm::vec3 emission{0.0f};
-    int baseColorTexture = -1;  // index into Scene::textures, or -1
+    int baseColorTexture = -1;  // scales ka and kd; index into Scene::textures, or -1
+    int emissionTexture = -1;   // scales emission; likewise
 };
 
 // RGBA8, sRGB-encoded, rows top to bottom (as glTF images are stored).

@@ -15,6 +15,7 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
         geometry_.textures.insert(geometry_.textures.end(), model.textures.begin(), model.textures.end());
         for (Material m : model.materials) {
             if (m.baseColorTexture >= 0) m.baseColorTexture += int(textureBase);
+            if (m.emissionTexture >= 0) m.emissionTexture += int(textureBase);
             geometry_.materials.push_back(m);
         }
         geometry_.materials.push_back(Material{});  // for parts without a material

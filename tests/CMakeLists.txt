@@ -10,6 +10,7 @@ target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-init
 get_filename_component(ILLUM_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(illum_tests PRIVATE
   ILLUM_SHARED_DIR="${ILLUM_SHARED_DIR}"
+  ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
 add_dependencies(illum_tests illum)
 

@@ -175,6 +175,21 @@ TEST_F(Cli, PfmHoldsTheUnclampedLinearValuesAndPngEncodesThem) {
     (void)anyAboveOne;  // the shapes scene may or may not exceed 1; the PFM keeps it either way
 }
 
+TEST_F(Cli, SeveralMethodsAreRenderedSideBySide) {
+    std::string both = dir_ + "/both.pfm", single = dir_ + "/single.pfm";
+    ASSERT_EQ(illum({"render", "--shading", "flat,phong", "--size", "20x12", "--validation", "--output", both}).status, 0);
+    ASSERT_EQ(illum({"render", "--shading", "phong", "--size", "20x12", "--validation", "--output", single}).status, 0);
+    uint32_t w2, h2, w1, h1;
+    std::vector<float> a, b;
+    ASSERT_TRUE(readPfm(both, w2, h2, a));
+    ASSERT_TRUE(readPfm(single, w1, h1, b));
+    ASSERT_EQ(w2, 40u);
+    ASSERT_EQ(h2, 12u);
+    for (uint32_t y = 0; y < 12; ++y)
+        for (uint32_t x = 0; x < 20 * 3; ++x) EXPECT_EQ(a[(y * 40 + 20) * 3 + x], b[y * 20 * 3 + x]);
+    EXPECT_NE(a, std::vector<float>(a.size(), a[0]));
+}
+
 TEST_F(Cli, ProceduralLightsAndEverySceneKindRender) {
     std::string scene = file("scene.json", R"({
         "camera": {"eye": [0, 2, 6], "target": [0, 0, 0]},
@@ -189,6 +204,17 @@ TEST_F(Cli, ProceduralLightsAndEverySceneKindRender) {
         EXPECT_EQ(run.status, 0) << run.err;
         EXPECT_NE(run.err.find("65 lights"), std::string::npos) << run.err;
     }
+}
+
+TEST_F(Cli, EverySceneInDataRenders) {
+    size_t scenes = 0;
+    for (const auto& entry : fs::directory_iterator(ILLUM_SOURCE_DIR "/data")) {
+        if (entry.path().extension() != ".json") continue;
+        ++scenes;
+        Outcome run = illum({"render", entry.path().string(), "--size", "48x32", "--validation", "--output", dir_ + "/d.png"});
+        EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.err;
+    }
+    EXPECT_GE(scenes, 2u);
 }
 
 TEST_F(Cli, DevicesListsLavapipeWithAReason) {

@@ -103,8 +103,12 @@ TEST_F(SharedModels, LightsPunctualGivesItsThreeLights) {
     EXPECT_EQ(directional, 1);
     // The light nodes are scene roots: positions as written, directions along each node's -z.
     for (const Light& l : scene.lights) {
-        if (l.type == LightType::Point) EXPECT_NEAR(l.position.y, 2.0f, 1e-5f);
-        if (l.type == LightType::Spot) EXPECT_NEAR(l.direction.y, -1.0f, 1e-5f);  // -z turned -90 degrees about x
+        if (l.type == LightType::Point) {
+            EXPECT_NEAR(l.position.y, 2.0f, 1e-5f);
+        }
+        if (l.type == LightType::Spot) {
+            EXPECT_NEAR(l.direction.y, -1.0f, 1e-5f);  // -z turned -90 degrees about x
+        }
     }
     RenderSettings settings{64, 48, Shading::Phong, Specular::Phong};
     RenderResult result = render(scene, settings);

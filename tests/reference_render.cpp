@@ -98,6 +98,7 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     glm::dvec2 uv(0.0);
     for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord);
     glm::dvec3 surface = sampleTexture(scene, m.baseColorTexture, uv);
+    glm::dvec3 glow = sampleTexture(scene, m.emissionTexture, uv);
 
     LightSums sums;
     if (settings.shading == Shading::Flat) {
@@ -119,7 +120,7 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
         }
         sums = sumsAt(scene, settings, P, glm::normalize(N), m.ns);
     }
-    return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface);
+    return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface, glow);
 }
 
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {

@@ -215,7 +215,7 @@ TEST_F(ShadingTest, GouraudReproducesTheWorkedExampleInScreenSpace) {
     EXPECT_GT(covered, size_t(40));
 }
 
-TEST_F(ShadingTest, BaseColourTextureScalesKdPerPixelInEveryMethod) {
+TEST_F(ShadingTest, TexturesScaleKdAndEmissionPerPixelInEveryMethod) {
     Texture checker;
     checker.width = 4;
     checker.height = 4;
@@ -226,6 +226,9 @@ TEST_F(ShadingTest, BaseColourTextureScalesKdPerPixelInEveryMethod) {
     model.textures.push_back(checker);
     Material m = testMaterial({0.9f, 0.9f, 0.9f}, {0.3f, 0.3f, 0.3f}, 16.0f, {0.4f, 0.4f, 0.4f});
     m.baseColorTexture = 0;
+    m.emission = {0.2f, 0.1f, 0.3f};
+    m.emissionTexture = 1;
+    model.textures.push_back(Texture{2, 1, {0xff0000ffu, 0xff00ff00u}});  // red, green
     model.materials.push_back(m);
     model.parts[0].material = 0;
     SceneBuilder builder;
