@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "gltf_files.h"
 #include "gpu_test.h"
 #include "image_output.h"
@@ -39,8 +41,9 @@ std::string quote(const std::string& arg) {
 }
 
 Outcome illum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
+    // ctest runs each test as its own process, several at a time: the pid keeps captures apart.
     static int counter = 0;
-    std::string base = testing::TempDir() + "/cli_run_" + std::to_string(++counter);
+    std::string base = testing::TempDir() + "/cli_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
     std::string command = "cd " + quote(cwd) + " && " + quote(ILLUM_EXECUTABLE);
     for (const std::string& a : args) command += " " + quote(a);
     command += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
@@ -70,24 +73,15 @@ protected:
 };
 
 TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
-    std::string truncated = dir_ + "/truncated.glb";
-    std::vector<unsigned char> glb = glbBytes(triangleGltf());
-    glb.resize(glb.size() / 2);
-    writeBytes(truncated, glb);
-    TriangleGltf nanModel = triangleGltf();
-    float nan = NAN;
-    std::memcpy(&nanModel.bin[0], &nan, 4);
-    std::string nanPath = writeGltf(dir_, "nan", nanModel);
     struct Case {
         std::vector<std::string> args;
         int status;
         std::string expected;
-    } cases[] = {
+    };
+    std::vector<Case> cases = {
         {{"render", dir_ + "/missing.json"}, 1, "missing.json: no such file"},
         {{"render", file("malformed.json", "{\"objects\": [")}, 1, "malformed.json: malformed JSON"},
         {{"render", file("unknown.json", R"({"objects": [], "lights": [], "shadows": true})")}, 1, "unknown.json: unknown key 'shadows'"},
-        {{"render", truncated}, 1, "truncated.glb: truncated GLB"},
-        {{"render", nanPath}, 1, "nan.gltf: POSITION 0 is not finite"},
         {{"render", dir_ + "/absent.gltf"}, 1, "absent.gltf: no such file"},
         {{"render", "builtin:nothing"}, 1, "builtin:nothing: unknown built-in scene"},
         {{"render", "--shading", "toon"}, 2, "--shading: unknown method 'toon'"},
@@ -103,6 +97,10 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "--device", "no-such-gpu"}, 1, "--device no-such-gpu: no such device"},
         {{"explode"}, 2, "unknown command 'explode'"},
     };
+    // Every broken glTF of the loader's own table, through the command line.
+    // (The loader's test checks that each message starts with the file's name.)
+    for (const BrokenGltf& broken : brokenGltfFiles(dir_ + "/gltf"))
+        cases.push_back({{"render", broken.path}, 1, broken.expected});
     for (const Case& c : cases) {
         std::string output = dir_ + "/out.png";
         std::vector<std::string> args = c.args;

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <filesystem>
+#include <limits>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -45,12 +47,13 @@ inline void writeBytes(const std::string& path, const std::vector<unsigned char>
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
 
-// Writes <dir>/<name>.gltf and, unless withoutBin, <dir>/triangle.bin.
-inline std::string writeGltf(const std::string& dir, const std::string& name, const TriangleGltf& t,
-                             bool withoutBin = false) {
+// Writes <dir>/<name>.gltf and its own <dir>/<name>.bin (a buffer URI
+// changed away from "triangle.bin" is left as it is).
+inline std::string writeGltf(const std::string& dir, const std::string& name, TriangleGltf t) {
     std::string path = dir + "/" + name + ".gltf";
+    if (t.json["buffers"][0].value("uri", "") == "triangle.bin") t.json["buffers"][0]["uri"] = name + ".bin";
     std::ofstream(path) << t.json.dump();
-    if (!withoutBin) writeBytes(dir + "/triangle.bin", t.bin);
+    writeBytes(dir + "/" + name + ".bin", t.bin);
     return path;
 }
 
@@ -73,6 +76,69 @@ inline std::vector<unsigned char> glbBytes(TriangleGltf t) {
     put32(out, 0x004E4942);  // BIN
     out.insert(out.end(), bin.begin(), bin.end());
     return out;
+}
+
+// Broken copies of the triangle, one defect each, written into `dir`, with a
+// part of the message each must give.
+struct BrokenGltf {
+    std::string name;
+    std::string path;
+    std::string expected;
+};
+
+inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    auto variant = [&](const char* name, std::function<void(TriangleGltf&)> change) {
+        TriangleGltf t = triangleGltf();
+        change(t);
+        return writeGltf(dir, name, t);
+    };
+    auto glb = [&](const char* name, std::function<void(std::vector<unsigned char>&)> change) {
+        std::vector<unsigned char> bytes = glbBytes(triangleGltf());
+        change(bytes);
+        std::string path = dir + "/" + name + ".glb";
+        writeBytes(path, bytes);
+        return path;
+    };
+    // A real file outside the model's folder, for the escape to reach.
+    writeBytes(std::filesystem::path(dir).parent_path().string() + "/triangle.bin", triangleGltf().bin);
+    std::string malformed = dir + "/malformed.gltf";
+    std::ofstream(malformed) << "{\"asset\": {\"version\": \"2.0\"";
+    nlohmann::json deep = nlohmann::json::object();
+    for (int i = 0; i < 500; ++i) deep = nlohmann::json{{"x", deep}};
+    return {
+        {"truncated_glb", glb("truncated", [](auto& b) { b.resize(b.size() - 10); }), "truncated GLB"},
+        {"bad_magic", glb("badmagic", [](auto& b) { b[3] = 'X'; }), "bad magic"},
+        {"bin_chunk_past_end", glb("binpast", [](auto& b) { b[b.size() - 44 - 8] += 8; }), "truncated GLB chunk"},
+        {"buffer_view_past_buffer", variant("viewpast", [](auto& t) { t.json["bufferViews"][1]["byteLength"] = 600; }),
+         "bufferViews[1] runs past the end of its buffer"},
+        {"accessor_past_view", variant("accpast", [](auto& t) { t.json["accessors"][0]["count"] = 4; }),
+         "runs past the end of its buffer view"},
+        {"index_past_vertex_count", variant("indexpast", [](auto& t) { t.bin[40] = 7; }),
+         "index 7 is past the vertex count 3"},
+        {"nan_position", variant("nan", [](auto& t) {
+             float nan = std::numeric_limits<float>::quiet_NaN();
+             std::memcpy(&t.bin[4], &nan, 4);
+         }), "POSITION 0 is not finite"},
+        {"missing_bin", variant("nobin", [](auto& t) { t.json["buffers"][0]["uri"] = "absent.bin"; }), "absent.bin"},
+        {"buffer_outside_folder", variant("outside", [](auto& t) { t.json["buffers"][0]["uri"] = "../triangle.bin"; }),
+         "outside the model's folder"},
+        {"zero_byte_length", variant("zerolen", [](auto& t) { t.json["buffers"][0]["byteLength"] = 0; }),
+         "byteLength must be >= 1"},
+        {"mesh_index_out_of_range", variant("meshidx", [](auto& t) { t.json["nodes"][0]["mesh"] = 5; }),
+         "mesh 5 does not exist"},
+        {"node_cycle", variant("cycle", [](auto& t) { t.json["nodes"][0]["children"] = {0}; }), "reached twice"},
+        {"float_indices", variant("floatidx", [](auto& t) { t.json["accessors"][1]["componentType"] = 5126; }),
+         "wrong component type"},
+        {"stride_too_small", variant("stride", [](auto& t) { t.json["bufferViews"][0]["byteStride"] = 4; }),
+         "byteStride is smaller than one element"},
+        {"unknown_required_extension",
+         variant("ext", [](auto& t) { t.json["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
+         "unsupported extension KHR_draco_mesh_compression"},
+        {"deep_nesting", variant("deep", [&](auto& t) { t.json["extras"] = deep; }), "nested deeper than"},
+        {"malformed_json", malformed, "malformed.gltf"},
+        {"missing_file", dir + "/nothing.gltf", "no such file"},
+    };
 }
 
 }  // namespace illum::test

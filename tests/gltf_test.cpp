@@ -137,70 +137,8 @@ TEST(GltfLoader, ValidTriangleInAllContainers) {
 // One defect each; every one must be an Error naming the file, with its own message.
 TEST(GltfLoader, BrokenFilesGiveClearErrors) {
     std::string dir = testing::TempDir() + "/gltf_broken";
-    fs::create_directories(dir);
-    struct Case {
-        const char* name;
-        std::function<std::string()> write;
-        const char* expected;
-    };
-    auto variant = [&](const char* name, std::function<void(TriangleGltf&)> change, bool withoutBin = false) {
-        return [=]() {
-            TriangleGltf t = triangleGltf();
-            change(t);
-            return writeGltf(dir, name, t, withoutBin);
-        };
-    };
-    auto glb = [&](const char* name, std::function<void(std::vector<unsigned char>&)> change) {
-        return [=]() {
-            std::vector<unsigned char> bytes = glbBytes(triangleGltf());
-            change(bytes);
-            std::string path = dir + "/" + name + ".glb";
-            writeBytes(path, bytes);
-            return path;
-        };
-    };
-    writeBytes(testing::TempDir() + "/triangle.bin", triangleGltf().bin);  // a real file outside the folder
-    std::vector<Case> cases = {
-        {"truncated_glb", glb("truncated", [](auto& b) { b.resize(b.size() - 10); }), "truncated GLB"},
-        {"bad_magic", glb("badmagic", [](auto& b) { b[3] = 'X'; }), "bad magic"},
-        {"bin_chunk_past_end", glb("binpast", [](auto& b) { b[b.size() - 44 - 8] += 8; }), "truncated GLB chunk"},
-        {"buffer_view_past_buffer", variant("viewpast", [](auto& t) { t.json["bufferViews"][1]["byteLength"] = 600; }),
-         "bufferViews[1] runs past the end of its buffer"},
-        {"accessor_past_view", variant("accpast", [](auto& t) { t.json["accessors"][0]["count"] = 4; }),
-         "runs past the end of its buffer view"},
-        {"index_past_vertex_count", variant("indexpast", [](auto& t) { t.bin[40] = 7; }), "index 7 is past the vertex count 3"},
-        {"nan_position", variant("nan", [](auto& t) {
-             float nan = std::numeric_limits<float>::quiet_NaN();
-             std::memcpy(&t.bin[4], &nan, 4);
-         }), "POSITION 0 is not finite"},
-        {"missing_bin", variant("nobin", [](auto& t) { t.json["buffers"][0]["uri"] = "absent.bin"; }), "absent.bin"},
-        {"buffer_outside_folder", variant("outside", [](auto& t) { t.json["buffers"][0]["uri"] = "../triangle.bin"; }),
-         "outside the model's folder"},
-        {"zero_byte_length", variant("zerolen", [](auto& t) { t.json["buffers"][0]["byteLength"] = 0; }), "byteLength must be >= 1"},
-        {"mesh_index_out_of_range", variant("meshidx", [](auto& t) { t.json["nodes"][0]["mesh"] = 5; }), "mesh 5 does not exist"},
-        {"node_cycle", variant("cycle", [](auto& t) {
-             t.json["nodes"][0]["children"] = {0};
-         }), "reached twice"},
-        {"float_indices", variant("floatidx", [](auto& t) { t.json["accessors"][1]["componentType"] = 5126; }),
-         "wrong component type"},
-        {"stride_too_small", variant("stride", [](auto& t) { t.json["bufferViews"][0]["byteStride"] = 4; }),
-         "byteStride is smaller than one element"},
-        {"unknown_required_extension", variant("ext", [](auto& t) { t.json["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
-         "unsupported extension KHR_draco_mesh_compression"},
-        {"deep_nesting", variant("deep", [](auto& t) {
-             nlohmann::json deep = nlohmann::json::object();
-             for (int i = 0; i < 500; ++i) deep = nlohmann::json{{"x", deep}};
-             t.json["extras"] = deep;
-         }), "nested deeper than"},
-        {"malformed_json", [&]() {
-             std::string path = dir + "/malformed.gltf";
-             std::ofstream(path) << "{\"asset\": {\"version\": \"2.0\"";
-             return path;
-         }, "malformed.gltf"},
-        {"missing_file", [&]() { return dir + "/nothing.gltf"; }, "no such file"},
-    };
-    for (const Case& c : cases) {
-        std::string path = c.write();
+    for (const BrokenGltf& c : brokenGltfFiles(dir)) {
+        const std::string& path = c.path;
         try {
             loadGltf(path);
             ADD_FAILURE() << c.name << ": no error";
