@@ -81,10 +81,12 @@ const char* shadingName(Shading shading) {
 
 const char* specularName(Specular specular) { return specular == Specular::Blinn ? "blinn" : "phong"; }
 
-Renderer::Renderer(const VulkanContext& context, const Scene& scene) : context_(context), scene_(scene) {
+Renderer::Renderer(const VulkanContext& context, const Scene& scene)
+    : context_(context), camera_(scene.camera), ambient_(scene.ambient), background_(scene.background) {
     if (scene.vertices.size() >= (1u << 24))
         throw Error("the scene has " + std::to_string(scene.vertices.size()) + " vertices; illum takes at most 16,777,215");
     if (scene.materials.size() >= (1u << 24)) throw Error("the scene has too many materials");
+    lightCount_ = uint32_t(scene.lights.size());
     vertexCount_ = uint32_t(scene.vertices.size());
     indexCount_ = uint32_t(scene.indices.size());
     checkBufferRange(context, uint64_t(scene.lights.size()) * sizeof(gpu::Light), std::to_string(scene.lights.size()) + " lights");
@@ -346,20 +348,20 @@ RenderResult Renderer::render(const RenderSettings& settings) {
     prepareTarget(settings.width, settings.height);
     const Pipelines& pipelines = computePipelines(settings.shading, settings.specular);
 
-    CameraRays camera = cameraRays(scene_.camera, settings.width, settings.height);
+    CameraRays camera = cameraRays(camera_, settings.width, settings.height);
     gpu::Frame frame{};
     frame.viewProjection = glm::mat4(camera.viewProjection);
     frame.eye = glm::vec4(glm::vec3(camera.eye), camera.orthographic ? 1.0f : 0.0f);
     frame.forward = glm::vec4(glm::vec3(camera.forward), 0.0f);
     frame.right = glm::vec4(glm::vec3(camera.right), 0.0f);
     frame.up = glm::vec4(glm::vec3(camera.up), 0.0f);
-    frame.ambient = glm::vec4(scene_.ambient, 0.0f);
-    frame.background = glm::vec4(scene_.background, 1.0f);
-    frame.counts = glm::uvec4(settings.width, settings.height, uint32_t(scene_.lights.size()), indexCount_ / 3);
+    frame.ambient = glm::vec4(ambient_, 0.0f);
+    frame.background = glm::vec4(background_, 1.0f);
+    frame.counts = glm::uvec4(settings.width, settings.height, lightCount_, indexCount_ / 3);
     frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
 
-    context_.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, settings, pipelines); });
+    context_.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, settings, pipelines, frame.viewProjection); });
 
     RenderResult result;
     result.width = settings.width;
@@ -384,7 +386,8 @@ RenderResult Renderer::render(const RenderSettings& settings) {
     return result;
 }
 
-void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines) {
+void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines,
+                      const glm::mat4& viewProjection) {
     const uint32_t width = settings.width, height = settings.height;
     auto timestamp = [&](VkPipelineStageFlags2 stage, Timestamp which) {
         if (queries_) vkCmdWriteTimestamp2(cmd, stage, queries_, which);
@@ -429,7 +432,6 @@ void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbufferPipeline_);
-        glm::mat4 viewProjection = glm::mat4(cameraRays(scene_.camera, width, height).viewProjection);
         vkCmdPushConstants(cmd, gbufferLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(viewProjection), &viewProjection);
         VkDeviceSize offset = 0;
         VkBuffer vertexBuffer = vertices_.handle();

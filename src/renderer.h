@@ -47,7 +47,8 @@ struct RenderResult {
 
 class Renderer {
 public:
-    // Checks the scene against the device's limits and uploads it.
+    // Checks the scene against the device's limits and uploads it; the
+    // renderer keeps no reference to `scene`.
     Renderer(const VulkanContext& context, const Scene& scene);
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -71,12 +72,14 @@ private:
     const Pipelines& computePipelines(Shading shading, Specular specular);
     void prepareTarget(uint32_t width, uint32_t height);
     void writeDescriptors();
-    void record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines);
+    void record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines,
+                const glm::mat4& viewProjection);
     void destroy();
 
     const VulkanContext& context_;
-    const Scene& scene_;
-    uint32_t vertexCount_ = 0, indexCount_ = 0;
+    Camera camera_;
+    glm::vec3 ambient_, background_;
+    uint32_t lightCount_ = 0, vertexCount_ = 0, indexCount_ = 0;
 
     Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
     Target target_;
