@@ -6,6 +6,9 @@
 #include "shared_types.h"
 layout(constant_id = 0) const int SHADING = ILLUM_SHADING_PHONG;
 layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+// False when the scene has no textures: lavapipe runs both sides of a branch,
+// so the sampling code would cost every pixel even where no material is textured.
+layout(constant_id = 2) const bool TEXTURES = true;
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"
@@ -29,8 +32,8 @@ void main() {
     Material m = materials[triangleMaterial(t)];
     vec2 uv = b.x * vertices[t.index[0]].texcoord.xy + b.y * vertices[t.index[1]].texcoord.xy +
               b.z * vertices[t.index[2]].texcoord.xy;
-    vec3 surfaceColour = sampleTexture(m.textures.x, uv);
-    vec3 emission = m.emission.rgb * sampleTexture(m.textures.y, uv);
+    vec3 surfaceColour = TEXTURES ? sampleTexture(m.textures.x, uv) : vec3(1.0);
+    vec3 emission = m.emission.rgb * (TEXTURES ? sampleTexture(m.textures.y, uv) : vec3(1.0));
 
     LightSums sums;
     if (SHADING == ILLUM_SHADING_FLAT) {

@@ -87,6 +87,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         throw Error("the scene has " + std::to_string(scene.vertices.size()) + " vertices; illum takes at most 16,777,215");
     if (scene.materials.size() >= (1u << 24)) throw Error("the scene has too many materials");
     lightCount_ = uint32_t(scene.lights.size());
+    hasTextures_ = !scene.textures.empty();
     vertexCount_ = uint32_t(scene.vertices.size());
     indexCount_ = uint32_t(scene.indices.size());
     checkBufferRange(context, uint64_t(scene.lights.size()) * sizeof(gpu::Light), std::to_string(scene.lights.size()) + " lights");
@@ -262,10 +263,12 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
     struct Constants {
         int32_t shading;
         int32_t specular;
-    } constants{int32_t(shading), int32_t(specular)};
+        VkBool32 textures;
+    } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{0, offsetof(Constants, shading), sizeof(int32_t)},
-                                          {1, offsetof(Constants, specular), sizeof(int32_t)}};
-    VkSpecializationInfo specialization{2, entries, sizeof(constants), &constants};
+                                          {1, offsetof(Constants, specular), sizeof(int32_t)},
+                                          {2, offsetof(Constants, textures), sizeof(VkBool32)}};
+    VkSpecializationInfo specialization{3, entries, sizeof(constants), &constants};
 
     auto make = [&](const char* shaderName) {
         VkShaderModule module = loadShaderModule(context_.device, shaderName);

@@ -80,6 +80,7 @@ private:
     Camera camera_;
     glm::vec3 ambient_, background_;
     uint32_t lightCount_ = 0, vertexCount_ = 0, indexCount_ = 0;
+    bool hasTextures_ = false;
 
     Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
     Target target_;
