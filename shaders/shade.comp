@@ -9,6 +9,8 @@ layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
 // False when the scene has no textures: lavapipe runs both sides of a branch,
 // so the sampling code would cost every pixel even where no material is textured.
 layout(constant_id = 2) const bool TEXTURES = true;
+// ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
+layout(constant_id = 3) const int VIEW = ILLUM_VIEW_SHADED;
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"
@@ -35,6 +37,20 @@ void main() {
     vec3 surfaceColour = TEXTURES ? sampleTexture(m.textures.x, uv) : vec3(1.0);
     vec3 emission = m.emission.rgb * (TEXTURES ? sampleTexture(m.textures.y, uv) : vec3(1.0));
 
+    vec3 P = b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
+    vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
+                       b.z * vertices[t.index[2]].normal.xyz);
+    if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
+    if (VIEW == ILLUM_VIEW_NORMALS) {
+        imageStore(outputImage, ivec2(pixel), vec4(N * 0.5 + 0.5, 1.0));
+        return;
+    }
+    if (VIEW == ILLUM_VIEW_POSITIONS) {
+        vec3 extent = max(frame.boundsMax.xyz - frame.boundsMin.xyz, vec3(1e-6));
+        imageStore(outputImage, ivec2(pixel), vec4((P - frame.boundsMin.xyz) / extent, 1.0));
+        return;
+    }
+
     LightSums sums;
     if (SHADING == ILLUM_SHADING_FLAT) {
         sums.diffuse = pointLighting[2 * triangle].rgb;
@@ -46,14 +62,15 @@ void main() {
             sums.specular += b[k] * pointLighting[2 * t.index[k] + 1].rgb;
         }
     } else {
-        vec3 P = b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
-        vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz +
-                           b.y * vertices[t.index[1]].normal.xyz +
-                           b.z * vertices[t.index[2]].normal.xyz);
         sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
     }
     // The sum of the model, unclamped (clamping happens only at 8-bit output).
-    vec3 colour = emission + m.ka.rgb * surfaceColour * frame.ambient.rgb +
-                  m.kd.rgb * surfaceColour * sums.diffuse + m.ksShininess.rgb * sums.specular;
+    vec3 ambient = m.ka.rgb * surfaceColour * frame.ambient.rgb;
+    vec3 diffuse = m.kd.rgb * surfaceColour * sums.diffuse;
+    vec3 specular = m.ksShininess.rgb * sums.specular;
+    vec3 colour = VIEW == ILLUM_VIEW_AMBIENT    ? ambient
+                  : VIEW == ILLUM_VIEW_DIFFUSE  ? diffuse
+                  : VIEW == ILLUM_VIEW_SPECULAR ? specular
+                                                : emission + ambient + diffuse + specular;
     imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
 }

@@ -21,6 +21,13 @@ using mat4 = glm::mat4;
 #define ILLUM_SPECULAR_BLINN 0
 #define ILLUM_SPECULAR_PHONG 1
 
+#define ILLUM_VIEW_SHADED 0
+#define ILLUM_VIEW_NORMALS 1
+#define ILLUM_VIEW_POSITIONS 2
+#define ILLUM_VIEW_AMBIENT 3
+#define ILLUM_VIEW_DIFFUSE 4
+#define ILLUM_VIEW_SPECULAR 5
+
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1
 #define ILLUM_LIGHT_DIRECTIONAL 2
@@ -67,6 +74,8 @@ struct Frame {
     vec4 up;             // xyz: camera up, scaled likewise
     vec4 ambient;        // rgb I_a
     vec4 background;     // rgb
+    vec4 boundsMin;      // xyz: the scene's bounds (the positions debug view)
+    vec4 boundsMax;
     uvec4 counts;        // x: width, y: height, z: light count, w: triangle count
     uvec4 counts2;       // x: vertex count; yzw unused
 };

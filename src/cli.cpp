@@ -33,6 +33,10 @@ options:
                                 such as flat,gouraud,phong renders each method
                                 and puts them side by side, left to right
   --specular blinn|phong        specular term: Blinn N.H or Phong V.R (default blinn)
+  --view shaded|normals|positions|ambient|diffuse|specular
+                                what to show: the model's sum (default), the
+                                normal or position (scaled to the scene's bounds)
+                                as a colour, or one term of the sum
   --size WxH                    image size in pixels, of each panel (default 1280x720)
   --lights N                    add N seeded point lights spread over the scene
   --seed S                      seed for --lights (default 1)
@@ -107,6 +111,12 @@ T parseInteger(const std::string& flag, const std::string& text, T minimum, T ma
 
 }  // namespace
 
+std::optional<View> parseView(const std::string& name) {
+    for (View v : {View::Shaded, View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
+        if (name == viewName(v)) return v;
+    return std::nullopt;
+}
+
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
     RenderCommand command;
     bool sceneGiven = false;
@@ -136,6 +146,11 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
             if (v == "blinn") command.settings.specular = Specular::Blinn;
             else if (v == "phong") command.settings.specular = Specular::Phong;
             else throw UsageError("--specular: unknown term '" + v + "' (blinn, phong)");
+        } else if (flag == "--view") {
+            std::string v = in.value(flag);
+            std::optional<View> view = parseView(v);
+            if (!view) throw UsageError("--view: unknown view '" + v + "' (shaded, normals, positions, ambient, diffuse, specular)");
+            command.settings.view = *view;
         } else if (flag == "--size") {
             std::string v = in.value(flag);
             size_t x = v.find('x');

@@ -32,6 +32,9 @@ struct DevicesCommand {
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help);
 DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help);
 
+// "shaded", "normals", ... as viewName() spells them; nullopt for anything else.
+std::optional<View> parseView(const std::string& name);
+
 extern const char* const kMainHelp;
 extern const char* const kRenderHelp;
 extern const char* const kDevicesHelp;

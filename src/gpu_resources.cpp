@@ -106,10 +106,16 @@ void Buffer::release() {
 Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes,
                     VkBufferUsageFlags usage) {
     Buffer buffer(context, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
-    if (bytes == 0) return buffer;
+    updateBuffer(context, buffer, data, bytes);
+    return buffer;
+}
+
+void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes) {
+    if (bytes == 0) return;
+    if (bytes > buffer.size()) throw Error("updateBuffer: " + std::to_string(bytes) + " bytes do not fit");
     if (buffer.mapped()) {  // unified memory (lavapipe, integrated GPUs): no copy needed
         std::memcpy(buffer.mapped(), data, bytes);
-        return buffer;
+        return;
     }
     Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
     std::memcpy(staging.mapped(), data, bytes);
@@ -117,7 +123,6 @@ Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes
         VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);
     });
-    return buffer;
 }
 
 Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFormat format,

@@ -49,6 +49,10 @@ private:
 Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes,
                     VkBufferUsageFlags usage);
 
+// Writes `bytes` into the start of `buffer`: directly when it is mapped, else
+// through a staging copy (waits for it). The buffer must not be in use.
+void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes);
+
 class Image {
 public:
     Image() = default;

@@ -81,8 +81,45 @@ const char* shadingName(Shading shading) {
 
 const char* specularName(Specular specular) { return specular == Specular::Blinn ? "blinn" : "phong"; }
 
+const char* viewName(View view) {
+    switch (view) {
+        case View::Normals: return "normals";
+        case View::Positions: return "positions";
+        case View::Ambient: return "ambient";
+        case View::Diffuse: return "diffuse";
+        case View::Specular: return "specular";
+        default: return "shaded";
+    }
+}
+
+void Renderer::setLights(const std::vector<Light>& lights) {
+    std::vector<gpu::Light> data = gpuLights(lights);
+    size_t bytes = data.size() * sizeof(gpu::Light);
+    checkBufferRange(context_, bytes, std::to_string(lights.size()) + " lights");
+    vkDeviceWaitIdle(context_.device);  // the buffer may be in use by a frame in flight
+    if (bytes > lights_.size()) {
+        lights_ = upload(context_, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        if (target_.width) writeDescriptors();
+    } else {
+        updateBuffer(context_, lights_, data.data(), bytes);
+    }
+    lightCount_ = uint32_t(lights.size());
+}
+
+void Renderer::setMaterials(const std::vector<Material>& materials) {
+    std::vector<gpu::Material> data = gpuMaterials(materials);
+    if (data.size() * sizeof(gpu::Material) > materials_.size())
+        throw Error("setMaterials: more materials than the scene had");
+    vkDeviceWaitIdle(context_.device);
+    updateBuffer(context_, materials_, data.data(), data.size() * sizeof(gpu::Material));
+}
+
 Renderer::Renderer(const VulkanContext& context, const Scene& scene)
-    : context_(context), camera_(scene.camera), ambient_(scene.ambient), background_(scene.background) {
+    : context_(context),
+      camera_(scene.camera),
+      ambient_(scene.ambient),
+      background_(scene.background),
+      bounds_(scene.bounds) {
     if (scene.vertices.size() >= (1u << 24))
         throw Error("the scene has " + std::to_string(scene.vertices.size()) + " vertices; illum takes at most 16,777,215");
     if (scene.materials.size() >= (1u << 24)) throw Error("the scene has too many materials");
@@ -111,7 +148,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         if (context.timestampsSupported) {
             VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
             info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-            info.queryCount = kTimestampCount;
+            info.queryCount = kTimestampCount * kMaxPanels;
             VK_CHECK(vkCreateQueryPool(context.device, &info, nullptr, &queries_));
         }
     } catch (...) {
@@ -256,19 +293,21 @@ void Renderer::createGbufferPipeline() {
 
 // One pipeline per (shading, specular), made from the same shader with
 // different specialization constants, once, and kept.
-const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular) {
-    auto key = std::make_pair(shading, specular);
+const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular, View view) {
+    auto key = std::make_tuple(shading, specular, view);
     if (auto it = computePipelines_.find(key); it != computePipelines_.end()) return it->second;
 
     struct Constants {
         int32_t shading;
         int32_t specular;
         VkBool32 textures;
-    } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE};
+        int32_t view;
+    } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE, int32_t(view)};
     VkSpecializationMapEntry entries[] = {{0, offsetof(Constants, shading), sizeof(int32_t)},
                                           {1, offsetof(Constants, specular), sizeof(int32_t)},
-                                          {2, offsetof(Constants, textures), sizeof(VkBool32)}};
-    VkSpecializationInfo specialization{3, entries, sizeof(constants), &constants};
+                                          {2, offsetof(Constants, textures), sizeof(VkBool32)},
+                                          {3, offsetof(Constants, view), sizeof(int32_t)}};
+    VkSpecializationInfo specialization{4, entries, sizeof(constants), &constants};
 
     auto make = [&](const char* shaderName) {
         VkShaderModule module = loadShaderModule(context_.device, shaderName);
@@ -347,10 +386,8 @@ void Renderer::writeDescriptors() {
     vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 
-RenderResult Renderer::render(const RenderSettings& settings) {
+void Renderer::prepareFrame(const RenderSettings& settings) {
     prepareTarget(settings.width, settings.height);
-    const Pipelines& pipelines = computePipelines(settings.shading, settings.specular);
-
     CameraRays camera = cameraRays(camera_, settings.width, settings.height);
     gpu::Frame frame{};
     frame.viewProjection = glm::mat4(camera.viewProjection);
@@ -360,11 +397,29 @@ RenderResult Renderer::render(const RenderSettings& settings) {
     frame.up = glm::vec4(glm::vec3(camera.up), 0.0f);
     frame.ambient = glm::vec4(ambient_, 0.0f);
     frame.background = glm::vec4(background_, 1.0f);
+    frame.boundsMin = glm::vec4(bounds_.min, 0.0f);
+    frame.boundsMax = glm::vec4(bounds_.max, 0.0f);
     frame.counts = glm::uvec4(settings.width, settings.height, lightCount_, indexCount_ / 3);
     frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
+    viewProjection_ = frame.viewProjection;
+}
 
-    context_.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, settings, pipelines, frame.viewProjection); });
+RenderResult Renderer::render(const RenderSettings& settings) {
+    prepareFrame(settings);
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        recordFrame(cmd, settings, 0);
+        // Read back the image and the visibility buffer (both left in TRANSFER_SRC_OPTIMAL).
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {settings.width, settings.height, 1};
+        vkCmdCopyImageToBuffer(cmd, target_.colour.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               target_.colourReadback.handle(), 1, &region);
+        vkCmdCopyImageToBuffer(cmd, target_.visibility.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               target_.idReadback.handle(), 1, &region);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    });
 
     RenderResult result;
     result.width = settings.width;
@@ -374,29 +429,38 @@ RenderResult Renderer::render(const RenderSettings& settings) {
     result.triangleIds.resize(pixels);
     std::memcpy(result.rgba.data(), target_.colourReadback.mapped(), pixels * 16);
     std::memcpy(result.triangleIds.data(), target_.idReadback.mapped(), pixels * 4);
-
-    if (queries_) {
-        std::array<uint64_t, kTimestampCount> ticks{};
-        VK_CHECK(vkGetQueryPoolResults(context_.device, queries_, 0, kTimestampCount, sizeof(ticks), ticks.data(),
-                                       sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-        double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
-        auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
-        result.times.gbuffer = span(kStart, kAfterGbuffer);
-        result.times.lightPoints = span(kAfterGbuffer, kAfterLightPoints);
-        result.times.shade = span(kAfterLightPoints, kAfterShade);
-        result.times.total = span(kStart, kAfterShade);
-    }
+    result.times = passTimes(0);
     return result;
 }
 
-void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines,
-                      const glm::mat4& viewProjection) {
+PassTimes Renderer::passTimes(uint32_t panel) const {
+    PassTimes times;
+    if (!queries_) return times;
+    std::array<uint64_t, kTimestampCount> ticks{};
+    VK_CHECK(vkGetQueryPoolResults(context_.device, queries_, panel * kTimestampCount, kTimestampCount, sizeof(ticks),
+                                   ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
+    auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
+    times.gbuffer = span(kStart, kAfterGbuffer);
+    times.lightPoints = span(kAfterGbuffer, kAfterLightPoints);
+    times.shade = span(kAfterLightPoints, kAfterShade);
+    times.total = span(kStart, kAfterShade);
+    return times;
+}
+
+void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel) {
+    if (panel >= kMaxPanels) throw Error("at most " + std::to_string(kMaxPanels) + " panels per frame");
+    if (settings.width != target_.width || settings.height != target_.height)
+        throw Error("recordFrame: prepareFrame was not called for this size");
+    const Pipelines& pipelines = computePipelines(settings.shading, settings.specular, settings.view);
+    const glm::mat4& viewProjection = viewProjection_;
     const uint32_t width = settings.width, height = settings.height;
+    const uint32_t firstQuery = panel * kTimestampCount;
     auto timestamp = [&](VkPipelineStageFlags2 stage, Timestamp which) {
-        if (queries_) vkCmdWriteTimestamp2(cmd, stage, queries_, which);
+        if (queries_) vkCmdWriteTimestamp2(cmd, stage, queries_, firstQuery + which);
     };
-    if (queries_) vkCmdResetQueryPool(cmd, queries_, 0, kTimestampCount);
-    // Orders this frame after everything an earlier frame did with the same resources.
+    if (queries_) vkCmdResetQueryPool(cmd, queries_, firstQuery, kTimestampCount);
+    // Orders this frame after everything an earlier frame (or panel) did with the same resources.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, kStart);
@@ -474,22 +538,13 @@ void Renderer::record(VkCommandBuffer cmd, const RenderSettings& settings, const
                   (height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
     timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterShade);
 
-    // Read back the image and the visibility buffer.
+    // Both images end ready to be copied or blitted: readback (render()) or the window (demo).
     imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width, height, 1};
-    vkCmdCopyImageToBuffer(cmd, target_.colour.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           target_.colourReadback.handle(), 1, &region);
-    vkCmdCopyImageToBuffer(cmd, target_.visibility.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           target_.idReadback.handle(), 1, &region);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                  VK_ACCESS_2_HOST_READ_BIT);
 }
 
 }  // namespace illum

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "gpu_resources.h"
@@ -17,15 +18,19 @@ namespace illum {
 
 enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
 enum class Specular { Blinn = 0, Phong = 1 };
+// What the shading pass writes: the model's sum, or one of its parts (debug views).
+enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse = 4, Specular = 5 };
 
 const char* shadingName(Shading shading);
 const char* specularName(Specular specular);
+const char* viewName(View view);
 
 struct RenderSettings {
     uint32_t width = 1280;
     uint32_t height = 720;
     Shading shading = Shading::Phong;
     Specular specular = Specular::Blinn;
+    View view = View::Shaded;
 };
 
 // GPU time of each pass from timestamp queries, in milliseconds (0 where a
@@ -54,7 +59,27 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // One frame, rendered and read back (waits for the GPU).
     RenderResult render(const RenderSettings& settings);
+
+    // What may change between frames (the demo's controls and animation).
+    void setCamera(const Camera& camera) { camera_ = camera; }
+    void setAmbient(const glm::vec3& ambient) { ambient_ = ambient; }
+    void setLights(const std::vector<Light>& lights);
+    void setMaterials(const std::vector<Material>& materials);  // as many as the scene had
+
+    // The frame as a caller records it into its own command buffer:
+    // prepareFrame() once per frame (sizes the targets, writes the frame
+    // constants), then recordFrame() for each panel, each followed by the
+    // caller's use of colourImage() (left in TRANSFER_SRC_OPTIMAL). Panels
+    // share the targets, so they must all have the same size; their
+    // pipelines (method, term, view) may differ. passTimes() once the
+    // submission has finished.
+    static constexpr uint32_t kMaxPanels = 3;
+    void prepareFrame(const RenderSettings& settings);
+    void recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel);
+    VkImage colourImage() const { return target_.colour.handle(); }
+    PassTimes passTimes(uint32_t panel) const;
 
 private:
     struct Pipelines {
@@ -69,16 +94,16 @@ private:
 
     void createLayouts();
     void createGbufferPipeline();
-    const Pipelines& computePipelines(Shading shading, Specular specular);
+    const Pipelines& computePipelines(Shading shading, Specular specular, View view);
     void prepareTarget(uint32_t width, uint32_t height);
     void writeDescriptors();
-    void record(VkCommandBuffer cmd, const RenderSettings& settings, const Pipelines& pipelines,
-                const glm::mat4& viewProjection);
     void destroy();
 
     const VulkanContext& context_;
     Camera camera_;
     glm::vec3 ambient_, background_;
+    Bounds bounds_;
+    glm::mat4 viewProjection_{1.0f};
     uint32_t lightCount_ = 0, vertexCount_ = 0, indexCount_ = 0;
     bool hasTextures_ = false;
 
@@ -91,7 +116,7 @@ private:
     VkPipelineLayout computeLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout gbufferLayout_ = VK_NULL_HANDLE;
     VkPipeline gbufferPipeline_ = VK_NULL_HANDLE;
-    std::map<std::pair<Shading, Specular>, Pipelines> computePipelines_;
+    std::map<std::tuple<Shading, Specular, View>, Pipelines> computePipelines_;
     VkQueryPool queries_ = VK_NULL_HANDLE;
 };
 

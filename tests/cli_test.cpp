@@ -91,6 +91,7 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "--lights", "-1"}, 2, "--lights: -1 is out of range"},
         {{"render", "--lights", "many"}, 2, "--lights: 'many' is not a whole number"},
         {{"render", "--encoding", "gamma"}, 2, "--encoding: unknown encoding"},
+        {{"render", "--view", "depth"}, 2, "--view: unknown view 'depth'"},
         {{"render", "--frobnicate"}, 2, "unknown option '--frobnicate'"},
         {{"render", "--shading"}, 2, "--shading: missing value"},
         {{"render", "a.json", "b.json"}, 2, "unexpected argument 'b.json'"},
@@ -225,7 +226,7 @@ TEST_F(Cli, DevicesListsLavapipeWithAReason) {
 TEST_F(Cli, HelpTellsEveryFlag) {
     Outcome run = illum({"render", "--help"});
     EXPECT_EQ(run.status, 0);
-    for (const char* flag : {"--shading", "--specular", "--size", "--lights", "--seed", "--output", "--encoding",
+    for (const char* flag : {"--shading", "--specular", "--view", "--size", "--lights", "--seed", "--output", "--encoding",
                              "--device", "--validation", "builtin:default"})
         EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
     EXPECT_EQ(illum({"--help"}).status, 0);

@@ -100,12 +100,23 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     glm::dvec3 surface = sampleTexture(scene, m.baseColorTexture, uv);
     glm::dvec3 glow = sampleTexture(scene, m.emissionTexture, uv);
 
+    glm::dvec3 P(0.0), N(0.0);
+    for (int k = 0; k < 3; ++k) {
+        P += b[k] * position(scene, idx[k]);
+        N += b[k] * normal(scene, idx[k]);
+    }
+    N = glm::normalize(N);
+    glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
+    glm::dvec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+    if (glm::dot(faceNormal, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0)
+        faceNormal = -faceNormal;
+    if (settings.view == View::Normals) return (settings.shading == Shading::Flat ? faceNormal : N) * 0.5 + 0.5;
+    if (settings.view == View::Positions)
+        return (P - glm::dvec3(scene.bounds.min)) / glm::max(glm::dvec3(scene.bounds.max - scene.bounds.min), 1e-6);
+
     LightSums sums;
     if (settings.shading == Shading::Flat) {
-        glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
-        glm::dvec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-        if (glm::dot(n, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0) n = -n;
-        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, n, m.ns);
+        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, m.ns);
     } else if (settings.shading == Shading::Gouraud) {
         for (int k = 0; k < 3; ++k) {
             LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), normal(scene, idx[k]), m.ns);
@@ -113,14 +124,15 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
             sums.specular += b[k] * vertex.specular;
         }
     } else {
-        glm::dvec3 P(0.0), N(0.0);
-        for (int k = 0; k < 3; ++k) {
-            P += b[k] * position(scene, idx[k]);
-            N += b[k] * normal(scene, idx[k]);
-        }
-        sums = sumsAt(scene, settings, P, glm::normalize(N), m.ns);
+        sums = sumsAt(scene, settings, P, N, m.ns);
     }
-    return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface, glow);
+    // The debug views keep one term of the sum.
+    switch (settings.view) {
+        case View::Ambient: return glm::dvec3(m.ka) * surface * glm::dvec3(scene.ambient);
+        case View::Diffuse: return glm::dvec3(m.kd) * surface * sums.diffuse;
+        case View::Specular: return glm::dvec3(m.ks) * sums.specular;
+        default: return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface, glow);
+    }
 }
 
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {

@@ -247,6 +247,39 @@ TEST_F(ShadingTest, TexturesScaleKdAndEmissionPerPixelInEveryMethod) {
     }
 }
 
+TEST_F(ShadingTest, DebugViewsShowOnePartOfTheModel) {
+    Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {1.0f, 0.9f, 0.8f}, {1.0f, 0.0f, 0.05f}),
+                                 spotLight({0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 30.0f, 8.0f, {1.0f, 1.0f, 1.0f})});
+    for (View view : {View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
+        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+            RenderSettings settings{48, 32, shading, Specular::Blinn, view};
+            RenderResult result = render(scene, settings);
+            Comparison c = compareWithReference(scene, settings, result);
+            EXPECT_LE(c.maxError, kTolerance) << viewName(view) << " " << shadingName(shading) << ": " << c.describe();
+        }
+}
+
+TEST_F(ShadingTest, LightsMaterialsAndCameraChangeBetweenFrames) {
+    Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {1.0f, 1.0f, 1.0f})});
+    Renderer renderer(*context_, scene);
+    RenderSettings settings{40, 30, Shading::Phong, Specular::Blinn};
+    renderer.render(settings);
+    // Change everything a window may change, then compare with a renderer made afresh.
+    scene.lights.push_back(spotLight({0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 30.0f, 8.0f, {1.0f, 0.5f, 0.5f}));
+    scene.lights.push_back(directionalLight({-1.0f, -1.0f, 0.0f}, {0.3f, 0.3f, 0.3f}));
+    scene.materials[0].kd = {0.1f, 0.9f, 0.1f};
+    scene.camera.eye = {-2.0f, 3.0f, 4.0f};
+    scene.ambient = {0.3f, 0.0f, 0.0f};
+    renderer.setLights(scene.lights);
+    renderer.setMaterials(scene.materials);
+    renderer.setCamera(scene.camera);
+    renderer.setAmbient(scene.ambient);
+    RenderResult changed = renderer.render(settings);
+    Comparison c = compareWithReference(scene, settings, changed);
+    EXPECT_LE(c.maxError, kTolerance) << c.describe();
+    EXPECT_EQ(changed.rgba, render(scene, settings).rgba);
+}
+
 TEST_F(ShadingTest, SixtyFiveThousandLightsInOneBuffer) {
     Scene scene = sphereOnFloor({});
     addProceduralLights(scene, 65536, 7);
