@@ -5,23 +5,30 @@ add_library(illum_core STATIC
   camera.cpp
   cli.cpp
   commands.cpp
+  demo.cpp
+  demo_ui.cpp
   gltf_loader.cpp
   gpu_resources.cpp
   gpu_types.cpp
   image_output.cpp
+  light_animation.cpp
   model.cpp
+  orbit_camera.cpp
   reference_model.cpp
   renderer.cpp
   scene_builder.cpp
   scene_loader.cpp
   shader_modules.cpp
+  swapchain.cpp
   vk_check.cpp
-  vulkan_context.cpp)
+  vulkan_context.cpp
+  window.cpp)
 target_include_directories(illum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(illum_core PRIVATE ILLUM_DEFAULT_SHADER_DIR="${ILLUM_SHADER_DIR}")
 # {sType} initialisers leave the rest zero on purpose.
 target_compile_options(illum_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-target_link_libraries(illum_core PUBLIC Vulkan::Vulkan illum::glm illum::tinygltf illum::stb nlohmann_json::nlohmann_json)
+target_link_libraries(illum_core PUBLIC Vulkan::Vulkan illum::glm illum::tinygltf illum::stb nlohmann_json::nlohmann_json
+                                         illum::glfw illum::imgui)
 add_dependencies(illum_core illum_shaders)
 
 add_executable(illum main.cpp)

@@ -1,6 +1,8 @@
 #include "cli.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -15,6 +17,7 @@ usage: illum <command> [options]
 
 commands:
   render    render a scene to an image file (headless)
+  demo      show a scene in a window and change it live
   devices   list the Vulkan devices and whether illum can use each
 
 'illum <command> --help' describes each command.
@@ -44,6 +47,8 @@ options:
                                 unclamped) (default illum.png)
   --encoding srgb|linear        PNG values: sRGB-encoded (default) or the clamped
                                 linear value as is
+  --time T                      the lights as 'illum demo' animates them, T seconds
+                                in (they turn 0.5 rad/s about the scene's centre)
   --device NAME|INDEX           the Vulkan device to use (see 'illum devices';
                                 default: a discrete GPU if there is one)
   --validation                  enable the Khronos validation layer; any message
@@ -52,6 +57,42 @@ options:
 
 Exit status: 0 on success, 2 for a usage error, 1 for anything else. On failure
 no output file is written.
+)";
+
+const char* const kDemoHelp = R"(usage: illum demo [SCENE] [options]
+
+Shows SCENE (as for 'illum render') in a window, with a panel to change the
+shading method, the specular term, the materials and the lights live.
+
+options:
+  --shading flat|gouraud|phong  the starting method (default phong)
+  --specular blinn|phong        the starting specular term (default blinn)
+  --view VIEW                   shaded, normals, positions, ambient, diffuse, specular
+  --split                       flat, Gouraud and Phong side by side
+  --lights N, --seed S          N seeded point lights, as for 'illum render'
+  --size WxH                    the window's size in pixels (default 1280x720)
+  --present fifo|mailbox|immediate
+                                presentation (default fifo; falls back to fifo
+                                where the mode is not offered)
+  --no-ui                       hide the panel (U shows it)
+  --paused                      start with the lights' animation paused
+  --frames N                    render N frames, then exit
+  --screenshot FILE.png         with --frames: save the last frame as shown
+  --at FRAME:ACTION             scripted input, for tests and recordings; repeatable.
+                                ACTION is key:NAME (1 2 3 b plus minus space r p f12
+                                s v u escape), resize:WxH or screenshot:FILE.png
+  --device NAME|INDEX, --validation   as for 'illum render'
+
+controls:
+  mouse     left drag orbits, right or middle drag pans, the wheel zooms
+  1 2 3     flat, Gouraud, Phong          B     Blinn-Phong / Phong specular
+  + -       double / halve the procedural lights
+  space     pause the lights' animation   R     reset the camera
+  S         split view                    V     next debug view
+  U         show / hide the panel         P, F12  screenshot (illum-DATE-TIME.png)
+  Esc       quit
+
+Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
 )";
 
 const char* const kDevicesHelp = R"(usage: illum devices [--validation]
@@ -109,6 +150,20 @@ T parseInteger(const std::string& flag, const std::string& text, T minimum, T ma
     return value;
 }
 
+void parseSize(const std::string& flag, const std::string& v, uint32_t& width, uint32_t& height) {
+    size_t x = v.find('x');
+    if (x == std::string::npos) throw UsageError(flag + ": '" + v + "' is not WxH (e.g. 1280x720)");
+    width = parseInteger<uint32_t>(flag, v.substr(0, x), 1, 65536);
+    height = parseInteger<uint32_t>(flag, v.substr(x + 1), 1, 65536);
+}
+
+std::string lowerSuffix(const std::string& path) {
+    size_t dot = path.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 }  // namespace
 
 std::optional<View> parseView(const std::string& name) {
@@ -116,6 +171,97 @@ std::optional<View> parseView(const std::string& name) {
         if (name == viewName(v)) return v;
     return std::nullopt;
 }
+
+namespace {
+
+std::vector<Shading> parseShadings(const std::string& list) {
+    std::vector<Shading> shadings;
+    size_t start = 0;
+    while (true) {
+        size_t comma = list.find(',', start);
+        std::string v = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (v == "flat") shadings.push_back(Shading::Flat);
+        else if (v == "gouraud") shadings.push_back(Shading::Gouraud);
+        else if (v == "phong") shadings.push_back(Shading::Phong);
+        else throw UsageError("--shading: unknown method '" + v + "' (flat, gouraud, phong)");
+        if (comma == std::string::npos) return shadings;
+        start = comma + 1;
+    }
+}
+
+// The flags `render` and `demo` share, and the SCENE argument. Returns false
+// for a flag that is not one of them.
+template <typename Command>
+bool parseSceneFlag(const std::string& flag, Arguments& in, Command& command, bool& sceneGiven,
+                    const char* commandName) {
+    if (flag == "--shading") {
+        std::vector<Shading> shadings = parseShadings(in.value(flag));
+        if constexpr (requires { command.shadings; }) {
+            command.shadings = shadings;
+        } else {
+            if (shadings.size() != 1) throw UsageError("--shading: give one method (--split shows all three)");
+            command.settings.shading = shadings.front();
+        }
+    } else if (flag == "--specular") {
+        std::string v = in.value(flag);
+        if (v == "blinn") command.settings.specular = Specular::Blinn;
+        else if (v == "phong") command.settings.specular = Specular::Phong;
+        else throw UsageError("--specular: unknown term '" + v + "' (blinn, phong)");
+    } else if (flag == "--view") {
+        std::string v = in.value(flag);
+        std::optional<View> view = parseView(v);
+        if (!view)
+            throw UsageError("--view: unknown view '" + v + "' (shaded, normals, positions, ambient, diffuse, specular)");
+        command.settings.view = *view;
+    } else if (flag == "--size") {
+        parseSize(flag, in.value(flag), command.settings.width, command.settings.height);
+    } else if (flag == "--lights") {
+        command.proceduralLights = parseInteger<uint32_t>(flag, in.value(flag), 0, 1u << 24);
+    } else if (flag == "--seed") {
+        command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
+    } else if (flag == "--device") {
+        command.device = in.value(flag);
+    } else if (flag == "--validation") {
+        in.noValue(flag);
+        command.validation = true;
+    } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
+        throw UsageError("unknown option '" + flag + "' (see 'illum " + commandName + " --help')");
+    } else if (!sceneGiven) {
+        command.scene = flag;
+        sceneGiven = true;
+    } else {
+        throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+    }
+    return true;
+}
+
+// FRAME:key:NAME, FRAME:resize:WxH or FRAME:screenshot:FILE
+DemoAction parseAction(const std::string& text) {
+    size_t first = text.find(':'), second = first == std::string::npos ? first : text.find(':', first + 1);
+    if (second == std::string::npos) throw UsageError("--at: '" + text + "' is not FRAME:ACTION:VALUE");
+    DemoAction action;
+    action.frame = parseInteger<uint32_t>("--at", text.substr(0, first), 0, 1u << 30);
+    std::string kind = text.substr(first + 1, second - first - 1), value = text.substr(second + 1);
+    if (kind == "key") {
+        action.kind = DemoAction::Kind::Key;
+        bool known = false;
+        for (const char* const* k = kDemoKeys; *k; ++k) known |= value == *k;
+        if (!known) throw UsageError("--at: unknown key '" + value + "'");
+        action.key = value;
+    } else if (kind == "resize") {
+        action.kind = DemoAction::Kind::Resize;
+        parseSize("--at", value, action.width, action.height);
+    } else if (kind == "screenshot") {
+        action.kind = DemoAction::Kind::Screenshot;
+        if (lowerSuffix(value) != ".png") throw UsageError("--at: screenshot '" + value + "' must end in .png");
+        action.file = value;
+    } else {
+        throw UsageError("--at: unknown action '" + kind + "' (key, resize, screenshot)");
+    }
+    return action;
+}
+
+}  // namespace
 
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
     RenderCommand command;
@@ -127,40 +273,6 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
         if (flag == "--help" || flag == "-h") {
             help = true;
             return command;
-        } else if (flag == "--shading") {
-            std::string list = in.value(flag);
-            command.shadings.clear();
-            size_t start = 0;
-            while (true) {
-                size_t comma = list.find(',', start);
-                std::string v = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                if (v == "flat") command.shadings.push_back(Shading::Flat);
-                else if (v == "gouraud") command.shadings.push_back(Shading::Gouraud);
-                else if (v == "phong") command.shadings.push_back(Shading::Phong);
-                else throw UsageError("--shading: unknown method '" + v + "' (flat, gouraud, phong)");
-                if (comma == std::string::npos) break;
-                start = comma + 1;
-            }
-        } else if (flag == "--specular") {
-            std::string v = in.value(flag);
-            if (v == "blinn") command.settings.specular = Specular::Blinn;
-            else if (v == "phong") command.settings.specular = Specular::Phong;
-            else throw UsageError("--specular: unknown term '" + v + "' (blinn, phong)");
-        } else if (flag == "--view") {
-            std::string v = in.value(flag);
-            std::optional<View> view = parseView(v);
-            if (!view) throw UsageError("--view: unknown view '" + v + "' (shaded, normals, positions, ambient, diffuse, specular)");
-            command.settings.view = *view;
-        } else if (flag == "--size") {
-            std::string v = in.value(flag);
-            size_t x = v.find('x');
-            if (x == std::string::npos) throw UsageError("--size: '" + v + "' is not WxH (e.g. 1280x720)");
-            command.settings.width = parseInteger<uint32_t>("--size", v.substr(0, x), 1, 65536);
-            command.settings.height = parseInteger<uint32_t>("--size", v.substr(x + 1), 1, 65536);
-        } else if (flag == "--lights") {
-            command.proceduralLights = parseInteger<uint32_t>(flag, in.value(flag), 0, 1u << 24);
-        } else if (flag == "--seed") {
-            command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
         } else if (flag == "--output" || flag == "-o") {
             command.output = in.value(flag);
             if (!isSupportedImagePath(command.output))
@@ -170,20 +282,58 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
             if (v == "srgb") command.encoding = Encoding::Srgb;
             else if (v == "linear") command.encoding = Encoding::Linear;
             else throw UsageError("--encoding: unknown encoding '" + v + "' (srgb, linear)");
-        } else if (flag == "--device") {
-            command.device = in.value(flag);
-        } else if (flag == "--validation") {
-            in.noValue(flag);
-            command.validation = true;
-        } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
-            throw UsageError("unknown option '" + flag + "' (see 'illum render --help')");
-        } else if (!sceneGiven) {
-            command.scene = flag;
-            sceneGiven = true;
+        } else if (flag == "--time") {
+            std::string v = in.value(flag);
+            char* end = nullptr;
+            command.time = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !std::isfinite(command.time) || std::abs(command.time) > 1e9)
+                throw UsageError("--time: '" + v + "' is not a number of seconds");
         } else {
-            throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+            parseSceneFlag(flag, in, command, sceneGiven, "render");
         }
     }
+    return command;
+}
+
+DemoCommand parseDemo(const std::vector<std::string>& args, bool& help) {
+    DemoCommand command;
+    bool sceneGiven = false;
+    Arguments in(args);
+    help = false;
+    while (!in.done()) {
+        std::string flag = in.next();
+        if (flag == "--help" || flag == "-h") {
+            help = true;
+            return command;
+        } else if (flag == "--present") {
+            std::string v = in.value(flag);
+            if (v == "fifo") command.present = VK_PRESENT_MODE_FIFO_KHR;
+            else if (v == "mailbox") command.present = VK_PRESENT_MODE_MAILBOX_KHR;
+            else if (v == "immediate") command.present = VK_PRESENT_MODE_IMMEDIATE_KHR;
+            else throw UsageError("--present: unknown mode '" + v + "' (fifo, mailbox, immediate)");
+        } else if (flag == "--frames") {
+            command.frames = parseInteger<uint32_t>(flag, in.value(flag), 1, 1u << 30);
+        } else if (flag == "--screenshot") {
+            command.screenshot = in.value(flag);
+            if (lowerSuffix(command.screenshot) != ".png")
+                throw UsageError("--screenshot: '" + command.screenshot + "' must end in .png");
+        } else if (flag == "--no-ui") {
+            in.noValue(flag);
+            command.ui = false;
+        } else if (flag == "--paused") {
+            in.noValue(flag);
+            command.paused = true;
+        } else if (flag == "--split") {
+            in.noValue(flag);
+            command.split = true;
+        } else if (flag == "--at") {
+            command.actions.push_back(parseAction(in.value(flag)));
+        } else {
+            parseSceneFlag(flag, in, command, sceneGiven, "demo");
+        }
+    }
+    if (!command.screenshot.empty() && command.frames == 0)
+        throw UsageError("--screenshot: needs --frames N (the screenshot is of the last frame)");
     return command;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "demo.h"
 #include "image_output.h"
 #include "renderer.h"
 
@@ -19,6 +20,7 @@ struct RenderCommand {
     uint64_t seed = 1;
     std::string output = "illum.png";
     Encoding encoding = Encoding::Srgb;
+    double time = 0.0;  // the lights as the demo's animation has them at this time
     std::string device;
     bool validation = false;
 };
@@ -30,6 +32,7 @@ struct DevicesCommand {
 // Each parse function throws UsageError naming the flag; `help` is set when
 // --help was asked for (nothing else is then read).
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help);
+DemoCommand parseDemo(const std::vector<std::string>& args, bool& help);
 DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help);
 
 // "shaded", "normals", ... as viewName() spells them; nullopt for anything else.
@@ -37,6 +40,7 @@ std::optional<View> parseView(const std::string& name);
 
 extern const char* const kMainHelp;
 extern const char* const kRenderHelp;
+extern const char* const kDemoHelp;
 extern const char* const kDevicesHelp;
 
 }  // namespace illum

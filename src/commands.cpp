@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "errors.h"
+#include "light_animation.h"
 #include "renderer.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
@@ -27,6 +28,7 @@ int runRender(const RenderCommand& command) {
     // Input first: a bad scene fails before any GPU work.
     Scene scene = loadScene(command.scene);
     if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
+    scene.lights = animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time);
 
     const uint32_t panels = uint32_t(command.shadings.size());
     if (uint64_t(command.settings.width) * panels > 65536)

@@ -50,6 +50,13 @@ void writeAtomically(const std::string& path, const std::vector<unsigned char>& 
 
 }  // namespace
 
+void writePng(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba8) {
+    std::vector<unsigned char> bytes;
+    if (!stbi_write_png_to_func(appendBytes, &bytes, int(width), int(height), 4, rgba8.data(), int(width * 4)))
+        throw Error(path + ": PNG encoding failed");
+    writeAtomically(path, bytes);
+}
+
 bool isSupportedImagePath(const std::string& path) {
     std::string ext = lowerExtension(path);
     return ext == ".png" || ext == ".pfm";
@@ -73,8 +80,8 @@ void writeImage(const std::string& path, uint32_t width, uint32_t height, const 
             for (int c = 0; c < 3; ++c) rgba8[4 * i + c] = encodeChannel(rgba[4 * i + c], encoding);
             rgba8[4 * i + 3] = 255;
         }
-        if (!stbi_write_png_to_func(appendBytes, &bytes, int(width), int(height), 4, rgba8.data(), int(width * 4)))
-            throw Error(path + ": PNG encoding failed");
+        writePng(path, width, height, rgba8);
+        return;
     } else if (ext == ".pfm") {
         std::string header = "PF\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n";
         bytes.assign(header.begin(), header.end());

@@ -25,6 +25,11 @@ int main(int argc, char** argv) {
             if (help) return std::fputs(kRenderHelp, stdout), 0;
             return runRender(render);
         }
+        if (command == "demo") {
+            DemoCommand demo = parseDemo(args, help);
+            if (help) return std::fputs(kDemoHelp, stdout), 0;
+            return runDemo(demo);
+        }
         if (command == "devices") {
             DevicesCommand devices = parseDevices(args, help);
             if (help) return std::fputs(kDevicesHelp, stdout), 0;

@@ -70,19 +70,31 @@ int typePreference(VkPhysicalDeviceType type) {
     }
 }
 
-bool findQueueFamily(VkPhysicalDevice device, uint32_t& family) {
+// One family does everything (graphics, compute, and presenting to `surface` if there is one).
+bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& family) {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
     for (uint32_t i = 0; i < count; ++i) {
         VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-        if ((families[i].queueFlags & need) == need) {
+        VkBool32 present = VK_TRUE;
+        if (surface) vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present);
+        if ((families[i].queueFlags & need) == need && present) {
             family = i;
             return true;
         }
     }
     return false;
+}
+
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+    uint32_t count = 0;
+    vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> extensions(count);
+    vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+    return std::any_of(extensions.begin(), extensions.end(),
+                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
 bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFlags features) {
@@ -92,7 +104,7 @@ bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFla
 }
 
 // Why a device can or cannot run illum; the first unmet need is the reason.
-DeviceReport examine(VkPhysicalDevice device, uint32_t index) {
+DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(device, &props);
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
@@ -114,7 +126,10 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index) {
     };
     if (props.apiVersion < VK_API_VERSION_1_3) return refuse("needs Vulkan 1.3, has " + report.apiVersion);
     uint32_t family;
-    if (!findQueueFamily(device, family)) return refuse("no queue family with graphics and compute");
+    if (!findQueueFamily(device, VK_NULL_HANDLE, family)) return refuse("no queue family with graphics and compute");
+    if (surface && !hasDeviceExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) return refuse("no VK_KHR_swapchain");
+    if (surface && !findQueueFamily(device, surface, family))
+        return refuse("cannot present to the window (no queue family with graphics, compute and present)");
 
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
@@ -150,7 +165,8 @@ uint32_t validationMessageCount() { return gValidationMessages.load(); }
 
 VulkanContext::VulkanContext(const ContextOptions& options) {
     try {
-        createInstance(options.validation);
+        createInstance(options.validation, options.instanceExtensions);
+        if (options.createSurface) surface = options.createSurface(instance);
         selectDevice(options.device);
         createDevice();
     } catch (...) {
@@ -168,6 +184,10 @@ void VulkanContext::destroy() {
         vkDestroyDevice(device, nullptr);
         device = VK_NULL_HANDLE;
     }
+    if (surface) {
+        vkDestroySurfaceKHR(instance, surface, nullptr);
+        surface = VK_NULL_HANDLE;
+    }
     if (messenger_) {
         auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
@@ -180,13 +200,14 @@ void VulkanContext::destroy() {
     }
 }
 
-void VulkanContext::createInstance(bool validation) {
+void VulkanContext::createInstance(bool validation, const std::vector<std::string>& windowExtensions) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "illum";
     app.pEngineName = "illum";
     app.apiVersion = VK_API_VERSION_1_3;
 
     std::vector<const char*> layers, extensions;
+    for (const std::string& e : windowExtensions) extensions.push_back(e.c_str());
     VkDebugUtilsMessengerCreateInfoEXT debugInfo = messengerInfo();
     VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
@@ -227,7 +248,7 @@ void VulkanContext::createInstance(bool validation) {
 void VulkanContext::selectDevice(const std::string& wanted) {
     std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
     if (devices.empty()) throw Error("no Vulkan device found (Debian: apt-get install mesa-vulkan-drivers)");
-    for (uint32_t i = 0; i < devices.size(); ++i) reports_.push_back(examine(devices[i], i));
+    for (uint32_t i = 0; i < devices.size(); ++i) reports_.push_back(examine(devices[i], i, surface));
 
     std::vector<size_t> candidates;
     if (wanted.empty()) {
@@ -262,7 +283,7 @@ void VulkanContext::selectDevice(const std::string& wanted) {
 }
 
 void VulkanContext::createDevice() {
-    findQueueFamily(physicalDevice, queueFamily);
+    findQueueFamily(physicalDevice, surface, queueFamily);
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
@@ -286,6 +307,11 @@ void VulkanContext::createDevice() {
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
+    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    if (surface) {
+        info.enabledExtensionCount = 1;
+        info.ppEnabledExtensionNames = &swapchain;
+    }
     VK_CHECK(vkCreateDevice(physicalDevice, &info, nullptr, &device));
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
@@ -342,7 +368,7 @@ std::vector<DeviceReport> listDevices() {
     std::vector<DeviceReport> reports;
     try {
         std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
-        for (uint32_t i = 0; i < devices.size(); ++i) reports.push_back(examine(devices[i], i));
+        for (uint32_t i = 0; i < devices.size(); ++i) reports.push_back(examine(devices[i], i, VK_NULL_HANDLE));
     } catch (...) {
         vkDestroyInstance(instance, nullptr);
         throw;

@@ -15,6 +15,11 @@ namespace illum {
 struct ContextOptions {
     bool validation = false;  // VK_LAYER_KHRONOS_validation, synchronization validation included
     std::string device;       // "" picks the best; else an index or part of a device name
+    // For a window: the instance extensions the window system needs, and a
+    // function that makes the surface once the instance exists. The device
+    // must then present to that surface and have VK_KHR_swapchain.
+    std::vector<std::string> instanceExtensions;
+    std::function<VkSurfaceKHR(VkInstance)> createSurface;
 };
 
 // One physical device as `illum devices` reports it.
@@ -53,12 +58,13 @@ public:
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
     VkCommandPool commandPool = VK_NULL_HANDLE;
+    VkSurfaceKHR surface = VK_NULL_HANDLE;  // only with ContextOptions::createSurface
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
 
 private:
-    void createInstance(bool validation);
+    void createInstance(bool validation, const std::vector<std::string>& extensions);
     void selectDevice(const std::string& wanted);
     void createDevice();
     void destroy();

@@ -38,6 +38,29 @@ if(NOT TARGET illum::glm)
   add_library(illum::glm ALIAS illum_glm)
 endif()
 
+find_package(glfw3 3.3 REQUIRED)             # libglfw3-dev
+if(NOT TARGET illum::glfw)
+  add_library(illum_glfw INTERFACE)
+  target_link_libraries(illum_glfw INTERFACE glfw)
+  add_library(illum::glfw ALIAS illum_glfw)
+endif()
+
+# Dear ImGui (libimgui-dev): Debian builds the core as a static library and
+# ships the platform and renderer backends only as sources, so the GLFW and
+# Vulkan backends are compiled here.
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY imgui REQUIRED)
+find_path(IMGUI_BACKEND_DIR imgui_impl_vulkan.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+if(NOT TARGET illum::imgui)
+  add_library(illum_imgui STATIC
+    ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
+    ${IMGUI_BACKEND_DIR}/imgui_impl_vulkan.cpp)
+  target_include_directories(illum_imgui SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} PRIVATE ${IMGUI_INCLUDE_DIR}/backends)
+  target_link_libraries(illum_imgui PUBLIC ${IMGUI_LIBRARY} illum::stb Vulkan::Vulkan glfw)
+  add_library(illum::imgui ALIAS illum_imgui)
+endif()
+
 if(ILLUM_BUILD_TESTS)
   find_package(GTest REQUIRED)               # libgtest-dev
 endif()

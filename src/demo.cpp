@@ -1,0 +1,449 @@
+#include "demo.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <map>
+#include <memory>
+
+#include "demo_state.h"
+#include "demo_ui.h"
+#include "errors.h"
+#include "image_output.h"
+#include "light_animation.h"
+#include "orbit_camera.h"
+#include "scene_builder.h"
+#include "scene_loader.h"
+#include "swapchain.h"
+#include "vk_check.h"
+#include "vulkan_context.h"
+#include "window.h"
+
+namespace illum {
+
+const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "v", "u", "escape", nullptr};
+
+namespace {
+
+int keyCode(const std::string& name) {
+    static const std::map<std::string, int> codes = {
+        {"1", GLFW_KEY_1}, {"2", GLFW_KEY_2}, {"3", GLFW_KEY_3}, {"b", GLFW_KEY_B}, {"plus", GLFW_KEY_KP_ADD},
+        {"minus", GLFW_KEY_KP_SUBTRACT}, {"space", GLFW_KEY_SPACE}, {"r", GLFW_KEY_R}, {"p", GLFW_KEY_P},
+        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"escape", GLFW_KEY_ESCAPE}};
+    auto it = codes.find(name);
+    return it == codes.end() ? GLFW_KEY_UNKNOWN : it->second;
+}
+
+std::string timestampedName() {
+    auto now = std::chrono::system_clock::now();
+    std::time_t t = std::chrono::system_clock::to_time_t(now);
+    int ms = int(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
+    char name[64];
+    std::strftime(name, sizeof(name), "illum-%Y%m%d-%H%M%S", std::localtime(&t));
+    return std::string(name) + "-" + std::to_string(ms) + ".png";
+}
+
+void barrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+             VkImageLayout oldLayout, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout newLayout) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = srcStage;
+    b.srcAccessMask = srcAccess;
+    b.dstStageMask = dstStage;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = oldLayout;
+    b.newLayout = newLayout;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo d{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    d.imageMemoryBarrierCount = 1;
+    d.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &d);
+}
+
+// Synchronisation objects of the one frame in flight, and a semaphore per
+// swapchain image for presenting (an image's semaphore is free again when
+// that image is acquired again).
+struct FrameSync {
+    const VulkanContext& context;
+    VkSemaphore acquired = VK_NULL_HANDLE;
+    std::vector<VkSemaphore> rendered;
+    VkFence done = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+
+    explicit FrameSync(const VulkanContext& c) : context(c) {
+        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VK_CHECK(vkCreateSemaphore(c.device, &si, nullptr, &acquired));
+        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VK_CHECK(vkCreateFence(c.device, &fi, nullptr, &done));
+        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        ai.commandPool = c.commandPool;
+        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        ai.commandBufferCount = 1;
+        VK_CHECK(vkAllocateCommandBuffers(c.device, &ai, &cmd));
+    }
+    void resize(size_t images) {
+        while (rendered.size() < images) {
+            VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+            VkSemaphore s;
+            VK_CHECK(vkCreateSemaphore(context.device, &si, nullptr, &s));
+            rendered.push_back(s);
+        }
+    }
+    // A new acquire semaphore: after OUT_OF_DATE the old one may be left signalled or pending.
+    void renewAcquired() {
+        vkDeviceWaitIdle(context.device);
+        vkDestroySemaphore(context.device, acquired, nullptr);
+        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VK_CHECK(vkCreateSemaphore(context.device, &si, nullptr, &acquired));
+    }
+    ~FrameSync() {
+        vkDeviceWaitIdle(context.device);
+        vkFreeCommandBuffers(context.device, context.commandPool, 1, &cmd);
+        vkDestroyFence(context.device, done, nullptr);
+        vkDestroySemaphore(context.device, acquired, nullptr);
+        for (VkSemaphore s : rendered) vkDestroySemaphore(context.device, s, nullptr);
+    }
+};
+
+class Demo {
+public:
+    Demo(const DemoCommand& command, Scene scene)
+        : command_(command),
+          scene_(std::move(scene)),
+          window_(command.settings.width, command.settings.height, "illum: " + command.scene),
+          context_(makeContext()),
+          renderer_(context_, scene_),
+          swapchain_(context_, command.present),
+          camera_(scene_.camera),
+          sync_(context_) {
+        uint32_t w, h;
+        window_.framebufferSize(w, h);
+        swapchain_.recreate(std::max(w, 1u), std::max(h, 1u));
+        sync_.resize(swapchain_.images().size());
+        if (command.ui) ui_ = std::make_unique<DemoUi>(context_, window_, swapchain_);
+
+        state_.shading = command.settings.shading;
+        state_.specular = command.settings.specular;
+        state_.view = command.settings.view;
+        state_.split = command.split;
+        state_.showUi = command.ui;
+        state_.paused = command.paused;
+        state_.speed = kDefaultAnimationSpeed;
+        state_.lights = scene_.lights;
+        state_.proceduralCount = command.proceduralLights.value_or(0);
+        state_.seed = command.seed;
+        state_.materials = scene_.materials;
+        state_.ambient = scene_.ambient;
+
+        window_.onKey = [this](int key) {
+            if (!(ui_ && state_.showUi && ui_->wantsKeyboard())) press(key);
+        };
+        window_.onDrag = [this](int button, double dx, double dy) {
+            if (ui_ && state_.showUi && ui_->wantsMouse()) return;
+            if (button == GLFW_MOUSE_BUTTON_LEFT) camera_.orbit(dx, dy);
+            else camera_.pan(dx, dy, swapchain_.extent().height);
+        };
+        window_.onScroll = [this](double steps) {
+            if (!(ui_ && state_.showUi && ui_->wantsMouse())) camera_.zoom(steps);
+        };
+    }
+
+    int run() {
+        uint32_t frame = 0;
+        while (!window_.shouldClose() && (command_.frames == 0 || frame < command_.frames)) {
+            window_.pollEvents();
+            uint32_t w, h;
+            window_.framebufferSize(w, h);
+            if (w == 0 || h == 0) {  // minimised: wait for the window to come back, without spinning
+                window_.waitEvents();
+                continue;
+            }
+            for (const DemoAction& a : command_.actions) {
+                if (a.frame != frame) continue;
+                if (a.kind == DemoAction::Kind::Key) press(keyCode(a.key));
+                if (a.kind == DemoAction::Kind::Resize) resizeNow(a.width, a.height);
+            }
+            window_.framebufferSize(w, h);
+            if (w != swapchain_.extent().width || h != swapchain_.extent().height) recreateSwapchain();
+
+            std::string screenshot;
+            for (const DemoAction& a : command_.actions)
+                if (a.frame == frame && a.kind == DemoAction::Kind::Screenshot) screenshot = a.file;
+            if (command_.frames && frame + 1 == command_.frames && !command_.screenshot.empty())
+                screenshot = command_.screenshot;
+            if (state_.screenshotRequested) {
+                screenshot = timestampedName();
+                state_.screenshotRequested = false;
+            }
+            if (!drawFrame(screenshot)) continue;  // the swapchain was out of date: try again
+            if (!state_.paused) state_.time += kAnimationStep;
+            ++frame;
+        }
+        vkDeviceWaitIdle(context_.device);
+        return 0;
+    }
+
+    std::string deviceName() const { return context_.chosenDevice().name; }
+
+private:
+    VulkanContext makeContext() {
+        ContextOptions options{command_.validation, command_.device};
+        options.instanceExtensions = Window::requiredInstanceExtensions();
+        options.createSurface = [this](VkInstance instance) { return window_.createSurface(instance); };
+        return VulkanContext(options);
+    }
+
+    void press(int key) {
+        switch (key) {
+            case GLFW_KEY_1: state_.shading = Shading::Flat; break;
+            case GLFW_KEY_2: state_.shading = Shading::Gouraud; break;
+            case GLFW_KEY_3: state_.shading = Shading::Phong; break;
+            case GLFW_KEY_B:
+                state_.specular = state_.specular == Specular::Blinn ? Specular::Phong : Specular::Blinn;
+                break;
+            case GLFW_KEY_EQUAL:
+            case GLFW_KEY_KP_ADD:
+                state_.proceduralCount = std::min(std::max(state_.proceduralCount * 2, 1u), 1u << 20);
+                state_.lightsChanged = true;
+                break;
+            case GLFW_KEY_MINUS:
+            case GLFW_KEY_KP_SUBTRACT:
+                state_.proceduralCount /= 2;
+                state_.lightsChanged = true;
+                break;
+            case GLFW_KEY_SPACE: state_.paused = !state_.paused; break;
+            case GLFW_KEY_R: camera_.reset(); break;
+            case GLFW_KEY_P:
+            case GLFW_KEY_F12: state_.screenshotRequested = true; break;
+            case GLFW_KEY_S: state_.split = !state_.split; break;
+            case GLFW_KEY_V: state_.view = View((int(state_.view) + 1) % 6); break;
+            case GLFW_KEY_U: state_.showUi = !state_.showUi; break;
+            case GLFW_KEY_ESCAPE: window_.requestClose(); break;
+            default: break;
+        }
+    }
+
+    void resizeNow(uint32_t width, uint32_t height) {
+        window_.setSize(width, height);
+        // The window system answers asynchronously; wait (briefly) until it has.
+        for (int i = 0; i < 200; ++i) {
+            uint32_t w, h;
+            window_.pollEvents();
+            window_.framebufferSize(w, h);
+            if (w == width && h == height) break;
+            window_.waitEvents();
+        }
+    }
+
+    void recreateSwapchain() {
+        uint32_t w, h;
+        window_.framebufferSize(w, h);
+        swapchain_.recreate(std::max(w, 1u), std::max(h, 1u));
+        sync_.resize(swapchain_.images().size());
+        if (ui_) ui_->swapchainRecreated(swapchain_);
+    }
+
+    // Lights, materials, camera and ambient as the controls and the animation left them.
+    void update() {
+        if (state_.lightsChanged || proceduralFor_ != state_.proceduralCount) {
+            if (proceduralFor_ != state_.proceduralCount) {
+                Scene bounds = Scene{};
+                bounds.bounds = scene_.bounds;
+                addProceduralLights(bounds, state_.proceduralCount, state_.seed);
+                procedural_ = std::move(bounds.lights);
+                proceduralFor_ = state_.proceduralCount;
+            }
+        }
+        bool animate = !state_.paused && state_.speed != 0.0;
+        if (state_.lightsChanged || animate || lastAngle_ != state_.speed * state_.time) {
+            std::vector<Light> all = state_.lights;
+            all.insert(all.end(), procedural_.begin(), procedural_.end());
+            lastAngle_ = state_.speed * state_.time;
+            renderer_.setLights(animateLights(all, scene_, lastAngle_));
+            state_.lightsChanged = false;
+        }
+        if (state_.materialsChanged) {
+            renderer_.setMaterials(state_.materials);
+            state_.materialsChanged = false;
+        }
+        renderer_.setCamera(camera_.camera());
+        renderer_.setAmbient(state_.ambient);
+    }
+
+    bool drawFrame(const std::string& screenshot) {
+        auto started = std::chrono::steady_clock::now();
+        update();
+        if (ui_ && state_.showUi) ui_->build(state_, context_.chosenDevice().name.c_str());
+
+        uint32_t image = 0;
+        VkResult acquired = vkAcquireNextImageKHR(context_.device, swapchain_.handle(), UINT64_MAX, sync_.acquired,
+                                                  VK_NULL_HANDLE, &image);
+        if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+            sync_.renewAcquired();
+            recreateSwapchain();
+            return false;
+        }
+        if (acquired != VK_SUBOPTIMAL_KHR) VK_CHECK(acquired);
+
+        VkExtent2D extent = swapchain_.extent();
+        const uint32_t panels = state_.split ? 3 : 1;
+        RenderSettings settings{std::max(extent.width / panels, 1u), extent.height, state_.shading, state_.specular,
+                                state_.view};
+        renderer_.prepareFrame(settings);
+
+        VkCommandBuffer cmd = sync_.cmd;
+        VK_CHECK(vkResetCommandBuffer(cmd, 0));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+        VkImage target = swapchain_.images()[image];
+        barrier(cmd, target, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+        for (uint32_t p = 0; p < panels; ++p) {
+            if (state_.split) settings.shading = splitMethods[p];
+            renderer_.recordFrame(cmd, settings, p);
+            // Panels tile the width exactly; NEAREST, so a full-size panel is copied as is.
+            VkImageBlit region{};
+            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.srcOffsets[1] = {int32_t(settings.width), int32_t(settings.height), 1};
+            region.dstSubresource = region.srcSubresource;
+            region.dstOffsets[0] = {int32_t(extent.width * p / panels), 0, 0};
+            region.dstOffsets[1] = {int32_t(extent.width * (p + 1) / panels), int32_t(extent.height), 1};
+            vkCmdBlitImage(cmd, renderer_.colourImage(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+        }
+        VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
+        VkAccessFlags2 lastAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        if (ui_ && state_.showUi) {
+            ui_->record(cmd, image, extent);
+            layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            lastStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+            lastAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+        }
+        bool capture = !screenshot.empty();
+        if (capture && !swapchain_.canBeRead()) {
+            std::fprintf(stderr, "illum: this window's images cannot be read back; no screenshot\n");
+            capture = false;
+        }
+        if (capture) {
+            size_t bytes = size_t(extent.width) * extent.height * 4;
+            if (!readback_ || readback_->size() < bytes)
+                readback_ = std::make_unique<Buffer>(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+            barrier(cmd, target, lastStage, lastAccess, layout, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+            VkBufferImageCopy copy{};
+            copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            copy.imageExtent = {extent.width, extent.height, 1};
+            vkCmdCopyImageToBuffer(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_->handle(), 1, &copy);
+            layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
+            lastAccess = 0;
+        }
+        barrier(cmd, target, lastStage, lastAccess, layout, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+        VK_CHECK(vkEndCommandBuffer(cmd));
+
+        VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+        wait.semaphore = sync_.acquired;
+        wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+        VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+        signal.semaphore = sync_.rendered[image];
+        signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmdInfo.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.waitSemaphoreInfoCount = 1;
+        submit.pWaitSemaphoreInfos = &wait;
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmdInfo;
+        submit.signalSemaphoreInfoCount = 1;
+        submit.pSignalSemaphoreInfos = &signal;
+        VK_CHECK(vkResetFences(context_.device, 1, &sync_.done));
+        VK_CHECK(vkQueueSubmit2(context_.queue, 1, &submit, sync_.done));
+
+        VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+        present.waitSemaphoreCount = 1;
+        present.pWaitSemaphores = &sync_.rendered[image];
+        VkSwapchainKHR swapchain = swapchain_.handle();
+        present.swapchainCount = 1;
+        present.pSwapchains = &swapchain;
+        present.pImageIndices = &image;
+        VkResult presented = vkQueuePresentKHR(context_.queue, &present);
+        VK_CHECK(vkWaitForFences(context_.device, 1, &sync_.done, VK_TRUE, UINT64_MAX));
+        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
+            recreateSwapchain();
+        else
+            VK_CHECK(presented);
+
+        if (capture) saveScreenshot(screenshot, extent);
+        recordStatistics(panels, started);
+        return true;
+    }
+
+    void saveScreenshot(const std::string& path, VkExtent2D extent) {
+        size_t pixels = size_t(extent.width) * extent.height;
+        std::vector<uint8_t> rgba(pixels * 4);
+        std::memcpy(rgba.data(), readback_->mapped(), rgba.size());
+        VkFormat f = swapchain_.format();
+        if (f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM)
+            for (size_t i = 0; i < pixels; ++i) std::swap(rgba[4 * i], rgba[4 * i + 2]);
+        for (size_t i = 0; i < pixels; ++i) rgba[4 * i + 3] = 255;
+        writePng(path, extent.width, extent.height, rgba);
+        std::fprintf(stderr, "illum: saved %s\n", path.c_str());
+    }
+
+    void recordStatistics(uint32_t panels, std::chrono::steady_clock::time_point started) {
+        state_.lastPasses.clear();
+        double gpu = 0.0;
+        for (uint32_t p = 0; p < panels; ++p) {
+            state_.lastPasses.push_back(renderer_.passTimes(p));
+            gpu += state_.lastPasses.back().total;
+        }
+        state_.lastFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        state_.frameMs.push_back(float(state_.lastFrameMs));
+        state_.gpuMs.push_back(float(gpu));
+        while (state_.frameMs.size() > DemoState::kHistory) state_.frameMs.pop_front();
+        while (state_.gpuMs.size() > DemoState::kHistory) state_.gpuMs.pop_front();
+    }
+
+    const DemoCommand& command_;
+    Scene scene_;
+    Window window_;
+    VulkanContext context_;
+    Renderer renderer_;
+    Swapchain swapchain_;
+    OrbitCamera camera_;
+    FrameSync sync_;
+    std::unique_ptr<DemoUi> ui_;
+    std::unique_ptr<Buffer> readback_;
+    DemoState state_;
+    std::vector<Light> procedural_;
+    uint32_t proceduralFor_ = 0;
+    double lastAngle_ = 0.0;
+};
+
+}  // namespace
+
+int runDemo(const DemoCommand& command) {
+    Scene scene = loadScene(command.scene);
+    uint32_t before = validationMessageCount();
+    {
+        Demo demo(command, std::move(scene));
+        demo.run();
+    }
+    uint32_t messages = validationMessageCount() - before;
+    if (command.validation && messages > 0) {
+        std::fprintf(stderr, "illum: the validation layer reported %u message(s)\n", messages);
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace illum

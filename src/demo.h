@@ -1,0 +1,47 @@
+// `illum demo`: the scene in a window, changed live (keys, mouse, panel).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer.h"
+
+namespace illum {
+
+// A scripted action, for tests and recorded demos: at frame F (0-based),
+// press a key, resize the window, or save a screenshot.
+struct DemoAction {
+    enum class Kind { Key, Resize, Screenshot } kind = Kind::Key;
+    uint32_t frame = 0;
+    std::string key;  // Kind::Key: a key name, see kDemoKeys
+    uint32_t width = 0, height = 0;
+    std::string file;
+};
+
+struct DemoCommand {
+    std::string scene = "builtin:default";
+    RenderSettings settings{1280, 720};
+    bool split = false;
+    std::optional<uint32_t> proceduralLights;
+    uint64_t seed = 1;
+    std::string device;
+    bool validation = false;
+    VkPresentModeKHR present = VK_PRESENT_MODE_FIFO_KHR;
+    uint32_t frames = 0;     // 0: until the window is closed
+    std::string screenshot;  // the last frame, as shown
+    bool ui = true;
+    bool paused = false;
+    std::vector<DemoAction> actions;
+};
+
+// The key names DemoAction and the help know: "1", "2", "3", "b", "plus",
+// "minus", "space", "r", "p", "f12", "s", "v", "u", "escape".
+extern const char* const kDemoKeys[];
+
+int runDemo(const DemoCommand& command);
+
+}  // namespace illum

@@ -1,0 +1,43 @@
+// What the demo's controls change, shared by the key handling (demo.cpp) and
+// the panel (demo_ui.cpp).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "renderer.h"
+#include "scene.h"
+
+namespace illum {
+
+struct DemoState {
+    Shading shading = Shading::Phong;
+    Specular specular = Specular::Blinn;
+    View view = View::Shaded;
+    bool split = false;  // flat, Gouraud and Phong side by side
+    bool showUi = true;
+
+    bool paused = false;
+    double speed = 0.5;  // radians a second
+    double time = 0.0;   // animation time, stepped 1/60 s a frame
+
+    std::vector<Light> lights;  // the scene's own lights, as edited
+    uint32_t proceduralCount = 0;
+    uint64_t seed = 1;
+    std::vector<Material> materials;
+    int selectedMaterial = 0;
+    glm::vec3 ambient{0.1f};
+
+    bool lightsChanged = true;  // lights or procedural count edited: upload again
+    bool materialsChanged = false;
+    bool screenshotRequested = false;
+
+    // Statistics of the last frames, newest at the back.
+    static constexpr size_t kHistory = 120;
+    std::deque<float> frameMs, gpuMs;
+    std::vector<PassTimes> lastPasses;  // one per panel
+    double lastFrameMs = 0.0;
+};
+
+}  // namespace illum

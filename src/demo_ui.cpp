@@ -1,0 +1,273 @@
+#include "demo_ui.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "errors.h"
+#include "swapchain.h"
+#include "vk_check.h"
+#include "vulkan_context.h"
+#include "window.h"
+
+namespace illum {
+namespace {
+
+void checkImguiResult(VkResult result) {
+    if (result < 0) throwVulkanError(result, "an ImGui Vulkan backend call", __FILE__, __LINE__);
+}
+
+const char* kLightTypes[] = {"point", "spot", "directional"};
+
+// Keeps an edited light inside what the model accepts (the scene loader's rules).
+void sanitise(Light& l) {
+    l.intensity = glm::max(l.intensity, glm::vec3(0.0f));
+    l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
+    if (l.attenuation.x + l.attenuation.y + l.attenuation.z <= 0.0f) l.attenuation.x = 1e-3f;
+    l.range = std::max(l.range, 0.0f);
+    l.cutoffDeg = std::clamp(l.cutoffDeg, 0.1f, 90.0f);
+    l.exponent = std::max(l.exponent, 0.0f);
+    l.direction = glm::length(l.direction) > 1e-6f ? glm::normalize(l.direction) : glm::vec3(0.0f, -1.0f, 0.0f);
+}
+
+void plot(const char* label, const std::deque<float>& values) {
+    std::vector<float> v(values.begin(), values.end());
+    float top = v.empty() ? 1.0f : *std::max_element(v.begin(), v.end());
+    char overlay[64];
+    std::snprintf(overlay, sizeof(overlay), "%.2f ms", v.empty() ? 0.0f : v.back());
+    ImGui::PlotLines(label, v.data(), int(v.size()), 0, overlay, 0.0f, top * 1.1f, ImVec2(0, 50));
+}
+
+}  // namespace
+
+DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& swapchain) : context_(context) {
+    // A render pass that draws over what the blits left in the swapchain image.
+    VkAttachmentDescription attachment{};
+    attachment.format = swapchain.format();
+    attachment.samples = VK_SAMPLE_COUNT_1_BIT;
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachment.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    attachment.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkAttachmentReference reference{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &reference;
+    VkSubpassDependency dependency{};
+    dependency.srcSubpass = VK_SUBPASS_EXTERNAL;
+    dependency.dstSubpass = 0;
+    dependency.srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    dependency.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    dependency.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependency.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    VkRenderPassCreateInfo passInfo{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    passInfo.attachmentCount = 1;
+    passInfo.pAttachments = &attachment;
+    passInfo.subpassCount = 1;
+    passInfo.pSubpasses = &subpass;
+    passInfo.dependencyCount = 1;
+    passInfo.pDependencies = &dependency;
+    try {
+        VK_CHECK(vkCreateRenderPass(context.device, &passInfo, nullptr, &renderPass_));
+        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
+        VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        poolInfo.maxSets = 4;
+        poolInfo.poolSizeCount = 1;
+        poolInfo.pPoolSizes = &size;
+        VK_CHECK(vkCreateDescriptorPool(context.device, &poolInfo, nullptr, &pool_));
+        createFramebuffers(swapchain);
+
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
+        ImGui::StyleColorsDark();
+        glfwReady_ = ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+        if (!glfwReady_) throw Error("ImGui's GLFW backend failed to start");
+        ImGui_ImplVulkan_InitInfo info{};
+        info.Instance = context.instance;
+        info.PhysicalDevice = context.physicalDevice;
+        info.Device = context.device;
+        info.QueueFamily = context.queueFamily;
+        info.Queue = context.queue;
+        info.DescriptorPool = pool_;
+        info.MinImageCount = std::max(2u, swapchain.minImageCount());
+        info.ImageCount = uint32_t(swapchain.images().size());
+        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        info.CheckVkResultFn = checkImguiResult;
+        vulkanReady_ = ImGui_ImplVulkan_Init(&info, renderPass_);
+        if (!vulkanReady_) throw Error("ImGui's Vulkan backend failed to start");
+        context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+        ImGui_ImplVulkan_DestroyFontUploadObjects();
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+DemoUi::~DemoUi() { release(); }
+
+void DemoUi::release() {
+    vkDeviceWaitIdle(context_.device);
+    if (vulkanReady_) ImGui_ImplVulkan_Shutdown();
+    if (glfwReady_) ImGui_ImplGlfw_Shutdown();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+    vulkanReady_ = glfwReady_ = false;
+    destroyFramebuffers();
+    if (pool_) vkDestroyDescriptorPool(context_.device, pool_, nullptr);
+    if (renderPass_) vkDestroyRenderPass(context_.device, renderPass_, nullptr);
+    pool_ = VK_NULL_HANDLE;
+    renderPass_ = VK_NULL_HANDLE;
+}
+
+void DemoUi::createFramebuffers(const Swapchain& swapchain) {
+    for (VkImageView view : swapchain.views()) {
+        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        info.renderPass = renderPass_;
+        info.attachmentCount = 1;
+        info.pAttachments = &view;
+        info.width = swapchain.extent().width;
+        info.height = swapchain.extent().height;
+        info.layers = 1;
+        VkFramebuffer framebuffer;
+        VK_CHECK(vkCreateFramebuffer(context_.device, &info, nullptr, &framebuffer));
+        framebuffers_.push_back(framebuffer);
+    }
+}
+
+void DemoUi::destroyFramebuffers() {
+    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(context_.device, f, nullptr);
+    framebuffers_.clear();
+}
+
+void DemoUi::swapchainRecreated(const Swapchain& swapchain) {
+    destroyFramebuffers();
+    createFramebuffers(swapchain);
+    ImGui_ImplVulkan_SetMinImageCount(std::max(2u, swapchain.minImageCount()));
+}
+
+bool DemoUi::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool DemoUi::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+
+void DemoUi::build(DemoState& s, const char* deviceName) {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(340, 560), ImGuiCond_FirstUseEver);
+    ImGui::Begin("illum");
+    ImGui::TextUnformatted(deviceName);
+
+    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int shading = int(s.shading), specular = int(s.specular), view = int(s.view);
+        ImGui::RadioButton("flat (1)", &shading, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("Gouraud (2)", &shading, 1);
+        ImGui::SameLine();
+        ImGui::RadioButton("Phong (3)", &shading, 2);
+        ImGui::RadioButton("Blinn N.H", &specular, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("Phong V.R (B)", &specular, 1);
+        const char* views[] = {"shaded", "normals", "positions", "ambient only", "diffuse only", "specular only"};
+        ImGui::Combo("view (V)", &view, views, IM_ARRAYSIZE(views));
+        ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
+        s.shading = Shading(shading);
+        s.specular = Specular(specular);
+        s.view = View(view);
+    }
+
+    if (ImGui::CollapsingHeader("Material") && !s.materials.empty()) {
+        ImGui::SliderInt("material", &s.selectedMaterial, 0, int(s.materials.size()) - 1);
+        Material& m = s.materials[size_t(s.selectedMaterial)];
+        bool changed = false;
+        changed |= ImGui::ColorEdit3("ka", &m.ka.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::DragFloat("ns", &m.ns, 0.5f, 0.0f, 4096.0f);
+        changed |= ImGui::ColorEdit3("emission", &m.emission.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        m.ns = std::max(m.ns, 0.0f);
+        s.materialsChanged |= changed;
+    }
+
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::ColorEdit3("ambient", &s.ambient.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        int removed = -1;
+        for (size_t i = 0; i < s.lights.size(); ++i) {
+            Light& l = s.lights[i];
+            ImGui::PushID(int(i));
+            std::string title = "light " + std::to_string(i) + " (" + kLightTypes[int(l.type)] + ")";
+            if (ImGui::TreeNode(title.c_str())) {
+                bool changed = false;
+                int type = int(l.type);
+                changed |= ImGui::Combo("type", &type, kLightTypes, 3);
+                l.type = LightType(type);
+                changed |= ImGui::ColorEdit3("intensity", &l.intensity.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+                if (l.type != LightType::Directional) changed |= ImGui::DragFloat3("position", &l.position.x, 0.05f);
+                if (l.type != LightType::Point) changed |= ImGui::DragFloat3("direction", &l.direction.x, 0.02f);
+                if (l.type != LightType::Directional) {
+                    changed |= ImGui::DragFloat3("a0 a1 a2", &l.attenuation.x, 0.005f, 0.0f, 100.0f);
+                    changed |= ImGui::DragFloat("range (0: none)", &l.range, 0.05f, 0.0f, 1e6f);
+                }
+                if (l.type == LightType::Spot) {
+                    changed |= ImGui::SliderFloat("cutoff deg", &l.cutoffDeg, 0.1f, 90.0f);
+                    changed |= ImGui::DragFloat("exponent", &l.exponent, 0.1f, 0.0f, 1000.0f);
+                }
+                if (ImGui::Button("remove")) removed = int(i);
+                if (changed) sanitise(l);
+                s.lightsChanged |= changed;
+                ImGui::TreePop();
+            }
+            ImGui::PopID();
+        }
+        if (removed >= 0) {
+            s.lights.erase(s.lights.begin() + removed);
+            s.lightsChanged = true;
+        }
+        if (ImGui::Button("add point light")) {
+            Light l;
+            l.position = {0.0f, 3.0f, 2.0f};
+            l.attenuation = {1.0f, 0.0f, 0.05f};
+            s.lights.push_back(l);
+            s.lightsChanged = true;
+        }
+        int count = int(s.proceduralCount);
+        if (ImGui::InputInt("procedural lights (+/-)", &count, 1, 64)) {
+            s.proceduralCount = uint32_t(std::clamp(count, 0, 1 << 20));
+            s.lightsChanged = true;
+        }
+        ImGui::Checkbox("paused (space)", &s.paused);
+        float speed = float(s.speed);
+        if (ImGui::SliderFloat("speed rad/s", &speed, -3.0f, 3.0f)) s.speed = speed;
+    }
+
+    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("frame %.2f ms (%.1f fps)", s.lastFrameMs, s.lastFrameMs > 0 ? 1000.0 / s.lastFrameMs : 0.0);
+        for (size_t i = 0; i < s.lastPasses.size(); ++i) {
+            const PassTimes& t = s.lastPasses[i];
+            ImGui::Text("GPU %zu: G-buffer %.2f, light points %.2f, shade %.2f ms", i, t.gbuffer, t.lightPoints, t.shade);
+        }
+        plot("frame", s.frameMs);
+        plot("GPU", s.gpuMs);
+    }
+    ImGui::End();
+    ImGui::Render();
+}
+
+void DemoUi::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) {
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = renderPass_;
+    begin.framebuffer = framebuffers_.at(image);
+    begin.renderArea = {{0, 0}, extent};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+    vkCmdEndRenderPass(cmd);
+}
+
+}  // namespace illum

@@ -1,0 +1,122 @@
+#include "swapchain.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "errors.h"
+#include "vk_check.h"
+#include "vulkan_context.h"
+
+namespace illum {
+
+const char* presentModeName(VkPresentModeKHR mode) {
+    switch (mode) {
+        case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
+        case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
+        case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
+        case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo-relaxed";
+        default: return "other";
+    }
+}
+
+Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode)
+    : context_(context), wantedMode_(wantedMode) {}
+
+Swapchain::~Swapchain() {
+    vkDeviceWaitIdle(context_.device);
+    destroyViews();
+    if (swapchain_) vkDestroySwapchainKHR(context_.device, swapchain_, nullptr);
+}
+
+void Swapchain::destroyViews() {
+    for (VkImageView view : views_) vkDestroyImageView(context_.device, view, nullptr);
+    views_.clear();
+}
+
+void Swapchain::recreate(uint32_t width, uint32_t height) {
+    VkPhysicalDevice gpu = context_.physicalDevice;
+    VkSurfaceKHR surface = context_.surface;
+    VK_CHECK(vkDeviceWaitIdle(context_.device));
+
+    VkSurfaceCapabilitiesKHR caps;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(gpu, surface, &caps));
+    uint32_t count = 0;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface, &count, nullptr));
+    std::vector<VkSurfaceFormatKHR> formats(count);
+    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface, &count, formats.data()));
+    if (formats.empty()) throw Error("the window offers no surface format");
+    // sRGB where offered: the hardware encodes the linear image on the way in.
+    VkSurfaceFormatKHR chosen = formats.front();
+    srgb_ = false;
+    for (const VkSurfaceFormatKHR& f : formats)
+        if ((f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) &&
+            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
+            chosen = f;
+            srgb_ = true;
+            break;
+        }
+    if (!srgb_ && swapchain_ == VK_NULL_HANDLE)
+        std::fprintf(stderr, "illum: the window offers no sRGB format: colours are shown as linear values\n");
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(gpu, chosen.format, &props);
+    if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
+        throw Error("the window's format cannot be blitted to on this device");
+
+    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, surface, &count, nullptr));
+    std::vector<VkPresentModeKHR> modes(count);
+    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, surface, &count, modes.data()));
+    mode_ = VK_PRESENT_MODE_FIFO_KHR;  // always supported
+    if (std::find(modes.begin(), modes.end(), wantedMode_) != modes.end()) mode_ = wantedMode_;
+    else if (swapchain_ == VK_NULL_HANDLE && wantedMode_ != mode_)
+        std::fprintf(stderr, "illum: present mode %s is not offered here; using fifo\n", presentModeName(wantedMode_));
+
+    if (caps.currentExtent.width != UINT32_MAX) {
+        extent_ = caps.currentExtent;
+    } else {
+        extent_.width = std::clamp(width, caps.minImageExtent.width, caps.maxImageExtent.width);
+        extent_.height = std::clamp(height, caps.minImageExtent.height, caps.maxImageExtent.height);
+    }
+    minImageCount_ = caps.minImageCount + 1;
+    if (caps.maxImageCount > 0) minImageCount_ = std::min(minImageCount_, caps.maxImageCount);
+    readable_ = caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+    VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+    info.surface = surface;
+    info.minImageCount = minImageCount_;
+    info.imageFormat = chosen.format;
+    info.imageColorSpace = chosen.colorSpace;
+    info.imageExtent = extent_;
+    info.imageArrayLayers = 1;
+    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                      (readable_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
+    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.preTransform = caps.currentTransform;
+    info.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+                              ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+                              : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+    info.presentMode = mode_;
+    info.clipped = VK_TRUE;
+    info.oldSwapchain = swapchain_;
+    VkSwapchainKHR created;
+    VK_CHECK(vkCreateSwapchainKHR(context_.device, &info, nullptr, &created));
+    destroyViews();
+    if (swapchain_) vkDestroySwapchainKHR(context_.device, swapchain_, nullptr);
+    swapchain_ = created;
+    format_ = chosen.format;
+
+    VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, nullptr));
+    images_.resize(count);
+    VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, images_.data()));
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        viewInfo.image = image;
+        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.format = format_;
+        viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageView view;
+        VK_CHECK(vkCreateImageView(context_.device, &viewInfo, nullptr, &view));
+        views_.push_back(view);
+    }
+}
+
+}  // namespace illum

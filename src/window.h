@@ -1,0 +1,51 @@
+// A GLFW window for Vulkan (no client API), and what it reports: the
+// framebuffer size in pixels (HiDPI-aware), keys, mouse drags and the wheel.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace illum {
+
+class Window {
+public:
+    // Throws Error when there is no display (say to use xvfb-run) or GLFW fails.
+    Window(uint32_t width, uint32_t height, const std::string& title);
+    ~Window();
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+
+    // What the Vulkan instance needs to present to this window.
+    static std::vector<std::string> requiredInstanceExtensions();
+    VkSurfaceKHR createSurface(VkInstance instance) const;
+
+    bool shouldClose() const;
+    void requestClose();
+    void pollEvents();
+    void waitEvents();  // blocks until something happens (while minimised)
+    void framebufferSize(uint32_t& width, uint32_t& height) const;
+    void setSize(uint32_t width, uint32_t height);  // in framebuffer pixels (tests)
+    GLFWwindow* handle() const { return window_; }
+
+    // Input, delivered as it arrives. Keys are GLFW key codes.
+    std::function<void(int key)> onKey;
+    std::function<void(int button, double dx, double dy)> onDrag;  // a button held, the cursor moved
+    std::function<void(double steps)> onScroll;
+
+private:
+    static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void cursorCallback(GLFWwindow* window, double x, double y);
+    static void scrollCallback(GLFWwindow* window, double dx, double dy);
+
+    GLFWwindow* window_ = nullptr;
+    double lastX_ = 0.0, lastY_ = 0.0;
+    bool haveCursor_ = false;
+};
+
+}  // namespace illum
