@@ -10,7 +10,8 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-  libgtest-dev
+  libglfw3-dev libimgui-dev
+  libgtest-dev xvfb xauth
 )
 
 missing=()

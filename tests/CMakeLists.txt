@@ -14,7 +14,17 @@ target_compile_definitions(illum_tests PRIVATE
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
 add_dependencies(illum_tests illum)
 
+# The window demo's tests run their own Xvfb (tests/xvfb.h), so they have their own main().
+add_executable(illum_demo_tests demo_test.cpp)
+target_link_libraries(illum_demo_tests PRIVATE illum_core GTest::gtest)
+target_compile_options(illum_demo_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
+add_dependencies(illum_demo_tests illum)
+
 include(GoogleTest)
 gtest_discover_tests(illum_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")
+gtest_discover_tests(illum_demo_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")

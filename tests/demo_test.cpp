@@ -1,0 +1,218 @@
+// The window demo, driven without a person: under a private Xvfb, with
+// --frames, --screenshot and scripted --at input, its frames are compared
+// with headless renders of the same scene, camera and size.
+#include <gtest/gtest.h>
+
+#include <stb_image.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "light_animation.h"
+#include "orbit_camera.h"
+#include "xvfb.h"
+
+namespace illum::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The demo's sRGB swapchain encodes in hardware, the PNG writer in software:
+// they may round differently by one step.
+constexpr int kTolerance = 2;  // of 255
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+};
+
+Image load(const std::string& path) {
+    Image image;
+    int channels;
+    unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+    if (data) {
+        image.rgb.assign(data, data + size_t(image.width) * image.height * 3);
+        stbi_image_free(data);
+    }
+    return image;
+}
+
+int maxDifference(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height || a.rgb.empty()) return 256;
+    int worst = 0;
+    for (size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+    return worst;
+}
+
+std::string quote(const std::string& arg) { return "'" + arg + "'"; }
+
+int run(const std::vector<std::string>& args, std::string* err = nullptr) {
+    static int counter = 0;
+    std::string log = testing::TempDir() + "/demo_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
+    std::string command = quote(ILLUM_EXECUTABLE);
+    for (const std::string& a : args) command += " " + quote(a);
+    command += " >" + log + " 2>&1 </dev/null";
+    int raw = std::system(command.c_str());
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    if (err) *err = s.str();
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+class Demo : public testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = testing::TempDir() + "/demo_" + testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    // A headless render with the same scene and size, for comparison.
+    Image reference(const std::vector<std::string>& extra) {
+        std::string out = path("reference_" + std::to_string(++references_) + ".png");
+        std::vector<std::string> args = {"render", "--output", out, "--validation"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        std::string err;
+        EXPECT_EQ(run(args, &err), 0) << err;
+        return load(out);
+    }
+    std::string dir_;
+    int references_ = 0;
+};
+
+TEST_F(Demo, ScreenshotMatchesTheHeadlessRender) {
+    std::string shot = path("demo.png"), err;
+    ASSERT_EQ(run({"demo", "builtin:default", "--frames", "60", "--screenshot", shot, "--no-ui", "--paused",
+                   "--size", "160x90", "--validation"}, &err), 0) << err;
+    Image demo = load(shot);
+    ASSERT_EQ(demo.width, 160);
+    EXPECT_LE(maxDifference(demo, reference({"builtin:default", "--size", "160x90"})), kTolerance);
+}
+
+TEST_F(Demo, AnimatedLightsMatchRenderAtTheSameTime) {
+    std::string shot = path("demo.png"), err;
+    ASSERT_EQ(run({"demo", "builtin:shapes", "--frames", "60", "--screenshot", shot, "--no-ui", "--size", "120x80",
+                   "--validation"}, &err), 0) << err;
+    // The last of 60 frames is drawn at t = 59/60 s.
+    std::ostringstream time;
+    time.precision(17);
+    time << 59.0 * kAnimationStep;
+    Image demo = load(shot);
+    EXPECT_LE(maxDifference(demo, reference({"builtin:shapes", "--size", "120x80", "--time", time.str()})), kTolerance);
+    // And the lights did move: the frame differs from t = 0.
+    EXPECT_GT(maxDifference(demo, reference({"builtin:shapes", "--size", "120x80"})), 10);
+}
+
+TEST_F(Demo, ResizeGivesACorrectFrameAfterIt) {
+    std::string before = path("before.png"), after = path("after.png"), err;
+    ASSERT_EQ(run({"demo", "--frames", "12", "--no-ui", "--paused", "--size", "128x72", "--at", "3:screenshot:" + before,
+                   "--at", "5:resize:150x100", "--at", "11:screenshot:" + after, "--validation"}, &err), 0) << err;
+    Image a = load(before), b = load(after);
+    EXPECT_EQ(a.width, 128);
+    ASSERT_EQ(b.width, 150);
+    ASSERT_EQ(b.height, 100);
+    EXPECT_LE(maxDifference(a, reference({"--size", "128x72"})), kTolerance);
+    EXPECT_LE(maxDifference(b, reference({"--size", "150x100"})), kTolerance);
+}
+
+TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {
+    struct Step {
+        const char* key;
+        const char* shading;
+        const char* specular;
+    } steps[] = {{"1", "flat", "blinn"}, {"2", "gouraud", "blinn"}, {"b", "gouraud", "phong"},
+                 {"3", "phong", "phong"}, {"1", "flat", "phong"}, {"b", "flat", "blinn"}};
+    std::vector<std::string> args = {"demo", "builtin:default", "--no-ui", "--paused", "--size", "96x64", "--validation"};
+    uint32_t frame = 2;
+    for (size_t i = 0; i < std::size(steps); ++i, frame += 2) {
+        args.push_back("--at");
+        args.push_back(std::to_string(frame) + ":key:" + steps[i].key);
+        args.push_back("--at");
+        args.push_back(std::to_string(frame) + ":screenshot:" + path("step" + std::to_string(i) + ".png"));
+    }
+    args.push_back("--frames");
+    args.push_back(std::to_string(frame));
+    std::string err;
+    ASSERT_EQ(run(args, &err), 0) << err;
+    for (size_t i = 0; i < std::size(steps); ++i) {
+        Image shot = load(path("step" + std::to_string(i) + ".png"));
+        Image expected = reference({"builtin:default", "--size", "96x64", "--shading", steps[i].shading, "--specular",
+                                    steps[i].specular});
+        EXPECT_LE(maxDifference(shot, expected), kTolerance) << "step " << i << ": " << steps[i].shading << "/"
+                                                              << steps[i].specular;
+    }
+}
+
+TEST_F(Demo, SplitViewShowsTheThreeMethodsSideBySide) {
+    std::string shot = path("split.png"), err;
+    ASSERT_EQ(run({"demo", "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size", "192x64",
+                   "--validation"}, &err), 0) << err;
+    EXPECT_LE(maxDifference(load(shot), reference({"--shading", "flat,gouraud,phong", "--size", "64x64"})), kTolerance);
+}
+
+TEST_F(Demo, DebugViewsAndThePanelRunWithoutValidationMessages) {
+    std::string shot = path("ui.png"), err;
+    std::vector<std::string> args = {"demo", "builtin:shapes", "--frames", "16", "--screenshot", shot,
+                                     "--size", "480x320", "--lights", "8", "--validation"};
+    for (int f = 2; f < 14; f += 2) {  // every debug view, then back to shaded; more lights; the split view
+        args.push_back("--at");
+        args.push_back(std::to_string(f) + ":key:v");
+    }
+    for (const char* a : {"3:key:plus", "5:key:minus", "7:key:s", "9:key:space", "11:key:r", "13:key:s"}) {
+        args.push_back("--at");
+        args.push_back(a);
+    }
+    ASSERT_EQ(run(args, &err), 0) << err;
+    Image ui = load(shot);
+    EXPECT_EQ(ui.width, 480);
+    // The panel is drawn: the frame differs from the headless render there.
+    EXPECT_GT(maxDifference(ui, reference({"builtin:shapes", "--size", "480x320", "--lights", "8"})), 20);
+}
+
+TEST_F(Demo, BadFlagsAreUsageErrors) {
+    std::string err;
+    EXPECT_EQ(run({"demo", "--screenshot", path("x.png")}, &err), 2);
+    EXPECT_NE(err.find("needs --frames"), std::string::npos) << err;
+    EXPECT_EQ(run({"demo", "--present", "sometimes"}, &err), 2);
+    EXPECT_EQ(run({"demo", "--at", "3:key:f13"}, &err), 2);
+    EXPECT_NE(err.find("unknown key 'f13'"), std::string::npos) << err;
+    EXPECT_EQ(run({"demo", "--shading", "flat,phong"}, &err), 2);
+    EXPECT_EQ(run({"demo", "missing.json", "--frames", "1"}, &err), 1);
+    EXPECT_NE(err.find("missing.json: no such file"), std::string::npos) << err;
+}
+
+TEST(OrbitCamera, StartsAtTheSceneCameraAndResets) {
+    Camera c;
+    c.eye = {1.0f, 2.0f, 5.0f};
+    c.target = {0.0f, 0.5f, 0.0f};
+    OrbitCamera orbit(c);
+    EXPECT_EQ(orbit.camera().eye, c.eye);
+    orbit.orbit(30.0, -10.0);
+    orbit.zoom(2.0);
+    Camera moved = orbit.camera();
+    EXPECT_NEAR(glm::length(moved.eye - moved.target), glm::length(c.eye - c.target) * 0.81f, 1e-4f);
+    EXPECT_GT(glm::length(moved.eye - c.eye), 0.1f);
+    orbit.orbit(-30.0, 10.0);  // undoing the orbit puts the eye back on its ray
+    Camera back = orbit.camera();
+    glm::vec3 a = glm::normalize(back.eye - back.target), b = glm::normalize(c.eye - c.target);
+    EXPECT_NEAR(glm::dot(a, b), 1.0f, 1e-5f);
+    orbit.pan(10.0, 0.0, 100);
+    EXPECT_GT(glm::length(orbit.camera().target - c.target), 1e-3f);
+    orbit.reset();
+    EXPECT_EQ(orbit.camera().eye, c.eye);
+    EXPECT_EQ(orbit.camera().target, c.target);
+}
+
+}  // namespace
+}  // namespace illum::test
+
+int main(int argc, char** argv) {
+    testing::InitGoogleTest(&argc, argv);
+    testing::AddGlobalTestEnvironment(new illum::test::Xvfb);
+    return RUN_ALL_TESTS();
+}
