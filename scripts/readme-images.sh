@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./build/illum render builtin:default --shading flat,gouraud,phong --size 420x300 \
   --output docs/images/shading-methods.png
-# The demo with its panel, in split view, under a private X server.
-xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:default --split --paused \
-  --size 1200x520 --frames 3 --screenshot docs/images/demo.png
+# The demo with its panel, under a private X server.
+xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:shapes --lights 16 \
+  --size 1280x720 --frames 30 --screenshot docs/images/demo.png

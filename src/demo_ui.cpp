@@ -160,8 +160,10 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 560), ImGuiCond_FirstUseEver);
+    // On the right, where builtin:default's scene leaves room; the user can move it.
+    ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(std::max(display.x - 350.0f, 0.0f), 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(340, std::min(display.y - 20.0f, 640.0f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("illum");
     ImGui::TextUnformatted(deviceName);
 
