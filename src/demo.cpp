@@ -152,6 +152,10 @@ public:
         window_.onScroll = [this](double steps) {
             if (!(ui_ && state_.showUi && ui_->wantsMouse())) camera_.zoom(steps);
         };
+        window_.onClick = [this](uint32_t x, uint32_t y) {
+            if (!(ui_ && state_.showUi && ui_->wantsMouse())) pick(x, y);
+        };
+        renderer_.createAllPipelines();  // switching later never waits for a compile
     }
 
     int run() {
@@ -227,6 +231,17 @@ private:
             case GLFW_KEY_ESCAPE: window_.requestClose(); break;
             default: break;
         }
+    }
+
+    // Selects the material of the object under the cursor in the panel
+    // (the last frame's visibility buffer says which triangle is there).
+    void pick(uint32_t x, uint32_t y) {
+        uint32_t panels = state_.split ? 3 : 1;
+        uint32_t panelWidth = std::max(swapchain_.extent().width / panels, 1u);
+        uint32_t id = renderer_.triangleAt(std::min(x % panelWidth, panelWidth - 1), y);
+        if (id == 0) return;
+        state_.selectedMaterial = int(scene_.vertices[scene_.indices[3 * size_t(id - 1)]].material);
+        state_.materialPicked = true;
     }
 
     void resizeNow(uint32_t width, uint32_t height) {

@@ -26,7 +26,8 @@ struct DemoState {
     uint32_t proceduralCount = 0;
     uint64_t seed = 1;
     std::vector<Material> materials;
-    int selectedMaterial = 0;
+    int selectedMaterial = 0;    // the first object's, until one is clicked
+    bool materialPicked = false;  // a click chose it: the panel opens its section
     glm::vec3 ambient{0.1f};
 
     bool lightsChanged = true;  // lights or procedural count edited: upload again

@@ -185,7 +185,11 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         s.view = View(view);
     }
 
-    if (ImGui::CollapsingHeader("Material") && !s.materials.empty()) {
+    if (s.materialPicked) {
+        ImGui::SetNextItemOpen(true);
+        s.materialPicked = false;
+    }
+    if (ImGui::CollapsingHeader("Material (click an object)") && !s.materials.empty()) {
         ImGui::SliderInt("material", &s.selectedMaterial, 0, int(s.materials.size()) - 1);
         Material& m = s.materials[size_t(s.selectedMaterial)];
         bool changed = false;

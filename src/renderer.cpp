@@ -327,6 +327,32 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
     return pipelines;
 }
 
+void Renderer::createAllPipelines() {
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Specular specular : {Specular::Blinn, Specular::Phong})
+            for (View view : {View::Shaded, View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
+                computePipelines(shading, specular, view);
+}
+
+uint32_t Renderer::triangleAt(uint32_t x, uint32_t y) {
+    if (x >= target_.width || y >= target_.height) return 0;
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageOffset = {int32_t(x), int32_t(y), 0};
+        region.imageExtent = {1, 1, 1};
+        vkCmdCopyImageToBuffer(cmd, target_.visibility.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               target_.idReadback.handle(), 1, &region);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    });
+    uint32_t id;
+    std::memcpy(&id, target_.idReadback.mapped(), sizeof(id));
+    return id;
+}
+
 void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     if (width == 0 || height == 0) throw Error("image size must be at least 1x1");
     uint32_t maxSide = context_.properties.limits.maxImageDimension2D;

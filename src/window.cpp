@@ -3,6 +3,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "errors.h"
@@ -43,6 +44,7 @@ Window::Window(uint32_t width, uint32_t height, const std::string& title) {
     glfwSetKeyCallback(window_, keyCallback);
     glfwSetCursorPosCallback(window_, cursorCallback);
     glfwSetScrollCallback(window_, scrollCallback);
+    glfwSetMouseButtonCallback(window_, buttonCallback);
 }
 
 Window::~Window() {
@@ -100,6 +102,25 @@ void Window::cursorCallback(GLFWwindow* window, double x, double y) {
     if (!had || !self->onDrag) return;
     for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOUSE_BUTTON_MIDDLE})
         if (glfwGetMouseButton(window, button) == GLFW_PRESS) self->onDrag(button, dx, dy);
+}
+
+void Window::buttonCallback(GLFWwindow* window, int button, int action, int) {
+    Window* self = owner(window);
+    if (!self || button != GLFW_MOUSE_BUTTON_LEFT) return;
+    double x, y;
+    glfwGetCursorPos(window, &x, &y);
+    if (action == GLFW_PRESS) {
+        self->pressX_ = x;
+        self->pressY_ = y;
+    } else if (action == GLFW_RELEASE && std::abs(x - self->pressX_) < 3 && std::abs(y - self->pressY_) < 3 &&
+               self->onClick) {
+        // Cursor positions are in screen coordinates; the framebuffer may be larger (HiDPI).
+        int fw, fh, ww, wh;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        glfwGetWindowSize(window, &ww, &wh);
+        if (ww > 0 && wh > 0 && x >= 0 && y >= 0)
+            self->onClick(uint32_t(x * fw / ww), uint32_t(y * fh / wh));
+    }
 }
 
 void Window::scrollCallback(GLFWwindow* window, double, double dy) {

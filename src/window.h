@@ -37,15 +37,18 @@ public:
     std::function<void(int key)> onKey;
     std::function<void(int button, double dx, double dy)> onDrag;  // a button held, the cursor moved
     std::function<void(double steps)> onScroll;
+    std::function<void(uint32_t x, uint32_t y)> onClick;  // left press and release in place; framebuffer pixels
 
 private:
     static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void cursorCallback(GLFWwindow* window, double x, double y);
     static void scrollCallback(GLFWwindow* window, double dx, double dy);
+    static void buttonCallback(GLFWwindow* window, int button, int action, int mods);
 
     GLFWwindow* window_ = nullptr;
     double lastX_ = 0.0, lastY_ = 0.0;
     bool haveCursor_ = false;
+    double pressX_ = 0.0, pressY_ = 0.0;
 };
 
 }  // namespace illum

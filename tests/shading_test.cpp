@@ -280,6 +280,22 @@ TEST_F(ShadingTest, LightsMaterialsAndCameraChangeBetweenFrames) {
     EXPECT_EQ(changed.rgba, render(scene, settings).rgba);
 }
 
+TEST_F(ShadingTest, PickingReadsTheLastFramesVisibilityBuffer) {
+    Scene scene = builtinScene("builtin:default");
+    Renderer renderer(*context_, scene);
+    RenderSettings settings{64, 36, Shading::Phong, Specular::Blinn};
+    RenderResult result = renderer.render(settings);
+    size_t objects = 0;
+    for (uint32_t y = 0; y < 36; y += 5)
+        for (uint32_t x = 0; x < 64; x += 7) {
+            uint32_t id = renderer.triangleAt(x, y);
+            EXPECT_EQ(id, result.triangleIds[size_t(y) * 64 + x]) << x << ", " << y;
+            objects += id != 0;
+        }
+    EXPECT_GT(objects, 10u);
+    EXPECT_EQ(renderer.triangleAt(64, 0), 0u);  // outside: background
+}
+
 TEST_F(ShadingTest, SixtyFiveThousandLightsInOneBuffer) {
     Scene scene = sphereOnFloor({});
     addProceduralLights(scene, 65536, 7);
