@@ -214,7 +214,13 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
                 int type = int(l.type);
                 changed |= ImGui::Combo("type", &type, kLightTypes, 3);
                 l.type = LightType(type);
-                changed |= ImGui::ColorEdit3("intensity", &l.intensity.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+                // I_l shown as a colour and a strength: I_l = colour * strength.
+                float strength = std::max({l.intensity.r, l.intensity.g, l.intensity.b});
+                glm::vec3 colour = strength > 0.0f ? l.intensity / strength : glm::vec3(1.0f);
+                bool edited = ImGui::ColorEdit3("colour", &colour.x, ImGuiColorEditFlags_Float);
+                edited |= ImGui::DragFloat("intensity", &strength, 0.01f, 0.0f, 1e6f);
+                if (edited) l.intensity = colour * std::max(strength, 0.0f);
+                changed |= edited;
                 if (l.type != LightType::Directional) changed |= ImGui::DragFloat3("position", &l.position.x, 0.05f);
                 if (l.type != LightType::Point) changed |= ImGui::DragFloat3("direction", &l.direction.x, 0.02f);
                 if (l.type != LightType::Directional) {
