@@ -2,4 +2,4 @@ set(ILLUM_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders CACHE INTERNAL "Where the SPIR-
 illum_add_shaders(
   TARGET illum_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
-  SOURCES gbuffer.vert gbuffer.frag light_points.comp shade.comp)
+  SOURCES gbuffer.vert gbuffer.frag light_points.comp shade.comp cull.comp)

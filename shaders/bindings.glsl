@@ -14,5 +14,13 @@ layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D visibility;
 layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D outputImage;
 layout(std430, set = 0, binding = 8) readonly buffer Texels { uint texels[]; };
 layout(std430, set = 0, binding = 9) readonly buffer Textures { TextureInfo textures[]; };
+// Tiled culling. The light grid: per cell (x + dims.x * (y + dims.y * z)) the
+// first index into gridLights and the count; lights without a range apart.
+layout(std430, set = 0, binding = 10) readonly buffer GridCells { uvec2 gridCells[]; };
+layout(std430, set = 0, binding = 11) readonly buffer GridLights { uint gridLights[]; };
+layout(std430, set = 0, binding = 12) readonly buffer GlobalLights { uint globalLights[]; };
+// Per tile: ILLUM_TILE_CAPACITY light indices, and (count or ILLUM_TILE_OVERFLOW, covered pixels).
+layout(std430, set = 0, binding = 13) buffer TileLights { uint tileLights[]; };
+layout(std430, set = 0, binding = 14) buffer TileCounts { uvec2 tileCounts[]; };
 
 #endif

@@ -73,6 +73,17 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     return sums;
 }
 
+// The same sum over the lights tile `tile`'s list names (cull.comp): the
+// others are beyond their range here, where their window makes them exactly 0.
+LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
+    uint count = tileCounts[tile].x;
+    if (count == ILLUM_TILE_OVERFLOW) return lightSums(P, N, V, ns);
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    uint base = tile * ILLUM_TILE_CAPACITY;
+    for (uint i = 0; i < count; ++i) addLight(lights[tileLights[base + i]], P, N, V, ns, sums);
+    return sums;
+}
+
 // V points from the surface to the eye, under either camera.
 vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
 

@@ -11,6 +11,8 @@ layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
 layout(constant_id = 2) const bool TEXTURES = true;
 // ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
 layout(constant_id = 3) const int VIEW = ILLUM_VIEW_SHADED;
+// True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
+layout(constant_id = 4) const bool CULLING = false;
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"
@@ -27,9 +29,8 @@ void main() {
     }
     uint triangle = id - 1u;
     Triangle t = loadTriangle(triangle);
-    vec3 origin, direction;
-    cameraRay(pixel, origin, direction);
-    vec3 b = rayBarycentrics(t, origin, direction);
+    vec3 b;
+    vec3 P = surfacePoint(t, pixel, b);
 
     Material m = materials[triangleMaterial(t)];
     vec2 uv = b.x * vertices[t.index[0]].texcoord.xy + b.y * vertices[t.index[1]].texcoord.xy +
@@ -37,7 +38,6 @@ void main() {
     vec3 surfaceColour = TEXTURES ? sampleTexture(m.textures.x, uv) : vec3(1.0);
     vec3 emission = m.emission.rgb * (TEXTURES ? sampleTexture(m.textures.y, uv) : vec3(1.0));
 
-    vec3 P = b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
     vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
                        b.z * vertices[t.index[2]].normal.xyz);
     if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
@@ -61,6 +61,9 @@ void main() {
             sums.diffuse += b[k] * pointLighting[2 * t.index[k]].rgb;
             sums.specular += b[k] * pointLighting[2 * t.index[k] + 1].rgb;
         }
+    } else if (CULLING) {
+        uvec2 tile = pixel / ILLUM_TILE_SIZE;
+        sums = lightSumsInTile(P, N, viewVector(P), m.ksShininess.w, tile.y * frame.tiles.x + tile.x);
     } else {
         sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
     }

@@ -34,6 +34,13 @@ using mat4 = glm::mat4;
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 
+// Tiled light culling: square screen tiles, each with a list of at most
+// ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
+// ILLUM_TILE_OVERFLOW and shades with every light (slower, never wrong).
+#define ILLUM_TILE_SIZE 16
+#define ILLUM_TILE_CAPACITY 1024u
+#define ILLUM_TILE_OVERFLOW 0xffffffffu
+
 // Compute workgroup sizes.
 #define ILLUM_SHADE_GROUP_X 8
 #define ILLUM_SHADE_GROUP_Y 8
@@ -78,6 +85,11 @@ struct Frame {
     vec4 boundsMax;
     uvec4 counts;        // x: width, y: height, z: light count, w: triangle count
     uvec4 counts2;       // x: vertex count; yzw unused
+    // Tiled culling: the world-space grid of lights with a range (cull.comp).
+    vec4 gridMin;        // xyz: the grid's lower corner
+    vec4 gridCell;       // xyz: one cell's size
+    uvec4 gridDims;      // xyz: cells per axis; w: lights without a range (always in every tile)
+    uvec4 tiles;         // x, y: tiles across and down
 };
 
 #ifdef __cplusplus

@@ -58,6 +58,15 @@ vec3 rayBarycentrics(Triangle t, vec3 origin, vec3 direction) {
     return b / (b.x + b.y + b.z);
 }
 
+// The surface point under the pixel centre on triangle t, and its barycentrics.
+// cull.comp and shade.comp both call this, so they agree on every point.
+vec3 surfacePoint(Triangle t, uvec2 pixel, out vec3 b) {
+    vec3 origin, direction;
+    cameraRay(pixel, origin, direction);
+    b = rayBarycentrics(t, origin, direction);
+    return b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
+}
+
 float srgbToLinear(float c) {
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }

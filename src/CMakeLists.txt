@@ -12,6 +12,7 @@ add_library(illum_core STATIC
   gpu_types.cpp
   image_output.cpp
   light_animation.cpp
+  light_grid.cpp
   model.cpp
   orbit_camera.cpp
   reference_model.cpp

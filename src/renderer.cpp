@@ -8,6 +8,7 @@
 #include "camera.h"
 #include "errors.h"
 #include "gpu_types.h"
+#include "light_grid.h"
 #include "shader_modules.h"
 #include "vk_check.h"
 
@@ -19,11 +20,11 @@ constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint64_t kMaxPixels = 1ull << 26;  // 8192 x 8192: ~3 GiB of targets and readback
 
-enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterShade, kTimestampCount };
+enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull, kAfterShade, kTimestampCount };
 
 enum Binding : uint32_t {
     kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
-    kTexels, kTextureInfos, kBindingCount
+    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kBindingCount
 };
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
@@ -81,6 +82,37 @@ const char* shadingName(Shading shading) {
 
 const char* specularName(Specular specular) { return specular == Specular::Blinn ? "blinn" : "phong"; }
 
+const char* cullingName(Culling culling) { return culling == Culling::Tiled ? "tiled" : "none"; }
+
+void Renderer::uploadLightGrid(const std::vector<Light>& lights) {
+    LightGrid grid = buildLightGrid(lights);
+    constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    checkBufferRange(context_, grid.lights.size() * 4ull, "the light grid's lists");
+    gridCells_ = upload(context_, grid.cells, storage);
+    gridLights_ = upload(context_, grid.lights, storage);
+    globalLights_ = upload(context_, grid.global, storage);
+    gridOrigin_ = grid.origin;
+    gridCell_ = grid.cell;
+    gridDims_ = grid.dims;
+    globalLightCount_ = uint32_t(grid.global.size());
+}
+
+Renderer::TileStats Renderer::tileStats() const {
+    TileStats stats;
+    const auto* counts = static_cast<const glm::uvec2*>(tileCounts_.mapped());
+    uint64_t pixels = 0;
+    double weighted = 0.0;
+    for (uint32_t t = 0; t < tilesX_ * tilesY_; ++t) {
+        uint32_t listed = counts[t].x == ILLUM_TILE_OVERFLOW ? lightCount_ : counts[t].x;
+        stats.overflowingTiles += counts[t].x == ILLUM_TILE_OVERFLOW;
+        stats.maxLightsPerTile = std::max(stats.maxLightsPerTile, listed);
+        weighted += double(listed) * counts[t].y;
+        pixels += counts[t].y;
+    }
+    stats.meanLightsPerPixel = pixels ? weighted / double(pixels) : 0.0;
+    return stats;
+}
+
 const char* viewName(View view) {
     switch (view) {
         case View::Normals: return "normals";
@@ -97,12 +129,12 @@ void Renderer::setLights(const std::vector<Light>& lights) {
     size_t bytes = data.size() * sizeof(gpu::Light);
     checkBufferRange(context_, bytes, std::to_string(lights.size()) + " lights");
     vkDeviceWaitIdle(context_.device);  // the buffer may be in use by a frame in flight
-    if (bytes > lights_.size()) {
+    if (bytes > lights_.size())
         lights_ = upload(context_, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-        if (target_.width) writeDescriptors();
-    } else {
+    else
         updateBuffer(context_, lights_, data.data(), bytes);
-    }
+    uploadLightGrid(lights);
+    if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
 }
 
@@ -137,6 +169,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
         lights_ = upload(context, gpuLights(scene.lights), storage);
+        uploadLightGrid(scene.lights);
         GpuTextures textures = gpuTextures(scene.textures);
         checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
         texels_ = upload(context, textures.texels, storage);
@@ -169,6 +202,8 @@ void Renderer::destroy() {
     }
     computePipelines_.clear();
     if (gbufferPipeline_) vkDestroyPipeline(device, gbufferPipeline_, nullptr);
+    if (cullPipeline_) vkDestroyPipeline(device, cullPipeline_, nullptr);
+    cullPipeline_ = VK_NULL_HANDLE;
     if (gbufferLayout_) vkDestroyPipelineLayout(device, gbufferLayout_, nullptr);
     if (computeLayout_) vkDestroyPipelineLayout(device, computeLayout_, nullptr);
     if (descriptorPool_) vkDestroyDescriptorPool(device, descriptorPool_, nullptr);
@@ -293,8 +328,9 @@ void Renderer::createGbufferPipeline() {
 
 // One pipeline per (shading, specular), made from the same shader with
 // different specialization constants, once, and kept.
-const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular, View view) {
-    auto key = std::make_tuple(shading, specular, view);
+const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular, View view, Culling culling) {
+    if (shading != Shading::Phong) culling = Culling::None;  // nothing per pixel to cull
+    auto key = std::make_tuple(shading, specular, view, culling);
     if (auto it = computePipelines_.find(key); it != computePipelines_.end()) return it->second;
 
     struct Constants {
@@ -302,12 +338,15 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
         int32_t specular;
         VkBool32 textures;
         int32_t view;
-    } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE, int32_t(view)};
+        VkBool32 culling;
+    } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE, int32_t(view),
+                culling == Culling::Tiled ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{0, offsetof(Constants, shading), sizeof(int32_t)},
                                           {1, offsetof(Constants, specular), sizeof(int32_t)},
                                           {2, offsetof(Constants, textures), sizeof(VkBool32)},
-                                          {3, offsetof(Constants, view), sizeof(int32_t)}};
-    VkSpecializationInfo specialization{4, entries, sizeof(constants), &constants};
+                                          {3, offsetof(Constants, view), sizeof(int32_t)},
+                                          {4, offsetof(Constants, culling), sizeof(VkBool32)}};
+    VkSpecializationInfo specialization{5, entries, sizeof(constants), &constants};
 
     auto make = [&](const char* shaderName) {
         VkShaderModule module = loadShaderModule(context_.device, shaderName);
@@ -324,6 +363,7 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
     Pipelines& pipelines = computePipelines_[key];
     if (shading != Shading::Phong) pipelines.lightPoints = make("light_points.comp");
     pipelines.shade = make("shade.comp");
+    if (culling == Culling::Tiled && !cullPipeline_) cullPipeline_ = make("cull.comp");
     return pipelines;
 }
 
@@ -331,7 +371,7 @@ void Renderer::createAllPipelines() {
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Specular specular : {Specular::Blinn, Specular::Phong})
             for (View view : {View::Shaded, View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
-                computePipelines(shading, specular, view);
+                for (Culling culling : {Culling::None, Culling::Tiled}) computePipelines(shading, specular, view, culling);
 }
 
 uint32_t Renderer::triangleAt(uint32_t x, uint32_t y) {
@@ -373,6 +413,14 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     uint64_t pixels = uint64_t(width) * height;
     target_.colourReadback = Buffer(context_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     target_.idReadback = Buffer(context_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    tilesX_ = (width + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
+    tilesY_ = (height + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
+    uint64_t tiles = uint64_t(tilesX_) * tilesY_;
+    checkBufferRange(context_, tiles * ILLUM_TILE_CAPACITY * 4, "the tile light lists");
+    tileLights_ = Buffer(context_, tiles * ILLUM_TILE_CAPACITY * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+    // Read by tileStats() on the host.
+    tileCounts_ = Buffer(context_, tiles * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
+    std::memset(tileCounts_.mapped(), 0, tiles * 8);
     target_.width = width;
     target_.height = height;
     writeDescriptors();
@@ -390,6 +438,11 @@ void Renderer::writeDescriptors() {
     buffers[kPointLighting] = whole(pointLighting_);
     buffers[kTexels] = whole(texels_);
     buffers[kTextureInfos] = whole(textureInfos_);
+    buffers[kGridCells] = whole(gridCells_);
+    buffers[kGridLights] = whole(gridLights_);
+    buffers[kGlobalLights] = whole(globalLights_);
+    buffers[kTileLights] = whole(tileLights_);
+    buffers[kTileCounts] = whole(tileCounts_);
     VkDescriptorImageInfo visibility{VK_NULL_HANDLE, target_.visibility.view(), VK_IMAGE_LAYOUT_GENERAL};
     VkDescriptorImageInfo output{VK_NULL_HANDLE, target_.colour.view(), VK_IMAGE_LAYOUT_GENERAL};
 
@@ -427,6 +480,10 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     frame.boundsMax = glm::vec4(bounds_.max, 0.0f);
     frame.counts = glm::uvec4(settings.width, settings.height, lightCount_, indexCount_ / 3);
     frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
+    frame.gridMin = glm::vec4(gridOrigin_, 0.0f);
+    frame.gridCell = glm::vec4(gridCell_, 0.0f);
+    frame.gridDims = glm::uvec4(gridDims_, globalLightCount_);
+    frame.tiles = glm::uvec4(tilesX_, tilesY_, 0, 0);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
     viewProjection_ = frame.viewProjection;
 }
@@ -469,7 +526,8 @@ PassTimes Renderer::passTimes(uint32_t panel) const {
     auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
     times.gbuffer = span(kStart, kAfterGbuffer);
     times.lightPoints = span(kAfterGbuffer, kAfterLightPoints);
-    times.shade = span(kAfterLightPoints, kAfterShade);
+    times.cull = span(kAfterLightPoints, kAfterCull);
+    times.shade = span(kAfterCull, kAfterShade);
     times.total = span(kStart, kAfterShade);
     return times;
 }
@@ -478,7 +536,8 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (panel >= kMaxPanels) throw Error("at most " + std::to_string(kMaxPanels) + " panels per frame");
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
-    const Pipelines& pipelines = computePipelines(settings.shading, settings.specular, settings.view);
+    const Pipelines& pipelines = computePipelines(settings.shading, settings.specular, settings.view, settings.culling);
+    const bool culling = settings.culling == Culling::Tiled && settings.shading == Shading::Phong;
     const glm::mat4& viewProjection = viewProjection_;
     const uint32_t width = settings.width, height = settings.height;
     const uint32_t firstQuery = panel * kTimestampCount;
@@ -558,6 +617,16 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     }
     timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterLightPoints);
+
+    // Each screen tile's list of the lights that reach it.
+    if (culling) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullPipeline_);
+        vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+    }
+    timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterCull);
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.shade);
     vkCmdDispatch(cmd, (width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,

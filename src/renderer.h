@@ -1,6 +1,7 @@
 // The headless renderer: a G-buffer (visibility buffer) raster pass, then
 // compute: for flat and Gouraud a pass that evaluates the lights per face or
-// per vertex, and the shading pass per pixel. docs/design.md draws it.
+// per vertex; for Phong with tiled culling a pass that lists each screen
+// tile's lights; and the shading pass per pixel. docs/design.md draws it.
 #pragma once
 
 #include <array>
@@ -23,7 +24,14 @@ enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse =
 
 const char* shadingName(Shading shading);
 const char* specularName(Specular specular);
+// Which lights the per-pixel loop visits: all, or its screen tile's list.
+// Tiled culling needs lights with a range to gain anything, and applies to
+// Phong only: flat and Gouraud evaluate the lights per face or vertex, where
+// every light is evaluated (their cost is faces or vertices x lights).
+enum class Culling { None = 0, Tiled = 1 };
+
 const char* viewName(View view);
+const char* cullingName(Culling culling);
 
 struct RenderSettings {
     uint32_t width = 1280;
@@ -31,6 +39,7 @@ struct RenderSettings {
     Shading shading = Shading::Phong;
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
+    Culling culling = Culling::None;
 };
 
 // GPU time of each pass from timestamp queries, in milliseconds (0 where a
@@ -38,6 +47,7 @@ struct RenderSettings {
 struct PassTimes {
     double gbuffer = 0.0;
     double lightPoints = 0.0;  // per face (flat) or per vertex (Gouraud)
+    double cull = 0.0;         // tiled culling
     double shade = 0.0;
     double total = 0.0;
 };
@@ -82,6 +92,16 @@ public:
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);
+
+    // After a frame with tiled culling: the lights listed per covered pixel's
+    // tile (mean over covered pixels, and the most in one tile). An
+    // overflowing tile counts as all lights.
+    struct TileStats {
+        double meanLightsPerPixel = 0.0;
+        uint32_t maxLightsPerTile = 0;
+        uint32_t overflowingTiles = 0;
+    };
+    TileStats tileStats() const;
     void prepareFrame(const RenderSettings& settings);
     void recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel);
     VkImage colourImage() const { return target_.colour.handle(); }
@@ -100,7 +120,8 @@ private:
 
     void createLayouts();
     void createGbufferPipeline();
-    const Pipelines& computePipelines(Shading shading, Specular specular, View view);
+    const Pipelines& computePipelines(Shading shading, Specular specular, View view, Culling culling);
+    void uploadLightGrid(const std::vector<Light>& lights);
     void prepareTarget(uint32_t width, uint32_t height);
     void writeDescriptors();
     void destroy();
@@ -114,6 +135,11 @@ private:
     bool hasTextures_ = false;
 
     Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
+    Buffer gridCells_, gridLights_, globalLights_, tileLights_, tileCounts_;
+    glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
+    glm::uvec3 gridDims_{1u};
+    uint32_t globalLightCount_ = 0;
+    uint32_t tilesX_ = 0, tilesY_ = 0;
     Target target_;
 
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
@@ -122,7 +148,8 @@ private:
     VkPipelineLayout computeLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout gbufferLayout_ = VK_NULL_HANDLE;
     VkPipeline gbufferPipeline_ = VK_NULL_HANDLE;
-    std::map<std::tuple<Shading, Specular, View>, Pipelines> computePipelines_;
+    std::map<std::tuple<Shading, Specular, View, Culling>, Pipelines> computePipelines_;
+    VkPipeline cullPipeline_ = VK_NULL_HANDLE;
     VkQueryPool queries_ = VK_NULL_HANDLE;
 };
 

@@ -296,6 +296,31 @@ TEST_F(ShadingTest, PickingReadsTheLastFramesVisibilityBuffer) {
     EXPECT_EQ(renderer.triangleAt(64, 0), 0u);  // outside: background
 }
 
+TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
+    Scene scene = builtinScene("builtin:shapes");
+    scene.lights.clear();
+    addProceduralLights(scene, 512, 11);
+    for (Light& l : scene.lights) l.range = 1.2f;  // each light reaches a small part of the scene
+    scene.lights.push_back(directionalLight({-1.0f, -1.0f, -1.0f}, {0.2f, 0.2f, 0.2f}));  // no range: every tile
+    Renderer renderer(*context_, scene);
+    for (Specular specular : {Specular::Blinn, Specular::Phong}) {
+        RenderSettings settings{100, 70, Shading::Phong, specular, View::Shaded, Culling::None};
+        RenderResult all = renderer.render(settings);
+        settings.culling = Culling::Tiled;
+        RenderResult tiled = renderer.render(settings);
+        Renderer::TileStats stats = renderer.tileStats();
+        double worst = 0.0;
+        for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
+        EXPECT_LE(worst, 1e-5) << specularName(specular);
+        EXPECT_GT(stats.meanLightsPerPixel, 1.0);
+        EXPECT_LT(stats.meanLightsPerPixel, 200.0);
+        EXPECT_LE(stats.maxLightsPerTile, 513u);
+        EXPECT_EQ(stats.overflowingTiles, 0u);
+        Comparison c = compareWithReference(scene, settings, tiled);
+        EXPECT_LE(c.maxError, kTolerance) << c.describe();
+    }
+}
+
 TEST_F(ShadingTest, SixtyFiveThousandLightsInOneBuffer) {
     Scene scene = sphereOnFloor({});
     addProceduralLights(scene, 65536, 7);

@@ -1,0 +1,94 @@
+#version 460
+// Tiled light culling: one workgroup per ILLUM_TILE_SIZE^2 screen tile.
+//  1. every invocation recovers its pixel's surface point (as shade.comp does)
+//     and the group reduces them to the tile's world-space bounding box;
+//  2. the group walks the cells of the world-space light grid that the box
+//     overlaps and keeps each light whose range sphere meets the box.
+// A light outside the box's reach is beyond its range at every point of the
+// tile, where the model's window makes its contribution exactly zero, so
+// culling changes no pixel. Lights without a range are in every list.
+#extension GL_GOOGLE_include_directive : require
+#include "shared_types.h"
+layout(local_size_x = ILLUM_TILE_SIZE, local_size_y = ILLUM_TILE_SIZE) in;
+
+#include "bindings.glsl"
+#include "surface.glsl"
+
+shared uint boxMin[3], boxMax[3];  // floats as order-preserving uints, for atomicMin/Max
+shared uint covered;
+shared uint listed;
+
+uint orderedBits(float f) {
+    uint u = floatBitsToUint(f);
+    return (u & 0x80000000u) != 0u ? ~u : u | 0x80000000u;
+}
+
+float fromOrderedBits(uint u) { return uintBitsToFloat((u & 0x80000000u) != 0u ? u & 0x7fffffffu : ~u); }
+
+void append(uint light, uint base) {
+    uint slot = atomicAdd(listed, 1u);
+    if (slot < ILLUM_TILE_CAPACITY) tileLights[base + slot] = light;
+}
+
+void main() {
+    const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE;
+    uint local = gl_LocalInvocationIndex;
+    uint tile = gl_WorkGroupID.y * frame.tiles.x + gl_WorkGroupID.x;
+    if (local < 3u) {
+        boxMin[local] = 0xffffffffu;
+        boxMax[local] = 0u;
+    }
+    if (local == 0u) {
+        covered = 0u;
+        listed = 0u;
+    }
+    barrier();
+
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (all(lessThan(pixel, frame.counts.xy))) {
+        uint id = imageLoad(visibility, ivec2(pixel)).r;
+        if (id != 0u) {
+            vec3 b;
+            vec3 P = surfacePoint(loadTriangle(id - 1u), pixel, b);
+            for (int k = 0; k < 3; ++k) {
+                atomicMin(boxMin[k], orderedBits(P[k]));
+                atomicMax(boxMax[k], orderedBits(P[k]));
+            }
+            atomicAdd(covered, 1u);
+        }
+    }
+    barrier();
+    if (covered == 0u) {  // background only: no lights (the same for the whole group)
+        if (local == 0u) tileCounts[tile] = uvec2(0u, 0u);
+        return;
+    }
+    vec3 lo = vec3(fromOrderedBits(boxMin[0]), fromOrderedBits(boxMin[1]), fromOrderedBits(boxMin[2]));
+    vec3 hi = vec3(fromOrderedBits(boxMax[0]), fromOrderedBits(boxMax[1]), fromOrderedBits(boxMax[2]));
+    uint base = tile * ILLUM_TILE_CAPACITY;
+
+    for (uint i = local; i < frame.gridDims.w; i += threads) append(globalLights[i], base);
+
+    ivec3 dims = ivec3(frame.gridDims.xyz);
+    vec3 cell = frame.gridCell.xyz, origin = frame.gridMin.xyz;
+    ivec3 c0 = clamp(ivec3(floor((lo - origin) / cell)), ivec3(0), dims - 1);
+    ivec3 c1 = clamp(ivec3(floor((hi - origin) / cell)), ivec3(0), dims - 1);
+    for (int z = c0.z; z <= c1.z; ++z)
+        for (int y = c0.y; y <= c1.y; ++y)
+            for (int x = c0.x; x <= c1.x; ++x) {
+                uvec2 entry = gridCells[uint(x + dims.x * (y + dims.y * z))];
+                for (uint k = local; k < entry.y; k += threads) {
+                    uint index = gridLights[entry.x + k];
+                    Light light = lights[index];
+                    vec3 p = light.positionType.xyz;
+                    float r = light.attenuationRange.w;
+                    // A light sits in every cell its sphere's box overlaps: count it
+                    // only in the first cell it shares with the tile's box.
+                    ivec3 first = max(clamp(ivec3(floor((p - r - origin) / cell)), ivec3(0), dims - 1), c0);
+                    if (first != ivec3(x, y, z)) continue;
+                    vec3 gap = max(max(lo - p, p - hi), vec3(0.0));
+                    if (dot(gap, gap) < r * r) append(index, base);
+                }
+            }
+    barrier();
+    if (local == 0u) tileCounts[tile] = uvec2(listed > ILLUM_TILE_CAPACITY ? ILLUM_TILE_OVERFLOW : listed, covered);
+}
