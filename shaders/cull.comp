@@ -8,6 +8,8 @@
 // tile, where the model's window makes its contribution exactly zero, so
 // culling changes no pixel. Lights without a range are in every list.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_basic : require
 #include "shared_types.h"
 layout(local_size_x = ILLUM_TILE_SIZE, local_size_y = ILLUM_TILE_SIZE) in;
 
@@ -44,18 +46,28 @@ void main() {
     }
     barrier();
 
+    // Each subgroup reduces its points first: a few shared atomics instead of one per pixel.
     uvec2 pixel = gl_GlobalInvocationID.xy;
+    const float infinity = uintBitsToFloat(0x7f800000u);
+    vec3 low = vec3(infinity), high = vec3(-infinity);
+    uint mine = 0u;
     if (all(lessThan(pixel, frame.counts.xy))) {
         uint id = imageLoad(visibility, ivec2(pixel)).r;
         if (id != 0u) {
             vec3 b;
-            vec3 P = surfacePoint(loadTriangle(id - 1u), pixel, b);
-            for (int k = 0; k < 3; ++k) {
-                atomicMin(boxMin[k], orderedBits(P[k]));
-                atomicMax(boxMax[k], orderedBits(P[k]));
-            }
-            atomicAdd(covered, 1u);
+            low = high = surfacePoint(loadTriangle(id - 1u), pixel, b);
+            mine = 1u;
         }
+    }
+    low = subgroupMin(low);
+    high = subgroupMax(high);
+    uint points = subgroupAdd(mine);
+    if (subgroupElect() && points > 0u) {
+        for (int k = 0; k < 3; ++k) {
+            atomicMin(boxMin[k], orderedBits(low[k]));
+            atomicMax(boxMax[k], orderedBits(high[k]));
+        }
+        atomicAdd(covered, points);
     }
     barrier();
     if (covered == 0u) {  // background only: no lights (the same for the whole group)
@@ -72,23 +84,27 @@ void main() {
     vec3 cell = frame.gridCell.xyz, origin = frame.gridMin.xyz;
     ivec3 c0 = clamp(ivec3(floor((lo - origin) / cell)), ivec3(0), dims - 1);
     ivec3 c1 = clamp(ivec3(floor((hi - origin) / cell)), ivec3(0), dims - 1);
-    for (int z = c0.z; z <= c1.z; ++z)
-        for (int y = c0.y; y <= c1.y; ++y)
-            for (int x = c0.x; x <= c1.x; ++x) {
-                uvec2 entry = gridCells[uint(x + dims.x * (y + dims.y * z))];
-                for (uint k = local; k < entry.y; k += threads) {
-                    uint index = gridLights[entry.x + k];
-                    Light light = lights[index];
-                    vec3 p = light.positionType.xyz;
-                    float r = light.attenuationRange.w;
-                    // A light sits in every cell its sphere's box overlaps: count it
-                    // only in the first cell it shares with the tile's box.
-                    ivec3 first = max(clamp(ivec3(floor((p - r - origin) / cell)), ivec3(0), dims - 1), c0);
-                    if (first != ivec3(x, y, z)) continue;
-                    vec3 gap = max(max(lo - p, p - hi), vec3(0.0));
-                    if (dot(gap, gap) < r * r) append(index, base);
-                }
-            }
+    // Many cells (a tile that sees far): a cell per invocation. Few cells: the
+    // invocations share each cell's lights. The same choice for the whole group.
+    ivec3 span = c1 - c0 + 1;
+    uint cells = uint(span.x * span.y * span.z);
+    bool cellPerInvocation = cells >= threads / 4u;
+    for (uint c = cellPerInvocation ? local : 0u; c < cells; c += cellPerInvocation ? threads : 1u) {
+        ivec3 at = c0 + ivec3(int(c) % span.x, (int(c) / span.x) % span.y, int(c) / (span.x * span.y));
+        uvec2 entry = gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))];
+        for (uint k = cellPerInvocation ? 0u : local; k < entry.y; k += cellPerInvocation ? 1u : threads) {
+            uint index = gridLights[entry.x + k];
+            Light light = lights[index];
+            vec3 p = light.positionType.xyz;
+            float r = light.attenuationRange.w;
+            // A light sits in every cell its sphere's box overlaps: count it
+            // only in the first cell it shares with the tile's box.
+            ivec3 first = max(clamp(ivec3(floor((p - r - origin) / cell)), ivec3(0), dims - 1), c0);
+            if (first != at) continue;
+            vec3 gap = max(max(lo - p, p - hi), vec3(0.0));
+            if (dot(gap, gap) < r * r) append(index, base);
+        }
+    }
     barrier();
     if (local == 0u) tileCounts[tile] = uvec2(listed > ILLUM_TILE_CAPACITY ? ILLUM_TILE_OVERFLOW : listed, covered);
 }

@@ -38,7 +38,7 @@ using mat4 = glm::mat4;
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
 // ILLUM_TILE_OVERFLOW and shades with every light (slower, never wrong).
 #define ILLUM_TILE_SIZE 16
-#define ILLUM_TILE_CAPACITY 1024u
+#define ILLUM_TILE_CAPACITY 2048u
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
 
 // Compute workgroup sizes.

@@ -1,6 +1,7 @@
 # illum_core: everything but main(), so the tests link the same code.
 add_library(illum_core STATIC
   builtin_meshes.cpp
+  bench.cpp
   builtin_scenes.cpp
   camera.cpp
   cli.cpp

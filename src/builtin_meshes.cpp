@@ -91,38 +91,49 @@ MeshPart makeTorus(int segments, int sides) {
     return part;
 }
 
-Model builtinMesh(const std::string& spec) {
-    const std::string prefix = "builtin:";
-    std::string body = spec.substr(prefix.size());
-    std::string name = body.substr(0, body.find('?'));
-    std::map<std::string, int> params;
-    if (size_t q = body.find('?'); q != std::string::npos) {
-        std::string query = body.substr(q + 1);
-        size_t start = 0;
-        while (start <= query.size()) {
-            size_t end = query.find('&', start);
-            std::string pair = query.substr(start, end == std::string::npos ? std::string::npos : end - start);
-            size_t eq = pair.find('=');
-            if (eq == std::string::npos) throw Error(spec + ": parameter '" + pair + "' has no value");
-            std::string key = pair.substr(0, eq), value = pair.substr(eq + 1);
-            int number = 0;
-            auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), number);
-            if (ec != std::errc() || ptr != value.data() + value.size())
-                throw Error(spec + ": parameter '" + key + "' is not an integer: '" + value + "'");
-            params[key] = number;
-            if (end == std::string::npos) break;
-            start = end + 1;
-        }
+BuiltinSpec::BuiltinSpec(const std::string& spec) : spec_(spec) {
+    std::string body = spec.substr(std::string("builtin:").size());
+    name = body.substr(0, body.find('?'));
+    size_t q = body.find('?');
+    if (q == std::string::npos) return;
+    std::string query = body.substr(q + 1);
+    size_t start = 0;
+    while (start <= query.size()) {
+        size_t end = query.find('&', start);
+        std::string pair = query.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        size_t eq = pair.find('=');
+        if (eq == std::string::npos) throw Error(spec + ": parameter '" + pair + "' has no value");
+        std::string key = pair.substr(0, eq), value = pair.substr(eq + 1);
+        int number = 0;
+        auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (ec != std::errc() || ptr != value.data() + value.size())
+            throw Error(spec + ": parameter '" + key + "' is not an integer: '" + value + "'");
+        params_[key] = number;
+        if (end == std::string::npos) break;
+        start = end + 1;
     }
+}
+
+int BuiltinSpec::take(const char* key, int fallback, int minimum, int maximum) {
+    auto it = params_.find(key);
+    if (it == params_.end()) return fallback;
+    int value = it->second;
+    params_.erase(it);
+    if (value < minimum || value > maximum)
+        throw Error(spec_ + ": " + key + " must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) +
+                    "], got " + std::to_string(value));
+    return value;
+}
+
+void BuiltinSpec::finish() const {
+    if (!params_.empty()) throw Error(spec_ + ": unknown parameter '" + params_.begin()->first + "' for builtin:" + name);
+}
+
+Model builtinMesh(const std::string& spec) {
+    BuiltinSpec parsed(spec);
+    const std::string& name = parsed.name;
     auto take = [&](const char* key, int fallback, int minimum) {
-        auto it = params.find(key);
-        if (it == params.end()) return fallback;
-        int value = it->second;
-        params.erase(it);
-        if (value < minimum || value > kMaxSubdivision)
-            throw Error(spec + ": " + key + " must be in [" + std::to_string(minimum) + ", " +
-                        std::to_string(kMaxSubdivision) + "], got " + std::to_string(value));
-        return value;
+        return parsed.take(key, fallback, minimum, kMaxSubdivision);
     };
     Model model;
     if (name == "sphere") {
@@ -140,8 +151,7 @@ Model builtinMesh(const std::string& spec) {
     } else {
         throw Error(spec + ": unknown built-in mesh '" + name + "' (sphere, plane, cube, torus)");
     }
-    if (!params.empty())
-        throw Error(spec + ": unknown parameter '" + params.begin()->first + "' for builtin:" + name);
+    parsed.finish();
     return model;
 }
 

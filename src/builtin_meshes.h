@@ -5,6 +5,7 @@
 //   torus    segments (>= 3, default 48), sides (>= 3, default 24); radii 1 and 0.35
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "model.h"
@@ -13,6 +14,20 @@ namespace illum {
 
 // Throws Error naming `spec` for an unknown mesh, parameter or value.
 Model builtinMesh(const std::string& spec);
+
+// builtin:NAME?key=value&key=value, as meshes and scenes name themselves.
+class BuiltinSpec {
+public:
+    explicit BuiltinSpec(const std::string& spec);  // throws Error for a malformed one
+    // The integer parameter `key` (removed), or `fallback`; throws outside [minimum, maximum].
+    int take(const char* key, int fallback, int minimum, int maximum);
+    void finish() const;  // throws Error for a parameter nobody took
+    std::string name;
+
+private:
+    std::string spec_;
+    std::map<std::string, int> params_;
+};
 
 MeshPart makeSphere(int segments, int rings);
 MeshPart makePlane(int subdivisions);

@@ -102,12 +102,56 @@ Scene shapesScene() {
     return scene;
 }
 
+// A floor and a blocks x blocks grid of boxes (of seeded heights) each
+// carrying a sphere of `detail` segments: many lights spread fairly over a
+// large, varied surface. Triangles: 2 + blocks^2 (12 + detail^2).
+Scene cityScene(int blocks, int detail) {
+    SceneBuilder builder;
+    const float spacing = 2.0f, half = blocks * spacing * 0.5f;
+    Model box = single(makeCube()), ball = single(makeSphere(detail, std::max(detail / 2, 2)));
+    uint64_t state = 0x1234567;
+    auto random = [&]() {  // a small LCG: the same city everywhere
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return float(state >> 40) / float(1ull << 24);
+    };
+    for (int i = 0; i < blocks; ++i)
+        for (int j = 0; j < blocks; ++j) {
+            float x = -half + spacing * (i + 0.5f), z = -half + spacing * (j + 0.5f);
+            float height = 0.3f + 1.7f * random();
+            glm::vec3 colour(0.4f + 0.5f * random(), 0.4f + 0.5f * random(), 0.4f + 0.5f * random());
+            glm::mat4 boxAt = glm::scale(glm::translate(glm::mat4(1.0f), {x, height * 0.5f, z}),
+                                         glm::vec3(0.6f, height * 0.5f, 0.6f));
+            builder.addModel(box, boxAt, material(colour, 0.4f, 24.0f));
+            builder.addModel(ball, place({x, height + 0.4f, z}, 0.4f), material(glm::vec3(colour.z, colour.y, colour.x), 0.8f, 64.0f));
+        }
+    builder.addModel(single(makePlane(1)), place({0.0f, 0.0f, 0.0f}, half + spacing), material({0.55f, 0.55f, 0.55f}, 0.3f, 8.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, half * 1.3f, half * 1.1f};
+    scene.camera.target = {0.0f, 0.0f, -half * 0.15f};
+    scene.camera.fovYDeg = 50.0f;
+    scene.camera.nearPlane = 0.1f;
+    scene.camera.farPlane = half * 6.0f;
+    scene.ambient = glm::vec3(0.05f);
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+    sun.intensity = glm::vec3(0.3f);
+    scene.lights.push_back(sun);
+    return scene;
+}
+
 }  // namespace
 
 Scene builtinScene(const std::string& name) {
-    if (name == "builtin:default") return defaultScene();
-    if (name == "builtin:shapes") return shapesScene();
-    throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes)");
+    BuiltinSpec spec(name);
+    Scene scene;
+    if (spec.name == "default") scene = defaultScene();
+    else if (spec.name == "shapes") scene = shapesScene();
+    else if (spec.name == "city") scene = cityScene(spec.take("blocks", 12, 1, 256), spec.take("detail", 16, 3, 256));
+    else throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes, builtin:city)");
+    spec.finish();
+    return scene;
 }
 
 }  // namespace illum

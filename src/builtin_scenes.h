@@ -3,6 +3,10 @@
 //            fine sphere, and a two-triangle floor under a spot light whose
 //            highlight falls between the floor's vertices
 //   shapes   a cube, a torus and a sphere on a subdivided floor, three light types
+//   city     for benchmarks: a floor and a grid of boxes with spheres on them,
+//            ?blocks=N (12; N^2 blocks) &detail=D (16; sphere segments), about
+//            N^2 (12 + D^2) triangles (blocks=64 gives about a million); one
+//            directional light
 #pragma once
 
 #include <string>

@@ -18,6 +18,7 @@ usage: illum <command> [options]
 commands:
   render    render a scene to an image file (headless)
   demo      show a scene in a window and change it live
+  bench     measure shading cost against the number of lights
   devices   list the Vulkan devices and whether illum can use each
 
 'illum <command> --help' describes each command.
@@ -93,6 +94,37 @@ controls:
   Esc       quit
 
 Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
+)";
+
+const char* const kBenchHelp = R"(usage: illum bench [SCENE] [options]
+
+Measures the GPU time of each pass against the number of lights, for each
+shading method and culling mode: W warm-up frames, then K timed frames,
+reported as median, min and max (timestamp queries), and CPU wall time per
+frame. The lights are seeded point lights spread over the scene, each with a
+range (beyond it a light contributes exactly nothing, so culling changes no
+pixel). A progress line goes to stderr and a table to stdout.
+
+SCENE is as for 'illum render' (default builtin:city; its own lights are
+dropped).
+
+options:
+  --lights N,N,...            light counts (default 1,16,256,1024,4096,16384,65536)
+  --shading M,M,...           flat, gouraud, phong (default phong)
+  --culling none,tiled        per-pixel loop over all lights, or over the 16x16
+                              tile's list (Phong only) (default none,tiled)
+  --size WxH                  (default 1280x720)
+  --light-range R             every light's range (default: chosen for each
+                              count, by measuring, so that the tile lists hold
+                              --lights-per-pixel lights per pixel on average)
+  --lights-per-pixel T        (default 30)
+  --frames K, --warmup W      (default 5 and 2)
+  --seed S                    seed of the lights (default 1)
+  --csv FILE                  one row per combination and pass (gbuffer, cull,
+                              shade, total)
+  --json FILE                 the same rows, the device and the settings
+  --plot FILE.svg             total time against lights, log-log
+  --device NAME|INDEX, --validation   as for 'illum render'
 )";
 
 const char* const kDevicesHelp = R"(usage: illum devices [--validation]
@@ -262,6 +294,83 @@ DemoAction parseAction(const std::string& text) {
 }
 
 }  // namespace
+
+BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
+    BenchCommand command;
+    bool sceneGiven = false;
+    Arguments in(args);
+    help = false;
+    auto list = [&](const std::string& flag) {
+        std::vector<std::string> items;
+        std::string text = in.value(flag);
+        size_t start = 0;
+        while (true) {
+            size_t comma = text.find(',', start);
+            items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+            if (comma == std::string::npos) return items;
+            start = comma + 1;
+        }
+    };
+    while (!in.done()) {
+        std::string flag = in.next();
+        if (flag == "--help" || flag == "-h") {
+            help = true;
+            return command;
+        } else if (flag == "--lights") {
+            command.lights.clear();
+            for (const std::string& item : list(flag)) command.lights.push_back(parseInteger<uint32_t>(flag, item, 1, 1u << 24));
+        } else if (flag == "--shading") {
+            command.shadings = parseShadings(in.value(flag));
+        } else if (flag == "--culling") {
+            command.cullings.clear();
+            for (const std::string& item : list(flag)) {
+                if (item == "none") command.cullings.push_back(Culling::None);
+                else if (item == "tiled") command.cullings.push_back(Culling::Tiled);
+                else throw UsageError("--culling: unknown mode '" + item + "' (none, tiled)");
+            }
+        } else if (flag == "--size") {
+            parseSize(flag, in.value(flag), command.width, command.height);
+        } else if (flag == "--light-range") {
+            std::string v = in.value(flag);
+            char* end = nullptr;
+            double r = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(r > 0.0) || !std::isfinite(r)) throw UsageError("--light-range: '" + v + "' is not a positive number");
+            command.lightRange = float(r);
+        } else if (flag == "--lights-per-pixel") {
+            std::string v = in.value(flag);
+            char* end = nullptr;
+            command.lightsPerPixel = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(command.lightsPerPixel > 0.0) || !std::isfinite(command.lightsPerPixel))
+                throw UsageError("--lights-per-pixel: '" + v + "' is not a positive number");
+        } else if (flag == "--frames") {
+            command.frames = parseInteger<uint32_t>(flag, in.value(flag), 1, 100000);
+        } else if (flag == "--warmup") {
+            command.warmup = parseInteger<uint32_t>(flag, in.value(flag), 0, 100000);
+        } else if (flag == "--seed") {
+            command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
+        } else if (flag == "--csv") {
+            command.csv = in.value(flag);
+        } else if (flag == "--json") {
+            command.json = in.value(flag);
+        } else if (flag == "--plot") {
+            command.plot = in.value(flag);
+            if (lowerSuffix(command.plot) != ".svg") throw UsageError("--plot: '" + command.plot + "' must end in .svg");
+        } else if (flag == "--device") {
+            command.device = in.value(flag);
+        } else if (flag == "--validation") {
+            in.noValue(flag);
+            command.validation = true;
+        } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
+            throw UsageError("unknown option '" + flag + "' (see 'illum bench --help')");
+        } else if (!sceneGiven) {
+            command.scene = flag;
+            sceneGiven = true;
+        } else {
+            throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+        }
+    }
+    return command;
+}
 
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
     RenderCommand command;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench.h"
 #include "demo.h"
 #include "image_output.h"
 #include "renderer.h"
@@ -32,6 +33,7 @@ struct DevicesCommand {
 // Each parse function throws UsageError naming the flag; `help` is set when
 // --help was asked for (nothing else is then read).
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help);
+BenchCommand parseBench(const std::vector<std::string>& args, bool& help);
 DemoCommand parseDemo(const std::vector<std::string>& args, bool& help);
 DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help);
 
@@ -41,6 +43,7 @@ std::optional<View> parseView(const std::string& name);
 extern const char* const kMainHelp;
 extern const char* const kRenderHelp;
 extern const char* const kDemoHelp;
+extern const char* const kBenchHelp;
 extern const char* const kDevicesHelp;
 
 }  // namespace illum

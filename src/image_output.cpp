@@ -28,7 +28,9 @@ void appendBytes(void* context, void* data, int size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
-void writeAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
     std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -48,13 +50,11 @@ void writeAtomically(const std::string& path, const std::vector<unsigned char>& 
     }
 }
 
-}  // namespace
-
 void writePng(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba8) {
     std::vector<unsigned char> bytes;
     if (!stbi_write_png_to_func(appendBytes, &bytes, int(width), int(height), 4, rgba8.data(), int(width * 4)))
         throw Error(path + ": PNG encoding failed");
-    writeAtomically(path, bytes);
+    writeFileAtomically(path, bytes);
 }
 
 bool isSupportedImagePath(const std::string& path) {
@@ -96,7 +96,7 @@ void writeImage(const std::string& path, uint32_t width, uint32_t height, const 
     } else {
         throw Error(path + ": unknown image type (use .png or .pfm)");
     }
-    writeAtomically(path, bytes);
+    writeFileAtomically(path, bytes);
 }
 
 bool readPfm(const std::string& path, uint32_t& width, uint32_t& height, std::vector<float>& rgb) {

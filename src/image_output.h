@@ -18,6 +18,9 @@ enum class Encoding { Srgb, Linear };
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
                 Encoding encoding);
 
+// Writes `bytes` to `path` through a temporary file renamed over it.
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
 // Writes 8-bit RGBA (rows top to bottom) as a PNG, all or nothing.
 void writePng(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba8);
 

@@ -30,6 +30,11 @@ int main(int argc, char** argv) {
             if (help) return std::fputs(kDemoHelp, stdout), 0;
             return runDemo(demo);
         }
+        if (command == "bench") {
+            BenchCommand bench = parseBench(args, help);
+            if (help) return std::fputs(kBenchHelp, stdout), 0;
+            return runBench(bench);
+        }
         if (command == "devices") {
             DevicesCommand devices = parseDevices(args, help);
             if (help) return std::fputs(kDevicesHelp, stdout), 0;

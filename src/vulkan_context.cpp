@@ -107,7 +107,8 @@ bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFla
 DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(device, &props);
-    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     if (props.apiVersion >= VK_API_VERSION_1_2) vkGetPhysicalDeviceProperties2(device, &props2);
 
@@ -139,6 +140,9 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
     if (!f13.dynamicRendering) return refuse("no dynamicRendering feature");
     if (!f13.synchronization2) return refuse("no synchronization2 feature");
     if (!f13.maintenance4) return refuse("no maintenance4 feature");
+    if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+        !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
+        return refuse("no subgroup arithmetic in compute shaders (tiled culling reduces with it)");
     if (!formatSupports(device, VK_FORMAT_R32_UINT,
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
         return refuse("R32_UINT is not a storage colour attachment");

@@ -1,0 +1,259 @@
+#include "bench.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "errors.h"
+#include "image_output.h"
+#include "scene_builder.h"
+#include "scene_loader.h"
+#include "vulkan_context.h"
+
+namespace illum {
+namespace {
+
+struct Summary {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Summary summarise(std::vector<double> values) {
+    Summary s;
+    if (values.empty()) return s;
+    std::sort(values.begin(), values.end());
+    size_t n = values.size();
+    s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    s.min = values.front();
+    s.max = values.back();
+    return s;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::vector<uint8_t> bytes(text.begin(), text.end());
+    writeFileAtomically(path, bytes);
+}
+
+std::string format(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.4f", value);
+    return buffer;
+}
+
+}  // namespace
+
+int runBench(const BenchCommand& command) {
+    Scene base = loadScene(command.scene);
+    base.lights.clear();  // the benchmark's own lights only
+    uint32_t before = validationMessageCount();
+    BenchReport report;
+    report.scene = command.scene;
+    report.width = command.width;
+    report.height = command.height;
+    report.triangles = base.triangleCount();
+    for (Shading s : command.shadings)
+        if (s != Shading::Phong && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
+            report.notes.push_back(std::string(shadingName(s)) +
+                                   ": not culled (it evaluates every light once per " +
+                                   (s == Shading::Flat ? "face" : "vertex") +
+                                   ", not per pixel); its tiled rows are not run");
+    {
+        VulkanContext context({command.validation, command.device});
+        report.device = context.chosenDevice().name;
+        report.driver = context.chosenDevice().driver;
+        Renderer renderer(context, base);
+        renderer.createAllPipelines();  // no compile inside a timed frame
+        size_t combinations = 0, done = 0;
+        std::vector<float> ranges;
+        for (Shading s : command.shadings)
+            for (Culling c : command.cullings) combinations += (c == Culling::None || s == Shading::Phong) ? command.lights.size() : 0;
+
+        for (uint32_t count : command.lights) {
+            Scene scene = base;
+            addProceduralLights(scene, count, command.seed);
+            // What reaches a pixel does not depend on the method: a culled frame tells.
+            RenderSettings probe{command.width, command.height, Shading::Phong, Specular::Blinn, View::Shaded,
+                                 Culling::Tiled};
+            auto measure = [&](float range) {
+                for (Light& l : scene.lights) l.range = range;
+                renderer.setLights(scene.lights);
+                renderer.prepareFrame(probe);
+                context.submitAndWait([&](VkCommandBuffer cmd) { renderer.recordFrame(cmd, probe, 0); });
+                return renderer.tileStats();
+            };
+            float range = command.lightRange.value_or(0.0f);
+            if (!command.lightRange) {
+                // The range at which the tile lists hold lightsPerPixel lights per pixel on
+                // average: bisection on log(range) (the count only grows with the range).
+                double lo = std::log(base.bounds.radius() * 1e-4), hi = std::log(base.bounds.radius() * 4.0);
+                for (int step = 0; step < 14; ++step) {
+                    double mid = 0.5 * (lo + hi);
+                    double mean = measure(float(std::exp(mid))).meanLightsPerPixel;
+                    std::fprintf(stderr, "\rbench: choosing the range for %u lights (%.1f per pixel at %.4g)   ", count,
+                                 mean, std::exp(mid));
+                    if (std::abs(mean - command.lightsPerPixel) < 0.05 * command.lightsPerPixel) {
+                        lo = hi = mid;
+                        break;
+                    }
+                    (mean < command.lightsPerPixel ? lo : hi) = mid;
+                }
+                range = float(std::exp(0.5 * (lo + hi)));
+            }
+            Renderer::TileStats stats = measure(range);
+            ranges.push_back(range);
+
+            for (Shading shading : command.shadings)
+                for (Culling culling : command.cullings) {
+                    if (culling == Culling::Tiled && shading != Shading::Phong) continue;
+                    ++done;
+                    RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling};
+                    std::map<std::string, std::vector<double>> times;
+                    std::vector<double> cpu;
+                    for (uint32_t f = 0; f < command.warmup + command.frames; ++f) {
+                        std::fprintf(stderr, "\rbench %zu/%zu: %s, %s culling, %u lights, frame %u/%u   ", done,
+                                     combinations, shadingName(shading), cullingName(culling), count, f + 1,
+                                     command.warmup + command.frames);
+                        auto start = std::chrono::steady_clock::now();
+                        renderer.prepareFrame(settings);
+                        context.submitAndWait([&](VkCommandBuffer cmd) { renderer.recordFrame(cmd, settings, 0); });
+                        double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                        if (f < command.warmup) continue;
+                        PassTimes t = renderer.passTimes(0);
+                        times["gbuffer"].push_back(t.gbuffer);
+                        times["cull"].push_back(t.cull);
+                        times["shade"].push_back(t.lightPoints + t.shade);
+                        times["total"].push_back(t.total);
+                        cpu.push_back(wall);
+                    }
+                    double cpuMedian = summarise(cpu).median;
+                    for (const char* pass : {"gbuffer", "cull", "shade", "total"}) {
+                        Summary sm = summarise(times[pass]);
+                        report.rows.push_back({shading, culling, count, pass, command.frames, sm.median, sm.min, sm.max,
+                                               stats.meanLightsPerPixel, stats.maxLightsPerTile, cpuMedian});
+                    }
+                }
+        }
+        std::fprintf(stderr, "\n");
+        report.ranges = ranges;
+    }
+    uint32_t messages = validationMessageCount() - before;
+    if (command.validation && messages > 0) {
+        std::fprintf(stderr, "illum: the validation layer reported %u message(s)\n", messages);
+        return 1;
+    }
+
+    // The table: one line per combination.
+    std::printf("%s, %s, %ux%u, %zu triangles\n", report.device.c_str(), report.scene.c_str(), report.width,
+                report.height, report.triangles);
+    std::printf("%-8s %-6s %8s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "lights", "gbuffer", "cull",
+                "shade", "total", "cpu", "lights/px", "max");
+    for (size_t i = 0; i + 3 < report.rows.size(); i += 4) {
+        const BenchRow& r = report.rows[i];
+        std::printf("%-8s %-6s %8u %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
+                    cullingName(r.culling), r.lights, report.rows[i].medianMs, report.rows[i + 1].medianMs,
+                    report.rows[i + 2].medianMs, report.rows[i + 3].medianMs, r.cpuMedianMs, r.meanLightsPerPixel,
+                    r.maxLightsPerPixel);
+    }
+    std::printf("(median ms of %u frames after %u warm-up; 'shade' includes the per-face or per-vertex light pass)\n",
+                command.frames, command.warmup);
+    for (size_t i = 0; i < report.ranges.size(); ++i)
+        std::printf("%s%u lights: range %.4g", i ? ", " : "light ranges: ", command.lights[i], report.ranges[i]);
+    std::printf("\n");
+    for (const std::string& note : report.notes) std::printf("note: %s\n", note.c_str());
+
+    if (!command.csv.empty()) writeText(command.csv, benchCsv(report));
+    if (!command.json.empty()) writeText(command.json, benchJson(report, command));
+    if (!command.plot.empty()) writeText(command.plot, benchSvg(report));
+    return 0;
+}
+
+std::string benchCsv(const BenchReport& report) {
+    auto quoted = [](const std::string& s) {
+        std::string q = "\"";
+        for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return q + "\"";
+    };
+    std::ostringstream out;
+    out << "device,scene,width,height,triangles,shading,culling,lights,pass,frames,median_ms,min_ms,max_ms,"
+           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms\n";
+    for (const BenchRow& r : report.rows)
+        out << quoted(report.device) << ',' << quoted(report.scene) << ',' << report.width << ',' << report.height << ','
+            << report.triangles << ',' << shadingName(r.shading) << ',' << cullingName(r.culling) << ',' << r.lights
+            << ',' << r.pass << ',' << r.frames << ',' << format(r.medianMs) << ',' << format(r.minMs) << ','
+            << format(r.maxMs) << ',' << format(r.meanLightsPerPixel) << ',' << r.maxLightsPerPixel << ','
+            << format(r.cpuMedianMs) << '\n';
+    return out.str();
+}
+
+std::string benchJson(const BenchReport& report, const BenchCommand& command) {
+    nlohmann::json settings = {{"scene", command.scene},   {"width", command.width},   {"height", command.height},
+                               {"frames", command.frames}, {"warmup", command.warmup}, {"seed", command.seed},
+                               {"lights", command.lights}};
+    settings["light_range"] = command.lightRange ? nlohmann::json(*command.lightRange) : nlohmann::json("chosen per count");
+    settings["lights_per_pixel_target"] = command.lightsPerPixel;
+    settings["ranges"] = report.ranges;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const BenchRow& r : report.rows)
+        rows.push_back({{"shading", shadingName(r.shading)}, {"culling", cullingName(r.culling)}, {"lights", r.lights},
+                        {"pass", r.pass}, {"frames", r.frames}, {"median_ms", r.medianMs}, {"min_ms", r.minMs},
+                        {"max_ms", r.maxMs}, {"mean_lights_per_pixel", r.meanLightsPerPixel},
+                        {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs}});
+    nlohmann::json doc = {{"device", report.device}, {"driver", report.driver},   {"scene", report.scene},
+                          {"width", report.width},   {"height", report.height}, {"triangles", report.triangles},
+                          {"settings", settings},    {"rows", rows},            {"notes", report.notes}};
+    return doc.dump(2) + "\n";
+}
+
+std::string benchSvg(const BenchReport& report) {
+    // Log-log: total GPU time against the light count, one line per (method, culling).
+    std::map<std::string, std::vector<std::pair<double, double>>> series;
+    for (const BenchRow& r : report.rows)
+        if (r.pass == "total" && r.medianMs > 0.0)
+            series[std::string(shadingName(r.shading)) + ", " + cullingName(r.culling)].push_back({r.lights, r.medianMs});
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (const auto& [_, points] : series)
+        for (auto [x, y] : points) {
+            x0 = std::min(x0, std::log10(x)), x1 = std::max(x1, std::log10(x));
+            y0 = std::min(y0, std::log10(y)), y1 = std::max(y1, std::log10(y));
+        }
+    if (series.empty()) x0 = y0 = 0.0, x1 = y1 = 1.0;
+    x0 = std::floor(x0), x1 = std::max(std::ceil(x1), x0 + 1), y0 = std::floor(y0), y1 = std::max(std::ceil(y1), y0 + 1);
+    const double W = 720, H = 440, left = 70, right = 200, top = 40, bottom = 50;
+    auto px = [&](double x) { return left + (std::log10(x) - x0) / (x1 - x0) * (W - left - right); };
+    auto py = [&](double y) { return H - bottom - (std::log10(y) - y0) / (y1 - y0) * (H - top - bottom); };
+    std::ostringstream svg;
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+        << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg << "<text x=\"" << left << "\" y=\"20\" font-size=\"14\">GPU time per frame against lights: "
+        << report.device << ", " << report.scene << ", " << report.width << "x" << report.height << "</text>\n";
+    for (double e = x0; e <= x1; ++e)
+        svg << "<line x1=\"" << px(std::pow(10, e)) << "\" y1=\"" << top << "\" x2=\"" << px(std::pow(10, e)) << "\" y2=\""
+            << H - bottom << "\" stroke=\"#ddd\"/><text x=\"" << px(std::pow(10, e)) << "\" y=\"" << H - bottom + 16
+            << "\" text-anchor=\"middle\">" << std::pow(10, e) << "</text>\n";
+    for (double e = y0; e <= y1; ++e)
+        svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << W - right << "\" y2=\""
+            << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
+            << "\" text-anchor=\"end\">" << std::pow(10, e) << " ms</text>\n";
+    svg << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 10 << "\" text-anchor=\"middle\">lights</text>\n";
+    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+    int i = 0;
+    for (const auto& [name, points] : series) {
+        const char* colour = colours[i % 6];
+        svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+        for (auto [x, y] : points) svg << px(x) << ',' << py(y) << ' ';
+        svg << "\"/>\n";
+        for (auto [x, y] : points) svg << "<circle cx=\"" << px(x) << "\" cy=\"" << py(y) << "\" r=\"3\" fill=\"" << colour << "\"/>\n";
+        svg << "<text x=\"" << W - right + 10 << "\" y=\"" << top + 18 * i + 10 << "\" fill=\"" << colour << "\">" << name
+            << "</text>\n";
+        ++i;
+    }
+    svg << "</svg>\n";
+    return svg.str();
+}
+
+}  // namespace illum

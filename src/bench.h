@@ -1,0 +1,59 @@
+// `illum bench`: how shading cost grows with the number of lights, per
+// method and culling mode, from GPU timestamps (warm-up, then the median of
+// several frames). docs/benchmarks.md has results.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer.h"
+
+namespace illum {
+
+struct BenchCommand {
+    std::string scene = "builtin:city";
+    std::vector<uint32_t> lights = {1, 16, 256, 1024, 4096, 16384, 65536};
+    std::vector<Shading> shadings = {Shading::Phong};
+    std::vector<Culling> cullings = {Culling::None, Culling::Tiled};
+    uint32_t width = 1280, height = 720;
+    std::optional<float> lightRange;  // else chosen per count so that a pixel sees lightsPerPixel
+    double lightsPerPixel = 30.0;
+    uint32_t frames = 5, warmup = 2;
+    uint64_t seed = 1;
+    std::string csv, json, plot;
+    std::string device;
+    bool validation = false;
+};
+
+// One benchmark row: a combination and one pass.
+struct BenchRow {
+    Shading shading;
+    Culling culling;
+    uint32_t lights;
+    std::string pass;  // gbuffer, cull, shade (light points included), total
+    uint32_t frames;
+    double medianMs, minMs, maxMs;
+    double meanLightsPerPixel;  // lights in the tile lists, per covered pixel
+    uint32_t maxLightsPerPixel;  // the longest tile list
+    double cpuMedianMs;          // wall time per frame on the CPU (submit to fence), the combination's
+};
+
+struct BenchReport {
+    std::string device, driver, scene;
+    uint32_t width = 0, height = 0;
+    size_t triangles = 0;
+    std::vector<BenchRow> rows;
+    std::vector<float> ranges;  // the lights' range, per light count
+    std::vector<std::string> notes;
+};
+
+int runBench(const BenchCommand& command);
+
+// The report's files (tested on their own).
+std::string benchCsv(const BenchReport& report);
+std::string benchJson(const BenchReport& report, const BenchCommand& command);
+std::string benchSvg(const BenchReport& report);
+
+}  // namespace illum
