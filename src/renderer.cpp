@@ -525,8 +525,9 @@ PassTimes Renderer::passTimes(uint32_t panel) const {
     double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
     auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
     times.gbuffer = span(kStart, kAfterGbuffer);
-    times.lightPoints = span(kAfterGbuffer, kAfterLightPoints);
-    times.cull = span(kAfterLightPoints, kAfterCull);
+    // A pass that did not run is 0, not the few microseconds between its timestamps.
+    times.lightPoints = passesRun_[panel].lightPoints ? span(kAfterGbuffer, kAfterLightPoints) : 0.0;
+    times.cull = passesRun_[panel].cull ? span(kAfterLightPoints, kAfterCull) : 0.0;
     times.shade = span(kAfterCull, kAfterShade);
     times.total = span(kStart, kAfterShade);
     return times;
@@ -538,6 +539,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
         throw Error("recordFrame: prepareFrame was not called for this size");
     const Pipelines& pipelines = computePipelines(settings.shading, settings.specular, settings.view, settings.culling);
     const bool culling = settings.culling == Culling::Tiled && settings.shading == Shading::Phong;
+    passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, culling};
     const glm::mat4& viewProjection = viewProjection_;
     const uint32_t width = settings.width, height = settings.height;
     const uint32_t firstQuery = panel * kTimestampCount;

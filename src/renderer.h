@@ -151,6 +151,10 @@ private:
     std::map<std::tuple<Shading, Specular, View, Culling>, Pipelines> computePipelines_;
     VkPipeline cullPipeline_ = VK_NULL_HANDLE;
     VkQueryPool queries_ = VK_NULL_HANDLE;
+    struct PassesRun {
+        bool lightPoints = false, cull = false;
+    };
+    std::array<PassesRun, kMaxPanels> passesRun_{};  // per panel, for passTimes()
 };
 
 }  // namespace illum

@@ -1,4 +1,5 @@
 add_executable(illum_tests
+  bench_test.cpp
   cli_test.cpp
   gltf_test.cpp
   model_test.cpp
