@@ -1,7 +1,7 @@
 #version 460
 // Tiled light culling: one workgroup per ILLUM_TILE_SIZE^2 screen tile.
-//  1. every invocation recovers its pixel's surface point (as shade.comp does)
-//     and the group reduces them to the tile's world-space bounding box;
+//  1. every invocation recovers its pixels' surface points (as shade.comp
+//     does) and the group reduces them to the tile's world-space bounding box;
 //  2. the group walks the cells of the world-space light grid that the box
 //     overlaps and keeps each light whose range sphere meets the box.
 // A light outside the box's reach is beyond its range at every point of the
@@ -11,7 +11,9 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_basic : require
 #include "shared_types.h"
-layout(local_size_x = ILLUM_TILE_SIZE, local_size_y = ILLUM_TILE_SIZE) in;
+// 8x8 invocations, each for 2x2 pixels of the tile: lavapipe runs a group's
+// invocations as fibres that switch at every barrier, so fewer is cheaper.
+layout(local_size_x = ILLUM_TILE_SIZE / 2, local_size_y = ILLUM_TILE_SIZE / 2) in;
 
 #include "bindings.glsl"
 #include "surface.glsl"
@@ -33,7 +35,7 @@ void append(uint light, uint base) {
 }
 
 void main() {
-    const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE;
+    const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE / 4;
     uint local = gl_LocalInvocationIndex;
     uint tile = gl_WorkGroupID.y * frame.tiles.x + gl_WorkGroupID.x;
     if (local < 3u) {
@@ -47,17 +49,19 @@ void main() {
     barrier();
 
     // Each subgroup reduces its points first: a few shared atomics instead of one per pixel.
-    uvec2 pixel = gl_GlobalInvocationID.xy;
     const float infinity = uintBitsToFloat(0x7f800000u);
     vec3 low = vec3(infinity), high = vec3(-infinity);
     uint mine = 0u;
-    if (all(lessThan(pixel, frame.counts.xy))) {
+    for (uint q = 0u; q < 4u; ++q) {
+        uvec2 pixel = gl_WorkGroupID.xy * ILLUM_TILE_SIZE + gl_LocalInvocationID.xy * 2u + uvec2(q & 1u, q >> 1u);
+        if (any(greaterThanEqual(pixel, frame.counts.xy))) continue;
         uint id = imageLoad(visibility, ivec2(pixel)).r;
-        if (id != 0u) {
-            vec3 b;
-            low = high = surfacePoint(loadTriangle(id - 1u), pixel, b);
-            mine = 1u;
-        }
+        if (id == 0u) continue;
+        vec3 b;
+        vec3 P = surfacePoint(loadTriangle(id - 1u), pixel, b);  // the point shade.comp shades
+        low = min(low, P);
+        high = max(high, P);
+        ++mine;
     }
     low = subgroupMin(low);
     high = subgroupMax(high);
