@@ -9,6 +9,7 @@ add_library(illum_core STATIC
   demo.cpp
   demo_ui.cpp
   gltf_loader.cpp
+  gpu_barriers.cpp
   gpu_resources.cpp
   gpu_types.cpp
   image_output.cpp

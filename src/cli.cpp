@@ -182,6 +182,14 @@ T parseInteger(const std::string& flag, const std::string& text, T minimum, T ma
     return value;
 }
 
+double parseNumber(const std::string& flag, const std::string& text, const char* what) {
+    char* end = nullptr;
+    double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end || !std::isfinite(value) || std::abs(value) > 1e9)
+        throw UsageError(flag + ": '" + text + "' is not " + what);
+    return value;
+}
+
 void parseSize(const std::string& flag, const std::string& v, uint32_t& width, uint32_t& height) {
     size_t x = v.find('x');
     if (x == std::string::npos) throw UsageError(flag + ": '" + v + "' is not WxH (e.g. 1280x720)");
@@ -221,10 +229,31 @@ std::vector<Shading> parseShadings(const std::string& list) {
     }
 }
 
-// The flags `render` and `demo` share, and the SCENE argument. Returns false
-// for a flag that is not one of them.
+// The flags every command that renders takes (--seed, --device,
+// --validation) and the SCENE argument; anything else is an error.
 template <typename Command>
-bool parseSceneFlag(const std::string& flag, Arguments& in, Command& command, bool& sceneGiven,
+void parseCommonFlag(const std::string& flag, Arguments& in, Command& command, bool& sceneGiven,
+                     const char* commandName) {
+    if (flag == "--seed") {
+        command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
+    } else if (flag == "--device") {
+        command.device = in.value(flag);
+    } else if (flag == "--validation") {
+        in.noValue(flag);
+        command.validation = true;
+    } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
+        throw UsageError("unknown option '" + flag + "' (see 'illum " + commandName + " --help')");
+    } else if (!sceneGiven) {
+        command.scene = flag;
+        sceneGiven = true;
+    } else {
+        throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+    }
+}
+
+// The flags `render` and `demo` share, then the common ones.
+template <typename Command>
+void parseSceneFlag(const std::string& flag, Arguments& in, Command& command, bool& sceneGiven,
                     const char* commandName) {
     if (flag == "--shading") {
         std::vector<Shading> shadings = parseShadings(in.value(flag));
@@ -249,22 +278,9 @@ bool parseSceneFlag(const std::string& flag, Arguments& in, Command& command, bo
         parseSize(flag, in.value(flag), command.settings.width, command.settings.height);
     } else if (flag == "--lights") {
         command.proceduralLights = parseInteger<uint32_t>(flag, in.value(flag), 0, 1u << 24);
-    } else if (flag == "--seed") {
-        command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
-    } else if (flag == "--device") {
-        command.device = in.value(flag);
-    } else if (flag == "--validation") {
-        in.noValue(flag);
-        command.validation = true;
-    } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
-        throw UsageError("unknown option '" + flag + "' (see 'illum " + commandName + " --help')");
-    } else if (!sceneGiven) {
-        command.scene = flag;
-        sceneGiven = true;
     } else {
-        throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+        parseCommonFlag(flag, in, command, sceneGiven, commandName);
     }
-    return true;
 }
 
 // FRAME:key:NAME, FRAME:resize:WxH or FRAME:screenshot:FILE
@@ -330,24 +346,16 @@ BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
             }
         } else if (flag == "--size") {
             parseSize(flag, in.value(flag), command.width, command.height);
-        } else if (flag == "--light-range") {
+        } else if (flag == "--light-range" || flag == "--lights-per-pixel") {
             std::string v = in.value(flag);
-            char* end = nullptr;
-            double r = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(r > 0.0) || !std::isfinite(r)) throw UsageError("--light-range: '" + v + "' is not a positive number");
-            command.lightRange = float(r);
-        } else if (flag == "--lights-per-pixel") {
-            std::string v = in.value(flag);
-            char* end = nullptr;
-            command.lightsPerPixel = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(command.lightsPerPixel > 0.0) || !std::isfinite(command.lightsPerPixel))
-                throw UsageError("--lights-per-pixel: '" + v + "' is not a positive number");
+            double value = parseNumber(flag, v, "a positive number");
+            if (!(value > 0.0)) throw UsageError(flag + ": '" + v + "' is not a positive number");
+            if (flag == "--light-range") command.lightRange = float(value);
+            else command.lightsPerPixel = value;
         } else if (flag == "--frames") {
             command.frames = parseInteger<uint32_t>(flag, in.value(flag), 1, 100000);
         } else if (flag == "--warmup") {
             command.warmup = parseInteger<uint32_t>(flag, in.value(flag), 0, 100000);
-        } else if (flag == "--seed") {
-            command.seed = parseInteger<uint64_t>(flag, in.value(flag), 0, std::numeric_limits<uint64_t>::max());
         } else if (flag == "--csv") {
             command.csv = in.value(flag);
         } else if (flag == "--json") {
@@ -355,18 +363,8 @@ BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
         } else if (flag == "--plot") {
             command.plot = in.value(flag);
             if (lowerSuffix(command.plot) != ".svg") throw UsageError("--plot: '" + command.plot + "' must end in .svg");
-        } else if (flag == "--device") {
-            command.device = in.value(flag);
-        } else if (flag == "--validation") {
-            in.noValue(flag);
-            command.validation = true;
-        } else if (flag.rfind("-", 0) == 0 && flag.size() > 1) {
-            throw UsageError("unknown option '" + flag + "' (see 'illum bench --help')");
-        } else if (!sceneGiven) {
-            command.scene = flag;
-            sceneGiven = true;
         } else {
-            throw UsageError("unexpected argument '" + flag + "' (one SCENE only)");
+            parseCommonFlag(flag, in, command, sceneGiven, "bench");
         }
     }
     return command;
@@ -392,11 +390,7 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
             else if (v == "linear") command.encoding = Encoding::Linear;
             else throw UsageError("--encoding: unknown encoding '" + v + "' (srgb, linear)");
         } else if (flag == "--time") {
-            std::string v = in.value(flag);
-            char* end = nullptr;
-            command.time = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !std::isfinite(command.time) || std::abs(command.time) > 1e9)
-                throw UsageError("--time: '" + v + "' is not a number of seconds");
+            command.time = parseNumber(flag, in.value(flag), "a number of seconds");
         } else {
             parseSceneFlag(flag, in, command, sceneGiven, "render");
         }
