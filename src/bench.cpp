@@ -223,7 +223,7 @@ std::string benchSvg(const BenchReport& report) {
         }
     if (series.empty()) x0 = y0 = 0.0, x1 = y1 = 1.0;
     x0 = std::floor(x0), x1 = std::max(std::ceil(x1), x0 + 1), y0 = std::floor(y0), y1 = std::max(std::ceil(y1), y0 + 1);
-    const double W = 720, H = 440, left = 70, right = 200, top = 40, bottom = 50;
+    const double W = 740, H = 440, left = 90, right = 200, top = 40, bottom = 50;
     auto px = [&](double x) { return left + (std::log10(x) - x0) / (x1 - x0) * (W - left - right); };
     auto py = [&](double y) { return H - bottom - (std::log10(y) - y0) / (y1 - y0) * (H - top - bottom); };
     std::ostringstream svg;
