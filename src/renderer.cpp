@@ -385,8 +385,8 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     tilesX_ = (width + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
     tilesY_ = (height + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
     uint64_t tiles = uint64_t(tilesX_) * tilesY_;
-    checkBufferRange(context_, tiles * ILLUM_TILE_CAPACITY * 4, "the tile light lists");
-    tileLights_ = Buffer(context_, tiles * ILLUM_TILE_CAPACITY * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+    // The lists themselves only once a frame culls (prepareFrame): they are large.
+    tileLights_ = Buffer(context_, 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
     // Read by tileStats() on the host.
     tileCounts_ = Buffer(context_, tiles * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
     std::memset(tileCounts_.mapped(), 0, tiles * 8);
@@ -436,6 +436,14 @@ void Renderer::writeDescriptors() {
 
 void Renderer::prepareFrame(const RenderSettings& settings) {
     prepareTarget(settings.width, settings.height);
+    uint64_t listBytes = uint64_t(tilesX_) * tilesY_ * ILLUM_TILE_CAPACITY * 4;
+    if (settings.culling == Culling::Tiled && settings.shading == Shading::Phong && tileLights_.size() < listBytes) {
+        checkBufferRange(context_, listBytes, "the tile light lists of " + std::to_string(settings.width) + "x" +
+                                                  std::to_string(settings.height) + " (use a smaller --size to cull)");
+        vkDeviceWaitIdle(context_.device);
+        tileLights_ = Buffer(context_, listBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+        writeDescriptors();
+    }
     CameraRays camera = cameraRays(camera_, settings.width, settings.height);
     gpu::Frame frame{};
     frame.viewProjection = glm::mat4(camera.viewProjection);

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "camera.h"
+#include "errors.h"
 #include "gpu_test.h"
+#include "gpu_types.h"
 #include "reference_render.h"
 #include "builtin_scenes.h"
 #include "test_scenes.h"
@@ -318,6 +320,26 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
         EXPECT_EQ(stats.overflowingTiles, 0u);
         Comparison c = compareWithReference(scene, settings, tiled);
         EXPECT_LE(c.maxError, kTolerance) << c.describe();
+    }
+}
+
+// The tile lists are large; only a frame that culls needs them, so a size
+// whose lists would exceed the device's storage buffer range still renders
+// unculled, and culling there is a clear error.
+TEST_F(ShadingTest, TileListsAreOnlyMadeWhenAFrameCulls) {
+    uint64_t limit = context_->properties.limits.maxStorageBufferRange;
+    uint64_t tilesNeeded = limit / (ILLUM_TILE_CAPACITY * 4) + 1;
+    uint32_t width = 2048, height = uint32_t((tilesNeeded + 127) / 128) * ILLUM_TILE_SIZE;
+    if (uint64_t(width) * height > (1ull << 26) || height > context_->properties.limits.maxImageDimension2D)
+        GTEST_SKIP() << "this device's storage buffers are too large for the case to arise";
+    Scene scene = sphereOnFloor({directionalLight({0.0f, -1.0f, 0.0f}, {1.0f, 1.0f, 1.0f})});
+    Renderer renderer(*context_, scene);
+    EXPECT_NO_THROW(renderer.render({width, height, Shading::Phong, Specular::Blinn}));
+    try {
+        renderer.render({width, height, Shading::Phong, Specular::Blinn, View::Shaded, Culling::Tiled});
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("tile light lists"), std::string::npos) << e.what();
     }
 }
 
