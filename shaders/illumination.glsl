@@ -66,10 +66,70 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sum
     sums.specular += I * specular;
 }
 
+// Light `index`, from a uniform buffer where it is in one. `index` must be
+// the same for every invocation (it is in a tile's list).
+Light lightAt(uint index) {
+    uint c = index / ILLUM_UNIFORM_LIGHT_CHUNK, k = index % ILLUM_UNIFORM_LIGHT_CHUNK;
+    switch (c) {  // constant indices, as in lightSums
+        case 0u: return lightChunks[0].chunkLights[k];
+        case 1u: return lightChunks[1].chunkLights[k];
+        case 2u: return lightChunks[2].chunkLights[k];
+        case 3u: return lightChunks[3].chunkLights[k];
+        case 4u: return lightChunks[4].chunkLights[k];
+        case 5u: return lightChunks[5].chunkLights[k];
+        case 6u: return lightChunks[6].chunkLights[k];
+        case 7u: return lightChunks[7].chunkLights[k];
+        default: return lights[index];
+    }
+}
+
+// lavapipe 22.3 ends an invocation's loops after 65,535 iterations in all
+// (it counts every loop's iterations together, without a message), so the
+// loops over lights take two lights an iteration (four measured slower):
+// with the chunks' outer loop that leaves room for about 130,000 lights (the
+// renderer refuses more on lavapipe). Other drivers have no such limit.
+#define ILLUM_LIGHT_LOOP(COUNT, LIGHT)                                          \
+    {                                                                           \
+        uint k = 0u;                                                            \
+        for (; k + 2u <= (COUNT); k += 2u) {                                    \
+            addLight(LIGHT(k), P, N, V, ns, chunk);                             \
+            addLight(LIGHT(k + 1u), P, N, V, ns, chunk);                        \
+        }                                                                       \
+        for (; k < (COUNT); ++k) addLight(LIGHT(k), P, N, V, ns, chunk);        \
+    }
+
+// Summed a chunk of 1024 lights at a time, then the chunks: a float sum of
+// 65,536 small terms in one run would lose about 1e-3 to rounding.
 LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
     uint count = frame.counts.z;
-    for (uint l = 0; l < count; ++l) addLight(lights[l], P, N, V, ns, sums);
+    for (uint start = 0u; start < count; start += ILLUM_UNIFORM_LIGHT_CHUNK) {
+        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+        uint n = min(ILLUM_UNIFORM_LIGHT_CHUNK, count - start);
+        // Constant indices into lightChunks: lavapipe 22.3 reads chunk 0 for a
+        // dynamically uniform index (wrong images, no validation message).
+        uint c = start / ILLUM_UNIFORM_LIGHT_CHUNK;
+#define ILLUM_CHUNK_LIGHT(C, K) lightChunks[C].chunkLights[K]
+#define ILLUM_CHUNK0(K) ILLUM_CHUNK_LIGHT(0, K)
+#define ILLUM_CHUNK1(K) ILLUM_CHUNK_LIGHT(1, K)
+#define ILLUM_CHUNK2(K) ILLUM_CHUNK_LIGHT(2, K)
+#define ILLUM_CHUNK3(K) ILLUM_CHUNK_LIGHT(3, K)
+#define ILLUM_CHUNK4(K) ILLUM_CHUNK_LIGHT(4, K)
+#define ILLUM_CHUNK5(K) ILLUM_CHUNK_LIGHT(5, K)
+#define ILLUM_CHUNK6(K) ILLUM_CHUNK_LIGHT(6, K)
+#define ILLUM_CHUNK7(K) ILLUM_CHUNK_LIGHT(7, K)
+#define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
+#define ILLUM_CHUNK_LOOP(C) \
+    if (c == C) ILLUM_LIGHT_LOOP(n, ILLUM_CHUNK##C)
+        if (start < ILLUM_UNIFORM_LIGHTS) {
+            ILLUM_CHUNK_LOOP(0) ILLUM_CHUNK_LOOP(1) ILLUM_CHUNK_LOOP(2) ILLUM_CHUNK_LOOP(3)
+            ILLUM_CHUNK_LOOP(4) ILLUM_CHUNK_LOOP(5) ILLUM_CHUNK_LOOP(6) ILLUM_CHUNK_LOOP(7)
+        } else {
+            ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
+        }
+        sums.diffuse += chunk.diffuse;
+        sums.specular += chunk.specular;
+    }
     return sums;
 }
 
@@ -80,7 +140,7 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
     if (count == ILLUM_TILE_OVERFLOW) return lightSums(P, N, V, ns);
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
     uint base = tile * ILLUM_TILE_CAPACITY;
-    for (uint i = 0; i < count; ++i) addLight(lights[tileLights[base + i]], P, N, V, ns, sums);
+    for (uint i = 0; i < count; ++i) addLight(lightAt(tileLights[base + i]), P, N, V, ns, sums);
     return sums;
 }
 

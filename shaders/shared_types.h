@@ -41,6 +41,14 @@ using mat4 = glm::mat4;
 #define ILLUM_TILE_CAPACITY 2048u
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
 
+// The first ILLUM_UNIFORM_LIGHTS lights are also read through uniform
+// buffers, ILLUM_UNIFORM_LIGHT_CHUNK (64 KiB) to a binding: lavapipe loads a
+// light that every lane reads alike from a uniform buffer once, from a
+// storage buffer lane by lane (a third of the light loop's time).
+#define ILLUM_UNIFORM_LIGHT_CHUNK 1024u
+#define ILLUM_UNIFORM_LIGHT_CHUNKS 8u
+#define ILLUM_UNIFORM_LIGHTS (ILLUM_UNIFORM_LIGHT_CHUNK * ILLUM_UNIFORM_LIGHT_CHUNKS)
+
 // Compute workgroup sizes.
 #define ILLUM_SHADE_GROUP_X 8
 #define ILLUM_SHADE_GROUP_Y 8

@@ -25,12 +25,21 @@ enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull
 
 enum Binding : uint32_t {
     kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
-    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kBindingCount
+    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kLightChunks, kBindingCount
 };
 
 template <typename T>
 Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
     return uploadBuffer(context, data.data(), data.size() * sizeof(T), usage);
+}
+
+// lavapipe ends a shader invocation's loops after 65,535 iterations in all;
+// illumination.glsl's light loops fit about 130,000 lights in that.
+void checkLightCount(const VulkanContext& context, size_t lights) {
+    constexpr size_t kLavapipeLights = 120000;
+    if (context.driverId == VK_DRIVER_ID_MESA_LLVMPIPE && lights > kLavapipeLights)
+        throw Error(std::to_string(lights) + " lights: lavapipe stops a shader's loops after 65,535 iterations, "
+                    "which allows at most " + std::to_string(kLavapipeLights) + " lights on this device");
 }
 
 void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
@@ -52,6 +61,21 @@ const char* shadingName(Shading shading) {
 const char* specularName(Specular specular) { return specular == Specular::Blinn ? "blinn" : "phong"; }
 
 const char* cullingName(Culling culling) { return culling == Culling::Tiled ? "tiled" : "none"; }
+
+// Copies of the first ILLUM_UNIFORM_LIGHTS lights in uniform buffers of a
+// chunk each (separate buffers: lavapipe 22.3 reads wrong data through an
+// array of uniform-buffer descriptors at non-zero offsets into one buffer).
+void Renderer::uploadLightChunks(const std::vector<gpu::Light>& lights) {
+    constexpr size_t kChunkBytes = ILLUM_UNIFORM_LIGHT_CHUNK * sizeof(gpu::Light);
+    for (uint32_t c = 0; c < ILLUM_UNIFORM_LIGHT_CHUNKS; ++c) {
+        size_t first = size_t(c) * ILLUM_UNIFORM_LIGHT_CHUNK;
+        size_t count = first < lights.size() ? std::min<size_t>(ILLUM_UNIFORM_LIGHT_CHUNK, lights.size() - first) : 0;
+        if (lightChunks_[c].size() < kChunkBytes)
+            lightChunks_[c] = Buffer(context_, kChunkBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                     MemoryUse::DeviceLocal);
+        updateBuffer(context_, lightChunks_[c], lights.data() + first, count * sizeof(gpu::Light));
+    }
+}
 
 void Renderer::uploadLightGrid(const std::vector<Light>& lights) {
     LightGrid grid = buildLightGrid(lights);
@@ -96,6 +120,7 @@ const char* viewName(View view) {
 void Renderer::setLights(const std::vector<Light>& lights) {
     std::vector<gpu::Light> data = gpuLights(lights);
     size_t bytes = data.size() * sizeof(gpu::Light);
+    checkLightCount(context_, lights.size());
     checkBufferRange(context_, bytes, std::to_string(lights.size()) + " lights");
     vkDeviceWaitIdle(context_.device);  // the buffer may be in use by a frame in flight
     if (bytes > lights_.size())
@@ -103,6 +128,7 @@ void Renderer::setLights(const std::vector<Light>& lights) {
     else
         updateBuffer(context_, lights_, data.data(), bytes);
     uploadLightGrid(lights);
+    uploadLightChunks(data);
     if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
 }
@@ -128,6 +154,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
     hasTextures_ = !scene.textures.empty();
     vertexCount_ = uint32_t(scene.vertices.size());
     indexCount_ = uint32_t(scene.indices.size());
+    checkLightCount(context, scene.lights.size());
     checkBufferRange(context, uint64_t(scene.lights.size()) * sizeof(gpu::Light), std::to_string(scene.lights.size()) + " lights");
     checkBufferRange(context, uint64_t(vertexCount_) * sizeof(gpu::Vertex), "the vertices");
     uint64_t points = std::max<uint64_t>(vertexCount_, indexCount_ / 3);
@@ -138,6 +165,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
         lights_ = upload(context, gpuLights(scene.lights), storage);
+        uploadLightChunks(gpuLights(scene.lights));
         uploadLightGrid(scene.lights);
         GpuTextures textures = gpuTextures(scene.textures);
         checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
@@ -196,13 +224,15 @@ void Renderer::createLayouts() {
     bindings[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     bindings[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     bindings[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    bindings[kLightChunks].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    bindings[kLightChunks].descriptorCount = ILLUM_UNIFORM_LIGHT_CHUNKS;
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     layoutInfo.bindingCount = kBindingCount;
     layoutInfo.pBindings = bindings.data();
     VK_CHECK(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
 
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 3},
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1 + ILLUM_UNIFORM_LIGHT_CHUNKS},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 4},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
@@ -431,6 +461,11 @@ void Renderer::writeDescriptors() {
     writes[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     writes[kOutput].pBufferInfo = nullptr;
     writes[kOutput].pImageInfo = &output;
+    std::array<VkDescriptorBufferInfo, ILLUM_UNIFORM_LIGHT_CHUNKS> chunks{};
+    for (uint32_t c = 0; c < ILLUM_UNIFORM_LIGHT_CHUNKS; ++c) chunks[c] = whole(lightChunks_[c]);
+    writes[kLightChunks].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes[kLightChunks].descriptorCount = ILLUM_UNIFORM_LIGHT_CHUNKS;
+    writes[kLightChunks].pBufferInfo = chunks.data();
     vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 

@@ -140,6 +140,9 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
     if (!f13.dynamicRendering) return refuse("no dynamicRendering feature");
     if (!f13.synchronization2) return refuse("no synchronization2 feature");
     if (!f13.maintenance4) return refuse("no maintenance4 feature");
+    if (props.limits.maxUniformBufferRange < 65536 || props.limits.maxPerStageDescriptorUniformBuffers < 9 ||
+        !features.features.shaderUniformBufferArrayDynamicIndexing)
+        return refuse("needs 9 uniform buffers of 64 KiB per stage, indexed dynamically (the lights' fast path)");
     if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
         !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
         return refuse("no subgroup arithmetic in compute shaders (tiled culling reduces with it)");
@@ -283,6 +286,10 @@ void VulkanContext::selectDevice(const std::string& wanted) {
     }
     physicalDevice = devices[chosen_];
     vkGetPhysicalDeviceProperties(physicalDevice, &properties);
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(physicalDevice, &props2);
+    driverId = driver.driverID;
     vkGetPhysicalDeviceMemoryProperties(physicalDevice, &memoryProperties);
 }
 

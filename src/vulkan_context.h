@@ -62,6 +62,7 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
+    VkDriverId driverId = VkDriverId(0);
 
 private:
     void createInstance(bool validation, const std::vector<std::string>& extensions);

@@ -343,10 +343,12 @@ TEST_F(ShadingTest, TileListsAreOnlyMadeWhenAFrameCulls) {
     }
 }
 
-TEST_F(ShadingTest, SixtyFiveThousandLightsInOneBuffer) {
+// More lights than lavapipe lets one loop run (65,535 iterations in all):
+// every light must still count.
+TEST_F(ShadingTest, ManyMoreLightsThanOneLoopMayRun) {
     Scene scene = sphereOnFloor({});
-    addProceduralLights(scene, 65536, 7);
-    ASSERT_EQ(scene.lights.size(), size_t(65536));
+    addProceduralLights(scene, 100000, 7);
+    ASSERT_EQ(scene.lights.size(), size_t(100000));
     RenderSettings settings{12, 8, Shading::Phong, Specular::Blinn};
     RenderResult result = render(scene, settings);
     Comparison c = compareWithReference(scene, settings, result);
