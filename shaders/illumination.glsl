@@ -66,23 +66,6 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sum
     sums.specular += I * specular;
 }
 
-// Light `index`, from a uniform buffer where it is in one. `index` must be
-// the same for every invocation (it is in a tile's list).
-Light lightAt(uint index) {
-    uint c = index / ILLUM_UNIFORM_LIGHT_CHUNK, k = index % ILLUM_UNIFORM_LIGHT_CHUNK;
-    switch (c) {  // constant indices, as in lightSums
-        case 0u: return lightChunks[0].chunkLights[k];
-        case 1u: return lightChunks[1].chunkLights[k];
-        case 2u: return lightChunks[2].chunkLights[k];
-        case 3u: return lightChunks[3].chunkLights[k];
-        case 4u: return lightChunks[4].chunkLights[k];
-        case 5u: return lightChunks[5].chunkLights[k];
-        case 6u: return lightChunks[6].chunkLights[k];
-        case 7u: return lightChunks[7].chunkLights[k];
-        default: return lights[index];
-    }
-}
-
 // lavapipe 22.3 ends an invocation's loops after 65,535 iterations in all
 // (it counts every loop's iterations together, without a message), so the
 // loops over lights take two lights an iteration (four measured slower):
@@ -135,12 +118,28 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
 
 // The same sum over the lights tile `tile`'s list names (cull.comp): the
 // others are beyond their range here, where their window makes them exactly 0.
+// Lights from the storage buffer only: the culled path's shader stays small
+// (with lightSums' uniform-buffer loops inlined, its list loop measured 1.6x
+// slower on lavapipe, and reading listed lights through a switch over the
+// uniform buffers 3.5x slower).
+#define ILLUM_LISTED_LIGHT(K) lights[tileLights[base + (K)]]
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
-    uint count = tileCounts[tile].x;
-    if (count == ILLUM_TILE_OVERFLOW) return lightSums(P, N, V, ns);
-    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    uint listed = tileCounts[tile].x;
     uint base = tile * ILLUM_TILE_CAPACITY;
-    for (uint i = 0; i < count; ++i) addLight(lightAt(tileLights[base + i]), P, N, V, ns, sums);
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    if (listed != ILLUM_TILE_OVERFLOW) {
+        LightSums chunk = sums;
+        ILLUM_LIGHT_LOOP(listed, ILLUM_LISTED_LIGHT)
+        return chunk;
+    }
+    uint count = frame.counts.z;  // an overflowing tile: every light, in chunks as lightSums
+    for (uint start = 0u; start < count; start += ILLUM_UNIFORM_LIGHT_CHUNK) {
+        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+        uint n = min(ILLUM_UNIFORM_LIGHT_CHUNK, count - start);
+        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
+        sums.diffuse += chunk.diffuse;
+        sums.specular += chunk.specular;
+    }
     return sums;
 }
 

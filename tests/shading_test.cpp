@@ -323,6 +323,20 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
     }
 }
 
+TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
+    Scene scene = sphereOnFloor({});
+    addProceduralLights(scene, ILLUM_TILE_CAPACITY + 500, 5);  // each reaches every tile: all overflow
+    Renderer renderer(*context_, scene);
+    RenderSettings settings{40, 30, Shading::Phong, Specular::Blinn, View::Shaded, Culling::None};
+    RenderResult all = renderer.render(settings);
+    settings.culling = Culling::Tiled;
+    RenderResult tiled = renderer.render(settings);
+    EXPECT_GT(renderer.tileStats().overflowingTiles, 0u);
+    double worst = 0.0;
+    for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
+    EXPECT_LE(worst, 1e-5);
+}
+
 // The tile lists are large; only a frame that culls needs them, so a size
 // whose lists would exceed the device's storage buffer range still renders
 // unculled, and culling there is a clear error.
