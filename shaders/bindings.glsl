@@ -22,9 +22,7 @@ layout(std430, set = 0, binding = 12) readonly buffer GlobalLights { uint global
 // Per tile: ILLUM_TILE_CAPACITY light indices, and (count or ILLUM_TILE_OVERFLOW, covered pixels).
 layout(std430, set = 0, binding = 13) buffer TileLights { uint tileLights[]; };
 layout(std430, set = 0, binding = 14) buffer TileCounts { uvec2 tileCounts[]; };
-// Copies of the first ILLUM_UNIFORM_LIGHTS lights of binding 4, for the fast path.
-layout(std140, set = 0, binding = 15) uniform LightChunk {
-    Light chunkLights[ILLUM_UNIFORM_LIGHT_CHUNK];
-} lightChunks[ILLUM_UNIFORM_LIGHT_CHUNKS];
+// A copy of binding 4's lights when there are at most ILLUM_UNIFORM_LIGHTS.
+layout(std140, set = 0, binding = 15) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };
 
 #endif

@@ -81,35 +81,22 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sum
         for (; k < (COUNT); ++k) addLight(LIGHT(k), P, N, V, ns, chunk);        \
     }
 
-// Summed a chunk of 1024 lights at a time, then the chunks: a float sum of
-// 65,536 small terms in one run would lose about 1e-3 to rounding.
-LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    uint count = frame.counts.z;
-    for (uint start = 0u; start < count; start += ILLUM_UNIFORM_LIGHT_CHUNK) {
-        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-        uint n = min(ILLUM_UNIFORM_LIGHT_CHUNK, count - start);
-        // Constant indices into lightChunks: lavapipe 22.3 reads chunk 0 for a
-        // dynamically uniform index (wrong images, no validation message).
-        uint c = start / ILLUM_UNIFORM_LIGHT_CHUNK;
-#define ILLUM_CHUNK_LIGHT(C, K) lightChunks[C].chunkLights[K]
-#define ILLUM_CHUNK0(K) ILLUM_CHUNK_LIGHT(0, K)
-#define ILLUM_CHUNK1(K) ILLUM_CHUNK_LIGHT(1, K)
-#define ILLUM_CHUNK2(K) ILLUM_CHUNK_LIGHT(2, K)
-#define ILLUM_CHUNK3(K) ILLUM_CHUNK_LIGHT(3, K)
-#define ILLUM_CHUNK4(K) ILLUM_CHUNK_LIGHT(4, K)
-#define ILLUM_CHUNK5(K) ILLUM_CHUNK_LIGHT(5, K)
-#define ILLUM_CHUNK6(K) ILLUM_CHUNK_LIGHT(6, K)
-#define ILLUM_CHUNK7(K) ILLUM_CHUNK_LIGHT(7, K)
 #define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
-#define ILLUM_CHUNK_LOOP(C) \
-    if (c == C) ILLUM_LIGHT_LOOP(n, ILLUM_CHUNK##C)
-        if (start < ILLUM_UNIFORM_LIGHTS) {
-            ILLUM_CHUNK_LOOP(0) ILLUM_CHUNK_LOOP(1) ILLUM_CHUNK_LOOP(2) ILLUM_CHUNK_LOOP(3)
-            ILLUM_CHUNK_LOOP(4) ILLUM_CHUNK_LOOP(5) ILLUM_CHUNK_LOOP(6) ILLUM_CHUNK_LOOP(7)
-        } else {
-            ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
-        }
+
+// Up to ILLUM_UNIFORM_LIGHTS lights: one loop over the uniform-buffer copy.
+// More: a chunk of 1024 at a time from the storage buffer, then the chunks
+// (a float sum of 65,536 small terms in one run would lose about 1e-3).
+LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    uint count = frame.counts.z;
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    if (count <= ILLUM_UNIFORM_LIGHTS) {
+        for (uint k = 0u; k < count; ++k) addLight(uniformLights[k], P, N, V, ns, sums);
+        return sums;
+    }
+    for (uint start = 0u; start < count; start += ILLUM_LIGHT_CHUNK) {
+        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+        uint n = min(ILLUM_LIGHT_CHUNK, count - start);
+        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;
     }
@@ -119,9 +106,8 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
 // The same sum over the lights tile `tile`'s list names (cull.comp): the
 // others are beyond their range here, where their window makes them exactly 0.
 // Lights from the storage buffer only: the culled path's shader stays small
-// (with lightSums' uniform-buffer loops inlined, its list loop measured 1.6x
-// slower on lavapipe, and reading listed lights through a switch over the
-// uniform buffers 3.5x slower).
+// (with a uniform-buffer loop beside it, its list loop measured 1.6x slower on
+// lavapipe).
 #define ILLUM_LISTED_LIGHT(K) lights[tileLights[base + (K)]]
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
     uint listed = tileCounts[tile].x;
@@ -133,9 +119,9 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
         return chunk;
     }
     uint count = frame.counts.z;  // an overflowing tile: every light, in chunks as lightSums
-    for (uint start = 0u; start < count; start += ILLUM_UNIFORM_LIGHT_CHUNK) {
+    for (uint start = 0u; start < count; start += ILLUM_LIGHT_CHUNK) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-        uint n = min(ILLUM_UNIFORM_LIGHT_CHUNK, count - start);
+        uint n = min(ILLUM_LIGHT_CHUNK, count - start);
         ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;

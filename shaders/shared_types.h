@@ -41,13 +41,13 @@ using mat4 = glm::mat4;
 #define ILLUM_TILE_CAPACITY 2048u
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
 
-// The first ILLUM_UNIFORM_LIGHTS lights are also read through uniform
-// buffers, ILLUM_UNIFORM_LIGHT_CHUNK (64 KiB) to a binding: lavapipe loads a
-// light that every lane reads alike from a uniform buffer once, from a
-// storage buffer lane by lane (a third of the light loop's time).
-#define ILLUM_UNIFORM_LIGHT_CHUNK 1024u
-#define ILLUM_UNIFORM_LIGHT_CHUNKS 8u
-#define ILLUM_UNIFORM_LIGHTS (ILLUM_UNIFORM_LIGHT_CHUNK * ILLUM_UNIFORM_LIGHT_CHUNKS)
+// A scene of at most ILLUM_UNIFORM_LIGHTS lights (64 KiB) also has them in a
+// uniform buffer, which the light loops read: lavapipe loads a light that
+// every lane reads alike from a uniform buffer once, from a storage buffer
+// lane by lane (a third of the loop's time). Larger counts are summed
+// ILLUM_LIGHT_CHUNK at a time from the storage buffer.
+#define ILLUM_UNIFORM_LIGHTS 1024u
+#define ILLUM_LIGHT_CHUNK 1024u
 
 // Compute workgroup sizes.
 #define ILLUM_SHADE_GROUP_X 8

@@ -25,7 +25,7 @@ enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull
 
 enum Binding : uint32_t {
     kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
-    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kLightChunks, kBindingCount
+    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kUniformLights, kBindingCount
 };
 
 template <typename T>
@@ -62,19 +62,14 @@ const char* specularName(Specular specular) { return specular == Specular::Blinn
 
 const char* cullingName(Culling culling) { return culling == Culling::Tiled ? "tiled" : "none"; }
 
-// Copies of the first ILLUM_UNIFORM_LIGHTS lights in uniform buffers of a
-// chunk each (separate buffers: lavapipe 22.3 reads wrong data through an
-// array of uniform-buffer descriptors at non-zero offsets into one buffer).
-void Renderer::uploadLightChunks(const std::vector<gpu::Light>& lights) {
-    constexpr size_t kChunkBytes = ILLUM_UNIFORM_LIGHT_CHUNK * sizeof(gpu::Light);
-    for (uint32_t c = 0; c < ILLUM_UNIFORM_LIGHT_CHUNKS; ++c) {
-        size_t first = size_t(c) * ILLUM_UNIFORM_LIGHT_CHUNK;
-        size_t count = first < lights.size() ? std::min<size_t>(ILLUM_UNIFORM_LIGHT_CHUNK, lights.size() - first) : 0;
-        if (lightChunks_[c].size() < kChunkBytes)
-            lightChunks_[c] = Buffer(context_, kChunkBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                     MemoryUse::DeviceLocal);
-        updateBuffer(context_, lightChunks_[c], lights.data() + first, count * sizeof(gpu::Light));
-    }
+// The uniform-buffer copy of the lights, when they fit (shared_types.h).
+void Renderer::uploadUniformLights(const std::vector<gpu::Light>& lights) {
+    constexpr size_t kBytes = ILLUM_UNIFORM_LIGHTS * sizeof(gpu::Light);
+    if (uniformLights_.size() < kBytes)
+        uniformLights_ = Buffer(context_, kBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                MemoryUse::DeviceLocal);
+    if (lights.size() <= ILLUM_UNIFORM_LIGHTS)
+        updateBuffer(context_, uniformLights_, lights.data(), lights.size() * sizeof(gpu::Light));
 }
 
 void Renderer::uploadLightGrid(const std::vector<Light>& lights) {
@@ -128,7 +123,7 @@ void Renderer::setLights(const std::vector<Light>& lights) {
     else
         updateBuffer(context_, lights_, data.data(), bytes);
     uploadLightGrid(lights);
-    uploadLightChunks(data);
+    uploadUniformLights(data);
     if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
 }
@@ -165,7 +160,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
         lights_ = upload(context, gpuLights(scene.lights), storage);
-        uploadLightChunks(gpuLights(scene.lights));
+        uploadUniformLights(gpuLights(scene.lights));
         uploadLightGrid(scene.lights);
         GpuTextures textures = gpuTextures(scene.textures);
         checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
@@ -224,14 +219,13 @@ void Renderer::createLayouts() {
     bindings[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     bindings[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     bindings[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    bindings[kLightChunks].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    bindings[kLightChunks].descriptorCount = ILLUM_UNIFORM_LIGHT_CHUNKS;
+    bindings[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     layoutInfo.bindingCount = kBindingCount;
     layoutInfo.pBindings = bindings.data();
     VK_CHECK(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
 
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1 + ILLUM_UNIFORM_LIGHT_CHUNKS},
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 4},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -461,11 +455,8 @@ void Renderer::writeDescriptors() {
     writes[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     writes[kOutput].pBufferInfo = nullptr;
     writes[kOutput].pImageInfo = &output;
-    std::array<VkDescriptorBufferInfo, ILLUM_UNIFORM_LIGHT_CHUNKS> chunks{};
-    for (uint32_t c = 0; c < ILLUM_UNIFORM_LIGHT_CHUNKS; ++c) chunks[c] = whole(lightChunks_[c]);
-    writes[kLightChunks].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    writes[kLightChunks].descriptorCount = ILLUM_UNIFORM_LIGHT_CHUNKS;
-    writes[kLightChunks].pBufferInfo = chunks.data();
+    buffers[kUniformLights] = whole(uniformLights_);
+    writes[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 

@@ -123,7 +123,7 @@ private:
     void createGbufferPipeline();
     const Pipelines& computePipelines(Shading shading, Specular specular, View view, Culling culling);
     void uploadLightGrid(const std::vector<Light>& lights);
-    void uploadLightChunks(const std::vector<gpu::Light>& lights);
+    void uploadUniformLights(const std::vector<gpu::Light>& lights);
     void prepareTarget(uint32_t width, uint32_t height);
     void writeDescriptors();
     void destroy();
@@ -138,7 +138,7 @@ private:
 
     Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
     Buffer gridCells_, gridLights_, globalLights_, tileLights_, tileCounts_;
-    std::array<Buffer, ILLUM_UNIFORM_LIGHT_CHUNKS> lightChunks_;
+    Buffer uniformLights_;
     glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
     glm::uvec3 gridDims_{1u};
     uint32_t globalLightCount_ = 0;

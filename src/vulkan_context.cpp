@@ -140,9 +140,8 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
     if (!f13.dynamicRendering) return refuse("no dynamicRendering feature");
     if (!f13.synchronization2) return refuse("no synchronization2 feature");
     if (!f13.maintenance4) return refuse("no maintenance4 feature");
-    if (props.limits.maxUniformBufferRange < 65536 || props.limits.maxPerStageDescriptorUniformBuffers < 9 ||
-        !features.features.shaderUniformBufferArrayDynamicIndexing)
-        return refuse("needs 9 uniform buffers of 64 KiB per stage, indexed dynamically (the lights' fast path)");
+    if (props.limits.maxUniformBufferRange < 65536)
+        return refuse("uniform buffers smaller than 64 KiB (the lights' fast path needs one)");
     if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
         !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
         return refuse("no subgroup arithmetic in compute shaders (tiled culling reduces with it)");
