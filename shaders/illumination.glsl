@@ -83,16 +83,11 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sum
 
 #define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
 
-// Up to ILLUM_UNIFORM_LIGHTS lights: one loop over the uniform-buffer copy.
-// More: a chunk of 1024 at a time from the storage buffer, then the chunks
-// (a float sum of 65,536 small terms in one run would lose about 1e-3).
-LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
+// Every light from the storage buffer, ILLUM_LIGHT_CHUNK at a time, then the
+// chunks' sums (a float sum of 65,536 small terms in one run would lose about 1e-3).
+LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
     uint count = frame.counts.z;
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    if (count <= ILLUM_UNIFORM_LIGHTS) {
-        for (uint k = 0u; k < count; ++k) addLight(uniformLights[k], P, N, V, ns, sums);
-        return sums;
-    }
     for (uint start = 0u; start < count; start += ILLUM_LIGHT_CHUNK) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
         uint n = min(ILLUM_LIGHT_CHUNK, count - start);
@@ -100,6 +95,15 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;
     }
+    return sums;
+}
+
+// Up to ILLUM_UNIFORM_LIGHTS lights: one loop over the uniform-buffer copy.
+LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    uint count = frame.counts.z;
+    if (count > ILLUM_UNIFORM_LIGHTS) return storageLightSums(P, N, V, ns);
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    for (uint k = 0u; k < count; ++k) addLight(uniformLights[k], P, N, V, ns, sums);
     return sums;
 }
 
@@ -118,15 +122,7 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
         for (uint i = 0u; i < listed; ++i) addLight(ILLUM_LISTED_LIGHT(i), P, N, V, ns, sums);
         return sums;
     }
-    uint count = frame.counts.z;  // an overflowing tile: every light, in chunks as lightSums
-    for (uint start = 0u; start < count; start += ILLUM_LIGHT_CHUNK) {
-        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-        uint n = min(ILLUM_LIGHT_CHUNK, count - start);
-        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
-        sums.diffuse += chunk.diffuse;
-        sums.specular += chunk.specular;
-    }
-    return sums;
+    return storageLightSums(P, N, V, ns);  // an overflowing tile: every light
 }
 
 // V points from the surface to the eye, under either camera.
