@@ -30,7 +30,8 @@ Renders SCENE to an image file without a window.
 
 SCENE is a scene file (.json), a glTF model (.gltf or .glb, rendered with its
 own camera and lights, or a fitted camera and a default light), or
-builtin:NAME: builtin:default (the default) or builtin:shapes.
+builtin:NAME: builtin:default (the default), builtin:shapes, or
+builtin:city?blocks=N&detail=D (many boxes and spheres, for benchmarks).
 
 options:
   --shading flat|gouraud|phong  polygon shading method (default phong); a list
@@ -85,7 +86,8 @@ options:
   --device NAME|INDEX, --validation   as for 'illum render'
 
 controls:
-  mouse     left drag orbits, right or middle drag pans, the wheel zooms
+  mouse     left drag orbits, right or middle drag pans, the wheel zooms;
+            a left click on an object shows its material in the panel
   1 2 3     flat, Gouraud, Phong          B     Blinn-Phong / Phong specular
   + -       double / halve the procedural lights
   space     pause the lights' animation   R     reset the camera
