@@ -122,7 +122,8 @@ void Renderer::setLights(const std::vector<Light>& lights) {
         lights_ = upload(context_, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     else
         updateBuffer(context_, lights_, data.data(), bytes);
-    uploadLightGrid(lights);
+    lightsForGrid_ = lights;
+    gridStale_ = true;  // rebuilt by the next frame that culls
     uploadUniformLights(data);
     if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
@@ -161,7 +162,9 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
         lights_ = upload(context, gpuLights(scene.lights), storage);
         uploadUniformLights(gpuLights(scene.lights));
-        uploadLightGrid(scene.lights);
+        uploadLightGrid({});  // placeholders: every binding needs a buffer
+        lightsForGrid_ = scene.lights;
+        gridStale_ = true;
         GpuTextures textures = gpuTextures(scene.textures);
         checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
         texels_ = upload(context, textures.texels, storage);
@@ -463,7 +466,14 @@ void Renderer::writeDescriptors() {
 void Renderer::prepareFrame(const RenderSettings& settings) {
     prepareTarget(settings.width, settings.height);
     uint64_t listBytes = uint64_t(tilesX_) * tilesY_ * ILLUM_TILE_CAPACITY * 4;
-    if (settings.culling == Culling::Tiled && settings.shading == Shading::Phong && tileLights_.size() < listBytes) {
+    const bool culling = settings.culling == Culling::Tiled && settings.shading == Shading::Phong;
+    if (culling && gridStale_) {
+        vkDeviceWaitIdle(context_.device);
+        uploadLightGrid(lightsForGrid_);
+        gridStale_ = false;
+        writeDescriptors();
+    }
+    if (culling && tileLights_.size() < listBytes) {
         checkBufferRange(context_, listBytes, "the tile light lists of " + std::to_string(settings.width) + "x" +
                                                   std::to_string(settings.height) + " (use a smaller --size to cull)");
         vkDeviceWaitIdle(context_.device);

@@ -142,6 +142,8 @@ private:
     glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
     glm::uvec3 gridDims_{1u};
     uint32_t globalLightCount_ = 0;
+    std::vector<Light> lightsForGrid_;  // for the light grid, built only for frames that cull
+    bool gridStale_ = true;
     uint32_t tilesX_ = 0, tilesY_ = 0;
     Target target_;
 
