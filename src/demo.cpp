@@ -254,21 +254,20 @@ private:
 
     // Lights, materials, camera and ambient as the controls and the animation left them.
     void update() {
-        if (state_.lightsChanged || proceduralFor_ != state_.proceduralCount) {
-            if (proceduralFor_ != state_.proceduralCount) {
-                Scene bounds = Scene{};
-                bounds.bounds = scene_.bounds;
-                addProceduralLights(bounds, state_.proceduralCount, state_.seed);
-                procedural_ = std::move(bounds.lights);
-                proceduralFor_ = state_.proceduralCount;
-            }
+        if (proceduralFor_ != state_.proceduralCount) {
+            Scene spread;  // the procedural lights depend on the scene's bounds only
+            spread.bounds = scene_.bounds;
+            addProceduralLights(spread, state_.proceduralCount, state_.seed);
+            procedural_ = std::move(spread.lights);
+            proceduralFor_ = state_.proceduralCount;
+            state_.lightsChanged = true;
         }
-        bool animate = !state_.paused && state_.speed != 0.0;
-        if (state_.lightsChanged || animate || lastAngle_ != state_.speed * state_.time) {
+        double angle = state_.speed * state_.time;
+        if (state_.lightsChanged || angle != lastAngle_) {
             std::vector<Light> all = state_.lights;
             all.insert(all.end(), procedural_.begin(), procedural_.end());
-            lastAngle_ = state_.speed * state_.time;
-            renderer_.setLights(animateLights(all, scene_, lastAngle_));
+            lastAngle_ = angle;
+            renderer_.setLights(animateLights(all, scene_, angle));
             state_.lightsChanged = false;
         }
         if (state_.materialsChanged) {
