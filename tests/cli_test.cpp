@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "gltf_files.h"
+#include "run_illum.h"
 #include "gpu_test.h"
 #include "image_output.h"
 #include "scene_loader.h"
@@ -22,37 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-    int status = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string quote(const std::string& arg) {
-    std::string q = "'";
-    for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
 Outcome illum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
-    // ctest runs each test as its own process, several at a time: the pid keeps captures apart.
-    static int counter = 0;
-    std::string base = testing::TempDir() + "/cli_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
-    std::string command = "cd " + quote(cwd) + " && " + quote(ILLUM_EXECUTABLE);
-    for (const std::string& a : args) command += " " + quote(a);
-    command += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
-    int raw = std::system(command.c_str());
-    Outcome run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = slurp(base + ".out");
-    run.err = slurp(base + ".err");
-    return run;
+    return runIllum(args, cwd);
 }
 
 size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }

@@ -14,6 +14,7 @@
 
 #include "light_animation.h"
 #include "orbit_camera.h"
+#include "run_illum.h"
 #include "xvfb.h"
 
 namespace illum::test {
@@ -48,20 +49,11 @@ int maxDifference(const Image& a, const Image& b) {
     return worst;
 }
 
-std::string quote(const std::string& arg) { return "'" + arg + "'"; }
-
+// Exit status; stdout and stderr together in `err`.
 int run(const std::vector<std::string>& args, std::string* err = nullptr) {
-    static int counter = 0;
-    std::string log = testing::TempDir() + "/demo_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
-    std::string command = quote(ILLUM_EXECUTABLE);
-    for (const std::string& a : args) command += " " + quote(a);
-    command += " >" + log + " 2>&1 </dev/null";
-    int raw = std::system(command.c_str());
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    if (err) *err = s.str();
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    Outcome outcome = runIllum(args);
+    if (err) *err = outcome.err + outcome.out;
+    return outcome.status;
 }
 
 class Demo : public testing::Test {

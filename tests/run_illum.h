@@ -1,0 +1,51 @@
+// Runs the illum executable as a user would, for the command-line and demo
+// tests: its exit status and what it printed on stdout and stderr.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace illum::test {
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+inline std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline std::string shellQuote(const std::string& arg) {
+    std::string q = "'";
+    for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+inline Outcome runIllum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
+    // ctest runs each test as its own process, several at a time: the pid keeps captures apart.
+    static int counter = 0;
+    std::string base = testing::TempDir() + "/illum_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
+    std::string command = "cd " + shellQuote(cwd) + " && " + shellQuote(ILLUM_EXECUTABLE);
+    for (const std::string& a : args) command += " " + shellQuote(a);
+    command += " >" + shellQuote(base + ".out") + " 2>" + shellQuote(base + ".err") + " </dev/null";
+    int raw = std::system(command.c_str());
+    Outcome run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = slurp(base + ".out");
+    run.err = slurp(base + ".err");
+    return run;
+}
+
+}  // namespace illum::test
