@@ -231,6 +231,19 @@ std::vector<Shading> parseShadings(const std::string& list) {
     }
 }
 
+// Calls handle(flag, in) for each argument in turn, until --help (or -h),
+// which stops it: returns whether help was asked for.
+template <typename Handle>
+bool forEachFlag(const std::vector<std::string>& args, Handle&& handle) {
+    Arguments in(args);
+    while (!in.done()) {
+        std::string flag = in.next();
+        if (flag == "--help" || flag == "-h") return true;
+        handle(flag, in);
+    }
+    return false;
+}
+
 // The flags every command that renders takes (--seed, --device,
 // --validation) and the SCENE argument; anything else is an error.
 template <typename Command>
@@ -316,9 +329,7 @@ DemoAction parseAction(const std::string& text) {
 BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
     BenchCommand command;
     bool sceneGiven = false;
-    Arguments in(args);
-    help = false;
-    auto list = [&](const std::string& flag) {
+    auto list = [](const std::string& flag, Arguments& in) {
         std::vector<std::string> items;
         std::string text = in.value(flag);
         size_t start = 0;
@@ -329,19 +340,15 @@ BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
             start = comma + 1;
         }
     };
-    while (!in.done()) {
-        std::string flag = in.next();
-        if (flag == "--help" || flag == "-h") {
-            help = true;
-            return command;
-        } else if (flag == "--lights") {
+    help = forEachFlag(args, [&](const std::string& flag, Arguments& in) {
+        if (flag == "--lights") {
             command.lights.clear();
-            for (const std::string& item : list(flag)) command.lights.push_back(parseInteger<uint32_t>(flag, item, 1, 1u << 24));
+            for (const std::string& item : list(flag, in)) command.lights.push_back(parseInteger<uint32_t>(flag, item, 1, 1u << 24));
         } else if (flag == "--shading") {
             command.shadings = parseShadings(in.value(flag));
         } else if (flag == "--culling") {
             command.cullings.clear();
-            for (const std::string& item : list(flag)) {
+            for (const std::string& item : list(flag, in)) {
                 if (item == "none") command.cullings.push_back(Culling::None);
                 else if (item == "tiled") command.cullings.push_back(Culling::Tiled);
                 else throw UsageError("--culling: unknown mode '" + item + "' (none, tiled)");
@@ -368,21 +375,15 @@ BenchCommand parseBench(const std::vector<std::string>& args, bool& help) {
         } else {
             parseCommonFlag(flag, in, command, sceneGiven, "bench");
         }
-    }
+    });
     return command;
 }
 
 RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
     RenderCommand command;
     bool sceneGiven = false;
-    Arguments in(args);
-    help = false;
-    while (!in.done()) {
-        std::string flag = in.next();
-        if (flag == "--help" || flag == "-h") {
-            help = true;
-            return command;
-        } else if (flag == "--output" || flag == "-o") {
+    help = forEachFlag(args, [&](const std::string& flag, Arguments& in) {
+        if (flag == "--output" || flag == "-o") {
             command.output = in.value(flag);
             if (!isSupportedImagePath(command.output))
                 throw UsageError("--output: '" + command.output + "' must end in .png or .pfm");
@@ -396,21 +397,15 @@ RenderCommand parseRender(const std::vector<std::string>& args, bool& help) {
         } else {
             parseSceneFlag(flag, in, command, sceneGiven, "render");
         }
-    }
+    });
     return command;
 }
 
 DemoCommand parseDemo(const std::vector<std::string>& args, bool& help) {
     DemoCommand command;
     bool sceneGiven = false;
-    Arguments in(args);
-    help = false;
-    while (!in.done()) {
-        std::string flag = in.next();
-        if (flag == "--help" || flag == "-h") {
-            help = true;
-            return command;
-        } else if (flag == "--present") {
+    help = forEachFlag(args, [&](const std::string& flag, Arguments& in) {
+        if (flag == "--present") {
             std::string v = in.value(flag);
             if (v == "fifo") command.present = VK_PRESENT_MODE_FIFO_KHR;
             else if (v == "mailbox") command.present = VK_PRESENT_MODE_MAILBOX_KHR;
@@ -436,28 +431,22 @@ DemoCommand parseDemo(const std::vector<std::string>& args, bool& help) {
         } else {
             parseSceneFlag(flag, in, command, sceneGiven, "demo");
         }
-    }
-    if (!command.screenshot.empty() && command.frames == 0)
+    });
+    if (!help && !command.screenshot.empty() && command.frames == 0)
         throw UsageError("--screenshot: needs --frames N (the screenshot is of the last frame)");
     return command;
 }
 
 DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help) {
     DevicesCommand command;
-    Arguments in(args);
-    help = false;
-    while (!in.done()) {
-        std::string flag = in.next();
-        if (flag == "--help" || flag == "-h") {
-            help = true;
-            return command;
-        } else if (flag == "--validation") {
+    help = forEachFlag(args, [&](const std::string& flag, Arguments& in) {
+        if (flag == "--validation") {
             in.noValue(flag);
             command.validation = true;
         } else {
             throw UsageError("unknown argument '" + flag + "' (see 'illum devices --help')");
         }
-    }
+    });
     return command;
 }
 
