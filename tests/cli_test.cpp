@@ -32,9 +32,7 @@ size_t lines(const std::string& text) { return size_t(std::count(text.begin(), t
 class Cli : public testing::Test {
 protected:
     void SetUp() override {
-        dir_ = testing::TempDir() + "/cli_" + testing::UnitTest::GetInstance()->current_test_info()->name();
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshTestDirectory("cli_");
     }
     std::string file(const std::string& name, const std::string& text) {
         std::string path = dir_ + "/" + name;

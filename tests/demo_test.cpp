@@ -59,9 +59,7 @@ int run(const std::vector<std::string>& args, std::string* err = nullptr) {
 class Demo : public testing::Test {
 protected:
     void SetUp() override {
-        dir_ = testing::TempDir() + "/demo_" + testing::UnitTest::GetInstance()->current_test_info()->name();
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshTestDirectory("demo_");
     }
     std::string path(const std::string& name) const { return dir_ + "/" + name; }
     // A headless render with the same scene and size, for comparison.

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -31,6 +32,14 @@ inline std::string shellQuote(const std::string& arg) {
     std::string q = "'";
     for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
+}
+
+// A fresh, empty folder for the running test: <TempDir>/<prefix><test name>.
+inline std::string freshTestDirectory(const std::string& prefix) {
+    std::string dir = testing::TempDir() + "/" + prefix + testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
 }
 
 inline Outcome runIllum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
