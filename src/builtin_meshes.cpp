@@ -11,7 +11,7 @@ namespace illum {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-constexpr int kMaxSubdivision = 4096;  // keeps any built-in mesh below ~33M triangles
+constexpr int kMaxSubdivision = 4096;
 
 // A (rows + 1) x (columns + 1) vertex grid, two triangles per cell.
 void gridIndices(MeshPart& part, int columns, int rows) {
@@ -125,6 +125,12 @@ int BuiltinSpec::take(const char* key, int fallback, int minimum, int maximum) {
     return value;
 }
 
+void BuiltinSpec::limitTriangles(uint64_t triangles) const {
+    if (triangles > kMaxBuiltinTriangles)
+        throw Error(spec_ + ": would make " + std::to_string(triangles) + " triangles, over the limit of " +
+                    std::to_string(kMaxBuiltinTriangles) + " for a built-in");
+}
+
 void BuiltinSpec::finish() const {
     if (!params_.empty()) throw Error(spec_ + ": unknown parameter '" + params_.begin()->first + "' for builtin:" + name);
 }
@@ -135,23 +141,29 @@ Model builtinMesh(const std::string& spec) {
     auto take = [&](const char* key, int fallback, int minimum) {
         return parsed.take(key, fallback, minimum, kMaxSubdivision);
     };
+    // Every parameter is checked before anything is built.
     Model model;
     if (name == "sphere") {
-        int segments = take("segments", 32, 3);
-        int rings = take("rings", 16, 2);
+        int segments = take("segments", 32, 3), rings = take("rings", 16, 2);
+        parsed.limitTriangles(2ull * segments * rings);
+        parsed.finish();
         model.parts.push_back(makeSphere(segments, rings));
     } else if (name == "plane") {
-        model.parts.push_back(makePlane(take("subdivisions", 1, 1)));
+        int subdivisions = take("subdivisions", 1, 1);
+        parsed.limitTriangles(2ull * subdivisions * subdivisions);
+        parsed.finish();
+        model.parts.push_back(makePlane(subdivisions));
     } else if (name == "cube") {
+        parsed.finish();
         model.parts.push_back(makeCube());
     } else if (name == "torus") {
-        int segments = take("segments", 48, 3);
-        int sides = take("sides", 24, 3);
+        int segments = take("segments", 48, 3), sides = take("sides", 24, 3);
+        parsed.limitTriangles(2ull * segments * sides);
+        parsed.finish();
         model.parts.push_back(makeTorus(segments, sides));
     } else {
         throw Error(spec + ": unknown built-in mesh '" + name + "' (sphere, plane, cube, torus)");
     }
-    parsed.finish();
     return model;
 }
 

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+
 #include "builtin_meshes.h"
 #include "errors.h"
 #include "scene_builder.h"
@@ -145,13 +147,16 @@ Scene cityScene(int blocks, int detail) {
 
 Scene builtinScene(const std::string& name) {
     BuiltinSpec spec(name);
-    Scene scene;
-    if (spec.name == "default") scene = defaultScene();
-    else if (spec.name == "shapes") scene = shapesScene();
-    else if (spec.name == "city") scene = cityScene(spec.take("blocks", 12, 1, 256), spec.take("detail", 16, 3, 256));
-    else throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes, builtin:city)");
+    if (spec.name == "default" || spec.name == "shapes") {
+        spec.finish();
+        return spec.name == "default" ? defaultScene() : shapesScene();
+    }
+    if (spec.name != "city")
+        throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes, builtin:city)");
+    int blocks = spec.take("blocks", 12, 1, 256), detail = spec.take("detail", 16, 3, 256);
+    spec.limitTriangles(uint64_t(blocks) * blocks * (12 + 2ull * detail * std::max(detail / 2, 2)) + 2);
     spec.finish();
-    return scene;
+    return cityScene(blocks, detail);
 }
 
 }  // namespace illum

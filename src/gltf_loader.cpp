@@ -18,6 +18,8 @@
 #include <set>
 
 #include "errors.h"
+#include "json_depth.h"
+#include "scene_checks.h"
 
 namespace illum {
 namespace {
@@ -27,9 +29,8 @@ namespace fs = std::filesystem;
 constexpr uint64_t kMaxFileBytes = 512ull << 20;      // any file a model reads
 constexpr uint64_t kMaxImagePixels = 64ull << 20;     // 8192 x 8192
 constexpr int kMaxImageSide = 16384;
-constexpr size_t kMaxJsonDepth = 128;
 constexpr size_t kMaxNodeDepth = 1024;
-constexpr uint64_t kMaxVertices = 1ull << 26;
+constexpr uint64_t kMaxVertices = kMaxSceneVertices;  // so a model always fits a scene
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
     throw Error(path + ": " + problem);
@@ -72,25 +73,6 @@ std::string checkGlb(const std::string& path, const std::vector<unsigned char>& 
     }
     if (json.empty()) fail(path, "GLB has no JSON chunk");
     return json;
-}
-
-// tinygltf recurses into extras and extensions without a bound.
-void checkJsonDepth(const std::string& path, const char* text, size_t size) {
-    size_t depth = 0;
-    bool inString = false;
-    for (size_t i = 0; i < size; ++i) {
-        char c = text[i];
-        if (inString) {
-            if (c == '\\') ++i;
-            else if (c == '"') inString = false;
-        } else if (c == '"') {
-            inString = true;
-        } else if (c == '{' || c == '[') {
-            if (++depth > kMaxJsonDepth) fail(path, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        } else if ((c == '}' || c == ']') && depth > 0) {
-            --depth;
-        }
-    }
 }
 
 // A buffer of byteLength 0 makes tinygltf throw std::out_of_range.
@@ -539,8 +521,10 @@ private:
 
 }  // namespace
 
-Model loadGltf(const std::string& path) {
-    std::vector<unsigned char> bytes = readFile(path);
+Model loadGltf(const std::string& path) { return loadGltfFromMemory(readFile(path), path); }
+
+Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path) {
+    if (bytes.size() > kMaxFileBytes) fail(path, "larger than 512 MiB");
     bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     std::string lower = path;
     for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));

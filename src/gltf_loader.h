@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model.h"
 
@@ -20,5 +21,10 @@ namespace illum {
 
 // Throws illum::Error "<path>: <problem>" for anything it cannot use.
 Model loadGltf(const std::string& path);
+
+// The same for a file's bytes already in memory (the fuzzer's entry point):
+// `path` names it in errors, and its folder is the only one that external
+// buffers and images may be read from.
+Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path);
 
 }  // namespace illum

@@ -3,10 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "errors.h"
+#include "scene_checks.h"
+
 namespace illum {
 
 void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
                             const std::optional<Material>& override) {
+    uint64_t vertices = geometry_.vertices.size(), indices = geometry_.indices.size();
+    for (const MeshPart& part : model.parts) {
+        vertices += part.positions.size();
+        indices += part.indices.size();
+    }
+    if (vertices > kMaxSceneVertices || indices / 3 > kMaxSceneTriangles)
+        throw Error("the scene would have " + std::to_string(vertices) + " vertices and " + std::to_string(indices / 3) +
+                    " triangles, over the limit of " + std::to_string(kMaxSceneVertices) + " of each");
+
     uint32_t textureBase = uint32_t(geometry_.textures.size());
     uint32_t materialBase = uint32_t(geometry_.materials.size());
     if (override) {

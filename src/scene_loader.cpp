@@ -14,6 +14,8 @@
 #include "builtin_scenes.h"
 #include "errors.h"
 #include "gltf_loader.h"
+#include "json_depth.h"
+#include "scene_checks.h"
 #include "scene_builder.h"
 
 namespace illum {
@@ -191,6 +193,7 @@ Model loadMesh(const std::string& mesh, const std::filesystem::path& sceneDir) {
 }  // namespace
 
 Scene parseSceneJson(const std::string& text, const std::string& path) {
+    checkJsonDepth(path, text.data(), text.size());
     json document;
     try {
         document = json::parse(text);
@@ -223,7 +226,11 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
         } catch (const Error& e) {
             throw Error(path + ": objects[" + std::to_string(i) + "].mesh: " + e.what());
         }
-        builder.addModel(model, transform, material);
+        try {
+            builder.addModel(model, transform, material);
+        } catch (const Error& e) {
+            throw Error(path + ": objects[" + std::to_string(i) + "]: " + e.what());
+        }
     }
     builder.finish(scene);
 
@@ -241,14 +248,18 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
         scene.lights = builder.modelLights();
         if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
     }
+    checkScene(scene, path);
     return scene;
 }
 
 Scene loadScene(const std::string& argument) {
-    if (argument.rfind("builtin:", 0) == 0) return builtinScene(argument);
     std::string lower = argument;
     for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (endsWith(lower, ".gltf") || endsWith(lower, ".glb")) return sceneFromModel(loadGltf(argument));
+    if (argument.rfind("builtin:", 0) == 0 || endsWith(lower, ".gltf") || endsWith(lower, ".glb")) {
+        Scene scene = argument.rfind("builtin:", 0) == 0 ? builtinScene(argument) : sceneFromModel(loadGltf(argument));
+        checkScene(scene, argument);
+        return scene;
+    }
 
     std::error_code ec;
     if (!std::filesystem::exists(argument, ec)) throw Error(argument + ": no such file");

@@ -1,0 +1,113 @@
+#include "scene_checks.h"
+
+#include <cmath>
+
+#include "errors.h"
+
+namespace illum {
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool nonNegative(const glm::vec3& v) { return finite(v) && v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f; }
+// Zero, or so small or large that normalising it gives no unit vector.
+bool usableDirection(const glm::vec3& v) {
+    if (!finite(v)) return false;
+    float length = glm::length(v);
+    return std::isfinite(length) && length > 1e-30f;
+}
+
+class Checker {
+public:
+    explicit Checker(const std::string& source) : source_(source) {}
+    [[noreturn]] void fail(const std::string& what, const std::string& problem) const {
+        throw Error(source_ + ": " + what + ": " + problem);
+    }
+
+    void camera(const Camera& c) const {
+        if (!finite(c.eye) || !finite(c.target)) fail("camera", "eye and target must be finite");
+        if (!usableDirection(c.target - c.eye)) fail("camera", "eye and target must differ");
+        if (!usableDirection(c.up)) fail("camera", "up must not be a zero vector");
+        if (!usableDirection(glm::cross(glm::normalize(c.target - c.eye), glm::normalize(c.up))))
+            fail("camera", "up must not be parallel to the view direction");
+        if (!(c.fovYDeg > 0.0f && c.fovYDeg < 180.0f)) fail("camera", "fov_y_deg must be in (0, 180)");
+        if (!(c.orthoHeight >= 0.0f) || !std::isfinite(c.orthoHeight)) fail("camera", "ortho_height must be > 0");
+        if (!(c.nearPlane > 0.0f) || !std::isfinite(c.nearPlane)) fail("camera", "near must be > 0");
+        if (!(c.farPlane > c.nearPlane) || !std::isfinite(c.farPlane)) fail("camera", "far must be greater than near");
+    }
+
+    void light(const Light& l, size_t index) const {
+        std::string what = "light " + std::to_string(index);
+        if (!nonNegative(l.intensity)) fail(what, "intensity must be finite and >= 0");
+        if (l.type != LightType::Directional && !finite(l.position)) fail(what, "position must be finite");
+        if (l.type != LightType::Point && !usableDirection(l.direction))
+            fail(what, "direction must be a finite, non-zero vector");
+        if (l.type == LightType::Spot) {
+            if (!(l.cutoffDeg > 0.0f && l.cutoffDeg <= 90.0f))
+                fail(what, "cutoff_deg " + std::to_string(l.cutoffDeg) + " is outside (0, 90]");
+            if (!(l.exponent >= 0.0f) || !std::isfinite(l.exponent)) fail(what, "exponent must be finite and >= 0");
+        }
+        if (l.type != LightType::Directional) {
+            if (!nonNegative(l.attenuation)) fail(what, "attenuation must be finite and >= 0");
+            if (!(l.attenuation.x > 0.0f || l.attenuation.y > 0.0f || l.attenuation.z > 0.0f))
+                fail(what, "attenuation must not be all zero");
+            if (!(l.range >= 0.0f) || !std::isfinite(l.range)) fail(what, "range must be finite and >= 0");
+        }
+    }
+
+    void material(const Material& m, size_t index, size_t textures) const {
+        std::string what = "material " + std::to_string(index);
+        if (!nonNegative(m.ka) || !nonNegative(m.kd) || !nonNegative(m.ks) || !nonNegative(m.emission))
+            fail(what, "ka, kd, ks and emission must be finite and >= 0");
+        if (!(m.ns >= 0.0f) || !std::isfinite(m.ns)) fail(what, "ns must be finite and >= 0");
+        for (int texture : {m.baseColorTexture, m.emissionTexture})
+            if (texture < -1 || (texture >= 0 && size_t(texture) >= textures))
+                fail(what, "texture " + std::to_string(texture) + " does not exist");
+    }
+
+    void texture(const Texture& t, size_t index) const {
+        std::string what = "texture " + std::to_string(index);
+        if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSide || t.height > kMaxTextureSide)
+            fail(what, std::to_string(t.width) + " x " + std::to_string(t.height) + " is outside 1 to " +
+                           std::to_string(kMaxTextureSide) + " per side");
+        if (t.texels.size() != uint64_t(t.width) * t.height) fail(what, "texel count does not match its size");
+    }
+
+    void geometry(const Scene& scene) const {
+        if (scene.vertices.size() > kMaxSceneVertices)
+            fail("geometry", std::to_string(scene.vertices.size()) + " vertices, over the limit of " +
+                                 std::to_string(kMaxSceneVertices));
+        if (scene.indices.size() % 3 || scene.triangleCount() > kMaxSceneTriangles)
+            fail("geometry", "the triangle list is not whole triangles or over the limit of " +
+                                 std::to_string(kMaxSceneTriangles));
+        for (size_t i = 0; i < scene.vertices.size(); ++i) {
+            const Vertex& v = scene.vertices[i];
+            if (!finite(v.position)) fail("vertex " + std::to_string(i), "position is not finite (after its object's transform)");
+            if (!usableDirection(v.normal)) fail("vertex " + std::to_string(i), "normal is zero or not finite (after its object's transform)");
+            if (!std::isfinite(v.texcoord.x) || !std::isfinite(v.texcoord.y))
+                fail("vertex " + std::to_string(i), "texture coordinate is not finite");
+            if (v.material >= scene.materials.size()) fail("vertex " + std::to_string(i), "material does not exist");
+        }
+        for (size_t i = 0; i < scene.indices.size(); ++i)
+            if (scene.indices[i] >= scene.vertices.size())
+                fail("index " + std::to_string(i), "past the vertex count " + std::to_string(scene.vertices.size()));
+    }
+
+private:
+    const std::string& source_;
+};
+
+}  // namespace
+
+void checkScene(const Scene& scene, const std::string& source) {
+    Checker check(source);
+    if (!nonNegative(scene.ambient)) check.fail("ambient", "must be finite and >= 0");
+    if (!nonNegative(scene.background)) check.fail("background", "must be finite and >= 0");
+    check.camera(scene.camera);
+    for (size_t i = 0; i < scene.lights.size(); ++i) check.light(scene.lights[i], i);
+    if (scene.materials.empty()) check.fail("materials", "a scene needs at least one");
+    for (size_t i = 0; i < scene.materials.size(); ++i) check.material(scene.materials[i], i, scene.textures.size());
+    for (size_t i = 0; i < scene.textures.size(); ++i) check.texture(scene.textures[i], i);
+    check.geometry(scene);
+}
+
+}  // namespace illum
