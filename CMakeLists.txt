@@ -9,6 +9,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ILLUM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ILLUM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILLUM_FUZZ "Build the libFuzzer targets in tests/fuzz/ (needs clang)" OFF)
+# Off: link Debian's libtinygltf.so. On: compile the same package's header
+# into illum, so that the sanitizers and the fuzzers' coverage see inside it.
+option(ILLUM_TINYGLTF_FROM_HEADER "Compile tinygltf from its header instead of linking libtinygltf.so" OFF)
+
+if(ILLUM_SANITIZE)
+  # Any finding stops the program: a test or a fuzz run that finds one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ILLUM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ILLUM_FUZZ needs clang (libFuzzer): configure with the 'sanitize' preset")
+  endif()
+  # Coverage for every library the fuzz targets link; the targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party_cmake)
 include(IllumDependencies)
@@ -20,4 +38,7 @@ add_subdirectory(src)
 if(ILLUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ILLUM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,5 +1,5 @@
 # illum_scene: turning files and names into a Scene (no Vulkan), for the
-# renderer and for the fuzz targets (fuzz/).
+# renderer and for the fuzz targets (tests/fuzz/).
 add_library(illum_scene STATIC
   builtin_meshes.cpp
   builtin_scenes.cpp

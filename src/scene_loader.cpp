@@ -197,7 +197,7 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
     json document;
     try {
         document = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e400
         std::string what = e.what();
         throw Error(path + ": malformed JSON: " + what.substr(what.find(']') + 2));
     }

@@ -29,3 +29,10 @@ gtest_discover_tests(illum_tests
 gtest_discover_tests(illum_demo_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")
+
+if(ILLUM_SANITIZE)
+  add_library(illum_keep_modules_loaded SHARED keep_modules_loaded.cpp)
+  target_compile_options(illum_keep_modules_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(illum_keep_modules_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(illum_keep_modules_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

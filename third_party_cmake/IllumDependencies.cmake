@@ -21,8 +21,14 @@ endif()
 
 # tinygltf's header includes <stb_image.h> and <nlohmann/json.hpp>.
 if(NOT TARGET illum::tinygltf)
-  add_library(illum_tinygltf INTERFACE)
-  target_link_libraries(illum_tinygltf INTERFACE TinyGLTF::TinyGLTF illum::stb nlohmann_json::nlohmann_json)
+  if(ILLUM_TINYGLTF_FROM_HEADER)
+    add_library(illum_tinygltf STATIC ${CMAKE_CURRENT_LIST_DIR}/tinygltf_implementation.cpp)
+    target_include_directories(illum_tinygltf PUBLIC ${STB_INCLUDE_DIR})
+    target_link_libraries(illum_tinygltf PUBLIC illum::stb nlohmann_json::nlohmann_json)
+  else()
+    add_library(illum_tinygltf INTERFACE)
+    target_link_libraries(illum_tinygltf INTERFACE TinyGLTF::TinyGLTF illum::stb nlohmann_json::nlohmann_json)
+  endif()
   add_library(illum::tinygltf ALIAS illum_tinygltf)
 endif()
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Fuzzes each loader for a bounded time under AddressSanitizer and
+# UndefinedBehaviorSanitizer, in the 'sanitize' preset's build:
+#   cmake --preset sanitize && cmake --build --preset sanitize
+#   tests/fuzz/run.sh [SECONDS per target, default 60]
+# Seeds: tests/fuzz/corpus/<target>/, the example scenes in data/, and the
+# models in ../shared/gltf when they are there (copied into the build tree,
+# never into the repository). Any finding fails the script; libFuzzer leaves
+# the input in build-sanitize/fuzz/findings/. Fix it, then add the input to
+# tests/fuzz/corpus/<target>/ as a regression file: ctest replays every
+# corpus file in the sanitize build.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-60}
+build=build-sanitize/fuzz
+mkdir -p "$build/findings"
+
+for target in scene_json gltf builtin; do
+  work="$build/work/$target"  # libFuzzer writes the inputs it finds interesting here
+  mkdir -p "$work"
+  seeds=("tests/fuzz/corpus/$target")
+  max_len=4096
+  case $target in
+    scene_json) seeds+=(data) ;;
+    gltf)
+      max_len=65536
+      if [ -d ../shared/gltf ]; then
+        find ../shared/gltf -size -1M \( -name '*.gltf' -o -name '*.glb' \) -exec cp -f {} "$work/" \;
+      else
+        echo "fuzz: ../shared/gltf not found, fuzzing glTF from the repository's seeds only"
+      fi ;;
+  esac
+  echo "fuzz: $target for ${seconds}s"
+  "$build/${target}_fuzzer" "$work" "${seeds[@]}" \
+    -dict=tests/fuzz/$target.dict -max_total_time="$seconds" -max_len=$max_len \
+    -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="$build/findings/$target-" 2>&1 | grep -v "^#[0-9]" || {
+      echo "fuzz: $target found a problem; the input is in $build/findings/" >&2
+      exit 1
+    }
+done
+echo "fuzz: no findings"
