@@ -21,6 +21,7 @@ add_library(illum_core STATIC
   commands.cpp
   demo.cpp
   demo_ui.cpp
+  fault_injection.cpp
   gpu_barriers.cpp
   gpu_resources.cpp
   gpu_types.cpp

@@ -21,6 +21,7 @@
 #include "scene_builder.h"
 #include "scene_loader.h"
 #include "swapchain.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 #include "window.h"
@@ -66,20 +67,20 @@ struct FrameSync {
 
     explicit FrameSync(const VulkanContext& c) : context(c) {
         VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK(vkCreateSemaphore(c.device, &si, nullptr, &acquired));
+        VK_CHECK_CREATE(vkCreateSemaphore(c.device, &si, nullptr, &acquired));
         VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK(vkCreateFence(c.device, &fi, nullptr, &done));
+        VK_CHECK_CREATE(vkCreateFence(c.device, &fi, nullptr, &done));
         VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         ai.commandPool = c.commandPool;
         ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
         ai.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(c.device, &ai, &cmd));
+        VK_CHECK_CREATE(vkAllocateCommandBuffers(c.device, &ai, &cmd));
     }
     void resize(size_t images) {
         while (rendered.size() < images) {
             VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
             VkSemaphore s;
-            VK_CHECK(vkCreateSemaphore(context.device, &si, nullptr, &s));
+            VK_CHECK_CREATE(vkCreateSemaphore(context.device, &si, nullptr, &s));
             rendered.push_back(s);
         }
     }
@@ -88,7 +89,7 @@ struct FrameSync {
         vkDeviceWaitIdle(context.device);
         vkDestroySemaphore(context.device, acquired, nullptr);
         VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK(vkCreateSemaphore(context.device, &si, nullptr, &acquired));
+        VK_CHECK_CREATE(vkCreateSemaphore(context.device, &si, nullptr, &acquired));
     }
     ~FrameSync() {
         vkDeviceWaitIdle(context.device);
@@ -368,7 +369,7 @@ private:
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal;
         VK_CHECK(vkResetFences(context_.device, 1, &sync_.done));
-        VK_CHECK(vkQueueSubmit2(context_.queue, 1, &submit, sync_.done));
+        VK_CHECK_SUBMIT(vkQueueSubmit2(context_.queue, 1, &submit, sync_.done));
 
         VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
         present.waitSemaphoreCount = 1;

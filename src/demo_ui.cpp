@@ -10,6 +10,7 @@
 
 #include "errors.h"
 #include "swapchain.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 #include "window.h"
@@ -75,14 +76,14 @@ DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& sw
     passInfo.dependencyCount = 1;
     passInfo.pDependencies = &dependency;
     try {
-        VK_CHECK(vkCreateRenderPass(context.device, &passInfo, nullptr, &renderPass_));
+        VK_CHECK_CREATE(vkCreateRenderPass(context.device, &passInfo, nullptr, &renderPass_));
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
         poolInfo.maxSets = 4;
         poolInfo.poolSizeCount = 1;
         poolInfo.pPoolSizes = &size;
-        VK_CHECK(vkCreateDescriptorPool(context.device, &poolInfo, nullptr, &pool_));
+        VK_CHECK_CREATE(vkCreateDescriptorPool(context.device, &poolInfo, nullptr, &pool_));
         createFramebuffers(swapchain);
 
         IMGUI_CHECKVERSION();
@@ -137,7 +138,7 @@ void DemoUi::createFramebuffers(const Swapchain& swapchain) {
         info.height = swapchain.extent().height;
         info.layers = 1;
         VkFramebuffer framebuffer;
-        VK_CHECK(vkCreateFramebuffer(context_.device, &info, nullptr, &framebuffer));
+        VK_CHECK_CREATE(vkCreateFramebuffer(context_.device, &info, nullptr, &framebuffer));
         framebuffers_.push_back(framebuffer);
     }
 }

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "errors.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
@@ -48,12 +49,11 @@ VkDeviceMemory allocate(const VulkanContext& context, const VkMemoryRequirements
     info.memoryTypeIndex = findMemoryType(context, req.memoryTypeBits, use);
     if (typeOut) *typeOut = info.memoryTypeIndex;
     VkDeviceMemory memory;
-    VkResult result = vkAllocateMemory(context.device, &info, nullptr, &memory);
+    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_DEVICE_MEMORY : vkAllocateMemory(context.device, &info, nullptr, &memory);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-        throw Error("out of " +
-                    std::string(result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "GPU" : "host") +
-                    " memory allocating " + std::to_string(req.size) +
-                    " bytes (try a smaller --size or fewer lights)");
+        throw Error("out of " + std::string(result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "GPU" : "host") +
+                    " memory allocating " + std::to_string(req.size) + " bytes (try a smaller --size or fewer lights)" +
+                    (*injectedFaultName() ? std::string(" [injected: ") + injectedFaultName() + "]" : ""));
     VK_CHECK(result);
     return memory;
 }
@@ -67,7 +67,7 @@ Buffer::Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFla
     info.size = size_;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+    VK_CHECK_CREATE(vkCreateBuffer(device_, &info, nullptr, &buffer_));
     try {
         VkMemoryRequirements req;
         vkGetBufferMemoryRequirements(device_, buffer_, &req);
@@ -138,7 +138,7 @@ Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFo
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+    VK_CHECK_CREATE(vkCreateImage(device_, &info, nullptr, &image_));
     try {
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(device_, image_, &req);
@@ -149,7 +149,7 @@ Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFo
         viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
         viewInfo.format = format;
         viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-        VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
+        VK_CHECK_CREATE(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
     } catch (...) {
         release();
         throw;

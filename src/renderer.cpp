@@ -11,6 +11,7 @@
 #include "gpu_barriers.h"
 #include "light_grid.h"
 #include "shader_modules.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 
 namespace illum {
@@ -177,7 +178,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
             VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
             info.queryType = VK_QUERY_TYPE_TIMESTAMP;
             info.queryCount = kTimestampCount * kMaxPanels;
-            VK_CHECK(vkCreateQueryPool(context.device, &info, nullptr, &queries_));
+            VK_CHECK_CREATE(vkCreateQueryPool(context.device, &info, nullptr, &queries_));
         }
     } catch (...) {
         destroy();
@@ -226,7 +227,7 @@ void Renderer::createLayouts() {
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     layoutInfo.bindingCount = kBindingCount;
     layoutInfo.pBindings = bindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
+    VK_CHECK_CREATE(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
 
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 4},
@@ -235,23 +236,23 @@ void Renderer::createLayouts() {
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 3;
     poolInfo.pPoolSizes = sizes;
-    VK_CHECK(vkCreateDescriptorPool(context_.device, &poolInfo, nullptr, &descriptorPool_));
+    VK_CHECK_CREATE(vkCreateDescriptorPool(context_.device, &poolInfo, nullptr, &descriptorPool_));
     VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     allocInfo.descriptorPool = descriptorPool_;
     allocInfo.descriptorSetCount = 1;
     allocInfo.pSetLayouts = &setLayout_;
-    VK_CHECK(vkAllocateDescriptorSets(context_.device, &allocInfo, &descriptorSet_));
+    VK_CHECK_CREATE(vkAllocateDescriptorSets(context_.device, &allocInfo, &descriptorSet_));
 
     VkPipelineLayoutCreateInfo computeInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     computeInfo.setLayoutCount = 1;
     computeInfo.pSetLayouts = &setLayout_;
-    VK_CHECK(vkCreatePipelineLayout(context_.device, &computeInfo, nullptr, &computeLayout_));
+    VK_CHECK_CREATE(vkCreatePipelineLayout(context_.device, &computeInfo, nullptr, &computeLayout_));
 
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
     VkPipelineLayoutCreateInfo gbufferInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     gbufferInfo.pushConstantRangeCount = 1;
     gbufferInfo.pPushConstantRanges = &push;
-    VK_CHECK(vkCreatePipelineLayout(context_.device, &gbufferInfo, nullptr, &gbufferLayout_));
+    VK_CHECK_CREATE(vkCreatePipelineLayout(context_.device, &gbufferInfo, nullptr, &gbufferLayout_));
 }
 
 void Renderer::createGbufferPipeline() {
@@ -316,10 +317,10 @@ void Renderer::createGbufferPipeline() {
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
     info.layout = gbufferLayout_;
-    VkResult result = vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &gbufferPipeline_);
+    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &gbufferPipeline_);
     vkDestroyShaderModule(context_.device, vert, nullptr);
     vkDestroyShaderModule(context_.device, frag, nullptr);
-    VK_CHECK(result);
+    if (result < 0) throwVulkanError(result, "vkCreateGraphicsPipelines", __FILE__, __LINE__);
 }
 
 // One pipeline per (shading, specular), made from the same shader with
@@ -351,9 +352,9 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
                       module, "main", &specialization};
         info.layout = computeLayout_;
         VkPipeline pipeline = VK_NULL_HANDLE;
-        VkResult result = vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+        VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
         vkDestroyShaderModule(context_.device, module, nullptr);
-        VK_CHECK(result);
+        if (result < 0) throwVulkanError(result, "vkCreateComputePipelines", __FILE__, __LINE__);
         return pipeline;
     };
     Pipelines& pipelines = computePipelines_[key];

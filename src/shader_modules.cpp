@@ -6,9 +6,38 @@
 #include <vector>
 
 #include "errors.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 
 namespace illum {
+
+namespace {
+
+// A driver may crash on a damaged module (lavapipe does on a truncated one),
+// so illum checks the structure before it hands the words over: the header,
+// and an instruction stream that ends exactly at the end of the file, holds
+// an entry point and ends with OpFunctionEnd, as every module's last section
+// (function definitions) does; a file cut short anywhere fails one of these.
+void checkSpirvStructure(const std::string& path, const std::vector<uint32_t>& code) {
+    constexpr uint32_t kOpEntryPoint = 15, kOpFunctionEnd = 56;
+    auto corrupt = [&](const std::string& problem) {
+        throw Error(path + ": corrupt SPIR-V, " + problem + " (rebuild illum)");
+    };
+    if (code[1] > 0x00010600u || code[3] == 0 || code[4] != 0) corrupt("bad header");
+    bool entryPoint = false;
+    uint32_t lastOpcode = 0;
+    for (size_t at = 5; at < code.size();) {
+        uint32_t words = code[at] >> 16;
+        if (words == 0 || words > code.size() - at) corrupt("an instruction runs past the end");
+        lastOpcode = code[at] & 0xffffu;
+        entryPoint |= lastOpcode == kOpEntryPoint;
+        at += words;
+    }
+    if (!entryPoint) corrupt("no entry point");
+    if (lastOpcode != kOpFunctionEnd) corrupt("it ends inside a function");
+}
+
+}  // namespace
 
 VkShaderModule loadShaderModule(VkDevice device, const std::string& name) {
     const char* overrideDir = std::getenv("ILLUM_SHADER_DIR");
@@ -23,11 +52,12 @@ VkShaderModule loadShaderModule(VkDevice device, const std::string& name) {
     if (size < 20 || size % 4 != 0 || !in.read(reinterpret_cast<char*>(code.data()), size) ||
         code[0] != kSpirvMagic)
         throw Error(path + ": not a SPIR-V file (rebuild illum)");
+    checkSpirvStructure(path, code);
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = size_t(size);
     info.pCode = code.data();
     VkShaderModule module;
-    VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+    VK_CHECK_CREATE(vkCreateShaderModule(device, &info, nullptr, &module));
     return module;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "errors.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
@@ -98,7 +99,7 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
     info.clipped = VK_TRUE;
     info.oldSwapchain = swapchain_;
     VkSwapchainKHR created;
-    VK_CHECK(vkCreateSwapchainKHR(context_.device, &info, nullptr, &created));
+    VK_CHECK_CREATE(vkCreateSwapchainKHR(context_.device, &info, nullptr, &created));
     destroyViews();
     if (swapchain_) vkDestroySwapchainKHR(context_.device, swapchain_, nullptr);
     swapchain_ = created;
@@ -114,7 +115,7 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
         viewInfo.format = format_;
         viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         VkImageView view;
-        VK_CHECK(vkCreateImageView(context_.device, &viewInfo, nullptr, &view));
+        VK_CHECK_CREATE(vkCreateImageView(context_.device, &viewInfo, nullptr, &view));
         views_.push_back(view);
     }
 }

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "errors.h"
+#include "fault_injection.h"
 
 namespace illum {
 
@@ -48,6 +49,7 @@ void throwVulkanError(VkResult result, const char* call, const char* file, int l
         hint = " (try a smaller --size or fewer lights)";
     else if (result == VK_ERROR_DEVICE_LOST)
         hint = " (the GPU stopped answering)";
+    if (*injectedFaultName()) hint += std::string(" [injected: ") + injectedFaultName() + "]";
     throw Error("Vulkan call failed: " + std::string(call) + " returned " + vkResultName(result) +
                 hint + " at " + file + ":" + std::to_string(line));
 }

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "errors.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 
 namespace illum {
@@ -238,16 +239,16 @@ void VulkanContext::createInstance(bool validation, const std::vector<std::strin
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateInstance(&info, nullptr, &instance);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
-    VK_CHECK(result);
+    if (result < 0) throwVulkanError(result, "vkCreateInstance", __FILE__, __LINE__);
 
     if (validation) {
         auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
         VkDebugUtilsMessengerCreateInfoEXT runtimeInfo = messengerInfo();
-        VK_CHECK(createMessenger(instance, &runtimeInfo, nullptr, &messenger_));
+        VK_CHECK_CREATE(createMessenger(instance, &runtimeInfo, nullptr, &messenger_));
     }
 }
 
@@ -322,13 +323,13 @@ void VulkanContext::createDevice() {
         info.enabledExtensionCount = 1;
         info.ppEnabledExtensionNames = &swapchain;
     }
-    VK_CHECK(vkCreateDevice(physicalDevice, &info, nullptr, &device));
+    VK_CHECK_CREATE(vkCreateDevice(physicalDevice, &info, nullptr, &device));
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = queueFamily;
-    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
+    VK_CHECK_CREATE(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
 }
 
 void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
@@ -337,7 +338,7 @@ void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& re
     allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     allocInfo.commandBufferCount = 1;
     VkCommandBuffer cmd;
-    VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &cmd));
+    VK_CHECK_CREATE(vkAllocateCommandBuffers(device, &allocInfo, &cmd));
     VkFence fence = VK_NULL_HANDLE;
     try {
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -346,13 +347,13 @@ void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& re
         record(cmd);
         VK_CHECK(vkEndCommandBuffer(cmd));
         VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+        VK_CHECK_CREATE(vkCreateFence(device, &fenceInfo, nullptr, &fence));
         VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
         cmdInfo.commandBuffer = cmd;
         VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
         submit.commandBufferInfoCount = 1;
         submit.pCommandBufferInfos = &cmdInfo;
-        VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
+        VK_CHECK_SUBMIT(vkQueueSubmit2(queue, 1, &submit, fence));
         VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
     } catch (...) {
         vkDeviceWaitIdle(device);

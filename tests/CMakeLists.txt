@@ -1,6 +1,7 @@
 add_executable(illum_tests
   bench_test.cpp
   cli_test.cpp
+  fault_test.cpp
   gltf_test.cpp
   model_test.cpp
   reference_render.cpp
@@ -12,6 +13,7 @@ get_filename_component(ILLUM_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(illum_tests PRIVATE
   ILLUM_SHARED_DIR="${ILLUM_SHARED_DIR}"
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  ILLUM_SHADER_BUILD_DIR="${ILLUM_SHADER_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
 add_dependencies(illum_tests illum)
 

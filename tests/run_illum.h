@@ -42,11 +42,15 @@ inline std::string freshTestDirectory(const std::string& prefix) {
     return dir;
 }
 
-inline Outcome runIllum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir()) {
+// `env` holds NAME=VALUE settings for this run only (e.g. the fault injection switches).
+inline Outcome runIllum(const std::vector<std::string>& args, const std::string& cwd = testing::TempDir(),
+                        const std::vector<std::string>& env = {}) {
     // ctest runs each test as its own process, several at a time: the pid keeps captures apart.
     static int counter = 0;
     std::string base = testing::TempDir() + "/illum_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter);
-    std::string command = "cd " + shellQuote(cwd) + " && " + shellQuote(ILLUM_EXECUTABLE);
+    std::string command = "cd " + shellQuote(cwd) + " && env";
+    for (const std::string& setting : env) command += " " + shellQuote(setting);
+    command += " " + shellQuote(ILLUM_EXECUTABLE);
     for (const std::string& a : args) command += " " + shellQuote(a);
     command += " >" + shellQuote(base + ".out") + " 2>" + shellQuote(base + ".err") + " </dev/null";
     int raw = std::system(command.c_str());

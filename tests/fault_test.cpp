@@ -1,0 +1,141 @@
+// Faults a user cannot cause on purpose but illum must survive: each Vulkan
+// allocation failing in turn, a lost device, missing and corrupt shaders, no
+// Vulkan driver. Every one must end in one line on stderr, exit status 1 and
+// no output file. The renders run with --validation, whose layer reports any
+// object left undestroyed at vkDestroyDevice: a leak on a failure path would
+// be a second line and a failed test.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "run_illum.h"
+
+namespace illum::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+struct SweepResult {
+    int faultPoints = 0;         // how many calls could be made to fail
+    std::vector<std::string> errors;
+};
+
+// Runs the render with `variable`=1, 2, ... until it succeeds: every run
+// before that must fail cleanly, naming the fault it was given.
+SweepResult sweep(const std::string& variable, std::vector<std::string> render, const std::string& dir) {
+    std::string output = dir + "/out.png";
+    render.insert(render.begin(), "render");
+    render.insert(render.end(), {"--validation", "--output", output});
+    SweepResult result;
+    constexpr int kMaxPoints = 400;  // far more than a render makes; stops a sweep that never succeeds
+    for (int n = 1; n <= kMaxPoints; ++n) {
+        std::string setting = variable + "=" + std::to_string(n);
+        Outcome run = runIllum(render, dir, {setting});
+        if (run.status == 0) {
+            EXPECT_TRUE(fs::exists(output)) << setting;
+            return result;
+        }
+        result.faultPoints = n;
+        result.errors.push_back(run.err);
+        EXPECT_EQ(run.status, 1) << setting << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << setting << ": " << run.err;
+        EXPECT_EQ(run.err.rfind("illum: ", 0), 0u) << setting << ": " << run.err;
+        EXPECT_NE(run.err.find("[injected: " + setting + "]"), std::string::npos) << run.err;
+        EXPECT_FALSE(fs::exists(output)) << setting;
+        if (testing::Test::HasFailure()) return result;  // one broken path is enough to read
+    }
+    ADD_FAILURE() << "the render never succeeded in " << kMaxPoints << " tries";
+    return result;
+}
+
+bool anyContains(const std::vector<std::string>& errors, const std::string& text) {
+    return std::any_of(errors.begin(), errors.end(), [&](const std::string& e) { return e.find(text) != std::string::npos; });
+}
+
+TEST(Faults, EveryAllocationOfARenderCanFailCleanly) {
+    std::string dir = freshTestDirectory("fault_");
+    SweepResult sweep1 = sweep("ILLUM_FAIL_ALLOCATION", {"builtin:default", "--size", "64x48"}, dir);
+    // Instance, device, buffers, images, views, descriptors, pipelines: dozens.
+    EXPECT_GE(sweep1.faultPoints, 30);
+    EXPECT_TRUE(anyContains(sweep1.errors, "vkCreateInstance returned VK_ERROR_OUT_OF_HOST_MEMORY"));
+    EXPECT_TRUE(anyContains(sweep1.errors, "vkCreateComputePipelines returned"));
+    // Device memory failures say how much was asked for.
+    EXPECT_TRUE(anyContains(sweep1.errors, "out of GPU memory allocating "));
+}
+
+TEST(Faults, EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly) {
+    std::string dir = freshTestDirectory("fault_");
+    SweepResult result = sweep("ILLUM_FAIL_ALLOCATION",
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
+    EXPECT_GE(result.faultPoints, 30);
+}
+
+TEST(Faults, ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang) {
+    std::string dir = freshTestDirectory("fault_");
+    SweepResult result = sweep("ILLUM_FAIL_SUBMIT",
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
+    EXPECT_GE(result.faultPoints, 2);  // the uploads, then the frame
+    for (const std::string& e : result.errors) EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST (the GPU stopped answering)"), std::string::npos) << e;
+}
+
+TEST(Faults, MissingOrCorruptShadersAreReportedByFile) {
+    std::string dir = freshTestDirectory("fault_");
+    std::string shaders = dir + "/shaders";
+    fs::create_directories(shaders);
+    // Exactly what the build made, then one file at a time damaged.
+    for (const auto& entry : fs::directory_iterator(fs::path(ILLUM_SHADER_BUILD_DIR)))
+        if (entry.path().extension() == ".spv") fs::copy_file(entry.path(), shaders / entry.path().filename());
+    std::string shade = shaders + "/shade.comp.spv";
+    std::string original = slurp(shade);
+    ASSERT_GT(original.size(), 100u);
+    auto render = [&] { return runIllum({"render", "--size", "16x16", "--output", dir + "/out.png"}, dir, {"ILLUM_SHADER_DIR=" + shaders}); };
+    ASSERT_EQ(render().status, 0) << "the copied shaders must work";
+    fs::remove(dir + "/out.png");
+
+    struct Damage {
+        std::string name, contents, expected;
+    };
+    std::string cutAtHalf = original.substr(0, original.size() / 2 / 4 * 4);
+    std::string lastWordGone = original.substr(0, original.size() - 4);
+    std::string noisy = original;
+    for (size_t i = 20; i < noisy.size(); i += 7) noisy[i] = char(0xff);
+    std::vector<Damage> damages = {
+        {"missing", "", "shade.comp.spv: shader not found"},
+        {"empty", "", "shade.comp.spv: not a SPIR-V file"},
+        {"not SPIR-V", std::string(64, 'x'), "shade.comp.spv: not a SPIR-V file"},
+        {"cut in half", cutAtHalf, "shade.comp.spv: corrupt SPIR-V"},
+        {"last word gone", lastWordGone, "shade.comp.spv: corrupt SPIR-V"},
+        {"overwritten", noisy, "shade.comp.spv: corrupt SPIR-V"},
+    };
+    for (const Damage& d : damages) {
+        fs::remove(shade);
+        if (d.name != "missing") std::ofstream(shade, std::ios::binary) << d.contents;
+        Outcome run = render();
+        EXPECT_EQ(run.status, 1) << d.name << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << d.name << ": " << run.err;
+        EXPECT_NE(run.err.find(d.expected), std::string::npos) << d.name << ": " << run.err;
+        EXPECT_FALSE(fs::exists(dir + "/out.png")) << d.name;
+    }
+}
+
+TEST(Faults, NoVulkanDriverIsExplained) {
+    std::string dir = freshTestDirectory("fault_");
+    std::vector<std::string> noDriver = {"VK_DRIVER_FILES=/nonexistent/icd.json", "VK_ICD_FILENAMES=/nonexistent/icd.json"};
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"devices"}, std::vector<std::string>{"render", "--output", dir + "/out.png"}}) {
+        Outcome run = runIllum(args, dir, noDriver);
+        EXPECT_EQ(run.status, 1) << args[0] << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << args[0] << ": " << run.err;
+        EXPECT_NE(run.err.find("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers"), std::string::npos)
+            << args[0] << ": " << run.err;
+    }
+    EXPECT_FALSE(fs::exists(dir + "/out.png"));
+}
+
+}  // namespace
+}  // namespace illum::test
