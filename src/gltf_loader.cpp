@@ -329,10 +329,18 @@ private:
         finite(node.translation);
         finite(node.rotation);
         finite(node.scale);
+        // Finite as doubles can still overflow the floats the renderer uses.
+        auto fitsFloat = [&](const glm::dmat4& m) {
+            glm::mat4 single(m);
+            for (int i = 0; i < 16; ++i)
+                if (!std::isfinite(glm::value_ptr(single)[i]))
+                    fail(path_, "node " + std::to_string(index) + " has a transform outside the 32-bit float range");
+            return single;
+        };
         if (node.matrix.size() == 16) {
             glm::dmat4 m;
             for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = node.matrix[size_t(i)];
-            return glm::mat4(m);
+            return fitsFloat(m);
         }
         glm::dmat4 m(1.0);
         if (node.translation.size() == 3)
@@ -343,7 +351,7 @@ private:
             m *= glm::mat4_cast(glm::normalize(q));
         }
         if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
-        return glm::mat4(m);
+        return fitsFloat(m);
     }
 
     // Depth-first over the default scene, with an explicit stack and a visited

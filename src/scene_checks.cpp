@@ -100,14 +100,16 @@ private:
 
 void checkScene(const Scene& scene, const std::string& source) {
     Checker check(source);
+    // Geometry first: a camera fitted to broken geometry is broken too, and
+    // the geometry is the cause to report.
+    if (scene.materials.empty()) check.fail("materials", "a scene needs at least one");
+    check.geometry(scene);
+    for (size_t i = 0; i < scene.materials.size(); ++i) check.material(scene.materials[i], i, scene.textures.size());
+    for (size_t i = 0; i < scene.textures.size(); ++i) check.texture(scene.textures[i], i);
+    for (size_t i = 0; i < scene.lights.size(); ++i) check.light(scene.lights[i], i);
     if (!nonNegative(scene.ambient)) check.fail("ambient", "must be finite and >= 0");
     if (!nonNegative(scene.background)) check.fail("background", "must be finite and >= 0");
     check.camera(scene.camera);
-    for (size_t i = 0; i < scene.lights.size(); ++i) check.light(scene.lights[i], i);
-    if (scene.materials.empty()) check.fail("materials", "a scene needs at least one");
-    for (size_t i = 0; i < scene.materials.size(); ++i) check.material(scene.materials[i], i, scene.textures.size());
-    for (size_t i = 0; i < scene.textures.size(); ++i) check.texture(scene.textures[i], i);
-    check.geometry(scene);
 }
 
 }  // namespace illum

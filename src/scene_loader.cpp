@@ -61,7 +61,7 @@ public:
         const json& v = value_.at(key);
         if (!v.is_number()) failAt(key, "must be a number");
         double d = v.get<double>();
-        if (!std::isfinite(d)) failAt(key, "must be finite");
+        if (!std::isfinite(d) || std::abs(d) > 3.0e38) failAt(key, "must be a finite number within the 32-bit float range");
         return d;
     }
     double required(const char* key) const {
@@ -76,7 +76,7 @@ public:
         for (int i = 0; i < 3; ++i) {
             if (!v[i].is_number()) failAt(key, "must be an array of 3 numbers");
             double d = v[i].get<double>();
-            if (!std::isfinite(d) || std::abs(d) > 3.0e38) failAt(key, "must hold finite numbers");
+            if (!std::isfinite(d) || std::abs(d) > 3.0e38) failAt(key, "must hold finite numbers within the 32-bit float range");
             out[i] = float(d);
         }
         return out;

@@ -3,6 +3,7 @@ add_executable(illum_tests
   cli_test.cpp
   fault_test.cpp
   gltf_test.cpp
+  malformed_input_test.cpp
   model_test.cpp
   reference_render.cpp
   shading_test.cpp)

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <glm/glm.hpp>
+
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -106,7 +108,54 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
     std::ofstream(malformed) << "{\"asset\": {\"version\": \"2.0\"";
     nlohmann::json deep = nlohmann::json::object();
     for (int i = 0; i < 500; ++i) deep = nlohmann::json{{"x", deep}};
+    // One normal per vertex after the indices, for the normal defects.
+    auto withNormals = [](TriangleGltf& t, glm::vec3 first) {
+        float normals[9] = {first.x, first.y, first.z, 0, 0, 1, 0, 0, 1};
+        size_t offset = t.bin.size();
+        t.bin.resize(offset + sizeof(normals));
+        std::memcpy(t.bin.data() + offset, normals, sizeof(normals));
+        t.json["buffers"][0]["byteLength"] = t.bin.size();
+        t.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", sizeof(normals)}});
+        t.json["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+        t.json["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
+    };
+    // A PNG header that claims 10000 x 10000 pixels: stb would try to decode it.
+    std::string hugePng = "iVBORw0KGgoAAAANSUhEUgAAJxAAACcQCAYAAAC6TmIn";  // signature + IHDR 10000 x 10000 RGBA
+    auto withTexture = [](TriangleGltf& t, const std::string& base64Png) {
+        t.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+        t.json["textures"] = {{{"source", 0}}};
+        t.json["images"] = {{{"uri", "data:image/png;base64," + base64Png}}};
+        t.json["meshes"][0]["primitives"][0]["material"] = 0;
+    };
+    auto withLight = [](TriangleGltf& t, nlohmann::json light) {
+        t.json["extensionsUsed"] = {"KHR_lights_punctual"};
+        t.json["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+        t.json["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+        t.json["scenes"][0]["nodes"].push_back(1);
+    };
+    float nan = std::numeric_limits<float>::quiet_NaN();
     return {
+        {"accessor_too_many_elements", variant("hugecount", [](auto& t) { t.json["accessors"][0]["count"] = 200000000; }),
+         "has too many elements"},
+        {"node_hierarchy_too_deep", variant("deepnodes", [](auto& t) {
+             nlohmann::json nodes = nlohmann::json::array();
+             for (int i = 0; i < 1100; ++i) nodes.push_back({{"children", {i + 1}}});
+             nodes.push_back({{"mesh", 0}});
+             t.json["nodes"] = nodes;
+         }), "node hierarchy deeper than 1024"},
+        {"transform_overflows_float", variant("bigscale", [](auto& t) { t.json["nodes"][0]["scale"] = {1e39, 1, 1}; }),
+         "has a transform outside the 32-bit float range"},
+        {"zero_normal", variant("zeronormal", [&](auto& t) { withNormals(t, glm::vec3(0.0f)); }), "a NORMAL has zero length"},
+        {"nan_normal", variant("nannormal", [&](auto& t) { withNormals(t, glm::vec3(nan, 0.0f, 1.0f)); }),
+         "NORMAL 0 is not finite"},
+        {"image_too_large", variant("hugeimage", [&](auto& t) { withTexture(t, hugePng); }),
+         "image 0 is 10000 x 10000, over the limit"},
+        {"light_negative_intensity", variant("darklight", [&](auto& t) {
+             withLight(t, {{"type", "point"}, {"intensity", -1}});
+         }), "light 0 has an invalid colour or intensity"},
+        {"spot_cone_invalid", variant("widecone", [&](auto& t) {
+             withLight(t, {{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}});
+         }), "spot light 0 has an invalid cone"},
         {"truncated_glb", glb("truncated", [](auto& b) { b.resize(b.size() - 10); }), "truncated GLB"},
         {"bad_magic", glb("badmagic", [](auto& b) { b[3] = 'X'; }), "bad magic"},
         {"bin_chunk_past_end", glb("binpast", [](auto& b) { b[b.size() - 44 - 8] += 8; }), "truncated GLB chunk"},
