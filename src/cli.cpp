@@ -82,7 +82,8 @@ options:
   --screenshot FILE.png         with --frames: save the last frame as shown
   --at FRAME:ACTION             scripted input, for tests and recordings; repeatable.
                                 ACTION is key:NAME (1 2 3 b plus minus space r p f12
-                                s v u escape), resize:WxH or screenshot:FILE.png
+                                s v u escape), resize:WxH, screenshot:FILE.png, or
+                                memory:LABEL (prints the resident memory on stdout)
   --device NAME|INDEX, --validation   as for 'illum render'
 
 controls:
@@ -298,7 +299,7 @@ void parseSceneFlag(const std::string& flag, Arguments& in, Command& command, bo
     }
 }
 
-// FRAME:key:NAME, FRAME:resize:WxH or FRAME:screenshot:FILE
+// FRAME:key:NAME, FRAME:resize:WxH, FRAME:screenshot:FILE or FRAME:memory:LABEL
 DemoAction parseAction(const std::string& text) {
     size_t first = text.find(':'), second = first == std::string::npos ? first : text.find(':', first + 1);
     if (second == std::string::npos) throw UsageError("--at: '" + text + "' is not FRAME:ACTION:VALUE");
@@ -318,8 +319,11 @@ DemoAction parseAction(const std::string& text) {
         action.kind = DemoAction::Kind::Screenshot;
         if (lowerSuffix(value) != ".png") throw UsageError("--at: screenshot '" + value + "' must end in .png");
         action.file = value;
+    } else if (kind == "memory") {
+        action.kind = DemoAction::Kind::Memory;
+        action.label = value;
     } else {
-        throw UsageError("--at: unknown action '" + kind + "' (key, resize, screenshot)");
+        throw UsageError("--at: unknown action '" + kind + "' (key, resize, screenshot, memory)");
     }
     return action;
 }

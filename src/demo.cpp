@@ -20,8 +20,8 @@
 #include "orbit_camera.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
-#include "swapchain.h"
 #include "fault_injection.h"
+#include "swapchain.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 #include "window.h"
@@ -39,6 +39,18 @@ int keyCode(const std::string& name) {
         {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"escape", GLFW_KEY_ESCAPE}};
     auto it = codes.find(name);
     return it == codes.end() ? GLFW_KEY_UNKNOWN : it->second;
+}
+
+// VmRSS from /proc/self/status (Linux); 0 where it cannot be read.
+uint64_t residentMemoryKiB() {
+    std::FILE* status = std::fopen("/proc/self/status", "r");
+    if (!status) return 0;
+    char line[256];
+    unsigned long long kib = 0;
+    while (std::fgets(line, sizeof line, status))
+        if (std::sscanf(line, "VmRSS: %llu kB", &kib) == 1) break;
+    std::fclose(status);
+    return kib;
 }
 
 std::string timestampedName() {
@@ -161,6 +173,9 @@ public:
                 if (a.frame != frame) continue;
                 if (a.kind == DemoAction::Kind::Key) press(keyCode(a.key));
                 if (a.kind == DemoAction::Kind::Resize) resizeNow(a.width, a.height);
+                if (a.kind == DemoAction::Kind::Memory)
+                    std::printf("illum: frame %u (%s): resident memory %llu KiB\n", frame, a.label.c_str(),
+                                static_cast<unsigned long long>(residentMemoryKiB()));
             }
             window_.framebufferSize(w, h);
             if (w != swapchain_.extent().width || h != swapchain_.extent().height) recreateSwapchain();

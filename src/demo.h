@@ -13,13 +13,15 @@
 namespace illum {
 
 // A scripted action, for tests and recorded demos: at frame F (0-based),
-// press a key, resize the window, or save a screenshot.
+// press a key, resize the window, save a screenshot, or print the process's
+// resident memory on stdout ("illum: frame F (LABEL): resident memory N KiB").
 struct DemoAction {
-    enum class Kind { Key, Resize, Screenshot } kind = Kind::Key;
+    enum class Kind { Key, Resize, Screenshot, Memory } kind = Kind::Key;
     uint32_t frame = 0;
     std::string key;  // Kind::Key: a key name, see kDemoKeys
     uint32_t width = 0, height = 0;
-    std::string file;
+    std::string file;   // Kind::Screenshot
+    std::string label;  // Kind::Memory
 };
 
 struct DemoCommand {

@@ -164,6 +164,40 @@ TEST_F(Demo, DebugViewsAndThePanelRunWithoutValidationMessages) {
     EXPECT_GT(maxDifference(ui, reference({"builtin:shapes", "--size", "480x320", "--lights", "8"})), 20);
 }
 
+// Resident memory printed by --at FRAME:memory:LABEL, in KiB; 0 if absent.
+uint64_t residentKiB(const std::string& output, const std::string& label) {
+    std::string marker = "(" + label + "): resident memory ";
+    size_t at = output.find(marker);
+    return at == std::string::npos ? 0 : std::strtoull(output.c_str() + at + marker.size(), nullptr, 10);
+}
+
+// 2,000 frames with the lights animated, the panel drawn and the window
+// resized every 100 frames (each a new swapchain, views and framebuffers).
+// Memory is read after the first two resizes, when every size has been seen
+// once, and at the end. It grows by about 200 KiB on lavapipe; the bound of
+// 2 MiB fails a leak of 4 KiB a frame (measured: 4 MiB more by the end).
+TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
+    constexpr uint64_t kGrowthBoundKiB = 2048;
+    std::string shot = path("last.png"), err;
+    std::vector<std::string> args = {"demo", "builtin:shapes", "--lights", "16", "--size", "96x64", "--frames", "2000",
+                                     "--screenshot", shot, "--validation",
+                                     "--at", "200:memory:start", "--at", "1100:memory:middle", "--at", "1999:memory:end"};
+    for (int frame = 100; frame < 2000; frame += 100) {
+        args.push_back("--at");
+        args.push_back(std::to_string(frame) + ":resize:" + (frame / 100 % 2 ? "112x72" : "96x64"));
+    }
+    ASSERT_EQ(run(args, &err), 0) << err;
+    uint64_t start = residentKiB(err, "start"), middle = residentKiB(err, "middle"), end = residentKiB(err, "end");
+    ASSERT_GT(start, 0u) << err;
+    ASSERT_GT(middle, 0u) << err;
+    ASSERT_GT(end, 0u) << err;
+    EXPECT_LE(end, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << middle << " KiB, end " << end << " KiB";
+    EXPECT_LE(middle, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << middle << " KiB";
+    EXPECT_EQ(load(shot).width, 112);  // the last resize, at frame 1900
+    // --validation makes any message a failure (exit 1); none is printed either.
+    EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+}
+
 TEST_F(Demo, BadFlagsAreUsageErrors) {
     std::string err;
     EXPECT_EQ(run({"demo", "--screenshot", path("x.png")}, &err), 2);
