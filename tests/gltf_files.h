@@ -121,15 +121,20 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
     };
     // A PNG header that claims 10000 x 10000 pixels: stb would try to decode it.
     std::string hugePng = "iVBORw0KGgoAAAANSUhEUgAAJxAAACcQCAYAAAC6TmIn";  // signature + IHDR 10000 x 10000 RGBA
+    // json::array() throughout: a one-element braced list is an array to one
+    // compiler and a copy to another.
+    using nlohmann::json;
     auto withTexture = [](TriangleGltf& t, const std::string& base64Png) {
-        t.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-        t.json["textures"] = {{{"source", 0}}};
-        t.json["images"] = {{{"uri", "data:image/png;base64," + base64Png}}};
+        json texture = {{"index", 0}};
+        json pbr = {{"baseColorTexture", texture}};
+        t.json["materials"] = json::array({json{{"pbrMetallicRoughness", pbr}}});
+        t.json["textures"] = json::array({json{{"source", 0}}});
+        t.json["images"] = json::array({json{{"uri", "data:image/png;base64," + base64Png}}});
         t.json["meshes"][0]["primitives"][0]["material"] = 0;
     };
-    auto withLight = [](TriangleGltf& t, nlohmann::json light) {
-        t.json["extensionsUsed"] = {"KHR_lights_punctual"};
-        t.json["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+    auto withLight = [](TriangleGltf& t, json light) {
+        t.json["extensionsUsed"] = json::array({"KHR_lights_punctual"});
+        t.json["extensions"]["KHR_lights_punctual"]["lights"] = json::array({light});
         t.json["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
         t.json["scenes"][0]["nodes"].push_back(1);
     };
