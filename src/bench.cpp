@@ -66,6 +66,7 @@ int runBench(const BenchCommand& command) {
         VulkanContext context({command.validation, command.device});
         report.device = context.chosenDevice().name;
         report.driver = context.chosenDevice().driver;
+        Renderer::checkImageSize(context, command.width, command.height);
         Renderer renderer(context, base);
         renderer.createAllPipelines();  // no compile inside a timed frame
         size_t combinations = 0, done = 0;

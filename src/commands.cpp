@@ -40,6 +40,7 @@ int runRender(const RenderCommand& command) {
     {
         VulkanContext context({command.validation, command.device});
         deviceName = context.chosenDevice().name;
+        Renderer::checkImageSize(context, command.settings.width, command.settings.height);
         Renderer renderer(context, scene);
         for (Shading shading : command.shadings) {
             RenderSettings settings = command.settings;

@@ -390,14 +390,18 @@ uint32_t Renderer::triangleAt(uint32_t x, uint32_t y) {
     return id;
 }
 
-void Renderer::prepareTarget(uint32_t width, uint32_t height) {
+void Renderer::checkImageSize(const VulkanContext& context, uint32_t width, uint32_t height) {
     if (width == 0 || height == 0) throw Error("image size must be at least 1x1");
-    uint32_t maxSide = context_.properties.limits.maxImageDimension2D;
+    uint32_t maxSide = context.properties.limits.maxImageDimension2D;
     if (width > maxSide || height > maxSide)
         throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                     " is over the device's limit of " + std::to_string(maxSide) + " per side");
     if (uint64_t(width) * height > kMaxPixels)
         throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is over illum's limit of 67,108,864 pixels");
+}
+
+void Renderer::prepareTarget(uint32_t width, uint32_t height) {
+    checkImageSize(context_, width, height);
     if (target_.width == width && target_.height == height) return;
     target_ = Target{};
     target_.visibility = Image(context_, width, height, kVisibilityFormat,

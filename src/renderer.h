@@ -66,6 +66,11 @@ public:
     // Checks the scene against the device's limits and uploads it; the
     // renderer keeps no reference to `scene`.
     Renderer(const VulkanContext& context, const Scene& scene);
+
+    // Throws Error when a width x height target is over the device's or
+    // illum's limits; render() checks too, callers check first so that a
+    // bad size fails before the scene is uploaded.
+    static void checkImageSize(const VulkanContext& context, uint32_t width, uint32_t height);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
