@@ -9,8 +9,8 @@
 #include <string>
 
 #include "errors.h"
-#include "swapchain.h"
 #include "fault_injection.h"
+#include "swapchain.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 #include "window.h"

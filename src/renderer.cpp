@@ -7,11 +7,11 @@
 
 #include "camera.h"
 #include "errors.h"
-#include "gpu_types.h"
+#include "fault_injection.h"
 #include "gpu_barriers.h"
+#include "gpu_types.h"
 #include "light_grid.h"
 #include "shader_modules.h"
-#include "fault_injection.h"
 #include "vk_check.h"
 
 namespace illum {
