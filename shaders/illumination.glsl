@@ -125,6 +125,30 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
     return storageLightSums(P, N, V, ns);  // an overflowing tile: every light
 }
 
+// The same sum at one point P over the lights that can reach it, for the
+// per-face and per-vertex passes under culling: the lights without a range,
+// and those the world-space light grid lists in P's cell. A light is listed
+// in every cell its range sphere's box touches, so a light within range of P
+// is in P's cell; the rest are beyond their range, where the window makes
+// them exactly 0. A cell with more than ILLUM_LIGHT_CHUNK lights in all takes
+// the chunked sum over every light instead, as an overflowing tile does.
+#define ILLUM_GLOBAL_LIGHT(K) lights[globalLights[K]]
+#define ILLUM_CELL_LIGHT(K) lights[gridLights[entry.x + (K)]]
+LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
+    uint global = frame.gridDims.w;
+    ivec3 dims = ivec3(frame.gridDims.xyz);
+    vec3 g = (P - frame.gridMin.xyz) / frame.gridCell.xyz;  // in cells
+    // Within rounding of the grid (light_grid.cpp widens cells by 1e-3 for the same reason).
+    bool inGrid = all(greaterThanEqual(g, vec3(-1e-3))) && all(lessThanEqual(g, vec3(dims) + 1e-3));
+    ivec3 at = clamp(ivec3(floor(g)), ivec3(0), dims - 1);
+    uvec2 entry = inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
+    if (global + entry.y > ILLUM_LIGHT_CHUNK) return storageLightSums(P, N, V, ns);
+    LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+    ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT)
+    ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT)
+    return chunk;
+}
+
 // V points from the surface to the eye, under either camera.
 vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
 

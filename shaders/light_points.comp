@@ -2,11 +2,13 @@
 // The lights evaluated at a few points, for the methods that interpolate:
 // flat (one invocation per triangle, at its centroid, with its face normal)
 // and Gouraud (one per vertex, with the vertex normal). shade.comp reads the
-// sums back. Phong does not run this pass.
+// sums back. Phong does not run this pass. Under culling, each point takes
+// only the lights of its cell of the world-space light grid (light_grid.h).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(constant_id = 0) const int SHADING = ILLUM_SHADING_GOURAUD;
 layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+layout(constant_id = 4) const bool CULLING = false;  // only the lights the world-space grid lists at the point
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"
@@ -30,7 +32,8 @@ void main() {
         N = vertices[i].normal.xyz;
         material = uint(vertices[i].normal.w);
     }
-    LightSums sums = lightSums(P, N, viewVector(P), materials[material].ksShininess.w);
+    float ns = materials[material].ksShininess.w;
+    LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
     pointLighting[2 * i] = vec4(sums.diffuse, 0.0);
     pointLighting[2 * i + 1] = vec4(sums.specular, 0.0);
 }

@@ -58,21 +58,20 @@ int runBench(const BenchCommand& command) {
     report.triangles = base.triangleCount();
     for (Shading s : command.shadings)
         if (s != Shading::Phong && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
-            report.notes.push_back(std::string(shadingName(s)) +
-                                   ": not culled (it evaluates every light once per " +
+            report.notes.push_back(std::string(shadingName(s)) + ": tiled culling takes each " +
                                    (s == Shading::Flat ? "face" : "vertex") +
-                                   ", not per pixel); its tiled rows are not run");
+                                   "'s lights from its cell of the world-space light grid in the light pass "
+                                   "(no cull pass; lights/px is Phong's, per pixel)");
     {
         VulkanContext context({command.validation, command.device});
         report.device = context.chosenDevice().name;
         report.driver = context.chosenDevice().driver;
         Renderer::checkImageSize(context, command.width, command.height);
         Renderer renderer(context, base);
-        renderer.createAllPipelines();  // no compile inside a timed frame
-        size_t combinations = 0, done = 0;
+        // No compile inside a timed frame.
+        renderer.createAllPipelines(std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled) > 0);
+        size_t combinations = command.shadings.size() * command.cullings.size() * command.lights.size(), done = 0;
         std::vector<float> ranges;
-        for (Shading s : command.shadings)
-            for (Culling c : command.cullings) combinations += (c == Culling::None || s == Shading::Phong) ? command.lights.size() : 0;
 
         for (uint32_t count : command.lights) {
             Scene scene = base;
@@ -110,7 +109,6 @@ int runBench(const BenchCommand& command) {
 
             for (Shading shading : command.shadings)
                 for (Culling culling : command.cullings) {
-                    if (culling == Culling::Tiled && shading != Shading::Phong) continue;
                     ++done;
                     RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling};
                     std::map<std::string, std::vector<double>> times;

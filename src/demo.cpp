@@ -156,7 +156,7 @@ public:
         window_.onClick = [this](uint32_t x, uint32_t y) {
             if (!(ui_ && state_.showUi && ui_->wantsMouse())) pick(x, y);
         };
-        renderer_.createAllPipelines();  // switching later never waits for a compile
+        renderer_.createAllPipelines(false);  // switching later never waits for a compile; the demo does not cull
     }
 
     int run() {

@@ -326,7 +326,6 @@ void Renderer::createGbufferPipeline() {
 // One pipeline per (shading, specular), made from the same shader with
 // different specialization constants, once, and kept.
 const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular, View view, Culling culling) {
-    if (shading != Shading::Phong) culling = Culling::None;  // nothing per pixel to cull
     auto key = std::make_tuple(shading, specular, view, culling);
     if (auto it = computePipelines_.find(key); it != computePipelines_.end()) return it->second;
 
@@ -360,15 +359,17 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
     Pipelines& pipelines = computePipelines_[key];
     if (shading != Shading::Phong) pipelines.lightPoints = make("light_points.comp");
     pipelines.shade = make("shade.comp");
-    if (culling == Culling::Tiled && !cullPipeline_) cullPipeline_ = make("cull.comp");
+    if (culling == Culling::Tiled && shading == Shading::Phong && !cullPipeline_) cullPipeline_ = make("cull.comp");
     return pipelines;
 }
 
-void Renderer::createAllPipelines() {
+void Renderer::createAllPipelines(bool culling) {
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Specular specular : {Specular::Blinn, Specular::Phong})
-            for (View view : {View::Shaded, View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
-                for (Culling culling : {Culling::None, Culling::Tiled}) computePipelines(shading, specular, view, culling);
+            for (View view : {View::Shaded, View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular}) {
+                computePipelines(shading, specular, view, Culling::None);
+                if (culling) computePipelines(shading, specular, view, Culling::Tiled);
+            }
 }
 
 uint32_t Renderer::triangleAt(uint32_t x, uint32_t y) {
@@ -471,8 +472,10 @@ void Renderer::writeDescriptors() {
 void Renderer::prepareFrame(const RenderSettings& settings) {
     prepareTarget(settings.width, settings.height);
     uint64_t listBytes = uint64_t(tilesX_) * tilesY_ * ILLUM_TILE_CAPACITY * 4;
-    const bool culling = settings.culling == Culling::Tiled && settings.shading == Shading::Phong;
-    if (culling && gridStale_) {
+    // Every method culls with the light grid; Phong's tiles also need their lists.
+    const bool grid = settings.culling == Culling::Tiled;
+    const bool culling = grid && settings.shading == Shading::Phong;
+    if (grid && gridStale_) {
         vkDeviceWaitIdle(context_.device);
         uploadLightGrid(lightsForGrid_);
         gridStale_ = false;

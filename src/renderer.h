@@ -92,9 +92,9 @@ public:
     // pipelines (method, term, view) may differ. passTimes() once the
     // submission has finished.
     static constexpr uint32_t kMaxPanels = 3;
-    // Makes the pipelines of every method, term and view now, so that no
-    // later frame waits for a shader compile.
-    void createAllPipelines();
+    // Makes the pipelines of every method, term and view now (culled ones
+    // too with `culling`), so that no later frame waits for a shader compile.
+    void createAllPipelines(bool culling);
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);

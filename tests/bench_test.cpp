@@ -62,8 +62,8 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
                                          "lights", "pass", "frames", "median_ms", "min_ms", "max_ms",
                                          "mean_lights_per_pixel", "max_lights_per_pixel"};
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(rows[0].at(i), expected[i]);
-    // gouraud none, phong none, phong tiled (gouraud is not culled) x 2 counts x 4 passes
-    ASSERT_EQ(rows.size(), 1u + 3 * 2 * 4);
+    // (gouraud, phong) x (none, tiled) x 2 counts x 4 passes
+    ASSERT_EQ(rows.size(), 1u + 4 * 2 * 4);
     for (size_t r = 1; r < rows.size(); ++r) {
         ASSERT_EQ(rows[r].size(), rows[0].size()) << r;
         double median = std::stod(rows[r][10]), lo = std::stod(rows[r][11]), hi = std::stod(rows[r][12]);
@@ -77,8 +77,8 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
         EXPECT_LE(most, lights);
         EXPECT_GE(double(most) + 1e-9, mean);
         EXPECT_EQ(rows[r][2], "64");
-        if (rows[r][8] == "cull" && rows[r][6] == "none") {
-            EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0
+        if (rows[r][8] == "cull" && (rows[r][6] == "none" || rows[r][5] == "gouraud")) {
+            EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0 (Gouraud culls in its light pass)
         }
     }
 
@@ -88,14 +88,14 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
     EXPECT_EQ(doc["settings"]["frames"], 3);
     EXPECT_FALSE(doc["device"].get<std::string>().empty());
     EXPECT_EQ(doc["settings"]["ranges"].size(), 2u);
-    EXPECT_FALSE(doc["notes"].empty());  // says why Gouraud is not culled
+    EXPECT_FALSE(doc["notes"].empty());  // says how Gouraud culls
 
     std::string svg = slurp(dir + "/b.svg");
     EXPECT_EQ(svg.rfind("<svg", 0), 0u);
     EXPECT_NE(svg.find("</svg>"), std::string::npos);
     size_t lines = 0;
     for (size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++lines;
-    EXPECT_EQ(lines, 3u);  // one per method and culling mode
+    EXPECT_EQ(lines, 4u);  // one per method and culling mode
 
     std::string table = slurp(dir + "/out.txt");
     EXPECT_NE(table.find("lights/px"), std::string::npos);

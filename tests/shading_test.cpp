@@ -305,36 +305,45 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
     for (Light& l : scene.lights) l.range = 1.2f;  // each light reaches a small part of the scene
     scene.lights.push_back(directionalLight({-1.0f, -1.0f, -1.0f}, {0.2f, 0.2f, 0.2f}));  // no range: every tile
     Renderer renderer(*context_, scene);
-    for (Specular specular : {Specular::Blinn, Specular::Phong}) {
-        RenderSettings settings{100, 70, Shading::Phong, specular, View::Shaded, Culling::None};
-        RenderResult all = renderer.render(settings);
-        settings.culling = Culling::Tiled;
-        RenderResult tiled = renderer.render(settings);
-        Renderer::TileStats stats = renderer.tileStats();
-        double worst = 0.0;
-        for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-        EXPECT_LE(worst, 1e-5) << specularName(specular);
-        EXPECT_GT(stats.meanLightsPerPixel, 1.0);
-        EXPECT_LT(stats.meanLightsPerPixel, 200.0);
-        EXPECT_LE(stats.maxLightsPerTile, 513u);
-        EXPECT_EQ(stats.overflowingTiles, 0u);
-        Comparison c = compareWithReference(scene, settings, tiled);
-        EXPECT_LE(c.maxError, kTolerance) << c.describe();
-    }
+    // Phong culls per screen tile (cull.comp); flat and Gouraud per face or
+    // vertex, with the world-space light grid (lightSumsInCell).
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Specular specular : {Specular::Blinn, Specular::Phong}) {
+            RenderSettings settings{100, 70, shading, specular, View::Shaded, Culling::None};
+            RenderResult all = renderer.render(settings);
+            settings.culling = Culling::Tiled;
+            RenderResult tiled = renderer.render(settings);
+            double worst = 0.0;
+            for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
+            EXPECT_LE(worst, 1e-5) << shadingName(shading) << ", " << specularName(specular);
+            Comparison c = compareWithReference(scene, settings, tiled);
+            EXPECT_LE(c.maxError, kTolerance) << shadingName(shading) << ": " << c.describe();
+            if (shading != Shading::Phong) continue;
+            Renderer::TileStats stats = renderer.tileStats();
+            EXPECT_GT(stats.meanLightsPerPixel, 1.0);
+            EXPECT_LT(stats.meanLightsPerPixel, 200.0);
+            EXPECT_LE(stats.maxLightsPerTile, 513u);
+            EXPECT_EQ(stats.overflowingTiles, 0u);
+        }
 }
 
 TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
     Scene scene = sphereOnFloor({});
     addProceduralLights(scene, ILLUM_TILE_CAPACITY + 500, 5);  // each reaches every tile: all overflow
     Renderer renderer(*context_, scene);
-    RenderSettings settings{40, 30, Shading::Phong, Specular::Blinn, View::Shaded, Culling::None};
-    RenderResult all = renderer.render(settings);
-    settings.culling = Culling::Tiled;
-    RenderResult tiled = renderer.render(settings);
-    EXPECT_GT(renderer.tileStats().overflowingTiles, 0u);
-    double worst = 0.0;
-    for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-    EXPECT_LE(worst, 1e-5);
+    // Likewise every grid cell holds more than a chunk of lights: flat and Gouraud take them all too.
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        RenderSettings settings{40, 30, shading, Specular::Blinn, View::Shaded, Culling::None};
+        RenderResult all = renderer.render(settings);
+        settings.culling = Culling::Tiled;
+        RenderResult tiled = renderer.render(settings);
+        if (shading == Shading::Phong) {
+            EXPECT_GT(renderer.tileStats().overflowingTiles, 0u);
+        }
+        double worst = 0.0;
+        for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
+        EXPECT_LE(worst, 1e-5) << shadingName(shading);
+    }
 }
 
 // The tile lists are large; only a frame that culls needs them, so a size

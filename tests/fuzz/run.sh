@@ -33,7 +33,7 @@ for target in scene_json gltf builtin; do
   echo "fuzz: $target for ${seconds}s"
   "$build/${target}_fuzzer" "$work" "${seeds[@]}" \
     -dict=tests/fuzz/$target.dict -max_total_time="$seconds" -max_len=$max_len \
-    -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
+    -timeout=30 -rss_limit_mb=4096 -print_funcs=0 -print_final_stats=1 \
     -artifact_prefix="$build/findings/$target-" 2>&1 | grep -v "^#[0-9]" || {
       echo "fuzz: $target found a problem; the input is in $build/findings/" >&2
       exit 1
