@@ -32,8 +32,14 @@ struct LightSums {
     vec3 specular;
 };
 
-void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
-    int type = int(light.positionType.w);
+// `type` is ILLUM_LIGHT_POINT, _SPOT or _DIRECTIONAL where the caller knows
+// it (a loop over lights of one type: the renderer sorts them so), and the
+// other branches fold away. lavapipe runs both sides of every branch, so for
+// a point light this drops the spot cone's pow(): 61 to 50 ms for 256 lights
+// at 320x180 (docs/benchmarks.md). ILLUM_LIGHT_ANY reads it from the light.
+#define ILLUM_LIGHT_ANY (-1)
+void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    int type = knownType == ILLUM_LIGHT_ANY ? int(light.positionType.w) : knownType;
     vec3 L;
     float attenuation = 1.0;
     if (type == ILLUM_LIGHT_DIRECTIONAL) {
@@ -66,44 +72,64 @@ void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sum
     sums.specular += I * specular;
 }
 
+void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    addLightOfType(ILLUM_LIGHT_ANY, light, P, N, V, ns, sums);
+}
+
 // lavapipe 22.3 ends an invocation's loops after 65,535 iterations in all
 // (it counts every loop's iterations together, without a message), so the
 // loops over lights take two lights an iteration (four measured slower):
 // with the chunks' outer loop that leaves room for about 130,000 lights (the
 // renderer refuses more on lavapipe). Other drivers have no such limit.
-#define ILLUM_LIGHT_LOOP(COUNT, LIGHT)                                          \
-    {                                                                           \
-        uint k = 0u;                                                            \
-        for (; k + 2u <= (COUNT); k += 2u) {                                    \
-            addLight(LIGHT(k), P, N, V, ns, chunk);                             \
-            addLight(LIGHT(k + 1u), P, N, V, ns, chunk);                        \
-        }                                                                       \
-        for (; k < (COUNT); ++k) addLight(LIGHT(k), P, N, V, ns, chunk);        \
+#define ILLUM_LIGHT_LOOP(COUNT, LIGHT, TYPE)                                          \
+    {                                                                                 \
+        uint k = 0u;                                                                  \
+        for (; k + 2u <= (COUNT); k += 2u) {                                          \
+            addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);                       \
+            addLightOfType(TYPE, LIGHT(k + 1u), P, N, V, ns, chunk);                  \
+        }                                                                             \
+        for (; k < (COUNT); ++k) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);  \
     }
 
 #define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
 
-// Every light from the storage buffer, ILLUM_LIGHT_CHUNK at a time, then the
-// chunks' sums (a float sum of 65,536 small terms in one run would lose about 1e-3).
-LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    uint count = frame.counts.z;
-    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    for (uint start = 0u; start < count; start += ILLUM_LIGHT_CHUNK) {
+// The lights [first, end) of one type from the storage buffer, ILLUM_LIGHT_CHUNK
+// at a time, then the chunks' sums (a float sum of 65,536 small terms in one
+// run would lose about 1e-3).
+void addStorageLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    for (uint start = first; start < end; start += ILLUM_LIGHT_CHUNK) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-        uint n = min(ILLUM_LIGHT_CHUNK, count - start);
-        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT)
+        uint n = min(ILLUM_LIGHT_CHUNK, end - start);
+        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT, type)
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;
     }
+}
+
+// The renderer sorts the lights by type: frame.counts2.y point lights, then
+// frame.counts2.z spot lights, then the directional ones.
+uvec2 lightTypeEnds() { return uvec2(frame.counts2.y, frame.counts2.y + frame.counts2.z); }
+
+// Every light from the storage buffer, a loop per type.
+LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    uvec2 ends = lightTypeEnds();
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    addStorageLights(ILLUM_LIGHT_POINT, 0u, ends.x, P, N, V, ns, sums);
+    addStorageLights(ILLUM_LIGHT_SPOT, ends.x, ends.y, P, N, V, ns, sums);
+    addStorageLights(ILLUM_LIGHT_DIRECTIONAL, ends.y, frame.counts.z, P, N, V, ns, sums);
     return sums;
 }
 
-// Up to ILLUM_UNIFORM_LIGHTS lights: one loop over the uniform-buffer copy.
+// Up to ILLUM_UNIFORM_LIGHTS lights: a loop per type over the uniform-buffer copy.
 LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     uint count = frame.counts.z;
     if (count > ILLUM_UNIFORM_LIGHTS) return storageLightSums(P, N, V, ns);
+    uvec2 ends = lightTypeEnds();
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    for (uint k = 0u; k < count; ++k) addLight(uniformLights[k], P, N, V, ns, sums);
+    uint k = 0u;
+    for (; k < ends.x; ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k], P, N, V, ns, sums);
+    for (; k < ends.y; ++k) addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k], P, N, V, ns, sums);
+    for (; k < count; ++k) addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k], P, N, V, ns, sums);
     return sums;
 }
 
@@ -144,8 +170,8 @@ LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
     uvec2 entry = inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
     if (global + entry.y > ILLUM_LIGHT_CHUNK) return storageLightSums(P, N, V, ns);
     LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-    ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT)
-    ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT)
+    ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT, ILLUM_LIGHT_ANY)
+    ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT, ILLUM_LIGHT_ANY)
     return chunk;
 }
 

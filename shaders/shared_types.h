@@ -92,7 +92,7 @@ struct Frame {
     vec4 boundsMin;      // xyz: the scene's bounds (the positions debug view)
     vec4 boundsMax;
     uvec4 counts;        // x: width, y: height, z: light count, w: triangle count
-    uvec4 counts2;       // x: vertex count; yzw unused
+    uvec4 counts2;       // x: vertex count; y, z: point and spot lights (the lights are sorted by type); w unused
     // Tiled culling: the world-space grid of lights with a range (cull.comp).
     vec4 gridMin;        // xyz: the grid's lower corner
     vec4 gridCell;       // xyz: one cell's size

@@ -113,7 +113,23 @@ const char* viewName(View view) {
     }
 }
 
-void Renderer::setLights(const std::vector<Light>& lights) {
+// The lights as the GPU holds them: point lights, then spot lights, then
+// directional ones, each in the scene's order. illumination.glsl then loops
+// over each type apart, with no branch on the type (frame.counts2.yz).
+std::vector<Light> Renderer::sortLightsByType(const std::vector<Light>& lights) {
+    std::vector<Light> sorted;
+    sorted.reserve(lights.size());
+    for (LightType type : {LightType::Point, LightType::Spot, LightType::Directional}) {
+        for (const Light& l : lights)
+            if (l.type == type) sorted.push_back(l);
+        if (type == LightType::Point) pointLightCount_ = uint32_t(sorted.size());
+        if (type == LightType::Spot) spotLightCount_ = uint32_t(sorted.size()) - pointLightCount_;
+    }
+    return sorted;
+}
+
+void Renderer::setLights(const std::vector<Light>& unsorted) {
+    std::vector<Light> lights = sortLightsByType(unsorted);
     std::vector<gpu::Light> data = gpuLights(lights);
     size_t bytes = data.size() * sizeof(gpu::Light);
     checkLightCount(context_, lights.size());
@@ -161,10 +177,10 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         vertices_ = upload(context, gpuVertices(scene), storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
-        lights_ = upload(context, gpuLights(scene.lights), storage);
-        uploadUniformLights(gpuLights(scene.lights));
+        lightsForGrid_ = sortLightsByType(scene.lights);
+        lights_ = upload(context, gpuLights(lightsForGrid_), storage);
+        uploadUniformLights(gpuLights(lightsForGrid_));
         uploadLightGrid({});  // placeholders: every binding needs a buffer
-        lightsForGrid_ = scene.lights;
         gridStale_ = true;
         GpuTextures textures = gpuTextures(scene.textures);
         checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
@@ -500,7 +516,7 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     frame.boundsMin = glm::vec4(bounds_.min, 0.0f);
     frame.boundsMax = glm::vec4(bounds_.max, 0.0f);
     frame.counts = glm::uvec4(settings.width, settings.height, lightCount_, indexCount_ / 3);
-    frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
+    frame.counts2 = glm::uvec4(vertexCount_, pointLightCount_, spotLightCount_, 0);
     frame.gridMin = glm::vec4(gridOrigin_, 0.0f);
     frame.gridCell = glm::vec4(gridCell_, 0.0f);
     frame.gridDims = glm::uvec4(gridDims_, globalLightCount_);

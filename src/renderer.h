@@ -129,6 +129,7 @@ private:
     const Pipelines& computePipelines(Shading shading, Specular specular, View view, Culling culling);
     void uploadLightGrid(const std::vector<Light>& lights);
     void uploadUniformLights(const std::vector<gpu::Light>& lights);
+    std::vector<Light> sortLightsByType(const std::vector<Light>& lights);
     void prepareTarget(uint32_t width, uint32_t height);
     void writeDescriptors();
     void destroy();
@@ -147,6 +148,7 @@ private:
     glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
     glm::uvec3 gridDims_{1u};
     uint32_t globalLightCount_ = 0;
+    uint32_t pointLightCount_ = 0, spotLightCount_ = 0;  // the first lights of the GPU's list, by type
     std::vector<Light> lightsForGrid_;  // for the light grid, built only for frames that cull
     bool gridStale_ = true;
     uint32_t tilesX_ = 0, tilesY_ = 0;

@@ -366,6 +366,29 @@ TEST_F(ShadingTest, TileListsAreOnlyMadeWhenAFrameCulls) {
     }
 }
 
+// The renderer sorts the lights by type and loops over each type apart: a
+// scene that lists them interleaved, both in the uniform-buffer path (at
+// most ILLUM_UNIFORM_LIGHTS) and in the storage-buffer path, must still
+// light every pixel as the reference does, in all three methods.
+TEST_F(ShadingTest, InterleavedLightTypesMatchTheReference) {
+    for (uint32_t groups : {5u, 400u}) {  // 15 lights, then 1,200
+        Scene scene = sphereOnFloor({});
+        for (uint32_t i = 0; i < groups; ++i) {
+            float a = float(i) * 0.7f, s = 0.3f / float(groups);
+            scene.lights.push_back(spotLight({std::cos(a) * 2.0f, 2.5f, std::sin(a) * 2.0f}, {-std::cos(a), -1.5f, -std::sin(a)},
+                                             40.0f, 4.0f, glm::vec3(3.0f * s)));
+            scene.lights.push_back(directionalLight({std::sin(a), -1.0f, std::cos(a)}, glm::vec3(s)));
+            scene.lights.push_back(pointLight({std::sin(a) * 1.5f, 1.8f, std::cos(a) * 1.5f}, glm::vec3(2.0f * s)));
+        }
+        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+            RenderSettings settings{24, 16, shading, Specular::Phong};
+            Comparison c = compareWithReference(scene, settings, render(scene, settings));
+            EXPECT_LE(c.maxError, kTolerance) << groups * 3 << " lights, " << shadingName(shading) << ": " << c.describe();
+            EXPECT_GT(c.covered, size_t(100));
+        }
+    }
+}
+
 // More lights than lavapipe lets one loop run (65,535 iterations in all):
 // every light must still count.
 TEST_F(ShadingTest, ManyMoreLightsThanOneLoopMayRun) {
