@@ -22,7 +22,11 @@ layout(std430, set = 0, binding = 12) readonly buffer GlobalLights { uint global
 // Per tile: ILLUM_TILE_CAPACITY light indices, and (count or ILLUM_TILE_OVERFLOW, covered pixels).
 layout(std430, set = 0, binding = 13) buffer TileLights { uint tileLights[]; };
 layout(std430, set = 0, binding = 14) buffer TileCounts { uvec2 tileCounts[]; };
-// A copy of binding 4's lights when there are at most ILLUM_UNIFORM_LIGHTS.
+// A copy of binding 4's lights, seen ILLUM_UNIFORM_LIGHTS at a time: the block
+// at this dispatch's dynamic offset (shared_types.h, ILLUM_PASS_*).
 layout(std140, set = 0, binding = 15) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };
+// Per pixel (y * width + x): [2i] diffuse, [2i+1] specular sums of the passes so far.
+layout(std430, set = 0, binding = 16) buffer PartialSums { vec4 partialSums[]; };
+layout(push_constant) uniform LightPassBlock { uvec4 lightPass; };
 
 #endif

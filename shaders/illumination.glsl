@@ -120,17 +120,24 @@ LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
     return sums;
 }
 
-// Up to ILLUM_UNIFORM_LIGHTS lights: a loop per type over the uniform-buffer copy.
+// The lights [first, end) from the uniform-buffer block that starts at
+// light `first` (at most ILLUM_UNIFORM_LIGHTS), a loop per type.
+LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float ns) {
+    uvec2 ends = lightTypeEnds();
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    uint k = first;
+    for (; k < min(ends.x, end); ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums);
+    for (; k < min(ends.y, end); ++k) addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums);
+    for (; k < end; ++k) addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums);
+    return sums;
+}
+
+// Every light: from the uniform buffer when they fit one block, else from
+// the storage buffer.
 LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     uint count = frame.counts.z;
     if (count > ILLUM_UNIFORM_LIGHTS) return storageLightSums(P, N, V, ns);
-    uvec2 ends = lightTypeEnds();
-    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    uint k = 0u;
-    for (; k < ends.x; ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k], P, N, V, ns, sums);
-    for (; k < ends.y; ++k) addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k], P, N, V, ns, sums);
-    for (; k < count; ++k) addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k], P, N, V, ns, sums);
-    return sums;
+    return uniformLightSums(0u, count, P, N, V, ns);
 }
 
 // The same sum over the lights tile `tile`'s list names (cull.comp): the

@@ -64,6 +64,20 @@ void main() {
     } else if (CULLING) {
         uvec2 tile = pixel / ILLUM_TILE_SIZE;
         sums = lightSumsInTile(P, N, viewVector(P), m.ksShininess.w, tile.y * frame.tiles.x + tile.x);
+    } else if ((lightPass.z & ILLUM_PASS_IN_BLOCKS) != 0u) {
+        // One block of lights a dispatch (shared_types.h): add to the sums so far, and
+        // leave them for the next pass unless this is the last.
+        sums = uniformLightSums(lightPass.x, lightPass.y, P, N, viewVector(P), m.ksShininess.w);
+        uint slot = 2u * (pixel.y * frame.counts.x + pixel.x);
+        if ((lightPass.z & ILLUM_PASS_FIRST) == 0u) {
+            sums.diffuse += partialSums[slot].rgb;
+            sums.specular += partialSums[slot + 1u].rgb;
+        }
+        if ((lightPass.z & ILLUM_PASS_LAST) == 0u) {
+            partialSums[slot] = vec4(sums.diffuse, 0.0);
+            partialSums[slot + 1u] = vec4(sums.specular, 0.0);
+            return;
+        }
     } else {
         sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
     }

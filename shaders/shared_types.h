@@ -44,9 +44,18 @@ using mat4 = glm::mat4;
 // A scene of at most ILLUM_UNIFORM_LIGHTS lights (64 KiB) also has them in a
 // uniform buffer, which the light loops read: lavapipe loads a light that
 // every lane reads alike from a uniform buffer once, from a storage buffer
-// lane by lane (a third of the loop's time). Larger counts are summed
-// ILLUM_LIGHT_CHUNK at a time from the storage buffer.
+// lane by lane (the loop takes 1.7 times as long). Larger counts are summed
+// ILLUM_LIGHT_CHUNK at a time from the storage buffer, except in Phong's
+// plain loop, which reads them from the uniform buffer a block at a time.
 #define ILLUM_UNIFORM_LIGHTS 1024u
+// Phong's plain loop over more lights than that runs as one shading dispatch
+// per block of ILLUM_UNIFORM_LIGHTS, each reading its block from the uniform
+// buffer (a dynamic offset) and adding to the sums the pass before it left.
+// The push constant LightPass (bindings.glsl) says which: x the first light,
+// y the end, z these flags.
+#define ILLUM_PASS_IN_BLOCKS 1u
+#define ILLUM_PASS_FIRST 2u
+#define ILLUM_PASS_LAST 4u
 #define ILLUM_LIGHT_CHUNK 1024u
 
 // Compute workgroup sizes.

@@ -26,8 +26,13 @@ enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull
 
 enum Binding : uint32_t {
     kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
-    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kUniformLights, kBindingCount
+    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kUniformLights,
+    kPartialSums, kBindingCount
 };
+
+// One block of the uniform-buffer copy of the lights: what one shading
+// dispatch reads (bindings.glsl, a dynamic offset of one block per pass).
+constexpr VkDeviceSize kUniformLightBlock = ILLUM_UNIFORM_LIGHTS * sizeof(gpu::Light);
 
 template <typename T>
 Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
@@ -63,14 +68,17 @@ const char* specularName(Specular specular) { return specular == Specular::Blinn
 
 const char* cullingName(Culling culling) { return culling == Culling::Tiled ? "tiled" : "none"; }
 
-// The uniform-buffer copy of the lights, when they fit (shared_types.h).
+// The uniform-buffer copy of the lights (shared_types.h), in whole blocks of
+// ILLUM_UNIFORM_LIGHTS. Past one block it is made only for a frame that
+// needs it (Phong without culling), and that frame shades in several passes.
 void Renderer::uploadUniformLights(const std::vector<gpu::Light>& lights) {
-    constexpr size_t kBytes = ILLUM_UNIFORM_LIGHTS * sizeof(gpu::Light);
-    if (uniformLights_.size() < kBytes)
-        uniformLights_ = Buffer(context_, kBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                MemoryUse::DeviceLocal);
-    if (lights.size() <= ILLUM_UNIFORM_LIGHTS)
-        updateBuffer(context_, uniformLights_, lights.data(), lights.size() * sizeof(gpu::Light));
+    VkDeviceSize blocks = std::max<VkDeviceSize>(1, (lights.size() + ILLUM_UNIFORM_LIGHTS - 1) / ILLUM_UNIFORM_LIGHTS);
+    if (uniformLights_.size() < blocks * kUniformLightBlock) {
+        uniformLights_ = Buffer(context_, blocks * kUniformLightBlock,
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+        if (target_.width) writeDescriptors();
+    }
+    if (!lights.empty()) updateBuffer(context_, uniformLights_, lights.data(), lights.size() * sizeof(gpu::Light));
 }
 
 void Renderer::uploadLightGrid(const std::vector<Light>& lights) {
@@ -141,7 +149,8 @@ void Renderer::setLights(const std::vector<Light>& unsorted) {
         updateBuffer(context_, lights_, data.data(), bytes);
     lightsForGrid_ = lights;
     gridStale_ = true;  // rebuilt by the next frame that culls
-    uploadUniformLights(data);
+    uniformLightsStale_ = lights.size() > ILLUM_UNIFORM_LIGHTS;  // uploaded by the next frame that needs them
+    if (!uniformLightsStale_) uploadUniformLights(data);
     if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
 }
@@ -179,7 +188,8 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
         lightsForGrid_ = sortLightsByType(scene.lights);
         lights_ = upload(context, gpuLights(lightsForGrid_), storage);
-        uploadUniformLights(gpuLights(lightsForGrid_));
+        uniformLightsStale_ = lightsForGrid_.size() > ILLUM_UNIFORM_LIGHTS;
+        uploadUniformLights(uniformLightsStale_ ? std::vector<gpu::Light>{} : gpuLights(lightsForGrid_));
         uploadLightGrid({});  // placeholders: every binding needs a buffer
         gridStale_ = true;
         GpuTextures textures = gpuTextures(scene.textures);
@@ -239,18 +249,19 @@ void Renderer::createLayouts() {
     bindings[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     bindings[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     bindings[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    bindings[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    bindings[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     layoutInfo.bindingCount = kBindingCount;
     layoutInfo.pBindings = bindings.data();
     VK_CHECK_CREATE(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
 
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                    {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 4},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 3;
+    poolInfo.poolSizeCount = 4;
     poolInfo.pPoolSizes = sizes;
     VK_CHECK_CREATE(vkCreateDescriptorPool(context_.device, &poolInfo, nullptr, &descriptorPool_));
     VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -259,9 +270,12 @@ void Renderer::createLayouts() {
     allocInfo.pSetLayouts = &setLayout_;
     VK_CHECK_CREATE(vkAllocateDescriptorSets(context_.device, &allocInfo, &descriptorSet_));
 
+    VkPushConstantRange lightPass{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(glm::uvec4)};  // bindings.glsl
     VkPipelineLayoutCreateInfo computeInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     computeInfo.setLayoutCount = 1;
     computeInfo.pSetLayouts = &setLayout_;
+    computeInfo.pushConstantRangeCount = 1;
+    computeInfo.pPushConstantRanges = &lightPass;
     VK_CHECK_CREATE(vkCreatePipelineLayout(context_.device, &computeInfo, nullptr, &computeLayout_));
 
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
@@ -436,6 +450,8 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     uint64_t tiles = uint64_t(tilesX_) * tilesY_;
     // The lists themselves only once a frame culls (prepareFrame): they are large.
     tileLights_ = Buffer(context_, 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+    // Likewise the running light sums, only for a frame shaded in several passes.
+    partialSums_ = Buffer(context_, 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
     // Read by tileStats() on the host.
     tileCounts_ = Buffer(context_, tiles * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
     std::memset(tileCounts_.mapped(), 0, tiles * 8);
@@ -480,9 +496,17 @@ void Renderer::writeDescriptors() {
     writes[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     writes[kOutput].pBufferInfo = nullptr;
     writes[kOutput].pImageInfo = &output;
-    buffers[kUniformLights] = whole(uniformLights_);
-    writes[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    buffers[kUniformLights] = {uniformLights_.handle(), 0, kUniformLightBlock};
+    writes[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    buffers[kPartialSums] = whole(partialSums_);
     vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
+}
+
+uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
+    bool plainLoop = settings.shading == Shading::Phong && settings.culling == Culling::None &&
+                     (settings.view == View::Shaded || settings.view == View::Diffuse || settings.view == View::Specular);
+    if (!plainLoop || lightCount_ <= ILLUM_UNIFORM_LIGHTS) return 1;
+    return (lightCount_ + ILLUM_UNIFORM_LIGHTS - 1) / ILLUM_UNIFORM_LIGHTS;
 }
 
 void Renderer::prepareFrame(const RenderSettings& settings) {
@@ -496,6 +520,22 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
         uploadLightGrid(lightsForGrid_);
         gridStale_ = false;
         writeDescriptors();
+    }
+    if (shadePasses(settings) > 1) {
+        uint64_t sumBytes = uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
+        if (uniformLightsStale_) {
+            vkDeviceWaitIdle(context_.device);
+            uploadUniformLights(gpuLights(lightsForGrid_));
+            uniformLightsStale_ = false;
+            writeDescriptors();
+        }
+        if (partialSums_.size() < sumBytes) {
+            checkBufferRange(context_, sumBytes, "the light sums of " + std::to_string(settings.width) + "x" +
+                                                     std::to_string(settings.height));
+            vkDeviceWaitIdle(context_.device);
+            partialSums_ = Buffer(context_, sumBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+            writeDescriptors();
+        }
     }
     if (culling && tileLights_.size() < listBytes) {
         checkBufferRange(context_, listBytes, "the tile light lists of " + std::to_string(settings.width) + "x" +
@@ -640,7 +680,21 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_, 0, 1, &descriptorSet_, 0, nullptr);
+    // The uniform-buffer lights of pass p start at block p (a dynamic offset);
+    // every pass but the shading ones reads block 0.
+    auto bindLightBlock = [&](uint32_t pass) {
+        uint32_t offset = uint32_t(pass * kUniformLightBlock);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_, 0, 1, &descriptorSet_, 1, &offset);
+    };
+    auto pushLightPass = [&](uint32_t pass, uint32_t passes) {
+        uint32_t first = pass * ILLUM_UNIFORM_LIGHTS;
+        uint32_t flags = (passes > 1 ? ILLUM_PASS_IN_BLOCKS : 0u) | (pass == 0 ? ILLUM_PASS_FIRST : 0u) |
+                         (pass + 1 == passes ? ILLUM_PASS_LAST : 0u);
+        glm::uvec4 lightPass(first, std::min(lightCount_, first + ILLUM_UNIFORM_LIGHTS), flags, 0u);
+        vkCmdPushConstants(cmd, computeLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(lightPass), &lightPass);
+    };
+    bindLightBlock(0);
+    pushLightPass(0, 1);
 
     // Lights per face (flat) or per vertex (Gouraud).
     if (pipelines.lightPoints) {
@@ -667,9 +721,21 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     }
     timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterCull);
 
+    // Phong's plain loop reads its lights from the uniform buffer, one block a
+    // pass, and passes the sums on to the next pass in partialSums_.
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.shade);
-    vkCmdDispatch(cmd, (width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,
-                  (height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
+    const uint32_t passes = shadePasses(settings);
+    for (uint32_t pass = 0; pass < passes; ++pass) {
+        if (pass > 0) {
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            bindLightBlock(pass);
+        }
+        pushLightPass(pass, passes);
+        vkCmdDispatch(cmd, (width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,
+                      (height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
+    }
     timestamp(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kAfterShade);
 
     // Both images end ready to be copied or blitted: readback (render()) or the window (demo).

@@ -131,6 +131,8 @@ private:
     void uploadUniformLights(const std::vector<gpu::Light>& lights);
     std::vector<Light> sortLightsByType(const std::vector<Light>& lights);
     void prepareTarget(uint32_t width, uint32_t height);
+    // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
+    uint32_t shadePasses(const RenderSettings& settings) const;
     void writeDescriptors();
     void destroy();
 
@@ -145,6 +147,8 @@ private:
     Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
     Buffer gridCells_, gridLights_, globalLights_, tileLights_, tileCounts_;
     Buffer uniformLights_;
+    bool uniformLightsStale_ = false;  // more than one block: uploaded by the first frame that shades in passes
+    Buffer partialSums_;               // per pixel: diffuse, specular sums so far (several shading passes)
     glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
     glm::uvec3 gridDims_{1u};
     uint32_t globalLightCount_ = 0;
