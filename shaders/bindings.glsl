@@ -19,9 +19,11 @@ layout(std430, set = 0, binding = 9) readonly buffer Textures { TextureInfo text
 layout(std430, set = 0, binding = 10) readonly buffer GridCells { uvec2 gridCells[]; };
 layout(std430, set = 0, binding = 11) readonly buffer GridLights { uint gridLights[]; };
 layout(std430, set = 0, binding = 12) readonly buffer GlobalLights { uint globalLights[]; };
-// Per tile: ILLUM_TILE_CAPACITY light indices, and (count or ILLUM_TILE_OVERFLOW, covered pixels).
+// Per tile: ILLUM_TILE_CAPACITY light indices (point lights from the front,
+// the others from the back), and (count or ILLUM_TILE_OVERFLOW, covered
+// pixels, point lights, unused).
 layout(std430, set = 0, binding = 13) buffer TileLights { uint tileLights[]; };
-layout(std430, set = 0, binding = 14) buffer TileCounts { uvec2 tileCounts[]; };
+layout(std430, set = 0, binding = 14) buffer TileCounts { uvec4 tileCounts[]; };
 // A copy of binding 4's lights, seen ILLUM_UNIFORM_LIGHTS at a time: the block
 // at this dispatch's dynamic offset (shared_types.h, ILLUM_PASS_*).
 layout(std140, set = 0, binding = 15) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };

@@ -20,7 +20,7 @@ layout(local_size_x = ILLUM_TILE_SIZE / 2, local_size_y = ILLUM_TILE_SIZE / 2) i
 
 shared uint boxMin[3], boxMax[3];  // floats as order-preserving uints, for atomicMin/Max
 shared uint covered;
-shared uint listed;
+shared uint listed, listedPoints, listedOthers;
 
 uint orderedBits(float f) {
     uint u = floatBitsToUint(f);
@@ -29,9 +29,18 @@ uint orderedBits(float f) {
 
 float fromOrderedBits(uint u) { return uintBitsToFloat((u & 0x80000000u) != 0u ? u & 0x7fffffffu : ~u); }
 
+// Point lights fill the tile's list from the front and the other types from
+// the back, so that shade.comp loops over the point lights with their type
+// known (illumination.glsl, addLightOfType). The two ends meet only in a list
+// that overflows, which is not read.
 void append(uint light, uint base) {
     uint slot = atomicAdd(listed, 1u);
-    if (slot < ILLUM_TILE_CAPACITY) tileLights[base + slot] = light;
+    if (slot >= ILLUM_TILE_CAPACITY) return;
+    if (int(lights[light].positionType.w) == ILLUM_LIGHT_POINT) {
+        tileLights[base + atomicAdd(listedPoints, 1u)] = light;
+    } else {
+        tileLights[base + ILLUM_TILE_CAPACITY - 1u - atomicAdd(listedOthers, 1u)] = light;
+    }
 }
 
 void main() {
@@ -45,6 +54,8 @@ void main() {
     if (local == 0u) {
         covered = 0u;
         listed = 0u;
+        listedPoints = 0u;
+        listedOthers = 0u;
     }
     barrier();
 
@@ -75,7 +86,7 @@ void main() {
     }
     barrier();
     if (covered == 0u) {  // background only: no lights (the same for the whole group)
-        if (local == 0u) tileCounts[tile] = uvec2(0u, 0u);
+        if (local == 0u) tileCounts[tile] = uvec4(0u);
         return;
     }
     vec3 lo = vec3(fromOrderedBits(boxMin[0]), fromOrderedBits(boxMin[1]), fromOrderedBits(boxMin[2]));
@@ -110,5 +121,6 @@ void main() {
         }
     }
     barrier();
-    if (local == 0u) tileCounts[tile] = uvec2(listed > ILLUM_TILE_CAPACITY ? ILLUM_TILE_OVERFLOW : listed, covered);
+    if (local == 0u)
+        tileCounts[tile] = uvec4(listed > ILLUM_TILE_CAPACITY ? ILLUM_TILE_OVERFLOW : listed, covered, listedPoints, 0u);
 }

@@ -145,14 +145,17 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
 // Lights from the storage buffer only: the culled path's shader stays small
 // (with a uniform-buffer loop beside it, its list loop measured 1.6x slower on
 // lavapipe).
-#define ILLUM_LISTED_LIGHT(K) lights[tileLights[base + (K)]]
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
-    uint listed = tileCounts[tile].x;
+    uvec4 counts = tileCounts[tile];
     uint base = tile * ILLUM_TILE_CAPACITY;
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    if (listed != ILLUM_TILE_OVERFLOW) {
-        // At most ILLUM_TILE_CAPACITY: a plain loop (the two-a-time loop measured 1.5x slower here).
-        for (uint i = 0u; i < listed; ++i) addLight(ILLUM_LISTED_LIGHT(i), P, N, V, ns, sums);
+    if (counts.x != ILLUM_TILE_OVERFLOW) {
+        // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop measured 1.5x slower here),
+        // the point lights with their type known, then the rest from the list's back.
+        for (uint i = 0u; i < counts.z; ++i)
+            addLightOfType(ILLUM_LIGHT_POINT, lights[tileLights[base + i]], P, N, V, ns, sums);
+        for (uint i = 0u; i < counts.x - counts.z; ++i)
+            addLight(lights[tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]], P, N, V, ns, sums);
         return sums;
     }
     return storageLightSums(P, N, V, ns);  // an overflowing tile: every light

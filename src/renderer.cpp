@@ -96,7 +96,7 @@ void Renderer::uploadLightGrid(const std::vector<Light>& lights) {
 
 Renderer::TileStats Renderer::tileStats() const {
     TileStats stats;
-    const auto* counts = static_cast<const glm::uvec2*>(tileCounts_.mapped());
+    const auto* counts = static_cast<const glm::uvec4*>(tileCounts_.mapped());
     uint64_t pixels = 0;
     double weighted = 0.0;
     for (uint32_t t = 0; t < tilesX_ * tilesY_; ++t) {
@@ -453,8 +453,8 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     // Likewise the running light sums, only for a frame shaded in several passes.
     partialSums_ = Buffer(context_, 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
     // Read by tileStats() on the host.
-    tileCounts_ = Buffer(context_, tiles * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
-    std::memset(tileCounts_.mapped(), 0, tiles * 8);
+    tileCounts_ = Buffer(context_, tiles * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
+    std::memset(tileCounts_.mapped(), 0, tiles * 16);
     target_.width = width;
     target_.height = height;
     writeDescriptors();
