@@ -124,20 +124,21 @@ const char* viewName(View view) {
 // The lights as the GPU holds them: point lights, then spot lights, then
 // directional ones, each in the scene's order. illumination.glsl then loops
 // over each type apart, with no branch on the type (frame.counts2.yz).
-std::vector<Light> Renderer::sortLightsByType(const std::vector<Light>& lights) {
+std::vector<Light> Renderer::sortLightsByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots) {
     std::vector<Light> sorted;
     sorted.reserve(lights.size());
     for (LightType type : {LightType::Point, LightType::Spot, LightType::Directional}) {
         for (const Light& l : lights)
             if (l.type == type) sorted.push_back(l);
-        if (type == LightType::Point) pointLightCount_ = uint32_t(sorted.size());
-        if (type == LightType::Spot) spotLightCount_ = uint32_t(sorted.size()) - pointLightCount_;
+        if (type == LightType::Point) points = uint32_t(sorted.size());
+        if (type == LightType::Spot) spots = uint32_t(sorted.size()) - points;
     }
     return sorted;
 }
 
 void Renderer::setLights(const std::vector<Light>& unsorted) {
-    std::vector<Light> lights = sortLightsByType(unsorted);
+    uint32_t points = 0, spots = 0;  // kept only once the new lights are in place
+    std::vector<Light> lights = sortLightsByType(unsorted, points, spots);
     std::vector<gpu::Light> data = gpuLights(lights);
     size_t bytes = data.size() * sizeof(gpu::Light);
     checkLightCount(context_, lights.size());
@@ -153,6 +154,8 @@ void Renderer::setLights(const std::vector<Light>& unsorted) {
     if (!uniformLightsStale_) uploadUniformLights(data);
     if (target_.width) writeDescriptors();
     lightCount_ = uint32_t(lights.size());
+    pointLightCount_ = points;
+    spotLightCount_ = spots;
 }
 
 void Renderer::setMaterials(const std::vector<Material>& materials) {
@@ -186,7 +189,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         vertices_ = upload(context, gpuVertices(scene), storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         indices_ = upload(context, scene.indices, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         materials_ = upload(context, gpuMaterials(scene.materials), storage);
-        lightsForGrid_ = sortLightsByType(scene.lights);
+        lightsForGrid_ = sortLightsByType(scene.lights, pointLightCount_, spotLightCount_);
         lights_ = upload(context, gpuLights(lightsForGrid_), storage);
         uniformLightsStale_ = lightsForGrid_.size() > ILLUM_UNIFORM_LIGHTS;
         uploadUniformLights(uniformLightsStale_ ? std::vector<gpu::Light>{} : gpuLights(lightsForGrid_));

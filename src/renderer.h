@@ -129,7 +129,8 @@ private:
     const Pipelines& computePipelines(Shading shading, Specular specular, View view, Culling culling);
     void uploadLightGrid(const std::vector<Light>& lights);
     void uploadUniformLights(const std::vector<gpu::Light>& lights);
-    std::vector<Light> sortLightsByType(const std::vector<Light>& lights);
+    // Point, then spot, then directional lights, each in the given order; `points` and `spots` get their counts.
+    static std::vector<Light> sortLightsByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots);
     void prepareTarget(uint32_t width, uint32_t height);
     // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
     uint32_t shadePasses(const RenderSettings& settings) const;
