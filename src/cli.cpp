@@ -114,8 +114,10 @@ dropped).
 options:
   --lights N,N,...            light counts (default 1,16,256,1024,4096,16384,65536)
   --shading M,M,...           flat, gouraud, phong (default phong)
-  --culling none,tiled        per-pixel loop over all lights, or over the 16x16
-                              tile's list (Phong only) (default none,tiled)
+  --culling none,tiled        every light, or only those that can reach: Phong
+                              loops over its 16x16 tile's list, flat and Gouraud
+                              over the light-grid cell of each face or vertex
+                              (default none,tiled)
   --size WxH                  (default 1280x720)
   --light-range R             every light's range (default: chosen for each
                               count, by measuring, so that the tile lists hold
