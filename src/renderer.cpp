@@ -509,6 +509,9 @@ uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
     bool plainLoop = settings.shading == Shading::Phong && settings.culling == Culling::None &&
                      (settings.view == View::Shaded || settings.view == View::Diffuse || settings.view == View::Specular);
     if (!plainLoop || lightCount_ <= ILLUM_UNIFORM_LIGHTS) return 1;
+    // Sums too large for one storage buffer (lavapipe: 128 MiB, about 2048x2048): one pass over the storage buffer.
+    uint64_t sumBytes = uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
+    if (sumBytes > context_.properties.limits.maxStorageBufferRange) return 1;
     return (lightCount_ + ILLUM_UNIFORM_LIGHTS - 1) / ILLUM_UNIFORM_LIGHTS;
 }
 
@@ -533,8 +536,6 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
             writeDescriptors();
         }
         if (partialSums_.size() < sumBytes) {
-            checkBufferRange(context_, sumBytes, "the light sums of " + std::to_string(settings.width) + "x" +
-                                                     std::to_string(settings.height));
             vkDeviceWaitIdle(context_.device);
             partialSums_ = Buffer(context_, sumBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
             writeDescriptors();
