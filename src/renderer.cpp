@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "camera.h"
@@ -52,6 +53,11 @@ void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::s
     if (bytes > context.properties.limits.maxStorageBufferRange)
         throw Error(what + " need " + std::to_string(bytes) + " bytes, over the device's storage buffer limit of " +
                     std::to_string(context.properties.limits.maxStorageBufferRange));
+}
+
+// The per-pixel diffuse and specular sums that shading in several passes keeps.
+uint64_t lightSumBytes(const RenderSettings& settings) {
+    return uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
 }
 
 }  // namespace
@@ -221,10 +227,11 @@ void Renderer::destroy() {
     VkDevice device = context_.device;
     vkDeviceWaitIdle(device);
     if (queries_) vkDestroyQueryPool(device, queries_, nullptr);
-    for (auto& [_, p] : computePipelines_) {
-        if (p.lightPoints) vkDestroyPipeline(device, p.lightPoints, nullptr);
-        if (p.shade) vkDestroyPipeline(device, p.shade, nullptr);
-    }
+    std::set<VkPipeline> owned;  // a shading pipeline may serve two keys (computePipelines)
+    for (auto& [_, p] : computePipelines_)
+        for (VkPipeline pipeline : {p.lightPoints, p.shade})
+            if (pipeline) owned.insert(pipeline);
+    for (VkPipeline pipeline : owned) vkDestroyPipeline(device, pipeline, nullptr);
     computePipelines_.clear();
     if (gbufferPipeline_) vkDestroyPipeline(device, gbufferPipeline_, nullptr);
     if (cullPipeline_) vkDestroyPipeline(device, cullPipeline_, nullptr);
@@ -391,7 +398,12 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
     };
     Pipelines& pipelines = computePipelines_[key];
     if (shading != Shading::Phong) pipelines.lightPoints = make("light_points.comp");
-    pipelines.shade = make("shade.comp");
+    // Flat and Gouraud cull in their light pass only; their shading pass is
+    // the same culled or not, so both keys share one pipeline (destroy() frees it once).
+    if (shading != Shading::Phong && culling == Culling::Tiled)
+        pipelines.shade = computePipelines(shading, specular, view, Culling::None).shade;
+    else
+        pipelines.shade = make("shade.comp");
     if (culling == Culling::Tiled && shading == Shading::Phong && !cullPipeline_) cullPipeline_ = make("cull.comp");
     return pipelines;
 }
@@ -510,8 +522,7 @@ uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
                      (settings.view == View::Shaded || settings.view == View::Diffuse || settings.view == View::Specular);
     if (!plainLoop || lightCount_ <= ILLUM_UNIFORM_LIGHTS) return 1;
     // Sums too large for one storage buffer (lavapipe: 128 MiB, about 2048x2048): one pass over the storage buffer.
-    uint64_t sumBytes = uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
-    if (sumBytes > context_.properties.limits.maxStorageBufferRange) return 1;
+    if (lightSumBytes(settings) > context_.properties.limits.maxStorageBufferRange) return 1;
     return (lightCount_ + ILLUM_UNIFORM_LIGHTS - 1) / ILLUM_UNIFORM_LIGHTS;
 }
 
@@ -528,7 +539,7 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
         writeDescriptors();
     }
     if (shadePasses(settings) > 1) {
-        uint64_t sumBytes = uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
+        uint64_t sumBytes = lightSumBytes(settings);
         if (uniformLightsStale_) {
             vkDeviceWaitIdle(context_.device);
             uploadUniformLights(gpuLights(lightsForGrid_));
