@@ -4,6 +4,7 @@ add_library(illum_scene STATIC
   builtin_meshes.cpp
   builtin_scenes.cpp
   gltf_loader.cpp
+  input_file.cpp
   json_depth.cpp
   model.cpp
   scene_builder.cpp

@@ -18,6 +18,7 @@
 #include <set>
 
 #include "errors.h"
+#include "input_file.h"
 #include "json_depth.h"
 #include "scene_checks.h"
 
@@ -34,19 +35,6 @@ constexpr uint64_t kMaxVertices = kMaxSceneVertices;  // so a model always fits 
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
     throw Error(path + ": " + problem);
-}
-
-std::vector<unsigned char> readFile(const std::string& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(path, "no such file");
-    if (!fs::is_regular_file(path, ec)) fail(path, "not a regular file");
-    uint64_t size = fs::file_size(path, ec);
-    if (ec) fail(path, "cannot be read");
-    if (size > kMaxFileBytes) fail(path, "larger than 512 MiB");
-    std::ifstream in(path, std::ios::binary);
-    std::vector<unsigned char> bytes(size);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) fail(path, "cannot be read");
-    return bytes;
 }
 
 uint32_t le32(const unsigned char* p) { return p[0] | (p[1] << 8) | (p[2] << 16) | (uint32_t(p[3]) << 24); }
@@ -529,7 +517,9 @@ private:
 
 }  // namespace
 
-Model loadGltf(const std::string& path) { return loadGltfFromMemory(readFile(path), path); }
+Model loadGltf(const std::string& path) {
+    return loadGltfFromMemory(readInputFile(path, kMaxFileBytes, "larger than 512 MiB"), path);
+}
 
 Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path) {
     if (bytes.size() > kMaxFileBytes) fail(path, "larger than 512 MiB");

@@ -6,14 +6,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "builtin_meshes.h"
 #include "builtin_scenes.h"
 #include "errors.h"
 #include "gltf_loader.h"
+#include "input_file.h"
 #include "json_depth.h"
 #include "scene_checks.h"
 #include "scene_builder.h"
@@ -261,16 +260,8 @@ Scene loadScene(const std::string& argument) {
         return scene;
     }
 
-    std::error_code ec;
-    if (!std::filesystem::exists(argument, ec)) throw Error(argument + ": no such file");
-    if (!std::filesystem::is_regular_file(argument, ec)) throw Error(argument + ": not a regular file");
-    if (std::filesystem::file_size(argument, ec) > kMaxSceneFileBytes)
-        throw Error(argument + ": scene file larger than 64 MiB");
-    std::ifstream in(argument, std::ios::binary);
-    if (!in) throw Error(argument + ": cannot be read");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parseSceneJson(text.str(), argument);
+    std::vector<unsigned char> bytes = readInputFile(argument, kMaxSceneFileBytes, "scene file larger than 64 MiB");
+    return parseSceneJson(std::string(bytes.begin(), bytes.end()), argument);
 }
 
 }  // namespace illum
