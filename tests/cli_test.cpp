@@ -27,8 +27,6 @@ Outcome illum(const std::vector<std::string>& args, const std::string& cwd = tes
     return runIllum(args, cwd);
 }
 
-size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
-
 class Cli : public testing::Test {
 protected:
     void SetUp() override {
@@ -79,7 +77,7 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         Outcome run = illum(args);
         std::string shown = c.args[0] + " " + (c.args.size() > 1 ? c.args[1] : "");
         EXPECT_EQ(run.status, c.status) << shown << ": " << run.err;
-        EXPECT_EQ(lines(run.err), 1u) << shown << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << shown << ": " << run.err;
         EXPECT_NE(run.err.find(c.expected), std::string::npos) << shown << ": " << run.err;
         EXPECT_FALSE(fs::exists(output)) << shown;
     }
@@ -102,7 +100,7 @@ TEST_F(Cli, RendersTheDefaultSceneToPngDeterministically) {
     std::string a = dir_ + "/a.png", b = dir_ + "/b.png";
     Outcome first = illum({"render", "--size", "96x54", "--validation", "--output", a});
     ASSERT_EQ(first.status, 0) << first.err;
-    EXPECT_EQ(lines(first.err), 1u) << first.err;  // the one-line summary
+    EXPECT_EQ(lineCount(first.err), 1u) << first.err;  // the one-line summary
     EXPECT_NE(first.err.find("wrote"), std::string::npos);
     Outcome second = illum({"render", "builtin:default", "--size", "96x54", "--validation", "--output", b});
     ASSERT_EQ(second.status, 0) << second.err;

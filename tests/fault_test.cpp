@@ -18,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
-
 struct SweepResult {
     int faultPoints = 0;         // how many calls could be made to fail
     std::vector<std::string> errors;

@@ -105,7 +105,7 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
         args.insert(args.end(), c.args.begin(), c.args.end());
         Outcome run = runIllum(args, dir);
         EXPECT_EQ(run.status, 1) << c.defect << ": " << run.err;
-        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << c.defect << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << c.defect << ": " << run.err;
         EXPECT_NE(run.err.find(c.expected), std::string::npos) << c.defect << ": " << run.err;
         EXPECT_FALSE(fs::exists(output)) << c.defect;
         EXPECT_TRUE(messages.insert(run.err).second) << c.defect << " gives the same message as another class: " << run.err;

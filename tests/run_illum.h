@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +28,9 @@ inline std::string slurp(const std::string& path) {
     s << in.rdbuf();
     return s.str();
 }
+
+// How many lines `text` holds: every error illum prints must be one.
+inline size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
 inline std::string shellQuote(const std::string& arg) {
     std::string q = "'";
