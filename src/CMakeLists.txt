@@ -22,6 +22,7 @@ add_library(illum_core STATIC
   commands.cpp
   demo.cpp
   demo_ui.cpp
+  driver_quirks.cpp
   fault_injection.cpp
   gpu_barriers.cpp
   gpu_resources.cpp

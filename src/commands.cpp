@@ -92,6 +92,7 @@ int runDevices(const DevicesCommand& command) {
         std::printf("[%u] %s (%s, Vulkan %s, driver %s): %s, %s%s\n", r.index, r.name.c_str(), r.type.c_str(),
                     r.apiVersion.c_str(), r.driver.c_str(), r.usable ? "usable" : "refused", r.reason.c_str(),
                     r.name == chosen ? " (chosen)" : "");
+        for (const std::string& quirk : r.quirks) std::printf("    quirk: %s\n", quirk.c_str());
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;
     return chosen.empty() ? 1 : 0;

@@ -40,13 +40,12 @@ Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBuffer
     return uploadBuffer(context, data.data(), data.size() * sizeof(T), usage);
 }
 
-// lavapipe ends a shader invocation's loops after 65,535 iterations in all;
-// illumination.glsl's light loops fit about 130,000 lights in that.
+// DriverQuirks::maxLights: a driver that stops a shader's loops early.
 void checkLightCount(const VulkanContext& context, size_t lights) {
-    constexpr size_t kLavapipeLights = 120000;
-    if (context.driverId == VK_DRIVER_ID_MESA_LLVMPIPE && lights > kLavapipeLights)
-        throw Error(std::to_string(lights) + " lights: lavapipe stops a shader's loops after 65,535 iterations, "
-                    "which allows at most " + std::to_string(kLavapipeLights) + " lights on this device");
+    uint32_t most = context.quirks.maxLights;
+    if (most && lights > most)
+        throw Error(std::to_string(lights) + " lights: this driver (lavapipe before Mesa 25) stops a shader's loops "
+                    "after 65,535 iterations, which allows at most " + std::to_string(most) + " lights on this device");
 }
 
 void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
@@ -636,7 +635,12 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     const uint32_t width = settings.width, height = settings.height;
     const uint32_t firstQuery = panel * kTimestampCount;
     auto timestamp = [&](VkPipelineStageFlags2 stage, Timestamp which) {
-        if (queries_) vkCmdWriteTimestamp2(cmd, stage, queries_, firstQuery + which);
+        if (!queries_) return;
+        vkCmdWriteTimestamp2(cmd, stage, queries_, firstQuery + which);
+        // DriverQuirks::barrierAfterTimestamp: an execution dependency only, so
+        // that lavapipe writes this timestamp before the next pass runs.
+        if (context_.quirks.barrierAfterTimestamp)
+            memoryBarrier(cmd, stage, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0);
     };
     if (queries_) vkCmdResetQueryPool(cmd, queries_, firstQuery, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.

@@ -120,6 +120,7 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
     report.apiVersion = versionString(props.apiVersion);
     report.driver = std::string(driver.driverName) + " " + driver.driverInfo;
     report.preference = typePreference(props.deviceType);
+    report.quirks = describeQuirks(driverQuirks(driver.driverID, driver.driverInfo));
 
     auto refuse = [&](std::string why) {
         report.usable = false;
@@ -290,6 +291,7 @@ void VulkanContext::selectDevice(const std::string& wanted) {
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(physicalDevice, &props2);
     driverId = driver.driverID;
+    quirks = driverQuirks(driverId, driver.driverInfo);
     vkGetPhysicalDeviceMemoryProperties(physicalDevice, &memoryProperties);
 }
 

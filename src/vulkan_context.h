@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "driver_quirks.h"
+
 namespace illum {
 
 struct ContextOptions {
@@ -32,6 +34,7 @@ struct DeviceReport {
     bool usable = false;
     std::string reason;      // why it is usable or not
     int preference = 0;      // higher is preferred among usable devices
+    std::vector<std::string> quirks;  // what illum does differently on this driver (driver_quirks.h)
 };
 
 // Messages the debug messenger has reported (warnings and errors) in this
@@ -63,6 +66,7 @@ public:
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
     VkDriverId driverId = VkDriverId(0);
+    DriverQuirks quirks;
 
 private:
     void createInstance(bool validation, const std::vector<std::string>& extensions);

@@ -6,7 +6,8 @@ add_executable(illum_tests
   malformed_input_test.cpp
   model_test.cpp
   reference_render.cpp
-  shading_test.cpp)
+  shading_test.cpp
+  timing_test.cpp)
 target_link_libraries(illum_tests PRIVATE illum_core GTest::gtest_main)
 target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 # ../shared (the real glTF models) sits beside the checkout; tests skip without it.

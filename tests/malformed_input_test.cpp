@@ -50,6 +50,14 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
         return sceneWith(dir, name, cube, R"("lights": [)" + json + "]");
     };
 
+    // Lights past the device's limit: where the driver stops shader loops
+    // early (DriverQuirks::maxLights, which `illum devices` lists), that
+    // limit; elsewhere the storage-buffer range (lavapipe: 2,097,152 lights).
+    const bool loopBudget = runIllum({"devices"}).out.find("quirk: at most") != std::string::npos;
+    const Case tooManyLights =
+        loopBudget ? Case{"light count over the device's limit", {"--lights", "200000"}, "lights: this driver (lavapipe before Mesa 25) stops"}
+                   : Case{"light count over the device's limit", {"--lights", "3000000"}, "3000000 lights need 192000000 bytes, over the device's storage buffer limit"};
+
     std::vector<Case> cases = {
         {"image wider than the device allows", {"--size", "20000x16"}, "over the device's limit of"},
         {"image over the total-pixels cap", {"--size", "16000x16000"}, "over illum's limit of 67,108,864 pixels"},
@@ -57,7 +65,7 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
          {sceneWith(dir, "bigsphere", R"({"mesh": "builtin:sphere?segments=4096&rings=4096"})", "")},
          "would make 33554432 triangles, over the limit of 8388608"},
         {"vertex count over the limit", {gltf.at("accessor_too_many_elements")}, "has too many elements"},
-        {"light count over the device's limit", {"--lights", "200000"}, "lights: lavapipe stops a shader's loops"},
+        tooManyLights,
         {"texture over the size limit", {gltf.at("image_too_large")}, "image 0 is 10000 x 10000, over the limit"},
         {"scene file over its size cap", {sparseFile(dir + "/huge.json", (64ull << 20) + 1)}, "huge.json: scene file larger than 64 MiB"},
         {"glTF file over its size cap", {sparseFile(dir + "/huge.gltf", (512ull << 20) + 1)}, "huge.gltf: larger than 512 MiB"},
