@@ -10,6 +10,7 @@
 
 #include "errors.h"
 #include "fault_injection.h"
+#include "imgui_vulkan_compat.h"
 #include "swapchain.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
@@ -105,8 +106,7 @@ DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& sw
         info.CheckVkResultFn = checkImguiResult;
         vulkanReady_ = ImGui_ImplVulkan_Init(&info, renderPass_);
         if (!vulkanReady_) throw Error("ImGui's Vulkan backend failed to start");
-        context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-        ImGui_ImplVulkan_DestroyFontUploadObjects();
+        uploadImguiFonts(context);
     } catch (...) {
         release();
         throw;

@@ -21,6 +21,7 @@
 #include "input_file.h"
 #include "json_depth.h"
 #include "scene_checks.h"
+#include "tinygltf_compat.h"
 
 namespace illum {
 namespace {
@@ -116,6 +117,18 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     std::ifstream in(resolved, std::ios::binary);
     out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     return bool(in) || in.eof();
+}
+
+// tinygltf 2.9 asks for a file's size before it reads it; the same confinement.
+bool fileSize(size_t* size, std::string* err, const std::string& file, void* user) {
+    const FileAccess& access = *static_cast<FileAccess*>(user);
+    fs::path resolved;
+    std::error_code ec;
+    if (!insideRoot(access, file, &resolved) || (*size = size_t(fs::file_size(resolved, ec)), ec)) {
+        if (err) *err += "'" + file + "' is missing or outside the model's folder; ";
+        return false;
+    }
+    return true;
 }
 
 bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
@@ -535,7 +548,8 @@ Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::str
     std::error_code ec;
     FileAccess access{fs::weakly_canonical(fs::absolute(path), ec).parent_path()};
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, refuseWrite, &access});
+    if (!setGltfFileAccess(loader, {fileExists, expandFilePath, readWholeFile, refuseWrite, fileSize, &access}))
+        fail(path, "tinygltf refused illum's file access callbacks");
     loader.SetImageLoader(keepImageBytes, nullptr);
     tinygltf::Model gltf;
     std::string err, warn;
