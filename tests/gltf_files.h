@@ -119,8 +119,10 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
         t.json["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
         t.json["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
     };
-    // A PNG header that claims 10000 x 10000 pixels: stb would try to decode it.
-    std::string hugePng = "iVBORw0KGgoAAAANSUhEUgAAJxAAACcQCAYAAAC6TmIn";  // signature + IHDR 10000 x 10000 RGBA
+    // A small PNG that claims 10000 x 10000 pixels: stb would try to decode it.
+    // Whole chunks (IHDR, a 5-byte IDAT, IEND): Debian 13's stb reads past
+    // IHDR before it reports the size, and refuses a file cut after it.
+    std::string hugePng = "iVBORw0KGgoAAAANSUhEUgAAJxAAACcQCAYAAAC6TmInAAAAC0lEQVR4nGNgAAIAAAUAAXpeqz8AAAAASUVORK5CYII=";
     // json::array() throughout: a one-element braced list is an array to one
     // compiler and a copy to another.
     using nlohmann::json;

@@ -52,11 +52,12 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
 
     // Lights past the device's limit: where the driver stops shader loops
     // early (DriverQuirks::maxLights, which `illum devices` lists), that
-    // limit; elsewhere the storage-buffer range (lavapipe: 2,097,152 lights).
+    // limit; elsewhere the storage-buffer range (lavapipe: 2,097,152 lights;
+    // the default scene adds its own 3).
     const bool loopBudget = runIllum({"devices"}).out.find("quirk: at most") != std::string::npos;
     const Case tooManyLights =
         loopBudget ? Case{"light count over the device's limit", {"--lights", "200000"}, "lights: this driver (lavapipe before Mesa 25) stops"}
-                   : Case{"light count over the device's limit", {"--lights", "3000000"}, "3000000 lights need 192000000 bytes, over the device's storage buffer limit"};
+                   : Case{"light count over the device's limit", {"--lights", "3000000"}, "3000003 lights need 192000192 bytes, over the device's storage buffer limit"};
 
     std::vector<Case> cases = {
         {"image wider than the device allows", {"--size", "20000x16"}, "over the device's limit of"},
