@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
-# Sets illum up on Debian 12 from nothing: installs the Debian packages that
-# are missing, builds with the default CMake preset, and renders the built-in
-# default scene to illum.png. Run as root (or with sudo available).
+# Sets illum up on Debian 12 or 13 from nothing: installs the Debian packages
+# that are missing, builds with the default CMake preset, and renders the
+# built-in default scene to illum.png. Run as root (or with sudo available).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# What each package is for: README.md, "Dependencies".
+. /etc/os-release
+case "${ID:-}:${VERSION_CODENAME:-}" in
+  debian:bookworm | debian:trixie) ;;
+  *) echo "bootstrap: illum is built and tested on Debian 12 and 13; trying ${PRETTY_NAME:-this system} with the same packages" >&2 ;;
+esac
+
+# What each package is for: README.md, "Dependencies". Debian 12 and 13 name
+# them alike; the versions differ (tinygltf 2.8 / 2.9, Dear ImGui 1.86 / 1.90,
+# Mesa 22.3 / 25.0), and src/tinygltf_compat.h and src/imgui_vulkan_compat.h
+# are the only code that knows it.
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
