@@ -44,8 +44,8 @@ Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBuffer
 void checkLightCount(const VulkanContext& context, size_t lights) {
     uint32_t most = context.quirks.maxLights;
     if (most && lights > most)
-        throw Error(std::to_string(lights) + " lights: this driver (lavapipe before Mesa 25) stops a shader's loops "
-                    "after 65,535 iterations, which allows at most " + std::to_string(most) + " lights on this device");
+        throw Error(std::to_string(lights) + " lights: this device's driver stops a shader's loops after 65,535 "
+                    "iterations, which allows at most " + std::to_string(most) + " lights (see 'illum devices')");
 }
 
 void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {

@@ -56,7 +56,7 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
     // the default scene adds its own 3).
     const bool loopBudget = runIllum({"devices"}).out.find("quirk: at most") != std::string::npos;
     const Case tooManyLights =
-        loopBudget ? Case{"light count over the device's limit", {"--lights", "200000"}, "lights: this driver (lavapipe before Mesa 25) stops"}
+        loopBudget ? Case{"light count over the device's limit", {"--lights", "200000"}, "lights: this device's driver stops a shader's loops"}
                    : Case{"light count over the device's limit", {"--lights", "3000000"}, "3000003 lights need 192000192 bytes, over the device's storage buffer limit"};
 
     std::vector<Case> cases = {
