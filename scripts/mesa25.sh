@@ -9,8 +9,8 @@
 #   scripts/mesa25.sh ctest --preset default
 #   eval "$(scripts/mesa25.sh --env)"    # the variables, for this shell
 #
-# On Debian 13 the system's lavapipe is Mesa 25 already; this script is for
-# Debian 12 only and says so elsewhere.
+# Debian 13's own lavapipe is Mesa 25 already: there the script refuses, and
+# says so.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 dir="${ILLUM_MESA25_DIR:-$root/build/mesa25}"
@@ -19,7 +19,7 @@ suite=bookworm-backports
 die() { echo "mesa25.sh: $*" >&2; exit 1; }
 
 if [ "$#" -eq 0 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
   [ "$#" -eq 0 ] && exit 2 || exit 0
 fi
 

@@ -1,6 +1,7 @@
 add_executable(illum_tests
   bench_test.cpp
   cli_test.cpp
+  driver_quirks_test.cpp
   fault_test.cpp
   gltf_test.cpp
   malformed_input_test.cpp

@@ -189,6 +189,10 @@ TEST_F(Cli, DevicesListsLavapipeWithAReason) {
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_NE(run.out.find("(chosen)"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("usable"), std::string::npos) << run.out;
+    // Each device's quirks follow it (DriverQuirks): lavapipe always has one.
+    if (run.out.find("llvmpipe") != std::string::npos) {
+        EXPECT_NE(run.out.find("\n    quirk: a barrier after each timestamp"), std::string::npos) << run.out;
+    }
 }
 
 TEST_F(Cli, HelpTellsEveryFlag) {

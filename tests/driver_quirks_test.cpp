@@ -1,0 +1,36 @@
+// Which quirks each driver gets (src/driver_quirks.cpp): the decisions of
+// docs/design.md, "Driver quirks", from the driver strings the two Debian
+// releases' lavapipes report.
+#include <gtest/gtest.h>
+
+#include "driver_quirks.h"
+
+namespace illum::test {
+namespace {
+
+TEST(DriverQuirks, LavapipeGetsTheTimestampBarrierAndTheLoopLimitOnlyBeforeMesa25) {
+    DriverQuirks mesa22 = driverQuirks(VK_DRIVER_ID_MESA_LLVMPIPE, "Mesa 22.3.6 (LLVM 15.0.6)");
+    EXPECT_TRUE(mesa22.barrierAfterTimestamp);
+    EXPECT_EQ(mesa22.maxLights, 120000u);
+
+    for (const char* info : {"Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)", "Mesa 25.0.7-2+deb13u1 (LLVM 19.1.7)", "Mesa 26.1.0"}) {
+        DriverQuirks mesa25 = driverQuirks(VK_DRIVER_ID_MESA_LLVMPIPE, info);
+        EXPECT_TRUE(mesa25.barrierAfterTimestamp) << info;
+        EXPECT_EQ(mesa25.maxLights, 0u) << info;
+    }
+    // A release it cannot read keeps the limit: it is safe, its absence is not.
+    EXPECT_EQ(driverQuirks(VK_DRIVER_ID_MESA_LLVMPIPE, "").maxLights, 120000u);
+}
+
+TEST(DriverQuirks, OtherDriversGetNone) {
+    for (VkDriverId driver : {VK_DRIVER_ID_NVIDIA_PROPRIETARY, VK_DRIVER_ID_MESA_RADV, VK_DRIVER_ID_INTEL_OPEN_SOURCE_MESA}) {
+        DriverQuirks quirks = driverQuirks(driver, "Mesa 22.3.6");
+        EXPECT_FALSE(quirks.barrierAfterTimestamp);
+        EXPECT_EQ(quirks.maxLights, 0u);
+        EXPECT_TRUE(describeQuirks(quirks).empty());
+    }
+    EXPECT_EQ(describeQuirks(driverQuirks(VK_DRIVER_ID_MESA_LLVMPIPE, "Mesa 22.3.6")).size(), 2u);
+}
+
+}  // namespace
+}  // namespace illum::test
