@@ -50,8 +50,8 @@ int maxDifference(const Image& a, const Image& b) {
 }
 
 // Exit status; stdout and stderr together in `err`.
-int run(const std::vector<std::string>& args, std::string* err = nullptr) {
-    Outcome outcome = runIllum(args);
+int run(const std::vector<std::string>& args, std::string* err = nullptr, const std::vector<std::string>& env = {}) {
+    Outcome outcome = runIllum(args, testing::TempDir(), env);
     if (err) *err = outcome.err + outcome.out;
     return outcome.status;
 }
@@ -176,8 +176,23 @@ uint64_t residentKiB(const std::string& output, const std::string& label) {
 // Memory is read after the first two resizes, when every size has been seen
 // once, and at the end. It grows by about 200 KiB on lavapipe; the bound of
 // 2 MiB fails a leak of 4 KiB a frame (measured: 4 MiB more by the end).
+// Under AddressSanitizer (the sanitize preset) the resident size says less:
+// ASan's quarantine of freed memory moved it by up to 46 MiB between the
+// readings (Debian 13, clang 19), so the child runs without one, and even
+// then ASan's own records (every new allocation stack it sees) grew it by
+// 1-3 MiB. There the bound is 8 MiB, which a leak of 5 KiB a frame passes;
+// the default build's 2 MiB, on both releases, is the leak check, and
+// LeakSanitizer reports any unreachable block at exit.
 TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
+#ifdef ILLUM_SANITIZE
+    constexpr uint64_t kGrowthBoundKiB = 8192;
+    const char* inherited = std::getenv("ASAN_OPTIONS");
+    const std::vector<std::string> env = {std::string("ASAN_OPTIONS=") + (inherited ? inherited : "") +
+                                          ":quarantine_size_mb=0"};
+#else
     constexpr uint64_t kGrowthBoundKiB = 2048;
+    const std::vector<std::string> env;
+#endif
     std::string shot = path("last.png"), err;
     std::vector<std::string> args = {"demo", "builtin:shapes", "--lights", "16", "--size", "96x64", "--frames", "2000",
                                      "--screenshot", shot, "--validation",
@@ -186,7 +201,7 @@ TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
         args.push_back("--at");
         args.push_back(std::to_string(frame) + ":resize:" + (frame / 100 % 2 ? "112x72" : "96x64"));
     }
-    ASSERT_EQ(run(args, &err), 0) << err;
+    ASSERT_EQ(run(args, &err, env), 0) << err;
     uint64_t start = residentKiB(err, "start"), middle = residentKiB(err, "middle"), end = residentKiB(err, "end");
     ASSERT_GT(start, 0u) << err;
     ASSERT_GT(middle, 0u) << err;
