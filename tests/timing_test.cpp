@@ -2,8 +2,8 @@
 // print (all from Renderer::passTimes) must account for the frame: the passes
 // add up to the total. This checks the sum, never a time. It caught Mesa 25's
 // lavapipe writing a timestamp only after the next pass had run
-// (DriverQuirks::barrierAfterTimestamp): Phong's shading pass read 0.02 ms
-// of a 48 ms frame.
+// (DriverQuirks::barrierAfterTimestamp): Phong's shading pass read almost
+// nothing of its frame (docs/design.md, "Driver quirks", has the numbers).
 #include <gtest/gtest.h>
 
 #include <algorithm>
