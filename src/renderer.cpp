@@ -474,7 +474,8 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
     writeDescriptors();
 }
 
-// Every binding is written (lavapipe 22.3 can crash on one left unwritten).
+// Every binding is written: the shaders use them all statically, which Vulkan
+// requires to be valid on every driver (docs/design.md, "Driver quirks").
 void Renderer::writeDescriptors() {
     std::array<VkDescriptorBufferInfo, kBindingCount> buffers{};
     auto whole = [](const Buffer& b) { return VkDescriptorBufferInfo{b.handle(), 0, VK_WHOLE_SIZE}; };
