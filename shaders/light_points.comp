@@ -13,6 +13,7 @@ layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"
 #include "illumination.glsl"
+#include "light_loops.glsl"
 #include "surface.glsl"
 
 void main() {

@@ -17,6 +17,7 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 
 #include "bindings.glsl"
 #include "illumination.glsl"
+#include "light_loops.glsl"
 #include "surface.glsl"
 
 void main() {

@@ -44,7 +44,7 @@ using mat4 = glm::mat4;
 // A scene of at most ILLUM_UNIFORM_LIGHTS lights (64 KiB) also has them in a
 // uniform buffer, which the light loops read: lavapipe loads a light that
 // every lane reads alike from a uniform buffer once, from a storage buffer
-// lane by lane (the loop takes 1.7 times as long). Larger counts are summed
+// lane by lane (docs/benchmarks.md has what it costs). Larger counts are summed
 // ILLUM_LIGHT_CHUNK at a time from the storage buffer, except in Phong's
 // plain loop, which reads them from the uniform buffer a block at a time.
 #define ILLUM_UNIFORM_LIGHTS 1024u

@@ -92,4 +92,7 @@ vec3 sampleTexture(uint textureIndex, vec2 uv) {
     return mix(top, bottom, f.y);
 }
 
+// V points from the surface to the eye, under either camera.
+vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
+
 #endif

@@ -1,0 +1,119 @@
+// The loops over the lights, each summing addLightOfType() (illumination.glsl)
+// over the lights one pass reads: all of them from the uniform or the storage
+// buffer, a tile's list, or a light-grid cell. Needs bindings.glsl and
+// illumination.glsl before inclusion.
+#ifndef ILLUM_LIGHT_LOOPS_GLSL
+#define ILLUM_LIGHT_LOOPS_GLSL
+
+// Mesa 22.3's lavapipe ends an invocation's loops after 65,535 iterations in
+// all (it counts every loop's iterations together, without a message), so the
+// loops over lights take two lights an iteration (four were slower): with the
+// chunks' outer loop that leaves room for about 130,000 lights, and the
+// renderer refuses more there (DriverQuirks::maxLights). Mesa 25 and other
+// drivers have no such limit; two a time is as fast there as one
+// (docs/benchmarks.md).
+#define ILLUM_LIGHT_LOOP(COUNT, LIGHT, TYPE)                                          \
+    {                                                                                 \
+        uint k = 0u;                                                                  \
+        for (; k + 2u <= (COUNT); k += 2u) {                                          \
+            addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);                       \
+            addLightOfType(TYPE, LIGHT(k + 1u), P, N, V, ns, chunk);                  \
+        }                                                                             \
+        for (; k < (COUNT); ++k) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);  \
+    }
+
+#define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
+
+// The lights [first, end) of one type from the storage buffer, ILLUM_LIGHT_CHUNK
+// at a time, then the chunks' sums (a float sum of 65,536 small terms in one
+// run would lose about 1e-3).
+void addStorageLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    for (uint start = first; start < end; start += ILLUM_LIGHT_CHUNK) {
+        LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+        uint n = min(ILLUM_LIGHT_CHUNK, end - start);
+        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT, type)
+        sums.diffuse += chunk.diffuse;
+        sums.specular += chunk.specular;
+    }
+}
+
+// The renderer sorts the lights by type: frame.counts2.y point lights, then
+// frame.counts2.z spot lights, then the directional ones.
+uvec2 lightTypeEnds() { return uvec2(frame.counts2.y, frame.counts2.y + frame.counts2.z); }
+
+// Every light from the storage buffer, a loop per type.
+LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    uvec2 ends = lightTypeEnds();
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    addStorageLights(ILLUM_LIGHT_POINT, 0u, ends.x, P, N, V, ns, sums);
+    addStorageLights(ILLUM_LIGHT_SPOT, ends.x, ends.y, P, N, V, ns, sums);
+    addStorageLights(ILLUM_LIGHT_DIRECTIONAL, ends.y, frame.counts.z, P, N, V, ns, sums);
+    return sums;
+}
+
+// The lights [first, end) from the uniform-buffer block that starts at
+// light `first` (at most ILLUM_UNIFORM_LIGHTS), a loop per type.
+LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float ns) {
+    uvec2 ends = lightTypeEnds();
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    uint k = first;
+    for (; k < min(ends.x, end); ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums);
+    for (; k < min(ends.y, end); ++k) addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums);
+    for (; k < end; ++k) addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums);
+    return sums;
+}
+
+// Every light: from the uniform buffer when they fit one block, else from
+// the storage buffer.
+LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
+    uint count = frame.counts.z;
+    if (count > ILLUM_UNIFORM_LIGHTS) return storageLightSums(P, N, V, ns);
+    return uniformLightSums(0u, count, P, N, V, ns);
+}
+
+// The same sum over the lights tile `tile`'s list names (cull.comp): the
+// others are beyond their range here, where their window makes them exactly 0.
+// Lights from the storage buffer only: the culled path's shader stays small
+// (a uniform-buffer loop beside it made the list loop slower on lavapipe;
+// docs/benchmarks.md).
+LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
+    uvec4 counts = tileCounts[tile];
+    uint base = tile * ILLUM_TILE_CAPACITY;
+    LightSums sums = LightSums(vec3(0.0), vec3(0.0));
+    if (counts.x != ILLUM_TILE_OVERFLOW) {
+        // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
+        // the point lights with their type known, then the rest from the list's back.
+        for (uint i = 0u; i < counts.z; ++i)
+            addLightOfType(ILLUM_LIGHT_POINT, lights[tileLights[base + i]], P, N, V, ns, sums);
+        for (uint i = 0u; i < counts.x - counts.z; ++i)
+            addLight(lights[tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]], P, N, V, ns, sums);
+        return sums;
+    }
+    return storageLightSums(P, N, V, ns);  // an overflowing tile: every light
+}
+
+// The same sum at one point P over the lights that can reach it, for the
+// per-face and per-vertex passes under culling: the lights without a range,
+// and those the world-space light grid lists in P's cell. A light is listed
+// in every cell its range sphere's box touches, so a light within range of P
+// is in P's cell; the rest are beyond their range, where the window makes
+// them exactly 0. A cell with more than ILLUM_LIGHT_CHUNK lights in all takes
+// the chunked sum over every light instead, as an overflowing tile does.
+#define ILLUM_GLOBAL_LIGHT(K) lights[globalLights[K]]
+#define ILLUM_CELL_LIGHT(K) lights[gridLights[entry.x + (K)]]
+LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
+    uint global = frame.gridDims.w;
+    ivec3 dims = ivec3(frame.gridDims.xyz);
+    vec3 g = (P - frame.gridMin.xyz) / frame.gridCell.xyz;  // in cells
+    // Within rounding of the grid (light_grid.cpp widens cells by 1e-3 for the same reason).
+    bool inGrid = all(greaterThanEqual(g, vec3(-1e-3))) && all(lessThanEqual(g, vec3(dims) + 1e-3));
+    ivec3 at = clamp(ivec3(floor(g)), ivec3(0), dims - 1);
+    uvec2 entry = inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
+    if (global + entry.y > ILLUM_LIGHT_CHUNK) return storageLightSums(P, N, V, ns);
+    LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
+    ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT, ILLUM_LIGHT_ANY)
+    ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT, ILLUM_LIGHT_ANY)
+    return chunk;
+}
+
+#endif
