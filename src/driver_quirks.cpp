@@ -5,7 +5,7 @@
 namespace illum {
 namespace {
 
-// The light loops take two lights an iteration in chunks (illumination.glsl),
+// The light loops take two lights an iteration in chunks (light_loops.glsl),
 // which fits about 130,000 lights in 65,535 iterations; this leaves a margin.
 constexpr uint32_t kLoopBudgetLights = 120000;
 

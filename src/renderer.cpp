@@ -127,7 +127,7 @@ const char* viewName(View view) {
 }
 
 // The lights as the GPU holds them: point lights, then spot lights, then
-// directional ones, each in the scene's order. illumination.glsl then loops
+// directional ones, each in the scene's order. light_loops.glsl then loops
 // over each type apart, with no branch on the type (frame.counts2.yz).
 std::vector<Light> Renderer::sortLightsByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots) {
     std::vector<Light> sorted;
