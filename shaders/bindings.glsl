@@ -3,32 +3,32 @@
 #ifndef ILLUM_BINDINGS_GLSL
 #define ILLUM_BINDINGS_GLSL
 
-layout(std140, set = 0, binding = 0) uniform FrameBlock { Frame frame; };
-layout(std430, set = 0, binding = 1) readonly buffer Vertices { Vertex vertices[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Indices { uint indices[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materials[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Lights { Light lights[]; };
+layout(std140, set = 0, binding = ILLUM_BINDING_FRAME) uniform FrameBlock { Frame frame; };
+layout(std430, set = 0, binding = ILLUM_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
 // Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular.
-layout(std430, set = 0, binding = 5) buffer PointLighting { vec4 pointLighting[]; };
-layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D visibility;
-layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D outputImage;
-layout(std430, set = 0, binding = 8) readonly buffer Texels { uint texels[]; };
-layout(std430, set = 0, binding = 9) readonly buffer Textures { TextureInfo textures[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_POINT_LIGHTING) buffer PointLighting { vec4 pointLighting[]; };
+layout(set = 0, binding = ILLUM_BINDING_VISIBILITY, r32ui) uniform readonly uimage2D visibility;
+layout(set = 0, binding = ILLUM_BINDING_OUTPUT, rgba32f) uniform writeonly image2D outputImage;
+layout(std430, set = 0, binding = ILLUM_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_TEXTURE_INFOS) readonly buffer Textures { TextureInfo textures[]; };
 // Tiled culling. The light grid: per cell (x + dims.x * (y + dims.y * z)) the
 // first index into gridLights and the count; lights without a range apart.
-layout(std430, set = 0, binding = 10) readonly buffer GridCells { uvec2 gridCells[]; };
-layout(std430, set = 0, binding = 11) readonly buffer GridLights { uint gridLights[]; };
-layout(std430, set = 0, binding = 12) readonly buffer GlobalLights { uint globalLights[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_GRID_CELLS) readonly buffer GridCells { uvec2 gridCells[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_GRID_LIGHTS) readonly buffer GridLights { uint gridLights[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_GLOBAL_LIGHTS) readonly buffer GlobalLights { uint globalLights[]; };
 // Per tile: ILLUM_TILE_CAPACITY light indices (point lights from the front,
 // the others from the back), and (count or ILLUM_TILE_OVERFLOW, covered
 // pixels, point lights, unused).
-layout(std430, set = 0, binding = 13) buffer TileLights { uint tileLights[]; };
-layout(std430, set = 0, binding = 14) buffer TileCounts { uvec4 tileCounts[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_TILE_LIGHTS) buffer TileLights { uint tileLights[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_TILE_COUNTS) buffer TileCounts { uvec4 tileCounts[]; };
 // A copy of binding 4's lights, seen ILLUM_UNIFORM_LIGHTS at a time: the block
 // at this dispatch's dynamic offset (shared_types.h, ILLUM_PASS_*).
-layout(std140, set = 0, binding = 15) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };
+layout(std140, set = 0, binding = ILLUM_BINDING_UNIFORM_LIGHTS) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };
 // Per pixel (y * width + x): [2i] diffuse, [2i+1] specular sums of the passes so far.
-layout(std430, set = 0, binding = 16) buffer PartialSums { vec4 partialSums[]; };
+layout(std430, set = 0, binding = ILLUM_BINDING_PARTIAL_SUMS) buffer PartialSums { vec4 partialSums[]; };
 layout(push_constant) uniform LightPassBlock { uvec4 lightPass; };
 
 #endif

@@ -6,9 +6,9 @@
 // only the lights of its cell of the world-space light grid (light_grid.h).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
-layout(constant_id = 0) const int SHADING = ILLUM_SHADING_GOURAUD;
-layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
-layout(constant_id = 4) const bool CULLING = false;  // only the lights the world-space grid lists at the point
+layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_GOURAUD;
+layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only the lights the world-space grid lists at the point
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"

@@ -4,15 +4,15 @@
 // here, with the normal interpolated and renormalised.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
-layout(constant_id = 0) const int SHADING = ILLUM_SHADING_PHONG;
-layout(constant_id = 1) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
+layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
 // False when the scene has no textures: lavapipe runs both sides of a branch,
 // so the sampling code would cost every pixel even where no material is textured.
-layout(constant_id = 2) const bool TEXTURES = true;
+layout(constant_id = ILLUM_CONST_TEXTURES) const bool TEXTURES = true;
 // ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
-layout(constant_id = 3) const int VIEW = ILLUM_VIEW_SHADED;
+layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
-layout(constant_id = 4) const bool CULLING = false;
+layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"

@@ -28,6 +28,35 @@ using mat4 = glm::mat4;
 #define ILLUM_VIEW_DIFFUSE 4
 #define ILLUM_VIEW_SPECULAR 5
 
+// The one descriptor set of the compute passes: each binding's number, here
+// only (bindings.glsl declares them; renderer.cpp makes the layout and the
+// writes from the same numbers). ILLUM_BINDING_COUNT is one past the largest.
+#define ILLUM_BINDING_FRAME 0
+#define ILLUM_BINDING_VERTICES 1
+#define ILLUM_BINDING_INDICES 2
+#define ILLUM_BINDING_MATERIALS 3
+#define ILLUM_BINDING_LIGHTS 4
+#define ILLUM_BINDING_POINT_LIGHTING 5
+#define ILLUM_BINDING_VISIBILITY 6
+#define ILLUM_BINDING_OUTPUT 7
+#define ILLUM_BINDING_TEXELS 8
+#define ILLUM_BINDING_TEXTURE_INFOS 9
+#define ILLUM_BINDING_GRID_CELLS 10
+#define ILLUM_BINDING_GRID_LIGHTS 11
+#define ILLUM_BINDING_GLOBAL_LIGHTS 12
+#define ILLUM_BINDING_TILE_LIGHTS 13
+#define ILLUM_BINDING_TILE_COUNTS 14
+#define ILLUM_BINDING_UNIFORM_LIGHTS 15
+#define ILLUM_BINDING_PARTIAL_SUMS 16
+#define ILLUM_BINDING_COUNT 17
+
+// The specialization constants' ids (shade.comp, light_points.comp, renderer.cpp).
+#define ILLUM_CONST_SHADING 0
+#define ILLUM_CONST_SPECULAR 1
+#define ILLUM_CONST_TEXTURES 2
+#define ILLUM_CONST_VIEW 3
+#define ILLUM_CONST_CULLING 4
+
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1
 #define ILLUM_LIGHT_DIRECTIONAL 2

@@ -1,4 +1,5 @@
-// The command line: `illum render`, `illum devices`, and their --help.
+// The command line: `illum render`, `illum demo`, `illum bench`, `illum
+// devices`, and their --help.
 #pragma once
 
 #include <cstdint>

@@ -25,11 +25,57 @@ constexpr uint64_t kMaxPixels = 1ull << 26;  // 8192 x 8192: ~3 GiB of targets a
 
 enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull, kAfterShade, kTimestampCount };
 
-enum Binding : uint32_t {
-    kFrame, kVertices, kIndices, kMaterials, kLights, kPointLighting, kVisibility, kOutput,
-    kTexels, kTextureInfos, kGridCells, kGridLights, kGlobalLights, kTileLights, kTileCounts, kUniformLights,
-    kPartialSums, kBindingCount
+// The descriptor set's bindings and their types, one line each: the layout,
+// the pool and the writes are all made from this table (the numbers are
+// shared_types.h's, which bindings.glsl declares).
+struct BindingSlot {
+    uint32_t binding;
+    VkDescriptorType type;
 };
+constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
+    {ILLUM_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+    {ILLUM_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_TEXELS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TEXTURE_INFOS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GRID_CELLS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GRID_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GLOBAL_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TILE_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TILE_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_UNIFORM_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
+    {ILLUM_BINDING_PARTIAL_SUMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+}};
+
+// Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
+constexpr bool everyBindingOnce() {
+    for (uint32_t b = 0; b < ILLUM_BINDING_COUNT; ++b) {
+        int seen = 0;
+        for (const BindingSlot& slot : kBindings) seen += slot.binding == b;
+        if (seen != 1) return false;
+    }
+    return true;
+}
+static_assert(everyBindingOnce(), "kBindings must list each ILLUM_BINDING_* once");
+
+constexpr uint32_t bindingsOfType(VkDescriptorType type) {
+    uint32_t count = 0;
+    for (const BindingSlot& slot : kBindings) count += slot.type == type;
+    return count;
+}
+
+// The C++ enums are the shaders' specialization-constant values.
+static_assert(int(Shading::Flat) == ILLUM_SHADING_FLAT && int(Shading::Gouraud) == ILLUM_SHADING_GOURAUD &&
+              int(Shading::Phong) == ILLUM_SHADING_PHONG);
+static_assert(int(Specular::Blinn) == ILLUM_SPECULAR_BLINN && int(Specular::Phong) == ILLUM_SPECULAR_PHONG);
+static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == ILLUM_VIEW_NORMALS &&
+              int(View::Positions) == ILLUM_VIEW_POSITIONS && int(View::Ambient) == ILLUM_VIEW_AMBIENT &&
+              int(View::Diffuse) == ILLUM_VIEW_DIFFUSE && int(View::Specular) == ILLUM_VIEW_SPECULAR);
 
 // One block of the uniform-buffer copy of the lights: what one shading
 // dispatch reads (bindings.glsl, a dynamic offset of one block per pass).
@@ -248,26 +294,19 @@ void Renderer::destroy() {
 }
 
 void Renderer::createLayouts() {
-    std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
-    for (uint32_t b = 0; b < kBindingCount; ++b) {
-        bindings[b].binding = b;
-        bindings[b].descriptorCount = 1;
-        bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    }
-    bindings[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    bindings[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    bindings[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    bindings[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    std::array<VkDescriptorSetLayoutBinding, ILLUM_BINDING_COUNT> bindings{};
+    for (size_t i = 0; i < kBindings.size(); ++i)
+        bindings[i] = {kBindings[i].binding, kBindings[i].type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    layoutInfo.bindingCount = kBindingCount;
+    layoutInfo.bindingCount = ILLUM_BINDING_COUNT;
     layoutInfo.pBindings = bindings.data();
     VK_CHECK_CREATE(vkCreateDescriptorSetLayout(context_.device, &layoutInfo, nullptr, &setLayout_));
 
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                    {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 4},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
+    VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 4;
@@ -362,8 +401,8 @@ void Renderer::createGbufferPipeline() {
     if (result < 0) throwVulkanError(result, "vkCreateGraphicsPipelines", __FILE__, __LINE__);
 }
 
-// One pipeline per (shading, specular), made from the same shader with
-// different specialization constants, once, and kept.
+// One pipeline per (shading, specular, view, culling), made from the same
+// shader with different specialization constants, once, and kept.
 const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular specular, View view, Culling culling) {
     auto key = std::make_tuple(shading, specular, view, culling);
     if (auto it = computePipelines_.find(key); it != computePipelines_.end()) return it->second;
@@ -376,11 +415,11 @@ const Renderer::Pipelines& Renderer::computePipelines(Shading shading, Specular 
         VkBool32 culling;
     } constants{int32_t(shading), int32_t(specular), hasTextures_ ? VK_TRUE : VK_FALSE, int32_t(view),
                 culling == Culling::Tiled ? VK_TRUE : VK_FALSE};
-    VkSpecializationMapEntry entries[] = {{0, offsetof(Constants, shading), sizeof(int32_t)},
-                                          {1, offsetof(Constants, specular), sizeof(int32_t)},
-                                          {2, offsetof(Constants, textures), sizeof(VkBool32)},
-                                          {3, offsetof(Constants, view), sizeof(int32_t)},
-                                          {4, offsetof(Constants, culling), sizeof(VkBool32)}};
+    VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
+                                          {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
+                                          {ILLUM_CONST_TEXTURES, offsetof(Constants, textures), sizeof(VkBool32)},
+                                          {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
+                                          {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)}};
     VkSpecializationInfo specialization{5, entries, sizeof(constants), &constants};
 
     auto make = [&](const char* shaderName) {
@@ -477,44 +516,41 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
 // Every binding is written: the shaders use them all statically, which Vulkan
 // requires to be valid on every driver (docs/design.md, "Driver quirks").
 void Renderer::writeDescriptors() {
-    std::array<VkDescriptorBufferInfo, kBindingCount> buffers{};
+    // What each binding holds, by its number; the table gives the type.
+    std::array<VkDescriptorBufferInfo, ILLUM_BINDING_COUNT> buffers{};
     auto whole = [](const Buffer& b) { return VkDescriptorBufferInfo{b.handle(), 0, VK_WHOLE_SIZE}; };
-    buffers[kFrame] = whole(frame_);
-    buffers[kVertices] = whole(vertices_);
-    buffers[kIndices] = whole(indices_);
-    buffers[kMaterials] = whole(materials_);
-    buffers[kLights] = whole(lights_);
-    buffers[kPointLighting] = whole(pointLighting_);
-    buffers[kTexels] = whole(texels_);
-    buffers[kTextureInfos] = whole(textureInfos_);
-    buffers[kGridCells] = whole(gridCells_);
-    buffers[kGridLights] = whole(gridLights_);
-    buffers[kGlobalLights] = whole(globalLights_);
-    buffers[kTileLights] = whole(tileLights_);
-    buffers[kTileCounts] = whole(tileCounts_);
-    VkDescriptorImageInfo visibility{VK_NULL_HANDLE, target_.visibility.view(), VK_IMAGE_LAYOUT_GENERAL};
-    VkDescriptorImageInfo output{VK_NULL_HANDLE, target_.colour.view(), VK_IMAGE_LAYOUT_GENERAL};
+    buffers[ILLUM_BINDING_FRAME] = whole(frame_);
+    buffers[ILLUM_BINDING_VERTICES] = whole(vertices_);
+    buffers[ILLUM_BINDING_INDICES] = whole(indices_);
+    buffers[ILLUM_BINDING_MATERIALS] = whole(materials_);
+    buffers[ILLUM_BINDING_LIGHTS] = whole(lights_);
+    buffers[ILLUM_BINDING_POINT_LIGHTING] = whole(pointLighting_);
+    buffers[ILLUM_BINDING_TEXELS] = whole(texels_);
+    buffers[ILLUM_BINDING_TEXTURE_INFOS] = whole(textureInfos_);
+    buffers[ILLUM_BINDING_GRID_CELLS] = whole(gridCells_);
+    buffers[ILLUM_BINDING_GRID_LIGHTS] = whole(gridLights_);
+    buffers[ILLUM_BINDING_GLOBAL_LIGHTS] = whole(globalLights_);
+    buffers[ILLUM_BINDING_TILE_LIGHTS] = whole(tileLights_);
+    buffers[ILLUM_BINDING_TILE_COUNTS] = whole(tileCounts_);
+    buffers[ILLUM_BINDING_UNIFORM_LIGHTS] = {uniformLights_.handle(), 0, kUniformLightBlock};  // one block a dispatch
+    buffers[ILLUM_BINDING_PARTIAL_SUMS] = whole(partialSums_);
+    std::array<VkDescriptorImageInfo, ILLUM_BINDING_COUNT> images{};
+    images[ILLUM_BINDING_VISIBILITY] = {VK_NULL_HANDLE, target_.visibility.view(), VK_IMAGE_LAYOUT_GENERAL};
+    images[ILLUM_BINDING_OUTPUT] = {VK_NULL_HANDLE, target_.colour.view(), VK_IMAGE_LAYOUT_GENERAL};
 
-    std::array<VkWriteDescriptorSet, kBindingCount> writes{};
-    for (uint32_t b = 0; b < kBindingCount; ++b) {
-        writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[b].dstSet = descriptorSet_;
-        writes[b].dstBinding = b;
-        writes[b].descriptorCount = 1;
-        writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[b].pBufferInfo = &buffers[b];
+    std::array<VkWriteDescriptorSet, ILLUM_BINDING_COUNT> writes{};
+    for (size_t i = 0; i < kBindings.size(); ++i) {
+        uint32_t b = kBindings[i].binding;
+        bool image = kBindings[i].type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = descriptorSet_;
+        writes[i].dstBinding = b;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = kBindings[i].type;
+        writes[i].pBufferInfo = image ? nullptr : &buffers[b];
+        writes[i].pImageInfo = image ? &images[b] : nullptr;
     }
-    writes[kFrame].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    writes[kVisibility].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    writes[kVisibility].pBufferInfo = nullptr;
-    writes[kVisibility].pImageInfo = &visibility;
-    writes[kOutput].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    writes[kOutput].pBufferInfo = nullptr;
-    writes[kOutput].pImageInfo = &output;
-    buffers[kUniformLights] = {uniformLights_.handle(), 0, kUniformLightBlock};
-    writes[kUniformLights].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-    buffers[kPartialSums] = whole(partialSums_);
-    vkUpdateDescriptorSets(context_.device, kBindingCount, writes.data(), 0, nullptr);
+    vkUpdateDescriptorSets(context_.device, ILLUM_BINDING_COUNT, writes.data(), 0, nullptr);
 }
 
 uint32_t Renderer::shadePasses(const RenderSettings& settings) const {

@@ -25,10 +25,11 @@ enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse =
 
 const char* shadingName(Shading shading);
 const char* specularName(Specular specular);
-// Which lights the per-pixel loop visits: all, or its screen tile's list.
-// Tiled culling needs lights with a range to gain anything, and applies to
-// Phong only: flat and Gouraud evaluate the lights per face or vertex, where
-// every light is evaluated (their cost is faces or vertices x lights).
+// Which lights each evaluation of the model visits: all of them, or only those
+// that can reach it. Tiled, Phong's per-pixel loop takes its screen tile's
+// list (a cull pass makes the lists); flat and Gouraud take each face's or
+// vertex's lights from its cell of the world-space light grid, with no cull
+// pass. Culling needs lights with a range to gain anything.
 enum class Culling { None = 0, Tiled = 1 };
 
 const char* viewName(View view);
