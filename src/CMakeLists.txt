@@ -29,10 +29,13 @@ add_library(illum_core STATIC
   gpu_types.cpp
   image_output.cpp
   light_animation.cpp
+  light_buffers.cpp
   light_grid.cpp
   orbit_camera.cpp
   reference_model.cpp
+  render_pipelines.cpp
   renderer.cpp
+  renderer_passes.cpp
   shader_modules.cpp
   swapchain.cpp
   vk_check.cpp

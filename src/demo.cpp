@@ -14,7 +14,6 @@
 #include "demo_state.h"
 #include "demo_ui.h"
 #include "errors.h"
-#include "fault_injection.h"
 #include "gpu_barriers.h"
 #include "image_output.h"
 #include "light_animation.h"
@@ -23,6 +22,7 @@
 #include "scene_loader.h"
 #include "swapchain.h"
 #include "vk_check.h"
+#include "vk_handle.h"
 #include "vulkan_context.h"
 #include "window.h"
 
@@ -72,43 +72,41 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 srcStage,
 // that image is acquired again).
 struct FrameSync {
     const VulkanContext& context;
-    VkSemaphore acquired = VK_NULL_HANDLE;
-    std::vector<VkSemaphore> rendered;
-    VkFence done = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    OwnedSemaphore acquired;
+    std::vector<OwnedSemaphore> rendered;
+    OwnedFence done;
+    OwnedCommandBuffer cmd;
 
     explicit FrameSync(const VulkanContext& c) : context(c) {
-        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK_CREATE(vkCreateSemaphore(c.device, &si, nullptr, &acquired));
+        acquired = semaphore();
         VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK_CREATE(vkCreateFence(c.device, &fi, nullptr, &done));
+        VkFence fence;
+        VK_CHECK_CREATE(vkCreateFence(c.device, &fi, nullptr, &fence));
+        done = OwnedFence(c.device, fence);
         VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         ai.commandPool = c.commandPool;
         ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
         ai.commandBufferCount = 1;
-        VK_CHECK_CREATE(vkAllocateCommandBuffers(c.device, &ai, &cmd));
+        VkCommandBuffer allocated;
+        VK_CHECK_CREATE(vkAllocateCommandBuffers(c.device, &ai, &allocated));
+        cmd = OwnedCommandBuffer(c.device, c.commandPool, allocated);
+    }
+    // The members go after this, and the last frame may still use them.
+    ~FrameSync() { vkDeviceWaitIdle(context.device); }
+
+    OwnedSemaphore semaphore() const {
+        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore s;
+        VK_CHECK_CREATE(vkCreateSemaphore(context.device, &si, nullptr, &s));
+        return OwnedSemaphore(context.device, s);
     }
     void resize(size_t images) {
-        while (rendered.size() < images) {
-            VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-            VkSemaphore s;
-            VK_CHECK_CREATE(vkCreateSemaphore(context.device, &si, nullptr, &s));
-            rendered.push_back(s);
-        }
+        while (rendered.size() < images) rendered.push_back(semaphore());
     }
     // A new acquire semaphore: after OUT_OF_DATE the old one may be left signalled or pending.
     void renewAcquired() {
         vkDeviceWaitIdle(context.device);
-        vkDestroySemaphore(context.device, acquired, nullptr);
-        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK_CREATE(vkCreateSemaphore(context.device, &si, nullptr, &acquired));
-    }
-    ~FrameSync() {
-        vkDeviceWaitIdle(context.device);
-        vkFreeCommandBuffers(context.device, context.commandPool, 1, &cmd);
-        vkDestroyFence(context.device, done, nullptr);
-        vkDestroySemaphore(context.device, acquired, nullptr);
-        for (VkSemaphore s : rendered) vkDestroySemaphore(context.device, s, nullptr);
+        acquired = semaphore();
     }
 };
 
@@ -383,18 +381,18 @@ private:
         submit.pCommandBufferInfos = &cmdInfo;
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal;
-        VK_CHECK(vkResetFences(context_.device, 1, &sync_.done));
+        VK_CHECK(vkResetFences(context_.device, 1, sync_.done.address()));
         VK_CHECK_SUBMIT(vkQueueSubmit2(context_.queue, 1, &submit, sync_.done));
 
         VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
         present.waitSemaphoreCount = 1;
-        present.pWaitSemaphores = &sync_.rendered[image];
+        present.pWaitSemaphores = sync_.rendered[image].address();
         VkSwapchainKHR swapchain = swapchain_.handle();
         present.swapchainCount = 1;
         present.pSwapchains = &swapchain;
         present.pImageIndices = &image;
         VkResult presented = vkQueuePresentKHR(context_.queue, &present);
-        VK_CHECK(vkWaitForFences(context_.device, 1, &sync_.done, VK_TRUE, UINT64_MAX));
+        VK_CHECK(vkWaitForFences(context_.device, 1, sync_.done.address(), VK_TRUE, UINT64_MAX));
         if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
             recreateSwapchain();
         else

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "errors.h"
-#include "fault_injection.h"
 #include "imgui_vulkan_compat.h"
 #include "swapchain.h"
 #include "vk_check.h"
@@ -76,60 +75,62 @@ DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& sw
     passInfo.pSubpasses = &subpass;
     passInfo.dependencyCount = 1;
     passInfo.pDependencies = &dependency;
-    try {
-        VK_CHECK_CREATE(vkCreateRenderPass(context.device, &passInfo, nullptr, &renderPass_));
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
-        VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-        poolInfo.maxSets = 4;
-        poolInfo.poolSizeCount = 1;
-        poolInfo.pPoolSizes = &size;
-        VK_CHECK_CREATE(vkCreateDescriptorPool(context.device, &poolInfo, nullptr, &pool_));
-        createFramebuffers(swapchain);
-
-        IMGUI_CHECKVERSION();
-        ImGui::CreateContext();
-        ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
-        ImGui::StyleColorsDark();
-        glfwReady_ = ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
-        if (!glfwReady_) throw Error("ImGui's GLFW backend failed to start");
-        ImGui_ImplVulkan_InitInfo info{};
-        info.Instance = context.instance;
-        info.PhysicalDevice = context.physicalDevice;
-        info.Device = context.device;
-        info.QueueFamily = context.queueFamily;
-        info.Queue = context.queue;
-        info.DescriptorPool = pool_;
-        info.MinImageCount = std::max(2u, swapchain.minImageCount());
-        info.ImageCount = uint32_t(swapchain.images().size());
-        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-        info.CheckVkResultFn = checkImguiResult;
-        vulkanReady_ = ImGui_ImplVulkan_Init(&info, renderPass_);
-        if (!vulkanReady_) throw Error("ImGui's Vulkan backend failed to start");
-        uploadImguiFonts(context);
-    } catch (...) {
-        release();
-        throw;
-    }
+    VkRenderPass renderPass;
+    VK_CHECK_CREATE(vkCreateRenderPass(context.device, &passInfo, nullptr, &renderPass));
+    renderPass_ = OwnedRenderPass(context.device, renderPass);
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    poolInfo.maxSets = 4;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    VkDescriptorPool pool;
+    VK_CHECK_CREATE(vkCreateDescriptorPool(context.device, &poolInfo, nullptr, &pool));
+    pool_ = OwnedDescriptorPool(context.device, pool);
+    createFramebuffers(swapchain);
+    imgui_.emplace();
+    glfw_.emplace(window);
+    vulkan_.emplace(context, swapchain, pool_, renderPass_);
+    uploadImguiFonts(context);
 }
 
-DemoUi::~DemoUi() { release(); }
+// The members go after this, and the last frame may still use them.
+DemoUi::~DemoUi() { vkDeviceWaitIdle(context_.device); }
 
-void DemoUi::release() {
-    vkDeviceWaitIdle(context_.device);
-    if (vulkanReady_) ImGui_ImplVulkan_Shutdown();
-    if (glfwReady_) ImGui_ImplGlfw_Shutdown();
-    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
-    vulkanReady_ = glfwReady_ = false;
-    destroyFramebuffers();
-    if (pool_) vkDestroyDescriptorPool(context_.device, pool_, nullptr);
-    if (renderPass_) vkDestroyRenderPass(context_.device, renderPass_, nullptr);
-    pool_ = VK_NULL_HANDLE;
-    renderPass_ = VK_NULL_HANDLE;
+DemoUi::ImguiContext::ImguiContext() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
+    ImGui::StyleColorsDark();
 }
+DemoUi::ImguiContext::~ImguiContext() { ImGui::DestroyContext(); }
+
+DemoUi::ImguiGlfwBackend::ImguiGlfwBackend(Window& window) {
+    if (!ImGui_ImplGlfw_InitForVulkan(window.handle(), true)) throw Error("ImGui's GLFW backend failed to start");
+}
+DemoUi::ImguiGlfwBackend::~ImguiGlfwBackend() { ImGui_ImplGlfw_Shutdown(); }
+
+DemoUi::ImguiVulkanBackend::ImguiVulkanBackend(const VulkanContext& context, const Swapchain& swapchain,
+                                               VkDescriptorPool pool, VkRenderPass renderPass) {
+    ImGui_ImplVulkan_InitInfo info{};
+    info.Instance = context.instance;
+    info.PhysicalDevice = context.physicalDevice;
+    info.Device = context.device;
+    info.QueueFamily = context.queueFamily;
+    info.Queue = context.queue;
+    info.DescriptorPool = pool;
+    info.MinImageCount = std::max(2u, swapchain.minImageCount());
+    info.ImageCount = uint32_t(swapchain.images().size());
+    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    info.CheckVkResultFn = checkImguiResult;
+    if (!ImGui_ImplVulkan_Init(&info, renderPass)) throw Error("ImGui's Vulkan backend failed to start");
+}
+DemoUi::ImguiVulkanBackend::~ImguiVulkanBackend() { ImGui_ImplVulkan_Shutdown(); }
 
 void DemoUi::createFramebuffers(const Swapchain& swapchain) {
-    for (VkImageView view : swapchain.views()) {
+    framebuffers_.clear();
+    for (size_t i = 0; i < swapchain.images().size(); ++i) {
+        VkImageView view = swapchain.view(i);
         VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         info.renderPass = renderPass_;
         info.attachmentCount = 1;
@@ -139,17 +140,11 @@ void DemoUi::createFramebuffers(const Swapchain& swapchain) {
         info.layers = 1;
         VkFramebuffer framebuffer;
         VK_CHECK_CREATE(vkCreateFramebuffer(context_.device, &info, nullptr, &framebuffer));
-        framebuffers_.push_back(framebuffer);
+        framebuffers_.emplace_back(context_.device, framebuffer);
     }
 }
 
-void DemoUi::destroyFramebuffers() {
-    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(context_.device, f, nullptr);
-    framebuffers_.clear();
-}
-
 void DemoUi::swapchainRecreated(const Swapchain& swapchain) {
-    destroyFramebuffers();
     createFramebuffers(swapchain);
     ImGui_ImplVulkan_SetMinImageCount(std::max(2u, swapchain.minImageCount()));
 }
@@ -276,7 +271,7 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
 void DemoUi::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) {
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     begin.renderPass = renderPass_;
-    begin.framebuffer = framebuffers_.at(image);
+    begin.framebuffer = framebuffers_.at(image).get();
     begin.renderArea = {{0, 0}, extent};
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);

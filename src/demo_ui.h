@@ -5,9 +5,11 @@
 
 #include <vulkan/vulkan.h>
 
+#include <optional>
 #include <vector>
 
 #include "demo_state.h"
+#include "vk_handle.h"
 
 namespace illum {
 
@@ -33,15 +35,32 @@ public:
     void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);
 
 private:
-    void release();
-    void createFramebuffers(const Swapchain& swapchain);
-    void destroyFramebuffers();
+    // Dear ImGui's context and its two backends, each started by its
+    // constructor and shut down by its destructor.
+    struct ImguiContext {
+        ImguiContext();
+        ~ImguiContext();
+    };
+    struct ImguiGlfwBackend {
+        explicit ImguiGlfwBackend(Window& window);
+        ~ImguiGlfwBackend();
+    };
+    struct ImguiVulkanBackend {
+        ImguiVulkanBackend(const VulkanContext& context, const Swapchain& swapchain, VkDescriptorPool pool,
+                           VkRenderPass renderPass);
+        ~ImguiVulkanBackend();
+    };
 
+    void createFramebuffers(const Swapchain& swapchain);
+
+    // Declared in the order they are made, so that they go in reverse.
     const VulkanContext& context_;
-    VkRenderPass renderPass_ = VK_NULL_HANDLE;
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
-    std::vector<VkFramebuffer> framebuffers_;
-    bool glfwReady_ = false, vulkanReady_ = false;
+    OwnedRenderPass renderPass_;
+    OwnedDescriptorPool pool_;
+    std::vector<OwnedFramebuffer> framebuffers_;
+    std::optional<ImguiContext> imgui_;
+    std::optional<ImguiGlfwBackend> glfw_;
+    std::optional<ImguiVulkanBackend> vulkan_;
 };
 
 }  // namespace illum

@@ -7,11 +7,8 @@
 //                            VK_ERROR_OUT_OF_HOST_MEMORY for any other object
 //   ILLUM_FAIL_SUBMIT=N      the Nth queue submission returns VK_ERROR_DEVICE_LOST
 // Unset (the normal case), each check is one relaxed atomic increment.
+// VK_CHECK_CREATE and VK_CHECK_SUBMIT (vk_check.h) are where the calls ask.
 #pragma once
-
-#include <vulkan/vulkan.h>
-
-#include "vk_check.h"
 
 namespace illum {
 
@@ -23,17 +20,3 @@ bool submitFaultDue();
 const char* injectedFaultName();
 
 }  // namespace illum
-
-// VK_CHECK for a call that creates or allocates: the injected failure
-// replaces the call, so nothing is created that a later cleanup would miss.
-#define VK_CHECK_CREATE(call)                                                                       \
-    do {                                                                                            \
-        VkResult illum_result_ = ::illum::allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : (call); \
-        if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
-    } while (0)
-
-#define VK_CHECK_SUBMIT(call)                                                                 \
-    do {                                                                                      \
-        VkResult illum_result_ = ::illum::submitFaultDue() ? VK_ERROR_DEVICE_LOST : (call);   \
-        if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
-    } while (0)

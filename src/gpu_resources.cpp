@@ -42,8 +42,8 @@ bool isHostVisible(const VulkanContext& context, uint32_t type) {
            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
 }
 
-VkDeviceMemory allocate(const VulkanContext& context, const VkMemoryRequirements& req, MemoryUse use,
-                        uint32_t* typeOut = nullptr) {
+OwnedMemory allocate(const VulkanContext& context, const VkMemoryRequirements& req, MemoryUse use,
+                     uint32_t* typeOut = nullptr) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
     info.memoryTypeIndex = findMemoryType(context, req.memoryTypeBits, use);
@@ -55,52 +55,27 @@ VkDeviceMemory allocate(const VulkanContext& context, const VkMemoryRequirements
                     " memory allocating " + std::to_string(req.size) + " bytes (try a smaller --size or fewer lights)" +
                     (*injectedFaultName() ? std::string(" [injected: ") + injectedFaultName() + "]" : ""));
     VK_CHECK(result);
-    return memory;
+    return OwnedMemory(context.device, memory);
 }
 
 }  // namespace
 
-Buffer::Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
-               MemoryUse use)
-    : device_(context.device), size_(std::max<VkDeviceSize>(size, 16)) {
+Buffer::Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use)
+    : size_(std::max<VkDeviceSize>(size, 16)) {
+    VkDevice device = context.device;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size_;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK_CREATE(vkCreateBuffer(device_, &info, nullptr, &buffer_));
-    try {
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(device_, buffer_, &req);
-        uint32_t type = 0;
-        memory_ = allocate(context, req, use, &type);
-        VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-        if (isHostVisible(context, type)) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
-    } catch (...) {
-        release();
-        throw;
-    }
-}
-
-Buffer::~Buffer() { release(); }
-
-Buffer& Buffer::operator=(Buffer&& other) noexcept {
-    if (this != &other) {
-        release();
-        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-        buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
-        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
-        size_ = std::exchange(other.size_, 0);
-        mapped_ = std::exchange(other.mapped_, nullptr);
-    }
-    return *this;
-}
-
-void Buffer::release() {
-    if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps too
-    buffer_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
-    mapped_ = nullptr;
+    VkBuffer buffer;
+    VK_CHECK_CREATE(vkCreateBuffer(device, &info, nullptr, &buffer));
+    buffer_ = OwnedBuffer(device, buffer);
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device, buffer_, &req);
+    uint32_t type = 0;
+    memory_ = allocate(context, req, use, &type);
+    VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
+    if (isHostVisible(context, type)) VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
 Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes,
@@ -127,7 +102,8 @@ void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data
 
 Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFormat format,
              VkImageUsageFlags usage, VkImageAspectFlags aspect)
-    : device_(context.device), format_(format) {
+    : format_(format) {
+    VkDevice device = context.device;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
@@ -138,45 +114,21 @@ Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFo
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK_CREATE(vkCreateImage(device_, &info, nullptr, &image_));
-    try {
-        VkMemoryRequirements req;
-        vkGetImageMemoryRequirements(device_, image_, &req);
-        memory_ = allocate(context, req, MemoryUse::DeviceLocal);
-        VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
-        VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        viewInfo.image = image_;
-        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        viewInfo.format = format;
-        viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-        VK_CHECK_CREATE(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
-    } catch (...) {
-        release();
-        throw;
-    }
-}
-
-Image::~Image() { release(); }
-
-Image& Image::operator=(Image&& other) noexcept {
-    if (this != &other) {
-        release();
-        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-        image_ = std::exchange(other.image_, VK_NULL_HANDLE);
-        view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
-        format_ = other.format_;
-    }
-    return *this;
-}
-
-void Image::release() {
-    if (view_) vkDestroyImageView(device_, view_, nullptr);
-    if (image_) vkDestroyImage(device_, image_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);
-    view_ = VK_NULL_HANDLE;
-    image_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
+    VkImage image;
+    VK_CHECK_CREATE(vkCreateImage(device, &info, nullptr, &image));
+    image_ = OwnedImage(device, image);
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device, image_, &req);
+    memory_ = allocate(context, req, MemoryUse::DeviceLocal);
+    VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = image_;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = format;
+    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkImageView view;
+    VK_CHECK_CREATE(vkCreateImageView(device, &viewInfo, nullptr, &view));
+    view_ = OwnedImageView(device, view);
 }
 
 }  // namespace illum

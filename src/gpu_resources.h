@@ -1,12 +1,15 @@
-// Buffers and images with their memory. Each owns its Vulkan handles and
-// frees them when it goes, so an exception half-way through a render leaves
-// nothing allocated.
+// Buffers and images with their memory. Each owns its Vulkan handles
+// (vk_handle.h), so an exception half-way through a render leaves nothing
+// allocated.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+
+#include "vk_handle.h"
 
 namespace illum {
 
@@ -24,11 +27,14 @@ public:
     // Size 0 is allowed and allocates a small buffer: every descriptor binding
     // needs a buffer, also for an empty list.
     Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
-    ~Buffer();
-    Buffer(Buffer&& other) noexcept { *this = static_cast<Buffer&&>(other); }
-    Buffer& operator=(Buffer&& other) noexcept;
-    Buffer(const Buffer&) = delete;
-    Buffer& operator=(const Buffer&) = delete;
+    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+    Buffer& operator=(Buffer&& other) noexcept {
+        buffer_ = std::move(other.buffer_);  // before the memory it is bound to
+        memory_ = std::move(other.memory_);
+        size_ = std::exchange(other.size_, 0);
+        mapped_ = std::exchange(other.mapped_, nullptr);
+        return *this;
+    }
 
     VkBuffer handle() const { return buffer_; }
     VkDeviceSize size() const { return size_; }
@@ -36,10 +42,9 @@ public:
     void* mapped() const { return mapped_; }
 
 private:
-    void release();
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkBuffer buffer_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    // The buffer goes first, then its memory (which unmaps it).
+    OwnedMemory memory_;
+    OwnedBuffer buffer_;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
 };
@@ -58,22 +63,23 @@ public:
     Image() = default;
     Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFormat format,
           VkImageUsageFlags usage, VkImageAspectFlags aspect);
-    ~Image();
-    Image(Image&& other) noexcept { *this = static_cast<Image&&>(other); }
-    Image& operator=(Image&& other) noexcept;
-    Image(const Image&) = delete;
-    Image& operator=(const Image&) = delete;
+    Image(Image&& other) noexcept { *this = std::move(other); }
+    Image& operator=(Image&& other) noexcept {
+        view_ = std::move(other.view_);  // the view, the image, then its memory
+        image_ = std::move(other.image_);
+        memory_ = std::move(other.memory_);
+        format_ = other.format_;
+        return *this;
+    }
 
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
     VkFormat format() const { return format_; }
 
 private:
-    void release();
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkImage image_ = VK_NULL_HANDLE;
-    VkImageView view_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    OwnedMemory memory_;
+    OwnedImage image_;
+    OwnedImageView view_;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
 };
 

@@ -6,59 +6,24 @@
 
 #include <array>
 #include <cstdint>
-#include <map>
-#include <memory>
-#include <tuple>
 #include <vector>
 
 #include "gpu_resources.h"
 #include "gpu_types.h"
+#include "light_buffers.h"
+#include "render_pipelines.h"
+#include "render_settings.h"
 #include "scene.h"
+#include "vk_handle.h"
 #include "vulkan_context.h"
 
 namespace illum {
-
-enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
-enum class Specular { Blinn = 0, Phong = 1 };
-// What the shading pass writes: the model's sum, or one of its parts (debug views).
-enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse = 4, Specular = 5 };
-
-const char* shadingName(Shading shading);
-const char* specularName(Specular specular);
-// Which lights each evaluation of the model visits: all of them, or only those
-// that can reach it. Tiled, Phong's per-pixel loop takes its screen tile's
-// list (a cull pass makes the lists); flat and Gouraud take each face's or
-// vertex's lights from its cell of the world-space light grid, with no cull
-// pass. Culling needs lights with a range to gain anything.
-enum class Culling { None = 0, Tiled = 1 };
-
-const char* viewName(View view);
-const char* cullingName(Culling culling);
-
-struct RenderSettings {
-    uint32_t width = 1280;
-    uint32_t height = 720;
-    Shading shading = Shading::Phong;
-    Specular specular = Specular::Blinn;
-    View view = View::Shaded;
-    Culling culling = Culling::None;
-};
-
-// GPU time of each pass from timestamp queries, in milliseconds (0 where a
-// pass did not run, or the device has no timestamps).
-struct PassTimes {
-    double gbuffer = 0.0;
-    double lightPoints = 0.0;  // per face (flat) or per vertex (Gouraud)
-    double cull = 0.0;         // tiled culling
-    double shade = 0.0;
-    double total = 0.0;
-};
 
 struct RenderResult {
     uint32_t width = 0;
     uint32_t height = 0;
     std::vector<float> rgba;             // linear, unclamped; row 0 at the top
-    std::vector<uint32_t> triangleIds;   // the visibility buffer: 0 background, else triangle + 1
+    std::vector<uint32_t> triangleIds;   // with Readback::ColourAndTriangleIds: 0 background, else triangle + 1
     PassTimes times;
 };
 
@@ -76,8 +41,10 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // One frame, rendered and read back (waits for the GPU).
-    RenderResult render(const RenderSettings& settings);
+    // One frame, rendered and read back (waits for the GPU): the colours,
+    // and the visibility buffer's triangle ids when asked for.
+    enum class Readback { Colour, ColourAndTriangleIds };
+    RenderResult render(const RenderSettings& settings, Readback readback = Readback::Colour);
 
     // What may change between frames (the demo's controls and animation).
     void setCamera(const Camera& camera) { camera_ = camera; }
@@ -95,7 +62,7 @@ public:
     static constexpr uint32_t kMaxPanels = 3;
     // Makes the pipelines of every method, term and view now (culled ones
     // too with `culling`), so that no later frame waits for a shader compile.
-    void createAllPipelines(bool culling);
+    void createAllPipelines(bool culling) { pipelines_.createAll(culling); }
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);
@@ -109,66 +76,55 @@ public:
         uint32_t overflowingTiles = 0;
     };
     TileStats tileStats() const;
+    // Sizes the targets, brings every buffer a frame with `settings` reads
+    // up to date (waiting for the device at most once) and writes the frame
+    // constants.
     void prepareFrame(const RenderSettings& settings);
+    // One call per pass (renderer_passes.cpp).
     void recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel);
     VkImage colourImage() const { return target_.colour.handle(); }
     PassTimes passTimes(uint32_t panel) const;
 
 private:
-    struct Pipelines {
-        VkPipeline lightPoints = VK_NULL_HANDLE;
-        VkPipeline shade = VK_NULL_HANDLE;
-    };
     struct Target {
         uint32_t width = 0, height = 0;
         Image visibility, depth, colour;
-        Buffer colourReadback, idReadback;
+        Buffer colourReadback;
+        Buffer idReadback;  // made by the first render() that reads the ids
     };
+    enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull, kAfterShade, kTimestampCount };
 
-    void createLayouts();
-    void createGbufferPipeline();
-    const Pipelines& computePipelines(Shading shading, Specular specular, View view, Culling culling);
-    void uploadLightGrid(const std::vector<Light>& lights);
-    void uploadUniformLights(const std::vector<gpu::Light>& lights);
-    // Point, then spot, then directional lights, each in the given order; `points` and `spots` get their counts.
-    static std::vector<Light> sortLightsByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots);
     void prepareTarget(uint32_t width, uint32_t height);
     // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
     uint32_t shadePasses(const RenderSettings& settings) const;
     void writeDescriptors();
-    void destroy();
+
+    // The passes of recordFrame, in order.
+    void timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const;
+    void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings) const;
+    void recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
+    void recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const;
+    void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
+    void bindLightBlock(VkCommandBuffer cmd, uint32_t pass) const;
 
     const VulkanContext& context_;
     Camera camera_;
     glm::vec3 ambient_, background_;
     Bounds bounds_;
     glm::mat4 viewProjection_{1.0f};
-    uint32_t lightCount_ = 0, vertexCount_ = 0, indexCount_ = 0;
-    bool hasTextures_ = false;
+    uint32_t vertexCount_ = 0, indexCount_ = 0;
 
-    Buffer vertices_, indices_, materials_, lights_, pointLighting_, texels_, textureInfos_, frame_;
-    Buffer gridCells_, gridLights_, globalLights_, tileLights_, tileCounts_;
-    Buffer uniformLights_;
-    bool uniformLightsStale_ = false;  // more than one block: uploaded by the first frame that shades in passes
-    Buffer partialSums_;               // per pixel: diffuse, specular sums so far (several shading passes)
-    glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
-    glm::uvec3 gridDims_{1u};
-    uint32_t globalLightCount_ = 0;
-    uint32_t pointLightCount_ = 0, spotLightCount_ = 0;  // the first lights of the GPU's list, by type
-    std::vector<Light> lightsForGrid_;  // for the light grid, built only for frames that cull
-    bool gridStale_ = true;
+    RenderPipelines pipelines_;
+    LightBuffers lights_;
+    Buffer vertices_, indices_, materials_, pointLighting_, texels_, textureInfos_, frame_;
+    Buffer tileLights_, tileCounts_;
+    Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)
+    Buffer probeReadback_;  // triangleAt()'s one pixel
     uint32_t tilesX_ = 0, tilesY_ = 0;
     Target target_;
+    bool descriptorsStale_ = true;  // a bound buffer or image was made anew since the set was written
 
-    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-    VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
-    VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;
-    VkPipelineLayout computeLayout_ = VK_NULL_HANDLE;
-    VkPipelineLayout gbufferLayout_ = VK_NULL_HANDLE;
-    VkPipeline gbufferPipeline_ = VK_NULL_HANDLE;
-    std::map<std::tuple<Shading, Specular, View, Culling>, Pipelines> computePipelines_;
-    VkPipeline cullPipeline_ = VK_NULL_HANDLE;
-    VkQueryPool queries_ = VK_NULL_HANDLE;
+    OwnedQueryPool queries_;
     struct PassesRun {
         bool lightPoints = false, cull = false;
     };

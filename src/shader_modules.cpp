@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "errors.h"
-#include "fault_injection.h"
 #include "vk_check.h"
 
 namespace illum {
@@ -39,7 +38,7 @@ void checkSpirvStructure(const std::string& path, const std::vector<uint32_t>& c
 
 }  // namespace
 
-VkShaderModule loadShaderModule(VkDevice device, const std::string& name) {
+OwnedShaderModule loadShaderModule(VkDevice device, const std::string& name) {
     const char* overrideDir = std::getenv("ILLUM_SHADER_DIR");
     std::string path = std::string(overrideDir && *overrideDir ? overrideDir : ILLUM_DEFAULT_SHADER_DIR) +
                        "/" + name + ".spv";
@@ -58,7 +57,7 @@ VkShaderModule loadShaderModule(VkDevice device, const std::string& name) {
     info.pCode = code.data();
     VkShaderModule module;
     VK_CHECK_CREATE(vkCreateShaderModule(device, &info, nullptr, &module));
-    return module;
+    return OwnedShaderModule(device, module);
 }
 
 }  // namespace illum

@@ -6,10 +6,12 @@
 
 #include <string>
 
+#include "vk_handle.h"
+
 namespace illum {
 
 // A shader module for `name` (e.g. "shade.comp"); throws Error when the
-// .spv file is missing or not SPIR-V. The caller destroys it.
-VkShaderModule loadShaderModule(VkDevice device, const std::string& name);
+// .spv file is missing or not SPIR-V.
+OwnedShaderModule loadShaderModule(VkDevice device, const std::string& name);
 
 }  // namespace illum

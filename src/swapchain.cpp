@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "errors.h"
-#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
@@ -23,16 +22,8 @@ const char* presentModeName(VkPresentModeKHR mode) {
 Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode)
     : context_(context), wantedMode_(wantedMode) {}
 
-Swapchain::~Swapchain() {
-    vkDeviceWaitIdle(context_.device);
-    destroyViews();
-    if (swapchain_) vkDestroySwapchainKHR(context_.device, swapchain_, nullptr);
-}
-
-void Swapchain::destroyViews() {
-    for (VkImageView view : views_) vkDestroyImageView(context_.device, view, nullptr);
-    views_.clear();
-}
+// The members go after this, and the last frame may still use them.
+Swapchain::~Swapchain() { vkDeviceWaitIdle(context_.device); }
 
 void Swapchain::recreate(uint32_t width, uint32_t height) {
     VkPhysicalDevice gpu = context_.physicalDevice;
@@ -100,9 +91,8 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
     info.oldSwapchain = swapchain_;
     VkSwapchainKHR created;
     VK_CHECK_CREATE(vkCreateSwapchainKHR(context_.device, &info, nullptr, &created));
-    destroyViews();
-    if (swapchain_) vkDestroySwapchainKHR(context_.device, swapchain_, nullptr);
-    swapchain_ = created;
+    views_.clear();
+    swapchain_ = OwnedSwapchain(context_.device, created);  // the old one goes now
     format_ = chosen.format;
 
     VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, nullptr));
@@ -116,7 +106,7 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
         viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         VkImageView view;
         VK_CHECK_CREATE(vkCreateImageView(context_.device, &viewInfo, nullptr, &view));
-        views_.push_back(view);
+        views_.emplace_back(context_.device, view);
     }
 }
 

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "vk_handle.h"
+
 namespace illum {
 
 class VulkanContext;
@@ -29,14 +31,13 @@ public:
     VkPresentModeKHR presentMode() const { return mode_; }
     bool canBeRead() const { return readable_; }  // TRANSFER_SRC usage (screenshots)
     const std::vector<VkImage>& images() const { return images_; }
-    const std::vector<VkImageView>& views() const { return views_; }
+    VkImageView view(size_t image) const { return views_[image]; }
     uint32_t minImageCount() const { return minImageCount_; }
 
 private:
-    void destroyViews();
     const VulkanContext& context_;
     VkPresentModeKHR wantedMode_;
-    VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    OwnedSwapchain swapchain_;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     bool srgb_ = false;
     bool readable_ = false;
@@ -44,7 +45,7 @@ private:
     VkPresentModeKHR mode_ = VK_PRESENT_MODE_FIFO_KHR;
     uint32_t minImageCount_ = 2;
     std::vector<VkImage> images_;
-    std::vector<VkImageView> views_;
+    std::vector<OwnedImageView> views_;  // declared last: they go before the swapchain
 };
 
 const char* presentModeName(VkPresentModeKHR mode);

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "errors.h"
-#include "fault_injection.h"
 
 namespace illum {
 
@@ -50,7 +49,10 @@ void throwVulkanError(VkResult result, const char* call, const char* file, int l
     else if (result == VK_ERROR_DEVICE_LOST)
         hint = " (the GPU stopped answering)";
     if (*injectedFaultName()) hint += std::string(" [injected: ") + injectedFaultName() + "]";
-    throw Error("Vulkan call failed: " + std::string(call) + " returned " + vkResultName(result) +
+    // The function's name, without the arguments that VK_CHECK's #call spells out.
+    std::string function(call);
+    function = function.substr(0, function.find('('));
+    throw Error("Vulkan call failed: " + function + " returned " + vkResultName(result) +
                 hint + " at " + file + ":" + std::to_string(line));
 }
 

@@ -4,6 +4,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "fault_injection.h"
+
 namespace illum {
 
 const char* vkResultName(VkResult result);
@@ -16,4 +18,18 @@ const char* vkResultName(VkResult result);
         VkResult illum_result_ = (call);                                          \
         if (illum_result_ < 0)                                                    \
             ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__);  \
+    } while (0)
+
+// VK_CHECK for a call that creates or allocates: the injected failure
+// replaces the call, so nothing is created that a later cleanup would miss.
+#define VK_CHECK_CREATE(call)                                                                       \
+    do {                                                                                            \
+        VkResult illum_result_ = ::illum::allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : (call); \
+        if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
+    } while (0)
+
+#define VK_CHECK_SUBMIT(call)                                                                 \
+    do {                                                                                      \
+        VkResult illum_result_ = ::illum::submitFaultDue() ? VK_ERROR_DEVICE_LOST : (call);   \
+        if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
     } while (0)

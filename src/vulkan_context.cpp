@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 
 #include "errors.h"
 #include "fault_injection.h"
@@ -172,40 +173,14 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
 uint32_t validationMessageCount() { return gValidationMessages.load(); }
 
 VulkanContext::VulkanContext(const ContextOptions& options) {
-    try {
-        createInstance(options.validation, options.instanceExtensions);
-        if (options.createSurface) surface = options.createSurface(instance);
-        selectDevice(options.device);
-        createDevice();
-    } catch (...) {
-        destroy();
-        throw;
-    }
+    createInstance(options.validation, options.instanceExtensions);
+    if (options.createSurface) surface = OwnedSurface(instance, options.createSurface(instance));
+    selectDevice(options.device);
+    createDevice();
 }
 
-VulkanContext::~VulkanContext() { destroy(); }
-
-void VulkanContext::destroy() {
-    if (device) {
-        vkDeviceWaitIdle(device);
-        if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
-        vkDestroyDevice(device, nullptr);
-        device = VK_NULL_HANDLE;
-    }
-    if (surface) {
-        vkDestroySurfaceKHR(instance, surface, nullptr);
-        surface = VK_NULL_HANDLE;
-    }
-    if (messenger_) {
-        auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-        destroyMessenger(instance, messenger_, nullptr);
-        messenger_ = VK_NULL_HANDLE;
-    }
-    if (instance) {
-        vkDestroyInstance(instance, nullptr);
-        instance = VK_NULL_HANDLE;
-    }
+VulkanContext::~VulkanContext() {
+    if (device) vkDeviceWaitIdle(device);  // then the members go, the command pool first
 }
 
 void VulkanContext::createInstance(bool validation, const std::vector<std::string>& windowExtensions) {
@@ -240,16 +215,20 @@ void VulkanContext::createInstance(bool validation, const std::vector<std::strin
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateInstance(&info, nullptr, &instance);
+    VkInstance created;
+    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateInstance(&info, nullptr, &created);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
     if (result < 0) throwVulkanError(result, "vkCreateInstance", __FILE__, __LINE__);
+    instance = OwnedInstance(created);
 
     if (validation) {
         auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
         VkDebugUtilsMessengerCreateInfoEXT runtimeInfo = messengerInfo();
-        VK_CHECK_CREATE(createMessenger(instance, &runtimeInfo, nullptr, &messenger_));
+        VkDebugUtilsMessengerEXT messenger;
+        VK_CHECK_CREATE(createMessenger(instance, &runtimeInfo, nullptr, &messenger));
+        messenger_ = OwnedDebugMessenger(instance, messenger);
     }
 }
 
@@ -325,13 +304,17 @@ void VulkanContext::createDevice() {
         info.enabledExtensionCount = 1;
         info.ppEnabledExtensionNames = &swapchain;
     }
-    VK_CHECK_CREATE(vkCreateDevice(physicalDevice, &info, nullptr, &device));
+    VkDevice created;
+    VK_CHECK_CREATE(vkCreateDevice(physicalDevice, &info, nullptr, &created));
+    device = OwnedDevice(created);
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = queueFamily;
-    VK_CHECK_CREATE(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
+    VkCommandPool pool;
+    VK_CHECK_CREATE(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    commandPool = OwnedCommandPool(device, pool);
 }
 
 void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
@@ -339,32 +322,35 @@ void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& re
     allocInfo.commandPool = commandPool;
     allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     allocInfo.commandBufferCount = 1;
-    VkCommandBuffer cmd;
-    VK_CHECK_CREATE(vkAllocateCommandBuffers(device, &allocInfo, &cmd));
-    VkFence fence = VK_NULL_HANDLE;
-    try {
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-        record(cmd);
-        VK_CHECK(vkEndCommandBuffer(cmd));
-        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK_CREATE(vkCreateFence(device, &fenceInfo, nullptr, &fence));
-        VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmdInfo.commandBuffer = cmd;
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &cmdInfo;
-        VK_CHECK_SUBMIT(vkQueueSubmit2(queue, 1, &submit, fence));
-        VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-    } catch (...) {
-        vkDeviceWaitIdle(device);
-        if (fence) vkDestroyFence(device, fence, nullptr);
-        vkFreeCommandBuffers(device, commandPool, 1, &cmd);
-        throw;
-    }
-    vkDestroyFence(device, fence, nullptr);
-    vkFreeCommandBuffers(device, commandPool, 1, &cmd);
+    VkCommandBuffer allocated;
+    VK_CHECK_CREATE(vkAllocateCommandBuffers(device, &allocInfo, &allocated));
+    OwnedCommandBuffer cmd(device, commandPool, allocated);
+    // On any failure below the device is idle before the command buffer and
+    // the fence go (declared after them, this goes first).
+    struct WaitIdleOnThrow {
+        VkDevice device;
+        ~WaitIdleOnThrow() {
+            if (std::uncaught_exceptions()) vkDeviceWaitIdle(device);
+        }
+    };
+    OwnedFence fence;
+    WaitIdleOnThrow waitIdle{device};
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record(cmd);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence created;
+    VK_CHECK_CREATE(vkCreateFence(device, &fenceInfo, nullptr, &created));
+    fence = OwnedFence(device, created);
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = cmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    VK_CHECK_SUBMIT(vkQueueSubmit2(queue, 1, &submit, fence));
+    VK_CHECK(vkWaitForFences(device, 1, fence.address(), VK_TRUE, UINT64_MAX));
 }
 
 std::vector<DeviceReport> listDevices() {
@@ -373,20 +359,15 @@ std::vector<DeviceReport> listDevices() {
     app.apiVersion = VK_API_VERSION_1_3;
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     info.pApplicationInfo = &app;
-    VkInstance instance;
-    VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    VkInstance created;
+    VkResult result = vkCreateInstance(&info, nullptr, &created);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
     VK_CHECK(result);
+    OwnedInstance instance(created);
     std::vector<DeviceReport> reports;
-    try {
-        std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
-        for (uint32_t i = 0; i < devices.size(); ++i) reports.push_back(examine(devices[i], i, VK_NULL_HANDLE));
-    } catch (...) {
-        vkDestroyInstance(instance, nullptr);
-        throw;
-    }
-    vkDestroyInstance(instance, nullptr);
+    std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+    for (uint32_t i = 0; i < devices.size(); ++i) reports.push_back(examine(devices[i], i, VK_NULL_HANDLE));
     return reports;
 }
 

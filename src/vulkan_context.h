@@ -1,6 +1,6 @@
 // The Vulkan instance, the debug messenger, device selection and the one
-// queue illum uses. Created in the constructor, destroyed in the destructor in
-// reverse order.
+// queue illum uses. Created in the constructor; the handles are owned
+// (vk_handle.h) and go in the reverse order of their declaration.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "driver_quirks.h"
+#include "vk_handle.h"
 
 namespace illum {
 
@@ -55,13 +56,17 @@ public:
     // Records commands with `record`, submits them and waits for them.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
 
-    VkInstance instance = VK_NULL_HANDLE;
+    // In the order they are made; each converts to its Vulkan handle.
+    OwnedInstance instance;
+private:
+    OwnedDebugMessenger messenger_;  // made right after the instance, gone right before it
+public:
+    OwnedSurface surface;  // only with ContextOptions::createSurface
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
+    OwnedDevice device;
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
-    VkCommandPool commandPool = VK_NULL_HANDLE;
-    VkSurfaceKHR surface = VK_NULL_HANDLE;  // only with ContextOptions::createSurface
+    OwnedCommandPool commandPool;
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
@@ -72,9 +77,7 @@ private:
     void createInstance(bool validation, const std::vector<std::string>& extensions);
     void selectDevice(const std::string& wanted);
     void createDevice();
-    void destroy();
 
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     std::vector<DeviceReport> reports_;
     size_t chosen_ = 0;
 };

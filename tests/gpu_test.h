@@ -28,7 +28,7 @@ protected:
 
     static RenderResult render(const Scene& scene, const RenderSettings& settings) {
         Renderer renderer(*context_, scene);
-        return renderer.render(settings);
+        return renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
     }
 
     static inline std::unique_ptr<VulkanContext> context_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "camera.h"
@@ -137,6 +138,10 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
 
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {
     Comparison c;
+    if (result.triangleIds.size() != size_t(result.width) * result.height) {
+        c.maxError = std::numeric_limits<double>::infinity();  // fails every tolerance
+        return c;
+    }
     for (uint32_t y = 0; y < result.height; ++y)
         for (uint32_t x = 0; x < result.width; ++x) {
             size_t i = size_t(y) * result.width + x;

@@ -276,7 +276,7 @@ TEST_F(ShadingTest, LightsMaterialsAndCameraChangeBetweenFrames) {
     renderer.setMaterials(scene.materials);
     renderer.setCamera(scene.camera);
     renderer.setAmbient(scene.ambient);
-    RenderResult changed = renderer.render(settings);
+    RenderResult changed = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
     Comparison c = compareWithReference(scene, settings, changed);
     EXPECT_LE(c.maxError, kTolerance) << c.describe();
     EXPECT_EQ(changed.rgba, render(scene, settings).rgba);
@@ -286,7 +286,8 @@ TEST_F(ShadingTest, PickingReadsTheLastFramesVisibilityBuffer) {
     Scene scene = builtinScene("builtin:default");
     Renderer renderer(*context_, scene);
     RenderSettings settings{64, 36, Shading::Phong, Specular::Blinn};
-    RenderResult result = renderer.render(settings);
+    RenderResult result = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+    EXPECT_TRUE(renderer.render(settings).triangleIds.empty()) << "the ids are read back only when asked for";
     size_t objects = 0;
     for (uint32_t y = 0; y < 36; y += 5)
         for (uint32_t x = 0; x < 64; x += 7) {
@@ -312,7 +313,7 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
             RenderSettings settings{100, 70, shading, specular, View::Shaded, Culling::None};
             RenderResult all = renderer.render(settings);
             settings.culling = Culling::Tiled;
-            RenderResult tiled = renderer.render(settings);
+            RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
             double worst = 0.0;
             for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
             EXPECT_LE(worst, 1e-5) << shadingName(shading) << ", " << specularName(specular);
@@ -336,7 +337,7 @@ TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
         RenderSettings settings{40, 30, shading, Specular::Blinn, View::Shaded, Culling::None};
         RenderResult all = renderer.render(settings);
         settings.culling = Culling::Tiled;
-        RenderResult tiled = renderer.render(settings);
+        RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
         if (shading == Shading::Phong) {
             EXPECT_GT(renderer.tileStats().overflowingTiles, 0u);
         }

@@ -1,0 +1,254 @@
+#include "render_pipelines.h"
+
+#include <cstddef>
+
+#include "errors.h"
+#include "shader_modules.h"
+#include "vk_check.h"
+#include "vulkan_context.h"
+
+namespace illum {
+namespace {
+
+// The descriptor set's bindings and their types, one line each: the layout,
+// the pool and the writes are all made from this table (the numbers are
+// shared_types.h's, which bindings.glsl declares).
+struct BindingSlot {
+    uint32_t binding;
+    VkDescriptorType type;
+};
+constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
+    {ILLUM_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+    {ILLUM_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_TEXELS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TEXTURE_INFOS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GRID_CELLS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GRID_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_GLOBAL_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TILE_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TILE_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_UNIFORM_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
+    {ILLUM_BINDING_PARTIAL_SUMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+}};
+
+// Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
+constexpr bool everyBindingOnce() {
+    for (uint32_t b = 0; b < ILLUM_BINDING_COUNT; ++b) {
+        int seen = 0;
+        for (const BindingSlot& slot : kBindings) seen += slot.binding == b;
+        if (seen != 1) return false;
+    }
+    return true;
+}
+static_assert(everyBindingOnce(), "kBindings must list each ILLUM_BINDING_* once");
+
+constexpr uint32_t bindingsOfType(VkDescriptorType type) {
+    uint32_t count = 0;
+    for (const BindingSlot& slot : kBindings) count += slot.type == type;
+    return count;
+}
+
+// The C++ enums are the shaders' specialization-constant values.
+static_assert(int(Shading::Flat) == ILLUM_SHADING_FLAT && int(Shading::Gouraud) == ILLUM_SHADING_GOURAUD &&
+              int(Shading::Phong) == ILLUM_SHADING_PHONG);
+static_assert(int(Specular::Blinn) == ILLUM_SPECULAR_BLINN && int(Specular::Phong) == ILLUM_SPECULAR_PHONG);
+static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == ILLUM_VIEW_NORMALS &&
+              int(View::Positions) == ILLUM_VIEW_POSITIONS && int(View::Ambient) == ILLUM_VIEW_AMBIENT &&
+              int(View::Diffuse) == ILLUM_VIEW_DIFFUSE && int(View::Specular) == ILLUM_VIEW_SPECULAR);
+
+}  // namespace
+
+RenderPipelines::RenderPipelines(const VulkanContext& context, bool textures) : context_(context), textures_(textures) {
+    createLayouts();
+    createGbufferPipeline();
+}
+
+void RenderPipelines::createLayouts() {
+    VkDevice device = context_.device;
+    std::array<VkDescriptorSetLayoutBinding, ILLUM_BINDING_COUNT> bindings{};
+    for (size_t i = 0; i < kBindings.size(); ++i)
+        bindings[i] = {kBindings[i].binding, kBindings[i].type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    layoutInfo.bindingCount = ILLUM_BINDING_COUNT;
+    layoutInfo.pBindings = bindings.data();
+    VkDescriptorSetLayout setLayout;
+    VK_CHECK_CREATE(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, &setLayout));
+    setLayout_ = OwnedDescriptorSetLayout(device, setLayout);
+
+    VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 4;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool;
+    VK_CHECK_CREATE(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    descriptorPool_ = OwnedDescriptorPool(device, pool);
+    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocInfo.descriptorPool = descriptorPool_;
+    allocInfo.descriptorSetCount = 1;
+    allocInfo.pSetLayouts = setLayout_.address();
+    VK_CHECK_CREATE(vkAllocateDescriptorSets(device, &allocInfo, &descriptorSet_));
+
+    VkPushConstantRange lightPass{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(glm::uvec4)};  // bindings.glsl
+    VkPipelineLayoutCreateInfo computeInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    computeInfo.setLayoutCount = 1;
+    computeInfo.pSetLayouts = setLayout_.address();
+    computeInfo.pushConstantRangeCount = 1;
+    computeInfo.pPushConstantRanges = &lightPass;
+    VkPipelineLayout layout;
+    VK_CHECK_CREATE(vkCreatePipelineLayout(device, &computeInfo, nullptr, &layout));
+    computeLayout_ = OwnedPipelineLayout(device, layout);
+
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
+    VkPipelineLayoutCreateInfo gbufferInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    gbufferInfo.pushConstantRangeCount = 1;
+    gbufferInfo.pPushConstantRanges = &push;
+    VK_CHECK_CREATE(vkCreatePipelineLayout(device, &gbufferInfo, nullptr, &layout));
+    gbufferLayout_ = OwnedPipelineLayout(device, layout);
+}
+
+void RenderPipelines::createGbufferPipeline() {
+    OwnedShaderModule vert = loadShaderModule(context_.device, "gbuffer.vert");
+    OwnedShaderModule frag = loadShaderModule(context_.device, "gbuffer.frag");
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main"};
+
+    VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription position{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)};
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = 1;
+    vertexInput.pVertexAttributeDescriptions = &position;
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;  // the model has no back-face rule; depth decides
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    VkPipelineColorBlendAttachmentState attachment{};
+    attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = 1;
+    blend.pAttachments = &attachment;
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &kVisibilityFormat;
+    rendering.depthAttachmentFormat = kDepthFormat;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = gbufferLayout_;
+    VkPipeline pipeline;
+    VK_CHECK_CREATE(vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    gbuffer_ = OwnedPipeline(context_.device, pipeline);
+}
+
+VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSpecializationInfo& specialization) {
+    OwnedShaderModule module = loadShaderModule(context_.device, shader);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                  module, "main", &specialization};
+    info.layout = computeLayout_;
+    VkPipeline pipeline;
+    VK_CHECK_CREATE(vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    computePipelines_.emplace_back(context_.device, pipeline);
+    return pipeline;
+}
+
+// One set per (shading, specular, view, culling), made from the same shaders
+// with different specialization constants, once, and kept.
+const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling) {
+    auto key = std::make_tuple(shading, specular, view, culling);
+    if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
+
+    struct Constants {
+        int32_t shading;
+        int32_t specular;
+        VkBool32 textures;
+        int32_t view;
+        VkBool32 culling;
+    } constants{int32_t(shading), int32_t(specular), textures_ ? VK_TRUE : VK_FALSE, int32_t(view),
+                culling == Culling::Tiled ? VK_TRUE : VK_FALSE};
+    VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
+                                          {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
+                                          {ILLUM_CONST_TEXTURES, offsetof(Constants, textures), sizeof(VkBool32)},
+                                          {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
+                                          {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)}};
+    VkSpecializationInfo specialization{5, entries, sizeof(constants), &constants};
+
+    Compute pipelines;
+    if (shading != Shading::Phong) pipelines.lightPoints = createComputePipeline("light_points.comp", specialization);
+    // Flat and Gouraud cull in their light pass only; their shading pass is
+    // the same culled or not, so both keys share one pipeline.
+    if (shading != Shading::Phong && culling == Culling::Tiled)
+        pipelines.shade = compute(shading, specular, view, Culling::None).shade;
+    else
+        pipelines.shade = createComputePipeline("shade.comp", specialization);
+    if (culling == Culling::Tiled && shading == Shading::Phong) {
+        if (!cull_) cull_ = createComputePipeline("cull.comp", specialization);
+        pipelines.cull = cull_;
+    }
+    return byKey_[key] = pipelines;
+}
+
+void RenderPipelines::createAll(bool culling) {
+    for (const auto& shading : kShadingNames)
+        for (const auto& specular : kSpecularNames)
+            for (const auto& view : kViewNames) {
+                compute(shading.value, specular.value, view.value, Culling::None);
+                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled);
+            }
+}
+
+void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {
+    std::array<VkWriteDescriptorSet, ILLUM_BINDING_COUNT> writes{};
+    for (size_t i = 0; i < kBindings.size(); ++i) {
+        uint32_t b = kBindings[i].binding;
+        bool image = kBindings[i].type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = descriptorSet_;
+        writes[i].dstBinding = b;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = kBindings[i].type;
+        writes[i].pBufferInfo = image ? nullptr : &contents.buffers[b];
+        writes[i].pImageInfo = image ? &contents.images[b] : nullptr;
+    }
+    vkUpdateDescriptorSets(context_.device, ILLUM_BINDING_COUNT, writes.data(), 0, nullptr);
+}
+
+}  // namespace illum

@@ -1,0 +1,79 @@
+// What the renderer's passes run with: the descriptor set (its layout made
+// from one {binding, type} table), the two pipeline layouts, the G-buffer
+// pipeline, and the compute pipelines, one per (method, term, view, culling),
+// made on first use and kept.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "gpu_resources.h"
+#include "gpu_types.h"
+#include "render_settings.h"
+#include "vk_handle.h"
+
+namespace illum {
+
+class VulkanContext;
+
+inline constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_UINT;
+inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+// What each binding of the set holds, by its number (ILLUM_BINDING_*).
+struct DescriptorContents {
+    std::array<VkDescriptorBufferInfo, ILLUM_BINDING_COUNT> buffers{};
+    std::array<VkDescriptorImageInfo, ILLUM_BINDING_COUNT> images{};
+
+    void buffer(uint32_t binding, const Buffer& b, VkDeviceSize range = VK_WHOLE_SIZE) {
+        buffers[binding] = {b.handle(), 0, range};
+    }
+    void image(uint32_t binding, const Image& i) { images[binding] = {VK_NULL_HANDLE, i.view(), VK_IMAGE_LAYOUT_GENERAL}; }
+};
+
+class RenderPipelines {
+public:
+    // `textures`: whether the scene has any (a specialization constant).
+    RenderPipelines(const VulkanContext& context, bool textures);
+
+    struct Compute {
+        VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
+        VkPipeline cull = VK_NULL_HANDLE;         // Phong with tiled culling only
+        VkPipeline shade = VK_NULL_HANDLE;
+    };
+    const Compute& compute(Shading shading, Specular specular, View view, Culling culling);
+    // Every method, term and view now (culled ones too with `culling`), so
+    // that no later frame waits for a shader compile.
+    void createAll(bool culling);
+
+    // Writes every binding: the shaders use them all statically, which Vulkan
+    // requires to be valid on every driver (docs/design.md, "Driver quirks").
+    // The set must not be in use by the device.
+    void writeDescriptorSet(const DescriptorContents& contents);
+
+    VkPipeline gbuffer() const { return gbuffer_; }
+    VkPipelineLayout gbufferLayout() const { return gbufferLayout_; }
+    VkPipelineLayout computeLayout() const { return computeLayout_; }
+    VkDescriptorSet descriptorSet() const { return descriptorSet_; }
+
+private:
+    void createLayouts();
+    void createGbufferPipeline();
+    VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
+
+    const VulkanContext& context_;
+    bool textures_;
+    OwnedDescriptorSetLayout setLayout_;
+    OwnedDescriptorPool descriptorPool_;
+    VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool
+    OwnedPipelineLayout computeLayout_, gbufferLayout_;
+    OwnedPipeline gbuffer_;
+    std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
+    std::map<std::tuple<Shading, Specular, View, Culling>, Compute> byKey_;
+    VkPipeline cull_ = VK_NULL_HANDLE;             // the same for every key
+};
+
+}  // namespace illum

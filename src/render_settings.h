@@ -1,0 +1,58 @@
+// What one frame is asked for: the size, the shading method, the specular
+// term, the debug view and the light culling, with each enum's names; and
+// what the frame's passes cost.
+#pragma once
+
+#include <cstdint>
+
+#include "named_values.h"
+
+namespace illum {
+
+enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
+enum class Specular { Blinn = 0, Phong = 1 };
+// What the shading pass writes: the model's sum, or one of its parts (debug views).
+enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse = 4, Specular = 5 };
+// Which lights each evaluation of the model visits: all of them, or only those
+// that can reach it. Tiled, Phong's per-pixel loop takes its screen tile's
+// list (a cull pass makes the lists); flat and Gouraud take each face's or
+// vertex's lights from its cell of the world-space light grid, with no cull
+// pass. Culling needs lights with a range to gain anything.
+enum class Culling { None = 0, Tiled = 1 };
+
+inline constexpr NameTable<Shading, 3> kShadingNames{
+    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
+inline constexpr NameTable<Specular, 2> kSpecularNames{{{Specular::Blinn, "blinn"}, {Specular::Phong, "phong"}}};
+inline constexpr NameTable<View, 6> kViewNames{{{View::Shaded, "shaded"},
+                                                {View::Normals, "normals"},
+                                                {View::Positions, "positions"},
+                                                {View::Ambient, "ambient"},
+                                                {View::Diffuse, "diffuse"},
+                                                {View::Specular, "specular"}}};
+inline constexpr NameTable<Culling, 2> kCullingNames{{{Culling::None, "none"}, {Culling::Tiled, "tiled"}}};
+
+inline const char* shadingName(Shading shading) { return nameOf(kShadingNames, shading); }
+inline const char* specularName(Specular specular) { return nameOf(kSpecularNames, specular); }
+inline const char* viewName(View view) { return nameOf(kViewNames, view); }
+inline const char* cullingName(Culling culling) { return nameOf(kCullingNames, culling); }
+
+struct RenderSettings {
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    Shading shading = Shading::Phong;
+    Specular specular = Specular::Blinn;
+    View view = View::Shaded;
+    Culling culling = Culling::None;
+};
+
+// GPU time of each pass from timestamp queries, in milliseconds (0 where a
+// pass did not run, or the device has no timestamps).
+struct PassTimes {
+    double gbuffer = 0.0;
+    double lightPoints = 0.0;  // per face (flat) or per vertex (Gouraud)
+    double cull = 0.0;         // tiled culling
+    double shade = 0.0;
+    double total = 0.0;
+};
+
+}  // namespace illum

@@ -1,0 +1,188 @@
+// Renderer::recordFrame: the frame's passes as commands, one function per
+// pass, with the barriers between them and a timestamp after each.
+#include <algorithm>
+#include <string>
+
+#include "errors.h"
+#include "gpu_barriers.h"
+#include "renderer.h"
+#include "vk_check.h"
+
+namespace illum {
+namespace {
+
+// Which lights a dispatch visits (bindings.glsl's push constant).
+void pushLightPass(VkCommandBuffer cmd, VkPipelineLayout layout, uint32_t lights, uint32_t pass, uint32_t passes) {
+    uint32_t first = pass * ILLUM_UNIFORM_LIGHTS;
+    uint32_t flags = (passes > 1 ? ILLUM_PASS_IN_BLOCKS : 0u) | (pass == 0 ? ILLUM_PASS_FIRST : 0u) |
+                     (pass + 1 == passes ? ILLUM_PASS_LAST : 0u);
+    glm::uvec4 lightPass(first, std::min(lights, first + ILLUM_UNIFORM_LIGHTS), flags, 0u);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(lightPass), &lightPass);
+}
+
+}  // namespace
+
+void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel) {
+    if (panel >= kMaxPanels) throw Error("at most " + std::to_string(kMaxPanels) + " panels per frame");
+    if (settings.width != target_.width || settings.height != target_.height)
+        throw Error("recordFrame: prepareFrame was not called for this size");
+    const RenderPipelines::Compute& pipelines =
+        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling);
+    passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
+    if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
+    // Orders this frame after everything an earlier frame (or panel) did with the same resources.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, panel, kStart);
+
+    recordGbufferPass(cmd, settings);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
+
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    bindLightBlock(cmd, 0);
+    pushLightPass(cmd, pipelines_.computeLayout(), lights_.count(), 0, 1);
+
+    if (pipelines.lightPoints) recordLightPointsPass(cmd, settings, pipelines.lightPoints);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterLightPoints);
+    if (pipelines.cull) recordCullPass(cmd, pipelines.cull);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterCull);
+    recordShadePasses(cmd, settings, pipelines.shade);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterShade);
+
+    // Both images end ready to be copied or blitted: readback (render()) or the window (demo).
+    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+}
+
+void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const {
+    if (!queries_) return;
+    vkCmdWriteTimestamp2(cmd, stage, queries_, panel * kTimestampCount + which);
+    // DriverQuirks::barrierAfterTimestamp: an execution dependency only, so
+    // that lavapipe writes this timestamp before the next pass runs.
+    if (context_.quirks.barrierAfterTimestamp) memoryBarrier(cmd, stage, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0);
+}
+
+// The nearest triangle's id per pixel.
+void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings) const {
+    const uint32_t width = settings.width, height = settings.height;
+    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    imageBarrier(cmd, target_.depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colour.imageView = target_.visibility.view();
+    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colour.clearValue.color.uint32[0] = 0;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target_.depth.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil.depth = 1.0f;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {width, height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &colour;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    if (indexCount_ > 0) {
+        VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+        VkRect2D scissor{{0, 0}, {width, height}};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.gbuffer());
+        vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(viewProjection_),
+                           &viewProjection_);
+        VkDeviceSize offset = 0;
+        VkBuffer vertexBuffer = vertices_.handle();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+        vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+}
+
+// The uniform-buffer lights of shading pass p start at block p (a dynamic
+// offset); every pass but the shading ones reads block 0.
+void Renderer::bindLightBlock(VkCommandBuffer cmd, uint32_t pass) const {
+    uint32_t offset = uint32_t(pass * LightBuffers::kUniformBlockBytes);
+    VkDescriptorSet set = pipelines_.descriptorSet();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_.computeLayout(), 0, 1, &set, 1, &offset);
+}
+
+// The lights per face (flat) or per vertex (Gouraud).
+void Renderer::recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
+    uint32_t points = settings.shading == Shading::Flat ? indexCount_ / 3 : vertexCount_;
+    uint32_t groups = (points + ILLUM_POINTS_GROUP - 1) / ILLUM_POINTS_GROUP;
+    uint32_t maxX = context_.properties.limits.maxComputeWorkGroupCount[0];
+    uint32_t groupsX = std::min(groups, maxX), groupsY = (groups + groupsX - 1) / std::max(groupsX, 1u);
+    if (groups > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdDispatch(cmd, groupsX, groupsY, 1);
+    }
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+// Each screen tile's list of the lights that reach it.
+void Renderer::recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+}
+
+// Per pixel. Phong's plain loop reads its lights from the uniform buffer, one
+// block a pass, and passes the sums on to the next pass in partialSums_.
+void Renderer::recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    const uint32_t passes = shadePasses(settings);
+    for (uint32_t pass = 0; pass < passes; ++pass) {
+        if (pass > 0) {
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            bindLightBlock(cmd, pass);
+        }
+        pushLightPass(cmd, pipelines_.computeLayout(), lights_.count(), pass, passes);
+        vkCmdDispatch(cmd, (settings.width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,
+                      (settings.height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
+    }
+}
+
+PassTimes Renderer::passTimes(uint32_t panel) const {
+    PassTimes times;
+    if (!queries_) return times;
+    std::array<uint64_t, kTimestampCount> ticks{};
+    VK_CHECK(vkGetQueryPoolResults(context_.device, queries_, panel * kTimestampCount, kTimestampCount, sizeof(ticks),
+                                   ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
+    auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
+    times.gbuffer = span(kStart, kAfterGbuffer);
+    // A pass that did not run is 0, not the few microseconds between its timestamps.
+    times.lightPoints = passesRun_[panel].lightPoints ? span(kAfterGbuffer, kAfterLightPoints) : 0.0;
+    times.cull = passesRun_[panel].cull ? span(kAfterLightPoints, kAfterCull) : 0.0;
+    times.shade = span(kAfterCull, kAfterShade);
+    times.total = span(kStart, kAfterShade);
+    return times;
+}
+
+}  // namespace illum
