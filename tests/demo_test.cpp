@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "fault_sweep.h"
 #include "light_animation.h"
 #include "orbit_camera.h"
 #include "run_illum.h"
@@ -211,6 +212,25 @@ TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
     EXPECT_EQ(load(shot).width, 112);  // the last resize, at frame 1900
     // --validation makes any message a failure (exit 1); none is printed either.
     EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+}
+
+// The demo's own objects (window, swapchain, frame sync, panel, frames) on
+// every failure path: each allocation in turn, with the pipelines it compiles
+// up front sampled (fault_sweep.h), then a lost device at each submission.
+TEST_F(Demo, EveryAllocationAndSubmissionCanFailCleanly) {
+    std::string shot = path("shot.png");
+    std::vector<std::string> args = {"demo", "builtin:shapes", "--frames", "2", "--size", "64x48",
+                                     "--validation", "--screenshot", shot};
+    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", args, shot, dir_,
+                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8});
+    EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
+    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateSwapchainKHR returned"));
+    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateSemaphore returned"));
+    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateFence returned"));
+    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateFramebuffer returned"));
+    std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
+    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", args, shot, dir_);
+    EXPECT_GE(submissions.faultPoints, 3);  // the uploads, then the two frames
 }
 
 TEST_F(Demo, BadFlagsAreUsageErrors) {

@@ -1,9 +1,7 @@
 // Faults a user cannot cause on purpose but illum must survive: each Vulkan
 // allocation failing in turn, a lost device, missing and corrupt shaders, no
 // Vulkan driver. Every one must end in one line on stderr, exit status 1 and
-// no output file. The renders run with --validation, whose layer reports any
-// object left undestroyed at vkDestroyDevice: a leak on a failure path would
-// be a second line and a failed test.
+// no output file (fault_sweep.h; the demo's sweeps are in demo_test.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fault_sweep.h"
 #include "run_illum.h"
 
 namespace illum::test {
@@ -18,41 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct SweepResult {
-    int faultPoints = 0;         // how many calls could be made to fail
-    std::vector<std::string> errors;
-};
-
-// Runs the render with `variable`=1, 2, ... until it succeeds: every run
-// before that must fail cleanly, naming the fault it was given.
+// A render with --validation, swept (fault_sweep.h).
 SweepResult sweep(const std::string& variable, std::vector<std::string> render, const std::string& dir) {
     std::string output = dir + "/out.png";
     render.insert(render.begin(), "render");
     render.insert(render.end(), {"--validation", "--output", output});
-    SweepResult result;
-    constexpr int kMaxPoints = 400;  // far more than a render makes; stops a sweep that never succeeds
-    for (int n = 1; n <= kMaxPoints; ++n) {
-        std::string setting = variable + "=" + std::to_string(n);
-        Outcome run = runIllum(render, dir, {setting});
-        if (run.status == 0) {
-            EXPECT_TRUE(fs::exists(output)) << setting;
-            return result;
-        }
-        result.faultPoints = n;
-        result.errors.push_back(run.err);
-        EXPECT_EQ(run.status, 1) << setting << ": " << run.err;
-        EXPECT_EQ(lineCount(run.err), 1u) << setting << ": " << run.err;
-        EXPECT_EQ(run.err.rfind("illum: ", 0), 0u) << setting << ": " << run.err;
-        EXPECT_NE(run.err.find("[injected: " + setting + "]"), std::string::npos) << run.err;
-        EXPECT_FALSE(fs::exists(output)) << setting;
-        if (testing::Test::HasFailure()) return result;  // one broken path is enough to read
-    }
-    ADD_FAILURE() << "the render never succeeded in " << kMaxPoints << " tries";
-    return result;
-}
-
-bool anyContains(const std::vector<std::string>& errors, const std::string& text) {
-    return std::any_of(errors.begin(), errors.end(), [&](const std::string& e) { return e.find(text) != std::string::npos; });
+    return sweepFaults(variable, render, output, dir);
 }
 
 TEST(Faults, EveryAllocationOfARenderCanFailCleanly) {
