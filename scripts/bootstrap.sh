@@ -18,7 +18,7 @@ esac
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   libglfw3-dev libimgui-dev
   libgtest-dev xvfb xauth
 )

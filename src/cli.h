@@ -1,10 +1,12 @@
-// The command line: `illum render`, `illum demo`, `illum bench`, `illum
-// devices`, and their --help.
+// The command line: `illum render`, `illum demo`, `illum bench` and `illum
+// devices`, declared once each with CLI11 (cli.cpp): each flag's parsing,
+// its checks and its --help line are one declaration.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "bench.h"
@@ -31,20 +33,18 @@ struct DevicesCommand {
     bool validation = false;
 };
 
-// Each parse function throws UsageError naming the flag; `help` is set when
-// --help was asked for (nothing else is then read).
-RenderCommand parseRender(const std::vector<std::string>& args, bool& help);
-BenchCommand parseBench(const std::vector<std::string>& args, bool& help);
-DemoCommand parseDemo(const std::vector<std::string>& args, bool& help);
-DevicesCommand parseDevices(const std::vector<std::string>& args, bool& help);
+// --help (of illum or of a command) was asked for, and this is the text.
+struct HelpRequest {
+    std::string text;
+};
 
-// "shaded", "normals", ... as viewName() spells them; nullopt for anything else.
-std::optional<View> parseView(const std::string& name);
+using Command = std::variant<HelpRequest, RenderCommand, DemoCommand, BenchCommand, DevicesCommand>;
 
-extern const char* const kMainHelp;
-extern const char* const kRenderHelp;
-extern const char* const kDemoHelp;
-extern const char* const kBenchHelp;
-extern const char* const kDevicesHelp;
+// The arguments after the program's name. Throws UsageError, one line that
+// names the flag, for anything it cannot take.
+Command parseCommandLine(const std::vector<std::string>& args);
+
+// What `illum` with no arguments prints (to stderr, exit status 2).
+std::string mainHelp();
 
 }  // namespace illum

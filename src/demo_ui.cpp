@@ -5,11 +5,13 @@
 #include <backends/imgui_impl_vulkan.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <string>
 
 #include "errors.h"
 #include "imgui_vulkan_compat.h"
+#include "scene_checks.h"
 #include "swapchain.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
@@ -22,17 +24,15 @@ void checkImguiResult(VkResult result) {
     if (result < 0) throwVulkanError(result, "an ImGui Vulkan backend call", __FILE__, __LINE__);
 }
 
-const char* kLightTypes[] = {"point", "spot", "directional"};
-
-// Keeps an edited light inside what the model accepts (the scene loader's rules).
-void sanitise(Light& l) {
-    l.intensity = glm::max(l.intensity, glm::vec3(0.0f));
-    l.attenuation = glm::max(l.attenuation, glm::vec3(0.0f));
-    if (l.attenuation.x + l.attenuation.y + l.attenuation.z <= 0.0f) l.attenuation.x = 1e-3f;
-    l.range = std::max(l.range, 0.0f);
-    l.cutoffDeg = std::clamp(l.cutoffDeg, 0.1f, 90.0f);
-    l.exponent = std::max(l.exponent, 0.0f);
-    l.direction = glm::length(l.direction) > 1e-6f ? glm::normalize(l.direction) : glm::vec3(0.0f, -1.0f, 0.0f);
+// A combo box over a name table, in the table's order (which is the enum's).
+template <typename Enum, size_t N>
+bool comboOf(const char* label, Enum& value, const NameTable<Enum, N>& table) {
+    std::array<const char*, N> names;
+    for (size_t i = 0; i < N; ++i) names[i] = table[i].name;
+    int index = int(value);
+    bool changed = ImGui::Combo(label, &index, names.data(), int(N));
+    value = table[size_t(index)].value;
+    return changed;
 }
 
 void plot(const char* label, const std::deque<float>& values) {
@@ -164,21 +164,21 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
     ImGui::TextUnformatted(deviceName);
 
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
-        int shading = int(s.shading), specular = int(s.specular), view = int(s.view);
-        ImGui::RadioButton("flat (1)", &shading, 0);
+        // The keys 1 2 3 pick the methods in the table's order; B toggles the term.
+        for (size_t i = 0; i < kShadingNames.size(); ++i) {
+            std::string label = std::string(kShadingNames[i].name) + " (" + std::to_string(i + 1) + ")";
+            if (i > 0) ImGui::SameLine();
+            if (ImGui::RadioButton(label.c_str(), s.shading == kShadingNames[i].value)) s.shading = kShadingNames[i].value;
+        }
+        for (size_t i = 0; i < kSpecularNames.size(); ++i) {
+            if (i > 0) ImGui::SameLine();
+            if (ImGui::RadioButton(kSpecularNames[i].name, s.specular == kSpecularNames[i].value))
+                s.specular = kSpecularNames[i].value;
+        }
         ImGui::SameLine();
-        ImGui::RadioButton("Gouraud (2)", &shading, 1);
-        ImGui::SameLine();
-        ImGui::RadioButton("Phong (3)", &shading, 2);
-        ImGui::RadioButton("Blinn N.H", &specular, 0);
-        ImGui::SameLine();
-        ImGui::RadioButton("Phong V.R (B)", &specular, 1);
-        const char* views[] = {"shaded", "normals", "positions", "ambient only", "diffuse only", "specular only"};
-        ImGui::Combo("view (V)", &view, views, IM_ARRAYSIZE(views));
+        ImGui::TextUnformatted("(B)");
+        comboOf("view (V)", s.view, kViewNames);
         ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
-        s.shading = Shading(shading);
-        s.specular = Specular(specular);
-        s.view = View(view);
     }
 
     if (s.materialPicked) {
@@ -204,12 +204,10 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         for (size_t i = 0; i < s.lights.size(); ++i) {
             Light& l = s.lights[i];
             ImGui::PushID(int(i));
-            std::string title = "light " + std::to_string(i) + " (" + kLightTypes[int(l.type)] + ")";
+            std::string title = "light " + std::to_string(i) + " (" + nameOf(kLightTypeNames, l.type) + ")";
             if (ImGui::TreeNode(title.c_str())) {
-                bool changed = false;
-                int type = int(l.type);
-                changed |= ImGui::Combo("type", &type, kLightTypes, 3);
-                l.type = LightType(type);
+                const Light before = l;
+                bool changed = comboOf("type", l.type, kLightTypeNames);
                 // I_l shown as a colour and a strength: I_l = colour * strength.
                 float strength = std::max({l.intensity.r, l.intensity.g, l.intensity.b});
                 glm::vec3 colour = strength > 0.0f ? l.intensity / strength : glm::vec3(1.0f);
@@ -228,7 +226,9 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
                     changed |= ImGui::DragFloat("exponent", &l.exponent, 0.1f, 0.0f, 1000.0f);
                 }
                 if (ImGui::Button("remove")) removed = int(i);
-                if (changed) sanitise(l);
+                if (changed && glm::length(l.direction) > 0.0f) l.direction = glm::normalize(l.direction);
+                // The model's one rule (lightProblem): an edit that breaks it is not taken.
+                if (changed && lightProblem(l)) l = before;
                 s.lightsChanged |= changed;
                 ImGui::TreePop();
             }

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "errors.h"
@@ -427,30 +428,31 @@ private:
         Light light;
         glm::vec3 colour(1.0f);
         if (l.color.size() == 3) colour = glm::vec3(l.color[0], l.color[1], l.color[2]);
-        light.intensity = colour * float(l.intensity);
-        if (!std::isfinite(l.intensity) || l.intensity < 0.0 || colour.r < 0 || colour.g < 0 || colour.b < 0 ||
-            !std::isfinite(colour.r + colour.g + colour.b))
+        // glTF's colour and intensity are each >= 0 (their product could hide two negatives).
+        if (!(l.intensity >= 0.0) || colour.r < 0 || colour.g < 0 || colour.b < 0)
             fail(path_, "light " + std::to_string(index) + " has an invalid colour or intensity");
+        light.intensity = colour * float(l.intensity);
         light.position = glm::vec3(0.0f);
         light.direction = glm::vec3(0.0f, 0.0f, -1.0f);  // lights shine down their node's -z
         // glTF's inverse-square law, and its range window, which is the model's.
         light.attenuation = glm::vec3(0.0f, 0.0f, 1.0f);
         light.range = float(l.range);
-        if (!(light.range >= 0.0f) || !std::isfinite(light.range)) fail(path_, "light " + std::to_string(index) + " has an invalid range");
-        if (l.type == "directional") {
-            light.type = LightType::Directional;
-        } else if (l.type == "spot") {
-            light.type = LightType::Spot;
+        std::optional<LightType> type = valueNamed(kLightTypeNames, l.type);  // KHR_lights_punctual's names are illum's
+        if (!type) fail(path_, "light " + std::to_string(index) + " has unknown type '" + l.type + "'");
+        light.type = *type;
+        if (light.type == LightType::Spot) {
             double outer = l.spot.outerConeAngle;
-            if (!(outer > 0.0 && outer <= glm::half_pi<double>())) fail(path_, "spot light " + std::to_string(index) + " has an invalid cone");
-            light.cutoffDeg = float(glm::degrees(outer));
+            light.cutoffDeg = std::isfinite(outer) ? float(glm::degrees(outer)) : -1.0f;
             // glTF fades from the inner to the outer cone; the model has cos^a.
             // a is chosen so that the light is down to a quarter at the outer edge.
-            light.exponent = outer < 1e-3 ? 0.0f : float(std::log(0.25) / std::log(std::cos(outer)));
-        } else if (l.type == "point") {
-            light.type = LightType::Point;
-        } else {
-            fail(path_, "light " + std::to_string(index) + " has unknown type '" + l.type + "'");
+            light.exponent = outer < 1e-3 || !(outer < glm::half_pi<double>()) ? 0.0f : float(std::log(0.25) / std::log(std::cos(outer)));
+        }
+        // The model's rule (lightProblem), in glTF's terms.
+        if (std::optional<LightProblem> p = lightProblem(light)) {
+            std::string field = p->field, which = "light " + std::to_string(index);
+            if (field == "cutoff_deg" || field == "exponent") fail(path_, "spot " + which + " has an invalid cone");
+            if (field == "range") fail(path_, which + " has an invalid range");
+            fail(path_, which + " has an invalid colour or intensity");
         }
         return transformLight(light, world);
     }

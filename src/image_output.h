@@ -10,9 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "named_values.h"
+
 namespace illum {
 
 enum class Encoding { Srgb, Linear };
+inline constexpr NameTable<Encoding, 2> kEncodingNames{{{Encoding::Srgb, "srgb"}, {Encoding::Linear, "linear"}}};
 
 // Throws Error naming the file for an unknown extension or a failed write.
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,

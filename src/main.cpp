@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "cli.h"
@@ -13,34 +15,21 @@ int main(int argc, char** argv) {
     using namespace illum;
     std::vector<std::string> args(argv + 1, argv + argc);
     try {
-        if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-            std::fputs(kMainHelp, args.empty() ? stderr : stdout);
-            return args.empty() ? 2 : 0;
+        if (args.empty()) {
+            std::fputs(mainHelp().c_str(), stderr);
+            return 2;
         }
-        std::string command = args[0];
-        args.erase(args.begin());
-        bool help = false;
-        if (command == "render") {
-            RenderCommand render = parseRender(args, help);
-            if (help) return std::fputs(kRenderHelp, stdout), 0;
-            return runRender(render);
-        }
-        if (command == "demo") {
-            DemoCommand demo = parseDemo(args, help);
-            if (help) return std::fputs(kDemoHelp, stdout), 0;
-            return runDemo(demo);
-        }
-        if (command == "bench") {
-            BenchCommand bench = parseBench(args, help);
-            if (help) return std::fputs(kBenchHelp, stdout), 0;
-            return runBench(bench);
-        }
-        if (command == "devices") {
-            DevicesCommand devices = parseDevices(args, help);
-            if (help) return std::fputs(kDevicesHelp, stdout), 0;
-            return runDevices(devices);
-        }
-        throw UsageError("unknown command '" + command + "' (see 'illum --help')");
+        if (args[0] == "help") args[0] = "--help";
+        return std::visit(
+            [](const auto& command) -> int {
+                using T = std::decay_t<decltype(command)>;
+                if constexpr (std::is_same_v<T, HelpRequest>) return std::fputs(command.text.c_str(), stdout), 0;
+                else if constexpr (std::is_same_v<T, RenderCommand>) return runRender(command);
+                else if constexpr (std::is_same_v<T, DemoCommand>) return runDemo(command);
+                else if constexpr (std::is_same_v<T, BenchCommand>) return runBench(command);
+                else return runDevices(command);
+            },
+            parseCommandLine(args));
     } catch (const UsageError& e) {
         std::fprintf(stderr, "illum: %s\n", e.what());
         return 2;

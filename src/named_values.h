@@ -21,10 +21,10 @@ template <typename Enum, size_t N>
 using NameTable = std::array<NamedValue<Enum>, N>;
 
 template <typename Enum, size_t N>
-const char* nameOf(const NameTable<Enum, N>& table, Enum value) {
+const char* nameOf(const NameTable<Enum, N>& table, Enum value, const char* unknown = "?") {
     for (const NamedValue<Enum>& entry : table)
         if (entry.value == value) return entry.name;
-    return "?";
+    return unknown;
 }
 
 template <typename Enum, size_t N>
@@ -34,11 +34,11 @@ std::optional<Enum> valueNamed(const NameTable<Enum, N>& table, std::string_view
     return std::nullopt;
 }
 
-// "flat, gouraud or phong", for help texts and errors.
+// "flat, gouraud, phong" or "flat|gouraud|phong", for help texts and errors.
 template <typename Enum, size_t N>
-std::string namesList(const NameTable<Enum, N>& table, const char* lastJoin = " or ") {
+std::string namesList(const NameTable<Enum, N>& table, const char* separator) {
     std::string list;
-    for (size_t i = 0; i < N; ++i) list += (i == 0 ? "" : i + 1 == N ? lastJoin : ", ") + std::string(table[i].name);
+    for (size_t i = 0; i < N; ++i) list += (i == 0 ? "" : separator) + std::string(table[i].name);
     return list;
 }
 

@@ -10,9 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "named_values.h"
+
 namespace illum {
 
 enum class LightType { Point, Spot, Directional };
+inline constexpr NameTable<LightType, 3> kLightTypeNames{
+    {{LightType::Point, "point"}, {LightType::Spot, "spot"}, {LightType::Directional, "directional"}}};
 
 struct Light {
     LightType type = LightType::Point;

@@ -16,6 +16,28 @@ bool usableDirection(const glm::vec3& v) {
     return std::isfinite(length) && length > 1e-30f;
 }
 
+}  // namespace
+
+std::optional<LightProblem> lightProblem(const Light& l) {
+    if (!nonNegative(l.intensity)) return LightProblem{"intensity", "must be finite and >= 0"};
+    if (l.type != LightType::Directional && !finite(l.position)) return LightProblem{"position", "must be finite"};
+    if (l.type != LightType::Point && !usableDirection(l.direction))
+        return LightProblem{"direction", "must be a finite, non-zero vector"};
+    if (l.type == LightType::Spot) {
+        if (!(l.cutoffDeg > 0.0f && l.cutoffDeg <= 90.0f)) return LightProblem{"cutoff_deg", "must be in (0, 90]"};
+        if (!(l.exponent >= 0.0f) || !std::isfinite(l.exponent)) return LightProblem{"exponent", "must be >= 0"};
+    }
+    if (l.type != LightType::Directional) {
+        if (!nonNegative(l.attenuation)) return LightProblem{"attenuation", "must be finite and >= 0"};
+        if (!(l.attenuation.x > 0.0f || l.attenuation.y > 0.0f || l.attenuation.z > 0.0f))
+            return LightProblem{"attenuation", "must not be all zero"};
+        if (!(l.range >= 0.0f) || !std::isfinite(l.range)) return LightProblem{"range", "must be finite and >= 0"};
+    }
+    return std::nullopt;
+}
+
+namespace {
+
 class Checker {
 public:
     explicit Checker(const std::string& source) : source_(source) {}
@@ -36,22 +58,8 @@ public:
     }
 
     void light(const Light& l, size_t index) const {
-        std::string what = "light " + std::to_string(index);
-        if (!nonNegative(l.intensity)) fail(what, "intensity must be finite and >= 0");
-        if (l.type != LightType::Directional && !finite(l.position)) fail(what, "position must be finite");
-        if (l.type != LightType::Point && !usableDirection(l.direction))
-            fail(what, "direction must be a finite, non-zero vector");
-        if (l.type == LightType::Spot) {
-            if (!(l.cutoffDeg > 0.0f && l.cutoffDeg <= 90.0f))
-                fail(what, "cutoff_deg " + std::to_string(l.cutoffDeg) + " is outside (0, 90]");
-            if (!(l.exponent >= 0.0f) || !std::isfinite(l.exponent)) fail(what, "exponent must be finite and >= 0");
-        }
-        if (l.type != LightType::Directional) {
-            if (!nonNegative(l.attenuation)) fail(what, "attenuation must be finite and >= 0");
-            if (!(l.attenuation.x > 0.0f || l.attenuation.y > 0.0f || l.attenuation.z > 0.0f))
-                fail(what, "attenuation must not be all zero");
-            if (!(l.range >= 0.0f) || !std::isfinite(l.range)) fail(what, "range must be finite and >= 0");
-        }
+        if (std::optional<LightProblem> p = lightProblem(l))
+            fail("light " + std::to_string(index), std::string(p->field) + " " + p->problem);
     }
 
     void material(const Material& m, size_t index, size_t textures) const {

@@ -137,35 +137,28 @@ Material readMaterial(const Reader& r) {
 Light readLight(const Reader& r) {
     std::string type = r.string("type");
     Light l;
-    if (type == "directional") {
-        r.allowOnly({"type", "direction", "intensity"});
-        l.type = LightType::Directional;
-        l.direction = r.direction("direction", l.direction);
-        l.intensity = r.nonNegative3("intensity", l.intensity);
-        return l;
+    std::optional<LightType> known = valueNamed(kLightTypeNames, type);
+    if (!known) r.failAt("type", "unknown light type '" + type + "' (" + namesList(kLightTypeNames, ", ") + ")");
+    l.type = *known;
+    switch (l.type) {
+        case LightType::Directional: r.allowOnly({"type", "direction", "intensity"}); break;
+        case LightType::Point: r.allowOnly({"type", "position", "intensity", "attenuation", "range"}); break;
+        case LightType::Spot:
+            r.allowOnly({"type", "position", "direction", "cutoff_deg", "exponent", "intensity", "attenuation", "range"});
+            break;
     }
-    if (type == "point") {
-        r.allowOnly({"type", "position", "intensity", "attenuation", "range"});
-        l.type = LightType::Point;
-    } else if (type == "spot") {
-        r.allowOnly({"type", "position", "direction", "cutoff_deg", "exponent", "intensity",
-                     "attenuation", "range"});
-        l.type = LightType::Spot;
-        l.direction = r.direction("direction", l.direction);
-        l.cutoffDeg = float(r.number("cutoff_deg", l.cutoffDeg));
-        if (!(l.cutoffDeg > 0.0f && l.cutoffDeg <= 90.0f)) r.failAt("cutoff_deg", "must be in (0, 90]");
-        l.exponent = float(r.number("exponent", l.exponent));
-        if (l.exponent < 0.0f) r.failAt("exponent", "must be >= 0");
-    } else {
-        r.failAt("type", "unknown light type '" + type + "' (point, spot, directional)");
-    }
-    l.position = r.vec3("position", l.position);
     l.intensity = r.nonNegative3("intensity", l.intensity);
-    l.attenuation = r.nonNegative3("attenuation", l.attenuation);
-    if (!(l.attenuation.x > 0.0f || l.attenuation.y > 0.0f || l.attenuation.z > 0.0f))
-        r.failAt("attenuation", "must not be all zero");
-    l.range = float(r.number("range", 0.0));
-    if (l.range < 0.0f) r.failAt("range", "must be >= 0");
+    if (l.type != LightType::Point) l.direction = r.direction("direction", l.direction);
+    if (l.type != LightType::Directional) {
+        l.position = r.vec3("position", l.position);
+        l.attenuation = r.nonNegative3("attenuation", l.attenuation);
+        l.range = float(r.number("range", 0.0));
+    }
+    if (l.type == LightType::Spot) {
+        l.cutoffDeg = float(r.number("cutoff_deg", l.cutoffDeg));
+        l.exponent = float(r.number("exponent", l.exponent));
+    }
+    if (std::optional<LightProblem> p = lightProblem(l)) r.failAt(p->field, p->problem);
     return l;
 }
 

@@ -10,13 +10,7 @@
 namespace illum {
 
 const char* presentModeName(VkPresentModeKHR mode) {
-    switch (mode) {
-        case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
-        case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
-        case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
-        case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo-relaxed";
-        default: return "other";
-    }
+    return mode == VK_PRESENT_MODE_FIFO_RELAXED_KHR ? "fifo-relaxed" : nameOf(kPresentModeNames, mode, "other");
 }
 
 Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode)

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "named_values.h"
 #include "vk_handle.h"
 
 namespace illum {
@@ -48,6 +49,10 @@ private:
     std::vector<OwnedImageView> views_;  // declared last: they go before the swapchain
 };
 
+// The present modes the demo can ask for, by name.
+inline constexpr NameTable<VkPresentModeKHR, 3> kPresentModeNames{{{VK_PRESENT_MODE_FIFO_KHR, "fifo"},
+                                                                    {VK_PRESENT_MODE_MAILBOX_KHR, "mailbox"},
+                                                                    {VK_PRESENT_MODE_IMMEDIATE_KHR, "immediate"}}};
 const char* presentModeName(VkPresentModeKHR mode);
 
 }  // namespace illum

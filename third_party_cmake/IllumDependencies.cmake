@@ -6,6 +6,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)  # glslang-tools
 find_package(glm REQUIRED)                   # libglm-dev
 find_package(nlohmann_json 3.10 REQUIRED)    # nlohmann-json3-dev
 find_package(TinyGLTF REQUIRED)              # libtinygltf-dev (Debian builds it as a shared library)
+find_package(CLI11 2.1 REQUIRED)             # libcli11-dev (header-only)
 find_package(Threads REQUIRED)
 
 # stb (libstb-dev) ships a pkg-config file and a shared library holding
