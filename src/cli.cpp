@@ -377,8 +377,9 @@ std::string commandHelp(const CLI::App& sub) {
 
 // The whole command line, bound to the four commands.
 struct CommandLine {
-    CLI::App app{"illum: the classic local illumination models (Phong, Blinn-Phong; flat, Gouraud and Phong shading) "
-                 "over many lights, on any Vulkan 1.3 device.",
+    CLI::App app{wrap("illum: the classic local illumination models (Phong, Blinn-Phong; flat, Gouraud and Phong "
+                      "shading) over many lights, on any Vulkan 1.3 device.",
+                      kHelpWidth),
                  "illum"};
     RenderCommand render;
     DemoCommand demo;

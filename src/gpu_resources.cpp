@@ -121,14 +121,18 @@ Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFo
     vkGetImageMemoryRequirements(device, image_, &req);
     memory_ = allocate(context, req, MemoryUse::DeviceLocal);
     VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
-    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    viewInfo.image = image_;
-    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    viewInfo.format = format;
-    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    view_ = createImageView(device, image_, format, aspect);
+}
+
+OwnedImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect) {
+    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    info.image = image;
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = format;
+    info.subresourceRange = {aspect, 0, 1, 0, 1};
     VkImageView view;
-    VK_CHECK_CREATE(vkCreateImageView(device, &viewInfo, nullptr, &view));
-    view_ = OwnedImageView(device, view);
+    VK_CHECK_CREATE(vkCreateImageView(device, &info, nullptr, &view));
+    return OwnedImageView(device, view);
 }
 
 }  // namespace illum

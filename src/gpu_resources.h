@@ -83,4 +83,7 @@ private:
     VkFormat format_ = VK_FORMAT_UNDEFINED;
 };
 
+// A 2D view of one mip level and layer of `image` (ours or a swapchain's).
+OwnedImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect);
+
 }  // namespace illum

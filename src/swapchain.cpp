@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "errors.h"
+#include "gpu_resources.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
@@ -92,16 +93,7 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
     VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, nullptr));
     images_.resize(count);
     VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, images_.data()));
-    for (VkImage image : images_) {
-        VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        viewInfo.image = image;
-        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        viewInfo.format = format_;
-        viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkImageView view;
-        VK_CHECK_CREATE(vkCreateImageView(context_.device, &viewInfo, nullptr, &view));
-        views_.emplace_back(context_.device, view);
-    }
+    for (VkImage image : images_) views_.push_back(createImageView(context_.device, image, format_, VK_IMAGE_ASPECT_COLOR_BIT));
 }
 
 }  // namespace illum

@@ -23,6 +23,14 @@ std::string glfwError() {
 }  // namespace
 
 Window::Window(uint32_t width, uint32_t height, const std::string& title) {
+#ifdef GLFW_PLATFORM
+    // GLFW 3.4 (Debian 13) chooses the platform itself and tries Wayland
+    // first; without a Wayland session libwayland prints a line of its own
+    // ("XDG_RUNTIME_DIR is invalid or not set") before GLFW falls back to X11.
+    // So X11 is asked for then, and every error stays one line.
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if (!(wayland && *wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
     if (!glfwInit()) {
         const char* display = std::getenv("DISPLAY");
         throw Error("cannot open a window (" + glfwError() + ")" +

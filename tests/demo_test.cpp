@@ -216,21 +216,33 @@ TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
 
 // The demo's own objects (window, swapchain, frame sync, panel, frames) on
 // every failure path: each allocation in turn, with the pipelines it compiles
-// up front sampled (fault_sweep.h), then a lost device at each submission.
-TEST_F(Demo, EveryAllocationAndSubmissionCanFailCleanly) {
+// up front sampled (fault_sweep.h), and a lost device at each submission.
+std::vector<std::string> demoSweepCommand(const std::string& shot) {
+    return {"demo", "builtin:shapes", "--frames", "2", "--size", "64x48", "--validation", "--screenshot", shot};
+}
+
+TEST_F(Demo, EveryAllocationCanFailCleanly) {
+#ifdef ILLUM_SANITIZE
+    // About 100 runs that each compile some 60 pipelines: 7 minutes under the
+    // sanitizers, against 2 in the default build, which CI runs too.
+    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
+#endif
     std::string shot = path("shot.png");
-    std::vector<std::string> args = {"demo", "builtin:shapes", "--frames", "2", "--size", "64x48",
-                                     "--validation", "--screenshot", shot};
-    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", args, shot, dir_,
+    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot), shot, dir_,
                                           {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8});
     EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
-    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateSwapchainKHR returned"));
-    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateSemaphore returned"));
-    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateFence returned"));
-    EXPECT_TRUE(anyContains(allocations.errors, "vkCreateFramebuffer returned"));
+    for (const char* call : {"vkCreateSwapchainKHR", "vkCreateSemaphore", "vkCreateFence", "vkCreateFramebuffer",
+                             "vkAllocateCommandBuffers", "vkCreateRenderPass"})
+        EXPECT_TRUE(anyContains(allocations.errors, std::string(call) + " returned")) << call;
     std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
-    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", args, shot, dir_);
-    EXPECT_GE(submissions.faultPoints, 3);  // the uploads, then the two frames
+}
+
+TEST_F(Demo, ALostDeviceAtAnySubmissionEndsItCleanly) {
+    std::string shot = path("shot.png");
+    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", demoSweepCommand(shot), shot, dir_);
+    EXPECT_GE(submissions.faultPoints, 2);  // at least the two frames (an upload submits only where memory is not mapped)
+    for (const std::string& e : submissions.errors)
+        EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST"), std::string::npos) << e;
 }
 
 TEST_F(Demo, BadFlagsAreUsageErrors) {
