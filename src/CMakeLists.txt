@@ -19,6 +19,7 @@ add_library(illum_core STATIC
   bench.cpp
   camera.cpp
   cli.cpp
+  cli_support.cpp
   commands.cpp
   demo.cpp
   demo_ui.cpp
