@@ -170,8 +170,9 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
             if (i > 0) ImGui::SameLine();
             if (ImGui::RadioButton(label.c_str(), s.shading == kShadingNames[i].value)) s.shading = kShadingNames[i].value;
         }
+        ImGui::TextUnformatted("specular term:");
         for (size_t i = 0; i < kSpecularNames.size(); ++i) {
-            if (i > 0) ImGui::SameLine();
+            ImGui::SameLine();
             if (ImGui::RadioButton(kSpecularNames[i].name, s.specular == kSpecularNames[i].value))
                 s.specular = kSpecularNames[i].value;
         }
