@@ -85,6 +85,12 @@ Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes
     return buffer;
 }
 
+void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
+    if (bytes > context.properties.limits.maxStorageBufferRange)
+        throw Error(what + " need " + std::to_string(bytes) + " bytes, over the device's storage buffer limit of " +
+                    std::to_string(context.properties.limits.maxStorageBufferRange));
+}
+
 void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes) {
     if (bytes == 0) return;
     if (bytes > buffer.size()) throw Error("updateBuffer: " + std::to_string(bytes) + " bytes do not fit");

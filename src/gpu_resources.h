@@ -7,7 +7,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "vk_handle.h"
 
@@ -53,6 +55,15 @@ private:
 // unless the memory is host-visible anyway).
 Buffer uploadBuffer(const VulkanContext& context, const void* data, size_t bytes,
                     VkBufferUsageFlags usage);
+
+template <typename T>
+Buffer uploadBuffer(const VulkanContext& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
+    return uploadBuffer(context, data.data(), data.size() * sizeof(T), usage);
+}
+
+// Throws Error "<what> need N bytes, over the device's storage buffer limit
+// of M" when one storage buffer cannot hold `bytes`.
+void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::string& what);
 
 // Writes `bytes` into the start of `buffer`: directly when it is mapped, else
 // through a staging copy (waits for it). The buffer must not be in use.

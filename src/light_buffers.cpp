@@ -13,17 +13,6 @@ namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-template <typename T>
-Buffer upload(const VulkanContext& context, const std::vector<T>& data) {
-    return uploadBuffer(context, data.data(), data.size() * sizeof(T), kStorage);
-}
-
-void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
-    if (bytes > context.properties.limits.maxStorageBufferRange)
-        throw Error(what + " need " + std::to_string(bytes) + " bytes, over the device's storage buffer limit of " +
-                    std::to_string(context.properties.limits.maxStorageBufferRange));
-}
-
 // light_loops.glsl loops over each type apart, with no branch on the type.
 std::vector<Light> sortByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots) {
     std::vector<Light> sorted;
@@ -64,7 +53,7 @@ bool LightBuffers::set(const std::vector<Light>& unsorted) {
     size_t bytes = data.size() * sizeof(gpu::Light);
     bool remade = bytes > lights_.size();
     if (remade)
-        lights_ = upload(context_, data);
+        lights_ = uploadBuffer(context_, data, kStorage);
     else
         updateBuffer(context_, lights_, data.data(), bytes);
     sorted_ = std::move(sorted);
@@ -87,9 +76,9 @@ void LightBuffers::uploadUniformBlocks(const std::vector<gpu::Light>& lights) {
 
 void LightBuffers::uploadGrid(const LightGrid& grid) {
     checkStorageRange(context_, grid.lights.size() * 4ull, "the light grid's lists");
-    gridCells_ = upload(context_, grid.cells);
-    gridLights_ = upload(context_, grid.lights);
-    globalLights_ = upload(context_, grid.global);
+    gridCells_ = uploadBuffer(context_, grid.cells, kStorage);
+    gridLights_ = uploadBuffer(context_, grid.lights, kStorage);
+    globalLights_ = uploadBuffer(context_, grid.global, kStorage);
     gridOrigin_ = grid.origin;
     gridCell_ = grid.cell;
     gridDims_ = grid.dims;

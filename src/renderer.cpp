@@ -16,21 +16,13 @@ constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint64_t kMaxPixels = 1ull << 26;  // 8192 x 8192: ~3 GiB of targets and readback
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-template <typename T>
-Buffer upload(const VulkanContext& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
-    return uploadBuffer(context, data.data(), data.size() * sizeof(T), usage);
-}
-
-void checkBufferRange(const VulkanContext& context, uint64_t bytes, const std::string& what) {
-    if (bytes > context.properties.limits.maxStorageBufferRange)
-        throw Error(what + " need " + std::to_string(bytes) + " bytes, over the device's storage buffer limit of " +
-                    std::to_string(context.properties.limits.maxStorageBufferRange));
-}
-
 // The per-pixel diffuse and specular sums that shading in several passes keeps.
 uint64_t lightSumBytes(const RenderSettings& settings) {
     return uint64_t(settings.width) * settings.height * 2 * sizeof(glm::vec4);
 }
+
+// Screen tiles of ILLUM_TILE_SIZE pixels across `pixels`.
+uint32_t tilesAcross(uint32_t pixels) { return (pixels + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE; }
 
 // What the light pass of flat (per face) or Gouraud (per vertex) writes: a diffuse and a specular sum per point.
 uint64_t pointLightingBytes(const Scene& scene) {
@@ -43,8 +35,8 @@ const VulkanContext& checkedFor(const Scene& scene, const VulkanContext& context
         throw Error("the scene has " + std::to_string(scene.vertices.size()) + " vertices; illum takes at most 16,777,215");
     if (scene.materials.size() >= (1u << 24)) throw Error("the scene has too many materials");
     LightBuffers::checkCount(context, scene.lights.size());
-    checkBufferRange(context, uint64_t(scene.vertices.size()) * sizeof(gpu::Vertex), "the vertices");
-    checkBufferRange(context, pointLightingBytes(scene), "the per-vertex light sums");
+    checkStorageRange(context, uint64_t(scene.vertices.size()) * sizeof(gpu::Vertex), "the vertices");
+    checkStorageRange(context, pointLightingBytes(scene), "the per-vertex light sums");
     return context;
 }
 
@@ -60,14 +52,14 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       indexCount_(uint32_t(scene.indices.size())),
       pipelines_(context, !scene.textures.empty()),
       lights_(context) {
-    vertices_ = upload(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    indices_ = upload(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    materials_ = upload(context, gpuMaterials(scene.materials), kStorage);
+    vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    materials_ = uploadBuffer(context, gpuMaterials(scene.materials), kStorage);
     setLights(scene.lights);
     GpuTextures textures = gpuTextures(scene.textures);
-    checkBufferRange(context, textures.texels.size() * 4ull, "the textures");
-    texels_ = upload(context, textures.texels, kStorage);
-    textureInfos_ = upload(context, textures.infos, kStorage);
+    checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
+    texels_ = uploadBuffer(context, textures.texels, kStorage);
+    textureInfos_ = uploadBuffer(context, textures.infos, kStorage);
     pointLighting_ = Buffer(context, pointLightingBytes(scene), kStorage, MemoryUse::DeviceLocal);
     frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
     probeReadback_ = Buffer(context, sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -154,8 +146,8 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
                            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
     uint64_t pixels = uint64_t(width) * height;
     target_.colourReadback = Buffer(context_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-    tilesX_ = (width + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
-    tilesY_ = (height + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE;
+    tilesX_ = tilesAcross(width);
+    tilesY_ = tilesAcross(height);
     uint64_t tiles = uint64_t(tilesX_) * tilesY_;
     // The lists themselves only once a frame culls (prepareFrame): they are large.
     tileLights_ = Buffer(context_, 0, kStorage, MemoryUse::DeviceLocal);
@@ -205,12 +197,10 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     const bool grid = settings.culling == Culling::Tiled;
     const bool tileLists = grid && settings.shading == Shading::Phong;
     const bool blocks = shadePasses(settings) > 1;
-    const uint64_t listBytes = tileLists ? uint64_t((settings.width + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE) *
-                                               ((settings.height + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE) *
-                                               ILLUM_TILE_CAPACITY * 4
-                                         : 0;
+    const uint64_t listBytes =
+        tileLists ? uint64_t(tilesAcross(settings.width)) * tilesAcross(settings.height) * ILLUM_TILE_CAPACITY * 4 : 0;
     if (tileLists)
-        checkBufferRange(context_, listBytes, "the tile light lists of " + std::to_string(settings.width) + "x" +
+        checkStorageRange(context_, listBytes, "the tile light lists of " + std::to_string(settings.width) + "x" +
                                                   std::to_string(settings.height) + " (use a smaller --size to cull)");
     const uint64_t sumBytes = blocks ? lightSumBytes(settings) : 0;
     // Anything to remake waits for the frame in flight, once.
