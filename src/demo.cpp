@@ -89,7 +89,7 @@ struct FrameSync {
         ai.commandBufferCount = 1;
         VkCommandBuffer allocated;
         VK_CHECK_CREATE(vkAllocateCommandBuffers(c.device, &ai, &allocated));
-        cmd = OwnedCommandBuffer(c.device, c.commandPool, allocated);
+        cmd = OwnedCommandBuffer({c.device, c.commandPool}, allocated);
     }
     // The members go after this, and the last frame may still use them.
     ~FrameSync() { vkDeviceWaitIdle(context.device); }

@@ -12,9 +12,10 @@
 
 namespace illum {
 
-// Handle: what is owned. Destroy: how it goes, vkDestroyX(parent, handle,
-// allocator), or vkDestroyX(handle, allocator) for the roots (instance,
-// device), whose Parent is std::nullptr_t.
+// Handle: what is owned. Destroy: how it goes, Destroy(parent, handle,
+// allocator), or Destroy(handle, allocator) for the roots (instance,
+// device), whose Parent is std::nullptr_t. Parent is what it was made from:
+// a device, an instance, or a device and a pool (CommandPoolOf).
 template <typename Handle, auto Destroy, typename Parent = VkDevice>
 class Owned {
     static constexpr bool kRoot = std::is_same_v<Parent, std::nullptr_t>;
@@ -88,38 +89,14 @@ using OwnedSwapchain = Owned<VkSwapchainKHR, vkDestroySwapchainKHR>;
 using OwnedRenderPass = Owned<VkRenderPass, vkDestroyRenderPass>;
 using OwnedFramebuffer = Owned<VkFramebuffer, vkDestroyFramebuffer>;
 
-// A primary command buffer, given back to its pool when it goes.
-class OwnedCommandBuffer {
-public:
-    OwnedCommandBuffer() = default;
-    OwnedCommandBuffer(VkDevice device, VkCommandPool pool, VkCommandBuffer cmd) noexcept
-        : device_(device), pool_(pool), cmd_(cmd) {}
-    ~OwnedCommandBuffer() { reset(); }
-    OwnedCommandBuffer(OwnedCommandBuffer&& other) noexcept { *this = std::move(other); }
-    OwnedCommandBuffer& operator=(OwnedCommandBuffer&& other) noexcept {
-        if (this != &other) {
-            reset();
-            device_ = other.device_;
-            pool_ = other.pool_;
-            cmd_ = std::exchange(other.cmd_, VK_NULL_HANDLE);
-        }
-        return *this;
-    }
-    OwnedCommandBuffer(const OwnedCommandBuffer&) = delete;
-    OwnedCommandBuffer& operator=(const OwnedCommandBuffer&) = delete;
-
-    VkCommandBuffer get() const { return cmd_; }
-    operator VkCommandBuffer() const { return cmd_; }
-    const VkCommandBuffer* address() const { return &cmd_; }
-    void reset() noexcept {
-        if (cmd_) vkFreeCommandBuffers(device_, pool_, 1, &cmd_);
-        cmd_ = VK_NULL_HANDLE;
-    }
-
-private:
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkCommandPool pool_ = VK_NULL_HANDLE;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+// A command buffer goes back to its pool: its "parent" is both.
+struct CommandPoolOf {
+    VkDevice device = VK_NULL_HANDLE;
+    VkCommandPool pool = VK_NULL_HANDLE;
 };
+inline void freeCommandBuffer(CommandPoolOf owner, VkCommandBuffer cmd, const VkAllocationCallbacks*) {
+    vkFreeCommandBuffers(owner.device, owner.pool, 1, &cmd);
+}
+using OwnedCommandBuffer = Owned<VkCommandBuffer, freeCommandBuffer, CommandPoolOf>;
 
 }  // namespace illum

@@ -324,7 +324,7 @@ void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& re
     allocInfo.commandBufferCount = 1;
     VkCommandBuffer allocated;
     VK_CHECK_CREATE(vkAllocateCommandBuffers(device, &allocInfo, &allocated));
-    OwnedCommandBuffer cmd(device, commandPool, allocated);
+    OwnedCommandBuffer cmd({device, commandPool}, allocated);
     // On any failure below the device is idle before the command buffer and
     // the fence go (declared after them, this goes first).
     struct WaitIdleOnThrow {
