@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <functional>
 #include <limits>
 
@@ -36,6 +37,20 @@ CLI::Option* list(CLI::App& app, const std::string& flag, const std::string& typ
         ->allow_extra_args(false);
 }
 
+// A command's own default as its help shows it, so that the two cannot drift.
+std::string shownNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g", value);
+    return text;
+}
+std::string shownSize(uint32_t width, uint32_t height) { return std::to_string(width) + "x" + std::to_string(height); }
+template <typename T, typename Show>
+std::string shownList(const std::vector<T>& items, Show show) {
+    std::string list;
+    for (const T& item : items) list += (list.empty() ? "" : ",") + std::string(show(item));
+    return list;
+}
+
 template <typename Enum, size_t N>
 std::vector<Enum> parseChoices(const std::string& flag, const std::vector<std::string>& items,
                                const NameTable<Enum, N>& table, const char* what) {
@@ -53,7 +68,7 @@ const char* const kSceneHelp =
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_option("SCENE", command.scene, wrap(sceneHelp + " (default " + command.scene + ")"));
-    value(app, "--seed", "S", "seed of the procedural lights (default 1)", [&](const std::string& flag, const std::string& v) {
+    value(app, "--seed", "S", "seed of the procedural lights (default " + std::to_string(command.seed) + ")", [&](const std::string& flag, const std::string& v) {
         command.seed = parseInteger<uint64_t>(flag, v, 0, std::numeric_limits<uint64_t>::max());
     });
     value(app, "--device", "NAME|INDEX",
@@ -77,8 +92,7 @@ void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) 
           [&](const std::string& flag, const std::string& v) {
               command.settings.view = parseChoice(flag, v, kViewNames, "view");
           });
-    value(app, "--size", "WxH", sizeHelp + " (default " + std::to_string(command.settings.width) + "x" +
-                                    std::to_string(command.settings.height) + ")",
+    value(app, "--size", "WxH", sizeHelp + " (default " + shownSize(command.settings.width, command.settings.height) + ")",
           [&](const std::string& flag, const std::string& v) {
               parseSize(flag, v, command.settings.width, command.settings.height);
           });
@@ -93,8 +107,8 @@ void declareRender(CLI::App& app, RenderCommand& command) {
     app.footer(wrap("Exit status: 0 on success, 2 for a usage error, 1 for anything else. On failure no output file "
                     "is written.", kHelpWidth));
     list(app, "--shading", choices(kShadingNames),
-         "polygon shading method (default phong); a list such as flat,gouraud,phong renders each method and puts "
-         "them side by side, left to right",
+         "polygon shading method (default " + shownList(command.shadings, shadingName) +
+             "); a list such as flat,gouraud,phong renders each method and puts them side by side, left to right",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.shadings = parseChoices(flag, items, kShadingNames, "method");
          });
@@ -127,7 +141,8 @@ void declareDemo(CLI::App& app, DemoCommand& command) {
   Esc       quit
 
 Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.)");
-    value(app, "--shading", choices(kShadingNames), "the starting method (default phong)",
+    value(app, "--shading", choices(kShadingNames),
+          "the starting method (default " + std::string(shadingName(command.settings.shading)) + ")",
           [&](const std::string& flag, const std::string& v) {
               if (v.find(',') != std::string::npos) throw UsageError("--shading: give one method (--split shows all three)");
               command.settings.shading = parseChoice(flag, v, kShadingNames, "method");
@@ -135,7 +150,8 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
     app.add_flag("--split", command.split, "flat, Gouraud and Phong side by side");
     addSceneView(app, command, "the window's size in pixels");
     value(app, "--present", choices(kPresentModeNames),
-          "presentation (default fifo; falls back to fifo where the mode is not offered)",
+          "presentation (default " + std::string(presentModeName(command.present)) +
+              "; falls back to fifo where the mode is not offered)",
           [&](const std::string& flag, const std::string& v) {
               command.present = parseChoice(flag, v, kPresentModeNames, "mode");
           });
@@ -159,33 +175,35 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
 }
 
 void declareBench(CLI::App& app, BenchCommand& command) {
-    list(app, "--lights", "N", "light counts, comma-separated (default 1,16,256,1024,4096,16384,65536)",
+    list(app, "--lights", "N",
+         "light counts, comma-separated (default " + shownList(command.lights, [](uint32_t n) { return std::to_string(n); }) + ")",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.lights.clear();
              for (const std::string& item : items) command.lights.push_back(parseInteger<uint32_t>(flag, item, 1, 1u << 24));
          });
-    list(app, "--shading", choices(kShadingNames), "the methods to measure, comma-separated (default phong)",
+    list(app, "--shading", choices(kShadingNames),
+         "the methods to measure, comma-separated (default " + shownList(command.shadings, shadingName) + ")",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.shadings = parseChoices(flag, items, kShadingNames, "method");
          });
     list(app, "--culling", choices(kCullingNames),
          "comma-separated: every light, or only those that can reach: Phong loops over its 16x16 tile's list, flat and Gouraud over "
-         "the light-grid cell of each face or vertex (default none,tiled)",
+         "the light-grid cell of each face or vertex (default " + shownList(command.cullings, cullingName) + ")",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.cullings = parseChoices(flag, items, kCullingNames, "mode");
          });
-    value(app, "--size", "WxH", "(default 1280x720)",
+    value(app, "--size", "WxH", "(default " + shownSize(command.width, command.height) + ")",
           [&](const std::string& flag, const std::string& v) { parseSize(flag, v, command.width, command.height); });
     value(app, "--light-range", "R",
           "every light's range (default: chosen for each count, by measuring, so that the tile lists hold "
           "--lights-per-pixel lights per pixel on average)",
           [&](const std::string& flag, const std::string& v) { command.lightRange = float(parsePositive(flag, v)); });
-    value(app, "--lights-per-pixel", "T", "(default 30)",
+    value(app, "--lights-per-pixel", "T", "(default " + shownNumber(command.lightsPerPixel) + ")",
           [&](const std::string& flag, const std::string& v) { command.lightsPerPixel = parsePositive(flag, v); });
-    value(app, "--frames", "K", "timed frames per combination (default 5)", [&](const std::string& flag, const std::string& v) {
+    value(app, "--frames", "K", "timed frames per combination (default " + std::to_string(command.frames) + ")", [&](const std::string& flag, const std::string& v) {
         command.frames = parseInteger<uint32_t>(flag, v, 1, 100000);
     });
-    value(app, "--warmup", "W", "untimed frames first (default 2)", [&](const std::string& flag, const std::string& v) {
+    value(app, "--warmup", "W", "untimed frames first (default " + std::to_string(command.warmup) + ")", [&](const std::string& flag, const std::string& v) {
         command.warmup = parseInteger<uint32_t>(flag, v, 0, 100000);
     });
     value(app, "--csv", "FILE", "one row per combination and pass (gbuffer, cull, shade, total)",
