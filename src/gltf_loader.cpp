@@ -442,10 +442,10 @@ private:
         light.type = *type;
         if (light.type == LightType::Spot) {
             double outer = l.spot.outerConeAngle;
-            light.cutoffDeg = std::isfinite(outer) ? float(glm::degrees(outer)) : -1.0f;
+            light.cutoffDeg = float(glm::degrees(outer));  // NaN or out of (0, 90] fails lightProblem below
             // glTF fades from the inner to the outer cone; the model has cos^a.
             // a is chosen so that the light is down to a quarter at the outer edge.
-            light.exponent = outer < 1e-3 || !(outer < glm::half_pi<double>()) ? 0.0f : float(std::log(0.25) / std::log(std::cos(outer)));
+            light.exponent = outer < 1e-3 ? 0.0f : float(std::log(0.25) / std::log(std::cos(outer)));
         }
         // The model's rule (lightProblem), in glTF's terms.
         if (std::optional<LightProblem> p = lightProblem(light)) {
