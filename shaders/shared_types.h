@@ -29,8 +29,9 @@ using mat4 = glm::mat4;
 #define ILLUM_VIEW_SPECULAR 5
 
 // The one descriptor set of the compute passes: each binding's number, here
-// only (bindings.glsl declares them; renderer.cpp makes the layout and the
-// writes from the same numbers). ILLUM_BINDING_COUNT is one past the largest.
+// only (bindings.glsl declares them; render_pipelines.cpp makes the layout
+// and the writes from the same numbers). ILLUM_BINDING_COUNT is one past the
+// largest.
 #define ILLUM_BINDING_FRAME 0
 #define ILLUM_BINDING_VERTICES 1
 #define ILLUM_BINDING_INDICES 2
@@ -50,7 +51,7 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_PARTIAL_SUMS 16
 #define ILLUM_BINDING_COUNT 17
 
-// The specialization constants' ids (shade.comp, light_points.comp, renderer.cpp).
+// The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
 #define ILLUM_CONST_SPECULAR 1
 #define ILLUM_CONST_TEXTURES 2
