@@ -6,9 +6,10 @@
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
-// False when the scene has no textures: lavapipe runs both sides of a branch,
-// so the sampling code would cost every pixel even where no material is textured.
-layout(constant_id = ILLUM_CONST_TEXTURES) const bool TEXTURES = true;
+// False when no material varies per pixel (no textures, no vertex colours):
+// lavapipe runs both sides of a branch, so the sampling code would cost every
+// pixel even where no material is textured.
+layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;
 // ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
 layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
@@ -19,6 +20,7 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 #include "illumination.glsl"
 #include "light_loops.glsl"
 #include "surface.glsl"
+#include "material.glsl"
 
 void main() {
     uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -34,10 +36,16 @@ void main() {
     vec3 P = surfacePoint(t, pixel, b);
 
     Material m = materials[triangleMaterial(t)];
-    vec2 uv = b.x * vertices[t.index[0]].texcoord.xy + b.y * vertices[t.index[1]].texcoord.xy +
-              b.z * vertices[t.index[2]].texcoord.xy;
-    vec3 surfaceColour = TEXTURES ? sampleTexture(m.textures.x, uv) : vec3(1.0);
-    vec3 emission = m.emission.rgb * (TEXTURES ? sampleTexture(m.textures.y, uv) : vec3(1.0));
+    Coefficients c = materialCoefficients(m);
+    if (MATERIAL_INPUTS) {
+        vec4 texcoords = vec4(0.0);
+        vec3 colour = vec3(0.0);
+        for (int k = 0; k < 3; ++k) {
+            texcoords += b[k] * vertices[t.index[k]].texcoord;
+            colour += b[k] * vertices[t.index[k]].colour.rgb;
+        }
+        c = pixelCoefficients(m, texcoords, colour, SHADING == ILLUM_SHADING_PHONG);
+    }
 
     vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
                        b.z * vertices[t.index[2]].normal.xyz);
@@ -64,11 +72,11 @@ void main() {
         }
     } else if (CULLING) {
         uvec2 tile = pixel / ILLUM_TILE_SIZE;
-        sums = lightSumsInTile(P, N, viewVector(P), m.ksShininess.w, tile.y * frame.tiles.x + tile.x);
+        sums = lightSumsInTile(P, N, viewVector(P), c.ns, tile.y * frame.tiles.x + tile.x);
     } else if ((lightPass.z & ILLUM_PASS_IN_BLOCKS) != 0u) {
         // One block of lights a dispatch (shared_types.h): add to the sums so far, and
         // leave them for the next pass unless this is the last.
-        sums = uniformLightSums(lightPass.x, lightPass.y, P, N, viewVector(P), m.ksShininess.w);
+        sums = uniformLightSums(lightPass.x, lightPass.y, P, N, viewVector(P), c.ns);
         uint slot = 2u * (pixel.y * frame.counts.x + pixel.x);
         if ((lightPass.z & ILLUM_PASS_FIRST) == 0u) {
             sums.diffuse += partialSums[slot].rgb;
@@ -80,15 +88,15 @@ void main() {
             return;
         }
     } else {
-        sums = lightSums(P, N, viewVector(P), m.ksShininess.w);
+        sums = lightSums(P, N, viewVector(P), c.ns);
     }
     // The sum of the model, unclamped (clamping happens only at 8-bit output).
-    vec3 ambient = m.ka.rgb * surfaceColour * frame.ambient.rgb;
-    vec3 diffuse = m.kd.rgb * surfaceColour * sums.diffuse;
-    vec3 specular = m.ksShininess.rgb * sums.specular;
+    vec3 ambient = c.ka * frame.ambient.rgb;
+    vec3 diffuse = c.kd * sums.diffuse;
+    vec3 specular = c.ks * sums.specular;
     vec3 colour = VIEW == ILLUM_VIEW_AMBIENT    ? ambient
                   : VIEW == ILLUM_VIEW_DIFFUSE  ? diffuse
                   : VIEW == ILLUM_VIEW_SPECULAR ? specular
-                                                : emission + ambient + diffuse + specular;
+                                                : c.emission + ambient + diffuse + specular;
     imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
 }

@@ -54,7 +54,7 @@ using mat4 = glm::mat4;
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
 #define ILLUM_CONST_SPECULAR 1
-#define ILLUM_CONST_TEXTURES 2
+#define ILLUM_CONST_MATERIAL_INPUTS 2
 #define ILLUM_CONST_VIEW 3
 #define ILLUM_CONST_CULLING 4
 
@@ -63,6 +63,18 @@ using mat4 = glm::mat4;
 #define ILLUM_LIGHT_DIRECTIONAL 2
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
+
+// Material::kd.w: how k_a, k_d, k_s and n_s are given (scene.h, MaterialKind).
+#define ILLUM_MATERIAL_COEFFICIENTS 0
+#define ILLUM_MATERIAL_METALLIC_ROUGHNESS 1
+#define ILLUM_MATERIAL_UNLIT 2
+// F0 of glTF's dielectrics (material_mapping.h).
+#define ILLUM_DIELECTRIC_F0 0.04
+// A material's texture slots: the index of each in Material::textures.
+#define ILLUM_SLOT_BASE_COLOR 0
+#define ILLUM_SLOT_EMISSION 1
+#define ILLUM_SLOT_METALLIC_ROUGHNESS 2
+#define ILLUM_SLOT_OCCLUSION 3
 
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
@@ -97,7 +109,8 @@ using mat4 = glm::mat4;
 struct Vertex {
     vec4 position;  // xyz; w unused (1)
     vec4 normal;    // xyz unit normal; w: material index (as float, exact below 2^24)
-    vec4 texcoord;  // xy TEXCOORD_0; zw unused
+    vec4 texcoord;  // xy TEXCOORD_0; zw TEXCOORD_1
+    vec4 colour;    // rgb COLOR_0 (1 without); w unused
 };
 
 struct Light {
@@ -107,12 +120,20 @@ struct Light {
     vec4 attenuationRange;    // a0, a1, a2; w: range (0: no window)
 };
 
+// k_a, k_d, k_s and n_s are the material's own, or for a metallic-roughness
+// material its coefficients at its factors (material_mapping.h): the
+// shaders use them as they are unless MATERIAL_INPUTS is on, and flat and
+// Gouraud always take this n_s. ILLUM_SLOT_* index textures, texCoords and
+// transforms.
 struct Material {
-    vec4 ka;                 // rgb; w unused
-    vec4 kd;                 // rgb; w unused
+    vec4 ka;                 // rgb; w: occlusion strength
+    vec4 kd;                 // rgb; w: ILLUM_MATERIAL_* as float
     vec4 ksShininess;        // rgb k_s; w: n_s
-    vec4 emission;           // rgb I_e; w unused
-    uvec4 textures;          // texture index or ILLUM_NO_TEXTURE: x base colour, y emission; zw unused
+    vec4 emission;           // rgb I_e; w: roughness
+    vec4 baseColor;          // rgb; w: metallic
+    uvec4 textures;          // per slot: texture index or ILLUM_NO_TEXTURE
+    uvec4 texCoords;         // per slot: the TEXCOORD set, 0 or 1
+    vec4 transforms[8];      // per slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
 
 // A texture inside the texel buffer: RGBA8, sRGB-encoded, rows top to bottom.

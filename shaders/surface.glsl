@@ -71,24 +71,24 @@ float srgbToLinear(float c) {
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }
 
-vec3 texel(TextureInfo info, int x, int y) {
+vec3 texel(TextureInfo info, int x, int y, bool srgb) {
     int w = int(info.offsetSize.y), h = int(info.offsetSize.z);
     x = ((x % w) + w) % w;  // REPEAT wrapping
     y = ((y % h) + h) % h;
-    vec4 c = unpackUnorm4x8(texels[info.offsetSize.x + uint(y * w + x)]);
-    return vec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b));
+    vec3 c = unpackUnorm4x8(texels[info.offsetSize.x + uint(y * w + x)]).rgb;
+    return srgb ? vec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
 }
 
-// Bilinear, REPEAT, no mipmaps; decoded to linear before filtering.
-vec3 sampleTexture(uint textureIndex, vec2 uv) {
+// Bilinear, REPEAT, no mipmaps; sRGB textures are decoded to linear before filtering.
+vec3 sampleTexture(uint textureIndex, vec2 uv, bool srgb) {
     if (textureIndex == ILLUM_NO_TEXTURE) return vec3(1.0);
     TextureInfo info = textures[textureIndex];
     vec2 coord = uv * vec2(info.offsetSize.yz) - 0.5;
     vec2 base = floor(coord);
     vec2 f = coord - base;
     int x = int(base.x), y = int(base.y);
-    vec3 top = mix(texel(info, x, y), texel(info, x + 1, y), f.x);
-    vec3 bottom = mix(texel(info, x, y + 1), texel(info, x + 1, y + 1), f.x);
+    vec3 top = mix(texel(info, x, y, srgb), texel(info, x + 1, y, srgb), f.x);
+    vec3 bottom = mix(texel(info, x, y + 1, srgb), texel(info, x + 1, y + 1, srgb), f.x);
     return mix(top, bottom, f.y);
 }
 

@@ -6,6 +6,7 @@ add_library(illum_scene STATIC
   gltf_loader.cpp
   input_file.cpp
   json_depth.cpp
+  material_mapping.cpp
   model.cpp
   scene_builder.cpp
   scene_checks.cpp

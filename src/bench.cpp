@@ -48,7 +48,7 @@ std::string format(double value) {
 }  // namespace
 
 int runBench(const BenchCommand& command) {
-    Scene base = loadScene(command.scene);
+    Scene base = loadSceneForCommand(command.scene);
     base.lights.clear();  // the benchmark's own lights only
     uint32_t before = validationMessageCount();
     BenchReport report;

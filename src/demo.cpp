@@ -448,7 +448,7 @@ private:
 }  // namespace
 
 int runDemo(const DemoCommand& command) {
-    Scene scene = loadScene(command.scene);
+    Scene scene = loadSceneForCommand(command.scene);
     uint32_t before = validationMessageCount();
     {
         Demo demo(command, std::move(scene));

@@ -80,6 +80,18 @@ void checkBufferLengths(const std::string& path, const std::string& json) {
     }
 }
 
+// Integer component types, for the attribute rules (Reader::ElementRule).
+const std::vector<int> kSignedInts = {TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT};
+const std::vector<int> kUnsignedSmallInts = {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+const std::vector<int> kAllSmallInts = {TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                        TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+
+// Extensions illum reads (a file may require them), and optional ones it
+// does not note as ignored: they change nothing a Phong renderer shows.
+const std::set<std::string> kReadExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                               "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization"};
+const std::set<std::string> kIgnoredExtensions = {};
+
 struct FileAccess {
     fs::path root;  // canonical folder of the model
 };
@@ -150,13 +162,16 @@ public:
 
     Model read() {
         for (const std::string& ext : gltf_.extensionsRequired)
-            if (ext != "KHR_lights_punctual" && ext != "KHR_materials_emissive_strength")
-                fail(path_, "requires the unsupported extension " + ext);
+            if (!kReadExtensions.count(ext)) fail(path_, "requires the unsupported extension " + ext);
+        for (const std::string& ext : gltf_.extensionsUsed)
+            if (!kReadExtensions.count(ext) && !kIgnoredExtensions.count(ext))
+                notes_.push_back(path_ + ": ignores the optional extension " + ext);
         checkBufferViews();
         Model model;
         for (size_t i = 0; i < gltf_.materials.size(); ++i) model.materials.push_back(readMaterial(int(i)));
         walkNodes(model);
         model.textures = std::move(textures_);
+        model.notes = std::move(notes_);
         return model;
     }
 
@@ -178,92 +193,167 @@ private:
         }
     }
 
-    // The bytes of accessor `index`, checked: returns element pointers via `at`.
-    struct View {
-        const unsigned char* base = nullptr;
-        size_t stride = 0;
-        size_t count = 0;
-        int componentType = 0;
-        bool normalized = false;
-        const unsigned char* at(size_t i) const { return base + i * stride; }
+    // A run of `count` elements of `element` bytes, `stride` apart, at
+    // `byteOffset` in buffer view `view`, checked without overflow.
+    const unsigned char* checkedRun(int view, uint64_t byteOffset, uint64_t count, size_t element, size_t stride,
+                                    const std::string& name) const {
+        checkIndex(view, gltf_.bufferViews, name + " bufferView");
+        const tinygltf::BufferView& bv = gltf_.bufferViews[size_t(view)];
+        // offset + stride * (count - 1) + element <= view length.
+        uint64_t length = bv.byteLength;
+        if (byteOffset > length || element > length - byteOffset || (count - 1) > (length - byteOffset - element) / stride)
+            fail(path_, name + " runs past the end of its buffer view");
+        return gltf_.buffers[size_t(bv.buffer)].data.data() + bv.byteOffset + byteOffset;
+    }
+
+    // Which element and component types an attribute may have: floats, and the
+    // integer component types read normalised (glTF's `normalized`) or as
+    // they are. KHR_mesh_quantization's are among them.
+    struct ElementRule {
+        std::vector<int> types;
+        bool floats;
+        std::vector<int> normalized;
+        std::vector<int> plain;
     };
 
-    View accessorView(int index, const std::string& what, std::initializer_list<int> types,
-                      std::initializer_list<int> components) const {
+    static double component(const unsigned char* p, int componentType, bool normalized) {
+        switch (componentType) {
+            case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+            case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+            default: { float v; std::memcpy(&v, p, 4); return v; }
+        }
+    }
+
+    // Accessor `index`, checked and decoded: `count` elements of `components`
+    // numbers each, with its sparse substitutions applied (an accessor without
+    // a buffer view is zeros, as glTF says).
+    struct Elements {
+        size_t count = 0;
+        size_t components = 0;
+        std::vector<double> values;
+        double at(size_t element, size_t k) const { return values[element * components + k]; }
+    };
+
+    Elements readElements(int index, const std::string& what, const ElementRule& rule) const {
         checkIndex(index, gltf_.accessors, what + " accessor");
         const tinygltf::Accessor& a = gltf_.accessors[size_t(index)];
         std::string name = "accessors[" + std::to_string(index) + "] (" + what + ")";
-        if (a.sparse.isSparse) fail(path_, name + " is sparse, which illum does not read");
-        if (std::find(types.begin(), types.end(), a.type) == types.end()) fail(path_, name + " has the wrong element type");
-        if (std::find(components.begin(), components.end(), a.componentType) == components.end())
+        if (std::find(rule.types.begin(), rule.types.end(), a.type) == rule.types.end())
+            fail(path_, name + " has the wrong element type");
+        bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+        const auto& ints = a.normalized ? rule.normalized : rule.plain;
+        if (isFloat ? (!rule.floats || a.normalized)
+                    : std::find(ints.begin(), ints.end(), a.componentType) == ints.end())
             fail(path_, name + " has the wrong component type");
         if (a.count == 0) fail(path_, name + " is empty");
         if (a.count > kMaxVertices * 3) fail(path_, name + " has too many elements");
-        if (a.bufferView < 0) fail(path_, name + " has no buffer view");
-        checkIndex(a.bufferView, gltf_.bufferViews, name + " bufferView");
-        const tinygltf::BufferView& bv = gltf_.bufferViews[size_t(a.bufferView)];
-        size_t element = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType))) *
-                         size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
-        size_t stride = bv.byteStride ? bv.byteStride : element;
-        if (stride < element) fail(path_, name + ": byteStride is smaller than one element");
-        // offset + stride * (count - 1) + element <= view length, without overflow.
-        uint64_t length = bv.byteLength;
-        if (a.byteOffset > length || element > length - a.byteOffset ||
-            (a.count - 1) > (length - a.byteOffset - element) / stride)
-            fail(path_, name + " runs past the end of its buffer view");
-        View v;
-        v.base = gltf_.buffers[size_t(bv.buffer)].data.data() + bv.byteOffset + a.byteOffset;
-        v.stride = stride;
-        v.count = a.count;
-        v.componentType = a.componentType;
-        v.normalized = a.normalized;
-        return v;
+        size_t componentSize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
+        Elements out;
+        out.count = a.count;
+        out.components = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
+        out.values.assign(out.count * out.components, 0.0);
+        size_t element = componentSize * out.components;
+        auto decode = [&](const unsigned char* p, size_t i) {
+            for (size_t k = 0; k < out.components; ++k)
+                out.values[i * out.components + k] = component(p + k * componentSize, a.componentType, a.normalized);
+        };
+        if (a.bufferView >= 0 || a.bufferView < -1) {
+            checkIndex(a.bufferView, gltf_.bufferViews, name + " bufferView");
+            const tinygltf::BufferView& bv = gltf_.bufferViews[size_t(a.bufferView)];
+            size_t stride = bv.byteStride ? bv.byteStride : element;
+            if (stride < element) fail(path_, name + ": byteStride is smaller than one element");
+            const unsigned char* base = checkedRun(a.bufferView, a.byteOffset, a.count, element, stride, name);
+            for (size_t i = 0; i < out.count; ++i) decode(base + i * stride, i);
+        } else if (!a.sparse.isSparse) {
+            fail(path_, name + " has neither a buffer view nor sparse values");
+        }
+        if (a.sparse.isSparse) applySparse(a, name, element, decode);
+        return out;
     }
 
-    std::vector<glm::vec3> readVec3(int index, const std::string& what) const {
-        View v = accessorView(index, what, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT});
-        std::vector<glm::vec3> out(v.count);
-        for (size_t i = 0; i < v.count; ++i) {
-            std::memcpy(&out[i], v.at(i), sizeof(glm::vec3));
+    // Sparse storage: `count` strictly increasing indices, each below the
+    // accessor's count, and as many tightly packed replacement elements.
+    template <typename Decode>
+    void applySparse(const tinygltf::Accessor& a, const std::string& name, size_t element, Decode& decode) const {
+        const auto& sparse = a.sparse;
+        if (sparse.count <= 0 || size_t(sparse.count) > a.count)
+            fail(path_, name + " has a sparse count outside 1 to its count");
+        int indexType = sparse.indices.componentType;
+        if (indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(path_, name + " has sparse indices of the wrong component type");
+        size_t indexSize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(indexType)));
+        if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(path_, name + " has a negative sparse byteOffset");
+        const unsigned char* indices = checkedRun(sparse.indices.bufferView, uint64_t(sparse.indices.byteOffset),
+                                                  uint64_t(sparse.count), indexSize, indexSize, name + " sparse indices");
+        const unsigned char* values = checkedRun(sparse.values.bufferView, uint64_t(sparse.values.byteOffset),
+                                                 uint64_t(sparse.count), element, element, name + " sparse values");
+        double previous = -1.0;
+        for (size_t i = 0; i < size_t(sparse.count); ++i) {
+            double target = component(indices + i * indexSize, indexType, false);
+            if (target >= double(a.count)) fail(path_, name + " has a sparse index past its count");
+            if (target <= previous) fail(path_, name + " has sparse indices that do not increase");
+            previous = target;
+            decode(values + i * element, size_t(target));
+        }
+    }
+
+    std::vector<glm::vec3> readVec3(int index, const std::string& what, const ElementRule& rule) const {
+        Elements e = readElements(index, what, rule);
+        std::vector<glm::vec3> out(e.count);
+        for (size_t i = 0; i < e.count; ++i) {
+            out[i] = glm::vec3(e.at(i, 0), e.at(i, 1), e.at(i, 2));
             if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
-                fail(path_, what + " " + std::to_string(i) + " is not finite (NaN or Inf)");
+                fail(path_, what + " " + std::to_string(i) + " is not finite (NaN, Inf, or outside the float range)");
         }
         return out;
     }
 
-    std::vector<glm::vec2> readTexcoords(int index) const {
-        View v = accessorView(index, "TEXCOORD", {TINYGLTF_TYPE_VEC2},
-                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
-        std::vector<glm::vec2> out(v.count);
-        for (size_t i = 0; i < v.count; ++i) {
-            const unsigned char* p = v.at(i);
-            for (int k = 0; k < 2; ++k) {
-                float value;
-                if (v.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) std::memcpy(&value, p + 4 * k, 4);
-                else if (v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) value = p[k] / 255.0f;
-                else { uint16_t s; std::memcpy(&s, p + 2 * k, 2); value = s / 65535.0f; }
-                if (!std::isfinite(value)) fail(path_, "TEXCOORD " + std::to_string(i) + " is not finite");
-                out[i][k] = value;
-            }
+    std::vector<glm::vec3> readPositions(int index) const {
+        return readVec3(index, "POSITION", {{TINYGLTF_TYPE_VEC3}, true, kAllSmallInts, kAllSmallInts});
+    }
+
+    std::vector<glm::vec3> readNormals(int index) const {
+        return readVec3(index, "NORMAL", {{TINYGLTF_TYPE_VEC3}, true, kSignedInts, {}});
+    }
+
+    std::vector<glm::vec2> readTexcoords(int index, const std::string& what) const {
+        Elements e = readElements(index, what, {{TINYGLTF_TYPE_VEC2}, true, kAllSmallInts, kAllSmallInts});
+        std::vector<glm::vec2> out(e.count);
+        for (size_t i = 0; i < e.count; ++i) {
+            out[i] = glm::vec2(e.at(i, 0), e.at(i, 1));
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+                fail(path_, what + " " + std::to_string(i) + " is not finite");
+        }
+        return out;
+    }
+
+    // RGB of a VEC3 or VEC4 COLOR_0 (its alpha is not read).
+    std::vector<glm::vec3> readColours(int index) const {
+        Elements e = readElements(index, "COLOR_0", {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true, kUnsignedSmallInts, {}});
+        std::vector<glm::vec3> out(e.count);
+        for (size_t i = 0; i < e.count; ++i) {
+            out[i] = glm::vec3(e.at(i, 0), e.at(i, 1), e.at(i, 2));
+            if (!(out[i].r >= 0.0f && out[i].g >= 0.0f && out[i].b >= 0.0f) || !std::isfinite(out[i].r + out[i].g + out[i].b))
+                fail(path_, "COLOR_0 " + std::to_string(i) + " is negative or not finite");
         }
         return out;
     }
 
     std::vector<uint32_t> readIndices(int index, size_t vertexCount) const {
-        View v = accessorView(index, "indices", {TINYGLTF_TYPE_SCALAR},
-                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
-        std::vector<uint32_t> out(v.count);
-        for (size_t i = 0; i < v.count; ++i) {
-            const unsigned char* p = v.at(i);
-            uint32_t value;
-            if (v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) value = *p;
-            else if (v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { uint16_t s; std::memcpy(&s, p, 2); value = s; }
-            else std::memcpy(&value, p, 4);
-            if (value >= vertexCount)
-                fail(path_, "index " + std::to_string(value) + " is past the vertex count " + std::to_string(vertexCount));
-            out[i] = value;
+        Elements e = readElements(index, "indices",
+                                  {{TINYGLTF_TYPE_SCALAR}, false, {},
+                                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}});
+        std::vector<uint32_t> out(e.count);
+        for (size_t i = 0; i < e.count; ++i) {
+            double value = e.values[i];
+            if (value >= double(vertexCount))
+                fail(path_, "index " + std::to_string(uint64_t(value)) + " is past the vertex count " + std::to_string(vertexCount));
+            out[i] = uint32_t(value);
         }
         return out;
     }
@@ -292,22 +382,37 @@ private:
         auto position = prim.attributes.find("POSITION");
         if (position == prim.attributes.end()) fail(path_, "a primitive has no POSITION");
         MeshPart part;
-        part.positions = readVec3(position->second, "POSITION");
-        if (auto normal = prim.attributes.find("NORMAL"); normal != prim.attributes.end()) {
-            part.normals = readVec3(normal->second, "NORMAL");
-            if (part.normals.size() != part.positions.size()) fail(path_, "NORMAL and POSITION counts differ");
+        part.positions = readPositions(position->second);
+        size_t count = part.positions.size();
+        auto attribute = [&](const char* name) {
+            auto it = prim.attributes.find(name);
+            return it == prim.attributes.end() ? std::optional<int>() : std::optional<int>(it->second);
+        };
+        auto sameCount = [&](size_t n, const char* name) {
+            if (n != count) fail(path_, std::string(name) + " and POSITION counts differ");
+        };
+        if (std::optional<int> normal = attribute("NORMAL")) {
+            part.normals = readNormals(*normal);
+            sameCount(part.normals.size(), "NORMAL");
             for (glm::vec3& n : part.normals) {
                 if (!(glm::length(n) > 0.0f)) fail(path_, "a NORMAL has zero length");
                 n = glm::normalize(n);
             }
         }
+        if (std::optional<int> uv = attribute("TEXCOORD_0")) {
+            part.texcoords = readTexcoords(*uv, "TEXCOORD_0");
+            sameCount(part.texcoords.size(), "TEXCOORD_0");
+        }
+        if (std::optional<int> uv = attribute("TEXCOORD_1")) {
+            part.texcoords1 = readTexcoords(*uv, "TEXCOORD_1");
+            sameCount(part.texcoords1.size(), "TEXCOORD_1");
+        }
+        if (std::optional<int> colour = attribute("COLOR_0")) {
+            part.colours = readColours(*colour);
+            sameCount(part.colours.size(), "COLOR_0");
+        }
         if (prim.material >= 0 || prim.material < -1) checkIndex(prim.material, gltf_.materials, "material");
         part.material = prim.material;
-        int texCoord = prim.material >= 0 ? texCoordSet_[size_t(prim.material)] : 0;
-        if (auto uv = prim.attributes.find("TEXCOORD_" + std::to_string(texCoord)); uv != prim.attributes.end()) {
-            part.texcoords = readTexcoords(uv->second);
-            if (part.texcoords.size() != part.positions.size()) fail(path_, "TEXCOORD and POSITION counts differ");
-        }
         std::vector<uint32_t> indices;
         if (prim.indices >= 0 || prim.indices < -1) {
             indices = readIndices(prim.indices, part.positions.size());
@@ -431,7 +536,9 @@ private:
         // glTF's colour and intensity are each >= 0 (their product could hide two negatives).
         if (!(l.intensity >= 0.0) || colour.r < 0 || colour.g < 0 || colour.b < 0)
             fail(path_, "light " + std::to_string(index) + " has an invalid colour or intensity");
-        light.intensity = colour * float(l.intensity);
+        // glTF's diffuse BRDF is base / pi where the model's is k_d (= base):
+        // the model's I_l is glTF's intensity / pi for the same radiance.
+        light.intensity = colour * float(l.intensity / M_PI);
         light.position = glm::vec3(0.0f);
         light.direction = glm::vec3(0.0f, 0.0f, -1.0f);  // lights shine down their node's -z
         // glTF's inverse-square law, and its range window, which is the model's.
@@ -457,34 +564,82 @@ private:
         return transformLight(light, world);
     }
 
+    // KHR_texture_transform's offset, rotation and scale as one matrix
+    // (translation * rotation * scale), and its texCoord override.
+    TextureSlot readTextureSlot(int texture, int texCoord, const tinygltf::ExtensionMap& extensions, const std::string& what) {
+        TextureSlot slot;
+        slot.index = textureFor(texture);
+        slot.texCoord = texCoord;
+        if (auto ext = extensions.find("KHR_texture_transform"); ext != extensions.end()) {
+            const tinygltf::Value& t = ext->second;
+            auto number = [&](const tinygltf::Value& v) {
+                if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble()))
+                    fail(path_, what + " has a KHR_texture_transform value that is not a finite number");
+                return v.GetNumberAsDouble();
+            };
+            auto pair = [&](const char* key, double fallback) {
+                if (!t.Has(key)) return glm::dvec2(fallback);
+                const tinygltf::Value& v = t.Get(key);
+                if (!v.IsArray() || v.ArrayLen() != 2) fail(path_, what + " has a KHR_texture_transform " + key + " that is not two numbers");
+                return glm::dvec2(number(v.Get(0)), number(v.Get(1)));
+            };
+            glm::dvec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
+            double rotation = t.Has("rotation") ? number(t.Get("rotation")) : 0.0;
+            double c = std::cos(rotation), s = std::sin(rotation);
+            // Columns: uv' = (c su u + s sv v + ox, -s su u + c sv v + oy).
+            slot.transform = glm::mat3x2(glm::vec2(c * scale.x, -s * scale.x), glm::vec2(s * scale.y, c * scale.y),
+                                         glm::vec2(offset));
+            if (t.Has("texCoord")) slot.texCoord = int(number(t.Get("texCoord")));
+        }
+        if (slot.texCoord != 0 && slot.texCoord != 1)
+            fail(path_, what + " reads TEXCOORD_" + std::to_string(slot.texCoord) + " (illum reads TEXCOORD_0 and TEXCOORD_1)");
+        return slot;
+    }
+
     Material readMaterial(int index) {
         const tinygltf::Material& m = gltf_.materials[size_t(index)];
         const auto& pbr = m.pbrMetallicRoughness;
+        std::string name = "material " + std::to_string(index);
         Material out;
-        glm::vec3 base(1.0f);
-        if (pbr.baseColorFactor.size() >= 3) base = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
-        double metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
-        double roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);
-        if (!std::isfinite(base.r + base.g + base.b)) fail(path_, "material " + std::to_string(index) + " has a non-finite colour");
-        out.kd = glm::clamp(base, 0.0f, 1.0f);
-        out.ka = out.kd;
-        // Metals reflect their own colour, dielectrics a grey; rougher is dimmer and wider.
-        out.ks = float(1.0 - 0.5 * roughness) * glm::mix(glm::vec3(0.25f), out.kd, float(metallic));
-        double r4 = std::max(roughness * roughness * roughness * roughness, 1e-4);
-        out.ns = float(std::clamp(2.0 / r4 - 2.0, 1.0, 2048.0));
-        if (m.emissiveFactor.size() == 3)
-            out.emission = glm::clamp(glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]), 0.0f, 1e6f);
-        // One TEXCOORD set per material: the base colour's (the emissive texture shares it).
-        int texCoord = 0;
-        if (pbr.baseColorTexture.index >= 0) {
-            out.baseColorTexture = textureFor(pbr.baseColorTexture.index);
-            texCoord = pbr.baseColorTexture.texCoord;
-        } else if (m.emissiveTexture.index >= 0) {
-            texCoord = m.emissiveTexture.texCoord;
+        out.kind = MaterialKind::MetallicRoughness;
+        if (pbr.baseColorFactor.size() >= 3)
+            out.baseColor = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+        if (!std::isfinite(out.baseColor.r + out.baseColor.g + out.baseColor.b)) fail(path_, name + " has a non-finite colour");
+        out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
+        auto unit = [&](double v, const char* what) {
+            if (!std::isfinite(v)) fail(path_, name + " has a non-finite " + what);
+            return float(std::clamp(v, 0.0, 1.0));
+        };
+        out.metallic = unit(pbr.metallicFactor, "metallicFactor");
+        out.roughness = unit(pbr.roughnessFactor, "roughnessFactor");
+        double strength = 1.0;
+        if (auto ext = m.extensions.find("KHR_materials_emissive_strength"); ext != m.extensions.end() &&
+                                                                             ext->second.Has("emissiveStrength")) {
+            const tinygltf::Value& v = ext->second.Get("emissiveStrength");
+            strength = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+            if (!(strength >= 0.0) || !std::isfinite(strength)) fail(path_, name + " has an invalid emissiveStrength");
         }
-        if (m.emissiveTexture.index >= 0) out.emissionTexture = textureFor(m.emissiveTexture.index);
-        if (texCoord < 0 || texCoord > 7) fail(path_, "material " + std::to_string(index) + " has an invalid texCoord");
-        texCoordSet_.push_back(texCoord);
+        if (m.emissiveFactor.size() == 3) {
+            glm::dvec3 emissive(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+            out.emission = glm::vec3(glm::clamp(emissive, 0.0, 1.0) * strength);
+            if (!std::isfinite(out.emission.r + out.emission.g + out.emission.b)) fail(path_, name + " has a non-finite emission");
+        }
+        if (pbr.baseColorTexture.index >= 0)
+            out.baseColorTexture = readTextureSlot(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                                   pbr.baseColorTexture.extensions, name + " baseColorTexture");
+        if (m.emissiveTexture.index >= 0)
+            out.emissionTexture = readTextureSlot(m.emissiveTexture.index, m.emissiveTexture.texCoord,
+                                                  m.emissiveTexture.extensions, name + " emissiveTexture");
+        if (pbr.metallicRoughnessTexture.index >= 0)
+            out.metallicRoughnessTexture =
+                readTextureSlot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                pbr.metallicRoughnessTexture.extensions, name + " metallicRoughnessTexture");
+        if (m.occlusionTexture.index >= 0) {
+            out.occlusionTexture = readTextureSlot(m.occlusionTexture.index, m.occlusionTexture.texCoord,
+                                                   m.occlusionTexture.extensions, name + " occlusionTexture");
+            out.occlusionStrength = unit(m.occlusionTexture.strength, "occlusion strength");
+        }
+        if (m.extensions.count("KHR_materials_unlit")) out.kind = MaterialKind::Unlit;
         return out;
     }
 
@@ -526,7 +681,7 @@ private:
     const tinygltf::Model& gltf_;
     std::vector<Texture> textures_;
     std::map<int, int> decoded_;
-    std::vector<int> texCoordSet_;
+    std::vector<std::string> notes_;
     uint64_t totalVertices_ = 0;
 };
 

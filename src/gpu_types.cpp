@@ -1,6 +1,9 @@
 #include "gpu_types.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "material_mapping.h"
 
 namespace illum {
 
@@ -9,7 +12,7 @@ std::vector<gpu::Vertex> gpuVertices(const Scene& scene) {
     out.reserve(scene.vertices.size());
     for (const Vertex& v : scene.vertices)
         out.push_back({glm::vec4(v.position, 1.0f), glm::vec4(v.normal, float(v.material)),
-                       glm::vec4(v.texcoord, 0.0f, 0.0f)});
+                       glm::vec4(v.texcoord, v.texcoord1), glm::vec4(v.colour, 1.0f)});
     return out;
 }
 
@@ -31,12 +34,37 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) 
     std::vector<gpu::Material> out;
     out.reserve(materials.size());
     for (const Material& m : materials) {
-        auto slot = [](int texture) { return texture < 0 ? ILLUM_NO_TEXTURE : uint32_t(texture); };
-        out.push_back({glm::vec4(m.ka, 0.0f), glm::vec4(m.kd, 0.0f), glm::vec4(m.ks, m.ns),
-                       glm::vec4(m.emission, 0.0f),
-                       glm::uvec4(slot(m.baseColorTexture), slot(m.emissionTexture), 0, 0)});
+        gpu::Material g{};
+        glm::vec3 ka = m.ka, kd = m.kd, ks = m.ks, emission = m.emission;
+        float ns = m.ns, kind = ILLUM_MATERIAL_COEFFICIENTS;
+        if (m.kind == MaterialKind::MetallicRoughness) {
+            PhongCoefficients c = metallicRoughnessCoefficients(m.baseColor, m.metallic, m.roughness, 1.0);
+            ka = c.ka, kd = c.kd, ks = c.ks, ns = float(c.ns), kind = ILLUM_MATERIAL_METALLIC_ROUGHNESS;
+        } else if (m.kind == MaterialKind::Unlit) {
+            ka = kd = ks = glm::vec3(0.0f), emission = m.baseColor, kind = ILLUM_MATERIAL_UNLIT;
+        }
+        g.ka = glm::vec4(ka, m.occlusionStrength);
+        g.kd = glm::vec4(kd, kind);
+        g.ksShininess = glm::vec4(ks, ns);
+        g.emission = glm::vec4(emission, m.roughness);
+        g.baseColor = glm::vec4(m.baseColor, m.metallic);
+        auto slots = textureSlots(m);
+        for (int k = 0; k < int(slots.size()); ++k) {
+            g.textures[k] = slots[size_t(k)]->index < 0 ? ILLUM_NO_TEXTURE : uint32_t(slots[size_t(k)]->index);
+            g.texCoords[k] = uint32_t(slots[size_t(k)]->texCoord);
+            const glm::mat3x2& t = slots[size_t(k)]->transform;
+            g.transforms[2 * k] = glm::vec4(t[0].x, t[1].x, t[2].x, 0.0f);
+            g.transforms[2 * k + 1] = glm::vec4(t[0].y, t[1].y, t[2].y, 0.0f);
+        }
+        out.push_back(g);
     }
     return out;
+}
+
+bool needsMaterialInputs(const Scene& scene) {
+    if (!scene.textures.empty()) return true;
+    return std::any_of(scene.vertices.begin(), scene.vertices.end(),
+                       [](const Vertex& v) { return v.colour != glm::vec3(1.0f); });
 }
 
 GpuTextures gpuTextures(const std::vector<Texture>& textures) {

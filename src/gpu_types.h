@@ -9,15 +9,19 @@
 
 namespace illum {
 
-static_assert(sizeof(gpu::Vertex) == 48);
+static_assert(sizeof(gpu::Vertex) == 64);
 static_assert(sizeof(gpu::Light) == 64);
-static_assert(sizeof(gpu::Material) == 80);
+static_assert(sizeof(gpu::Material) == 15 * 16);
 static_assert(sizeof(gpu::TextureInfo) == 16);
 static_assert(sizeof(gpu::Frame) == 64 + 14 * 16);
 
 std::vector<gpu::Vertex> gpuVertices(const Scene& scene);
 std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights);
 std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials);
+
+// Whether anything varies inside a material (textures, vertex colours): the
+// shading pass then evaluates each pixel's coefficients (MATERIAL_INPUTS).
+bool needsMaterialInputs(const Scene& scene);
 
 // All textures in one buffer of RGBA8 texels, and where each one starts.
 struct GpuTextures {

@@ -15,7 +15,9 @@ namespace illum {
 struct MeshPart {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;    // empty: computed when placed (averaged face normals)
-    std::vector<glm::vec2> texcoords;  // empty: all (0, 0)
+    std::vector<glm::vec2> texcoords;  // TEXCOORD_0; empty: all (0, 0)
+    std::vector<glm::vec2> texcoords1; // TEXCOORD_1; likewise
+    std::vector<glm::vec3> colours;    // COLOR_0; empty: all (1, 1, 1)
     std::vector<uint32_t> indices;     // triangle list, each below positions.size()
     int material = -1;                 // into Model::materials; -1: the default material
 };
@@ -26,6 +28,7 @@ struct Model {
     std::vector<Texture> textures;    // the materials' texture indices index these
     std::vector<Light> lights;        // KHR_lights_punctual, in model space
     std::optional<Camera> camera;     // the first glTF camera, in model space
+    std::vector<std::string> notes;   // one line each: what the file has that illum ignores
 };
 
 // Applies `transform` to positions and normals (by the inverse transpose);

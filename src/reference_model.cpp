@@ -53,10 +53,14 @@ LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const
     return sums;
 }
 
-glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums,
-                     const glm::dvec3& surface, const glm::dvec3& glow) {
-    return glm::dvec3(m.emission) * glow + glm::dvec3(m.ka) * surface * ambient +
-           glm::dvec3(m.kd) * surface * sums.diffuse + glm::dvec3(m.ks) * sums.specular;
+glm::dvec3 intensity(const PhongCoefficients& c, const glm::dvec3& emission, const glm::dvec3& ambient,
+                     const LightSums& sums) {
+    return emission + c.ka * ambient + c.kd * sums.diffuse + c.ks * sums.specular;
+}
+
+glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums) {
+    return intensity({glm::dvec3(m.ka), glm::dvec3(m.kd), glm::dvec3(m.ks), double(m.ns)}, glm::dvec3(m.emission),
+                     ambient, sums);
 }
 
 }  // namespace illum::reference

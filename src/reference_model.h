@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "material_mapping.h"
 #include "scene.h"
 
 namespace illum::reference {
@@ -26,10 +27,12 @@ double angularAttenuation(const Light& light, const glm::dvec3& lightToPoint);
 LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const glm::dvec3& N,
                     const glm::dvec3& V, double ns, SpecularTerm term);
 
-// I = I_e + k_a I_a + k_d sum(diffuse) + k_s sum(specular). `surface` scales
-// k_a and k_d (the base colour texture), `glow` scales I_e (the emission
-// texture); each is 1 without a texture.
-glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums,
-                     const glm::dvec3& surface = glm::dvec3(1.0), const glm::dvec3& glow = glm::dvec3(1.0));
+// I = I_e + k_a I_a + k_d sum(diffuse) + k_s sum(specular), with a pixel's
+// coefficients (textures and glTF's materials give them per pixel:
+// tests/reference_render.cpp).
+glm::dvec3 intensity(const PhongCoefficients& c, const glm::dvec3& emission, const glm::dvec3& ambient,
+                     const LightSums& sums);
+// The same with a material's own k_a, k_d, k_s and I_e.
+glm::dvec3 intensity(const Material& m, const glm::dvec3& ambient, const LightSums& sums);
 
 }  // namespace illum::reference

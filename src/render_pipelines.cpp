@@ -64,7 +64,7 @@ static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == IL
 
 }  // namespace
 
-RenderPipelines::RenderPipelines(const VulkanContext& context, bool textures) : context_(context), textures_(textures) {
+RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs) : context_(context), materialInputs_(materialInputs) {
     createLayouts();
     createGbufferPipeline();
 }
@@ -199,14 +199,14 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     struct Constants {
         int32_t shading;
         int32_t specular;
-        VkBool32 textures;
+        VkBool32 materialInputs;
         int32_t view;
         VkBool32 culling;
-    } constants{int32_t(shading), int32_t(specular), textures_ ? VK_TRUE : VK_FALSE, int32_t(view),
+    } constants{int32_t(shading), int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE, int32_t(view),
                 culling == Culling::Tiled ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
-                                          {ILLUM_CONST_TEXTURES, offsetof(Constants, textures), sizeof(VkBool32)},
+                                          {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
                                           {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
                                           {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)}};
     VkSpecializationInfo specialization{5, entries, sizeof(constants), &constants};

@@ -36,8 +36,8 @@ struct DescriptorContents {
 
 class RenderPipelines {
 public:
-    // `textures`: whether the scene has any (a specialization constant).
-    RenderPipelines(const VulkanContext& context, bool textures);
+    // `materialInputs`: whether any material varies per pixel (needsMaterialInputs, a specialization constant).
+    RenderPipelines(const VulkanContext& context, bool materialInputs);
 
     struct Compute {
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
@@ -65,7 +65,7 @@ private:
     VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
 
     const VulkanContext& context_;
-    bool textures_;
+    bool materialInputs_;
     OwnedDescriptorSetLayout setLayout_;
     OwnedDescriptorPool descriptorPool_;
     VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool

@@ -50,7 +50,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       bounds_(scene.bounds),
       vertexCount_(uint32_t(scene.vertices.size())),
       indexCount_(uint32_t(scene.indices.size())),
-      pipelines_(context, !scene.textures.empty()),
+      pipelines_(context, needsMaterialInputs(scene)),
       lights_(context) {
     vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -29,15 +30,43 @@ struct Light {
     float range = 0.0f;                      // 0: no window, no cut-off
 };
 
+// Where a material reads a texture: which one, which TEXCOORD set (0 or 1),
+// and KHR_texture_transform's matrix, uv' = transform * (uv, 1).
+struct TextureSlot {
+    int index = -1;  // into Scene::textures; -1: none (the texture reads as 1)
+    int texCoord = 0;
+    glm::mat3x2 transform{1.0f};
+};
+
+// Coefficients: k_a, k_d, k_s and n_s as given (scene files, built-in scenes).
+// MetallicRoughness: glTF's material; `baseColor`, `metallic` and `roughness`
+// give k_a, k_d, k_s and n_s per pixel (material_mapping.h), and ka, kd, ks,
+// ns are not read. Unlit (KHR_materials_unlit): the base colour is emitted,
+// and nothing else.
+enum class MaterialKind { Coefficients, MetallicRoughness, Unlit };
+
 struct Material {
+    MaterialKind kind = MaterialKind::Coefficients;
     glm::vec3 ka{0.2f};
     glm::vec3 kd{0.8f};
     glm::vec3 ks{0.5f};
     float ns = 32.0f;
     glm::vec3 emission{0.0f};
-    int baseColorTexture = -1;  // scales ka and kd; index into Scene::textures, or -1
-    int emissionTexture = -1;   // scales emission; likewise
+    glm::vec3 baseColor{1.0f};  // MetallicRoughness and Unlit
+    float metallic = 1.0f;      // MetallicRoughness, each in [0, 1]
+    float roughness = 1.0f;
+    float occlusionStrength = 1.0f;
+    TextureSlot baseColorTexture;          // sRGB; scales ka and kd (Coefficients) or the base colour
+    TextureSlot emissionTexture;           // sRGB; scales emission
+    TextureSlot metallicRoughnessTexture;  // linear; B scales metallic, G roughness
+    TextureSlot occlusionTexture;          // linear; R scales the ambient term
 };
+
+// A material's four texture slots, in the order above (Material or const Material).
+template <typename M>
+auto textureSlots(M& m) {
+    return std::array{&m.baseColorTexture, &m.emissionTexture, &m.metallicRoughnessTexture, &m.occlusionTexture};
+}
 
 // RGBA8, sRGB-encoded, rows top to bottom (as glTF images are stored).
 struct Texture {
@@ -59,7 +88,9 @@ struct Camera {
 struct Vertex {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
-    glm::vec2 texcoord{0.0f};
+    glm::vec2 texcoord{0.0f};   // TEXCOORD_0
+    glm::vec2 texcoord1{0.0f};  // TEXCOORD_1
+    glm::vec3 colour{1.0f};     // COLOR_0: scales the base colour (k_a and k_d)
     uint32_t material = 0;
 };
 
@@ -80,6 +111,7 @@ struct Scene {
     std::vector<Vertex> vertices;   // world space
     std::vector<uint32_t> indices;  // triangle list
     Bounds bounds;                  // of the vertices
+    std::vector<std::string> notes; // one line each: what a model has that illum ignores (Model::notes)
 
     size_t triangleCount() const { return indices.size() / 3; }
 };

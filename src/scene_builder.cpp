@@ -26,8 +26,8 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
     } else {
         geometry_.textures.insert(geometry_.textures.end(), model.textures.begin(), model.textures.end());
         for (Material m : model.materials) {
-            if (m.baseColorTexture >= 0) m.baseColorTexture += int(textureBase);
-            if (m.emissionTexture >= 0) m.emissionTexture += int(textureBase);
+            for (TextureSlot* slot : textureSlots(m))
+                if (slot->index >= 0) slot->index += int(textureBase);
             geometry_.materials.push_back(m);
         }
         geometry_.materials.push_back(Material{});  // for parts without a material
@@ -45,12 +45,16 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
             Vertex v;
             v.position = part.positions[i];
             v.normal = part.normals[i];
-            v.texcoord = part.texcoords.empty() ? glm::vec2(0.0f) : part.texcoords[i];
+            if (!part.texcoords.empty()) v.texcoord = part.texcoords[i];
+            if (!part.texcoords1.empty()) v.texcoord1 = part.texcoords1[i];
+            // A material given in the scene file replaces the model's look, vertex colours too.
+            if (!part.colours.empty() && !override) v.colour = part.colours[i];
             v.material = material;
             geometry_.vertices.push_back(v);
         }
         for (uint32_t index : part.indices) geometry_.indices.push_back(base + index);
     }
+    geometry_.notes.insert(geometry_.notes.end(), model.notes.begin(), model.notes.end());
     for (const Light& light : model.lights) modelLights_.push_back(transformLight(light, transform));
     if (model.camera && !modelCamera_) modelCamera_ = transformCamera(*model.camera, transform);
 }
@@ -60,6 +64,7 @@ void SceneBuilder::finish(Scene& scene) {
     scene.indices = std::move(geometry_.indices);
     scene.materials = std::move(geometry_.materials);
     scene.textures = std::move(geometry_.textures);
+    scene.notes = std::move(geometry_.notes);
     if (scene.materials.empty()) scene.materials.push_back(Material{});
     Bounds bounds;
     if (!scene.vertices.empty()) {

@@ -7,6 +7,7 @@
 namespace illum {
 namespace {
 
+bool finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool nonNegative(const glm::vec3& v) { return finite(v) && v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f; }
 // Zero, or so small or large that normalising it gives no unit vector.
@@ -67,9 +68,17 @@ public:
         if (!nonNegative(m.ka) || !nonNegative(m.kd) || !nonNegative(m.ks) || !nonNegative(m.emission))
             fail(what, "ka, kd, ks and emission must be finite and >= 0");
         if (!(m.ns >= 0.0f) || !std::isfinite(m.ns)) fail(what, "ns must be finite and >= 0");
-        for (int texture : {m.baseColorTexture, m.emissionTexture})
-            if (texture < -1 || (texture >= 0 && size_t(texture) >= textures))
-                fail(what, "texture " + std::to_string(texture) + " does not exist");
+        if (!nonNegative(m.baseColor)) fail(what, "the base colour must be finite and >= 0");
+        auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
+        if (!unit(m.metallic) || !unit(m.roughness) || !unit(m.occlusionStrength))
+            fail(what, "metallic, roughness and occlusion strength must be in [0, 1]");
+        for (const TextureSlot* slot : textureSlots(m)) {
+            if (slot->index < -1 || (slot->index >= 0 && size_t(slot->index) >= textures))
+                fail(what, "texture " + std::to_string(slot->index) + " does not exist");
+            if (slot->texCoord != 0 && slot->texCoord != 1) fail(what, "a texture reads TEXCOORD_0 or TEXCOORD_1 only");
+            for (int c = 0; c < 3; ++c)
+                if (!finite(slot->transform[c])) fail(what, "a texture transform is not finite");
+        }
     }
 
     void texture(const Texture& t, size_t index) const {
@@ -91,8 +100,9 @@ public:
             const Vertex& v = scene.vertices[i];
             if (!finite(v.position)) fail("vertex " + std::to_string(i), "position is not finite (after its object's transform)");
             if (!usableDirection(v.normal)) fail("vertex " + std::to_string(i), "normal is zero or not finite (after its object's transform)");
-            if (!std::isfinite(v.texcoord.x) || !std::isfinite(v.texcoord.y))
+            if (!finite(v.texcoord) || !finite(v.texcoord1))
                 fail("vertex " + std::to_string(i), "texture coordinate is not finite");
+            if (!nonNegative(v.colour)) fail("vertex " + std::to_string(i), "colour is not finite and >= 0");
             if (v.material >= scene.materials.size()) fail("vertex " + std::to_string(i), "material does not exist");
         }
         for (size_t i = 0; i < scene.indices.size(); ++i)

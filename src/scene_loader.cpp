@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -255,6 +256,12 @@ Scene loadScene(const std::string& argument) {
 
     std::vector<unsigned char> bytes = readInputFile(argument, kMaxSceneFileBytes, "scene file larger than 64 MiB");
     return parseSceneJson(std::string(bytes.begin(), bytes.end()), argument);
+}
+
+Scene loadSceneForCommand(const std::string& argument) {
+    Scene scene = loadScene(argument);
+    for (const std::string& note : scene.notes) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
+    return scene;
 }
 
 }  // namespace illum

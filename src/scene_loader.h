@@ -13,6 +13,10 @@ namespace illum {
 
 Scene loadScene(const std::string& argument);
 
+// loadScene for a command: also writes each of the scene's notes (what it
+// has that illum ignores) to stderr, one line each.
+Scene loadSceneForCommand(const std::string& argument);
+
 // Parses scene-file text; `path` names it in errors and anchors relative mesh paths.
 Scene parseSceneJson(const std::string& text, const std::string& path);
 

@@ -4,6 +4,7 @@ add_executable(illum_tests
   driver_quirks_test.cpp
   fault_test.cpp
   gltf_test.cpp
+  material_test.cpp
   malformed_input_test.cpp
   model_test.cpp
   reference_render.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "camera.h"
+#include "material_mapping.h"
 #include "reference_model.h"
 
 namespace illum::test {
@@ -22,25 +23,61 @@ glm::dvec3 normal(const Scene& scene, uint32_t index) { return glm::dvec3(scene.
 
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
-glm::dvec3 texel(const Texture& t, int x, int y) {
+glm::dvec3 texel(const Texture& t, int x, int y, bool srgb) {
     int w = int(t.width), h = int(t.height);
     x = ((x % w) + w) % w;
     y = ((y % h) + h) % h;
     uint32_t packed = t.texels[size_t(y) * t.width + size_t(x)];
-    return {srgbToLinear((packed & 0xff) / 255.0), srgbToLinear(((packed >> 8) & 0xff) / 255.0),
-            srgbToLinear(((packed >> 16) & 0xff) / 255.0)};
+    glm::dvec3 c((packed & 0xff) / 255.0, ((packed >> 8) & 0xff) / 255.0, ((packed >> 16) & 0xff) / 255.0);
+    return srgb ? glm::dvec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
 }
 
-// Bilinear, REPEAT, decoded to linear before filtering (as shaders/surface.glsl).
-glm::dvec3 sampleTexture(const Scene& scene, int index, glm::dvec2 uv) {
+// Bilinear, REPEAT, sRGB decoded to linear before filtering (as shaders/surface.glsl).
+glm::dvec3 sampleTexture(const Scene& scene, int index, glm::dvec2 uv, bool srgb) {
     if (index < 0) return glm::dvec3(1.0);
     const Texture& t = scene.textures[size_t(index)];
     glm::dvec2 coord = uv * glm::dvec2(t.width, t.height) - 0.5;
     glm::dvec2 base = glm::floor(coord), f = coord - base;
     int x = int(base.x), y = int(base.y);
-    glm::dvec3 top = glm::mix(texel(t, x, y), texel(t, x + 1, y), f.x);
-    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1), texel(t, x + 1, y + 1), f.x);
+    glm::dvec3 top = glm::mix(texel(t, x, y, srgb), texel(t, x + 1, y, srgb), f.x);
+    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1, srgb), texel(t, x + 1, y + 1, srgb), f.x);
     return glm::mix(top, bottom, f.y);
+}
+
+// A texture slot at the pixel: its TEXCOORD set, then its transform.
+glm::dvec3 sampleSlot(const Scene& scene, const TextureSlot& slot, const glm::dvec2 texcoords[2], bool srgb) {
+    glm::dvec2 uv = glm::dmat3x2(slot.transform) * glm::dvec3(texcoords[slot.texCoord == 1 ? 1 : 0], 1.0);
+    return sampleTexture(scene, slot.index, uv, srgb);
+}
+
+// The pixel's coefficients, as shaders/material.glsl makes them.
+struct PixelMaterial {
+    PhongCoefficients c;
+    glm::dvec3 emission{0.0};
+};
+
+PixelMaterial pixelMaterial(const Scene& scene, const Material& m, const glm::dvec2 texcoords[2],
+                            const glm::dvec3& vertexColour, bool textureRoughness) {
+    PixelMaterial p;
+    glm::dvec3 surface = sampleSlot(scene, m.baseColorTexture, texcoords, true) * vertexColour;
+    glm::dvec3 glow = sampleSlot(scene, m.emissionTexture, texcoords, true);
+    switch (m.kind) {
+        case MaterialKind::Coefficients:
+            p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns)};
+            p.emission = glm::dvec3(m.emission) * glow;
+            break;
+        case MaterialKind::MetallicRoughness: {
+            glm::dvec3 metallicRoughness = sampleSlot(scene, m.metallicRoughnessTexture, texcoords, false);
+            double occlusion = 1.0 + m.occlusionStrength * (sampleSlot(scene, m.occlusionTexture, texcoords, false).r - 1.0);
+            double roughness = m.roughness * (textureRoughness ? metallicRoughness.g : 1.0);
+            p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
+                                                roughness, occlusion);
+            p.emission = glm::dvec3(m.emission) * glow;
+            break;
+        }
+        case MaterialKind::Unlit: p.emission = glm::dvec3(m.baseColor) * surface; break;
+    }
+    return p;
 }
 
 LightSums sumsAt(const Scene& scene, const RenderSettings& settings, glm::dvec3 P, glm::dvec3 N, double ns) {
@@ -96,10 +133,15 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     b /= b.x + b.y + b.z;
 
     const Material& m = scene.materials[scene.vertices[idx[0]].material];
-    glm::dvec2 uv(0.0);
-    for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord);
-    glm::dvec3 surface = sampleTexture(scene, m.baseColorTexture, uv);
-    glm::dvec3 glow = sampleTexture(scene, m.emissionTexture, uv);
+    glm::dvec2 texcoords[2] = {glm::dvec2(0.0), glm::dvec2(0.0)};
+    glm::dvec3 colour(0.0);
+    for (int k = 0; k < 3; ++k) {
+        texcoords[0] += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord);
+        texcoords[1] += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord1);
+        colour += b[k] * glm::dvec3(scene.vertices[idx[k]].colour);
+    }
+    PixelMaterial pixel = pixelMaterial(scene, m, texcoords, colour, settings.shading == Shading::Phong);
+    const PhongCoefficients& c = pixel.c;
 
     glm::dvec3 P(0.0), N(0.0);
     for (int k = 0; k < 3; ++k) {
@@ -117,22 +159,22 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
 
     LightSums sums;
     if (settings.shading == Shading::Flat) {
-        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, m.ns);
+        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, c.ns);
     } else if (settings.shading == Shading::Gouraud) {
         for (int k = 0; k < 3; ++k) {
-            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), normal(scene, idx[k]), m.ns);
+            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), normal(scene, idx[k]), c.ns);
             sums.diffuse += b[k] * vertex.diffuse;
             sums.specular += b[k] * vertex.specular;
         }
     } else {
-        sums = sumsAt(scene, settings, P, N, m.ns);
+        sums = sumsAt(scene, settings, P, N, c.ns);
     }
     // The debug views keep one term of the sum.
     switch (settings.view) {
-        case View::Ambient: return glm::dvec3(m.ka) * surface * glm::dvec3(scene.ambient);
-        case View::Diffuse: return glm::dvec3(m.kd) * surface * sums.diffuse;
-        case View::Specular: return glm::dvec3(m.ks) * sums.specular;
-        default: return reference::intensity(m, glm::dvec3(scene.ambient), sums, surface, glow);
+        case View::Ambient: return c.ka * glm::dvec3(scene.ambient);
+        case View::Diffuse: return c.kd * sums.diffuse;
+        case View::Specular: return c.ks * sums.specular;
+        default: return reference::intensity(c, pixel.emission, glm::dvec3(scene.ambient), sums);
     }
 }
 

@@ -227,9 +227,9 @@ TEST_F(ShadingTest, TexturesScaleKdAndEmissionPerPixelInEveryMethod) {
     Model model = modelOf(makePlane(2));
     model.textures.push_back(checker);
     Material m = testMaterial({0.9f, 0.9f, 0.9f}, {0.3f, 0.3f, 0.3f}, 16.0f, {0.4f, 0.4f, 0.4f});
-    m.baseColorTexture = 0;
+    m.baseColorTexture.index = 0;
     m.emission = {0.2f, 0.1f, 0.3f};
-    m.emissionTexture = 1;
+    m.emissionTexture.index = 1;
     model.textures.push_back(Texture{2, 1, {0xff0000ffu, 0xff00ff00u}});  // red, green
     model.materials.push_back(m);
     model.parts[0].material = 0;

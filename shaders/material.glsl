@@ -1,0 +1,61 @@
+// A pixel's k_a, k_d, k_s, n_s and I_e: the material's own, scaled by its
+// textures and the vertex colour, or for a glTF metallic-roughness material
+// derived from them (src/material_mapping.cpp is the same mapping in C++, and
+// docs/gltf.md derives it). tests/reference_render.cpp is this file in C++.
+#ifndef ILLUM_MATERIAL_GLSL
+#define ILLUM_MATERIAL_GLSL
+
+struct Coefficients {
+    vec3 ka;
+    vec3 kd;
+    vec3 ks;
+    float ns;
+    vec3 emission;
+};
+
+Coefficients materialCoefficients(Material m) {
+    return Coefficients(m.ka.rgb, m.kd.rgb, m.ksShininess.rgb, m.ksShininess.w, m.emission.rgb);
+}
+
+// The texture in `slot` (ILLUM_SLOT_*) at the pixel: its TEXCOORD set, then
+// its KHR_texture_transform.
+vec3 sampleSlot(Material m, int slot, vec4 texcoords, bool srgb) {
+    vec3 uv = vec3(m.texCoords[slot] == 1u ? texcoords.zw : texcoords.xy, 1.0);
+    return sampleTexture(m.textures[slot], vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)),
+                         srgb);
+}
+
+float shininessForRoughness(float roughness) {
+    float alpha = roughness * roughness;
+    return clamp(2.0 / max(alpha * alpha, 1e-8) - 2.0, 1.0, 2048.0);
+}
+
+// `texcoords` xy TEXCOORD_0, zw TEXCOORD_1. `textureRoughness`: false for
+// flat and Gouraud, whose sums were made at the vertex or face with the
+// material's n_s, so roughness there is the factor alone.
+Coefficients pixelCoefficients(Material m, vec4 texcoords, vec3 vertexColour, bool textureRoughness) {
+    Coefficients c = materialCoefficients(m);
+    vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true) * vertexColour;
+    c.emission *= sampleSlot(m, ILLUM_SLOT_EMISSION, texcoords, true);
+    int kind = int(m.kd.w);
+    if (kind == ILLUM_MATERIAL_COEFFICIENTS) {
+        c.ka *= surface;
+        c.kd *= surface;
+    } else if (kind == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
+        vec3 metallicRoughness = sampleSlot(m, ILLUM_SLOT_METALLIC_ROUGHNESS, texcoords, false);
+        float occlusion = 1.0 + m.ka.w * (sampleSlot(m, ILLUM_SLOT_OCCLUSION, texcoords, false).r - 1.0);
+        float metallic = m.baseColor.w * metallicRoughness.b;
+        float roughness = m.emission.w * (textureRoughness ? metallicRoughness.g : 1.0);
+        vec3 base = m.baseColor.rgb * surface;
+        vec3 f0 = mix(vec3(ILLUM_DIELECTRIC_F0), base, metallic);
+        c.kd = base * (1.0 - metallic);
+        c.ns = textureRoughness ? shininessForRoughness(roughness) : m.ksShininess.w;
+        c.ks = f0 * ((c.ns + 2.0) / 8.0);
+        c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+    } else {  // unlit: the base colour, emitted
+        c.emission = m.baseColor.rgb * surface;
+    }
+    return c;
+}
+
+#endif

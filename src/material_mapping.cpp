@@ -1,0 +1,27 @@
+#include "material_mapping.h"
+
+#include <algorithm>
+
+namespace illum {
+
+double shininessForRoughness(double roughness) {
+    double alpha = roughness * roughness;
+    return std::clamp(2.0 / std::max(alpha * alpha, 1e-8) - 2.0, 1.0, 2048.0);
+}
+
+PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double metallic, double roughness,
+                                                double occlusion) {
+    PhongCoefficients c;
+    glm::dvec3 f0 = glm::mix(glm::dvec3(kDielectricF0), base, metallic);
+    c.kd = base * (1.0 - metallic);
+    c.ns = shininessForRoughness(roughness);
+    // (n_s + 2) / 8 keeps the lobe's energy as n_s narrows it: the model's
+    // I k_s (N.H)^n_s then has glTF's peak, pi f_specular (N.L) at N.H = 1.
+    c.ks = f0 * ((c.ns + 2.0) / 8.0);
+    // A uniform ambient light is reflected as diffuse where the Fresnel term
+    // lets light in, and as specular (F0) where it does not.
+    c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+    return c;
+}
+
+}  // namespace illum

@@ -1,0 +1,227 @@
+// glTF's metallic-roughness materials on the model (docs/gltf.md): the
+// mapping against glTF's own BRDF, and the per-pixel inputs (textures, both
+// TEXCOORD sets, texture transforms, vertex colours, occlusion, unlit)
+// against the CPU reference in every method.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "camera.h"
+#include "gpu_test.h"
+#include "material_mapping.h"
+#include "reference_render.h"
+#include "test_scenes.h"
+
+namespace illum::test {
+namespace {
+
+class MaterialTest : public GpuTest {};
+
+// glTF 2.0's BRDF (its Appendix B, the implementation it gives): Lambert
+// diffuse and a GGX lobe with the height-correlated Smith term, mixed by
+// Schlick's Fresnel. Returns the radiance pi f (N.L) for an irradiance of pi,
+// which is what the model computes for a light of I_l = 1 (docs/gltf.md).
+glm::dvec3 gltfRadiance(glm::dvec3 base, double metallic, double roughness, glm::dvec3 N, glm::dvec3 L, glm::dvec3 V) {
+    double NdotL = glm::dot(N, L), NdotV = std::max(glm::dot(N, V), 1e-4);
+    if (NdotL <= 0.0) return glm::dvec3(0.0);
+    glm::dvec3 H = glm::normalize(L + V);
+    double NdotH = std::max(glm::dot(N, H), 0.0), VdotH = std::max(glm::dot(V, H), 0.0);
+    double alpha = std::max(roughness * roughness, 1e-4), a2 = alpha * alpha;
+    glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), base, metallic);
+    glm::dvec3 F = f0 + (1.0 - f0) * std::pow(1.0 - VdotH, 5.0);
+    double D = a2 / (M_PI * std::pow(NdotH * NdotH * (a2 - 1.0) + 1.0, 2.0));
+    double visibility = 0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1.0 - a2) + a2) +
+                               NdotV * std::sqrt(NdotL * NdotL * (1.0 - a2) + a2));
+    glm::dvec3 diffuse = (1.0 - F) * base * (1.0 - metallic) / M_PI;
+    return M_PI * (diffuse + F * D * visibility) * NdotL;
+}
+
+Material metallicRoughness(glm::vec3 base, float metallic, float roughness) {
+    Material m;
+    m.kind = MaterialKind::MetallicRoughness;
+    m.baseColor = base;
+    m.metallic = metallic;
+    m.roughness = roughness;
+    return m;
+}
+
+TEST(MaterialMapping, HandWorkedCoefficients) {
+    glm::dvec3 base(0.5, 0.25, 1.0);
+    // A rough dielectric: n_s 1 (2 / 1 - 2, clamped), k_s = 0.04 * 3 / 8.
+    PhongCoefficients rough = metallicRoughnessCoefficients(base, 0.0, 1.0, 1.0);
+    EXPECT_DOUBLE_EQ(rough.ns, 1.0);
+    EXPECT_NEAR(rough.ks.r, 0.015, 1e-12);
+    EXPECT_NEAR(rough.kd.g, 0.25, 1e-12);
+    EXPECT_NEAR(rough.ka.g, 0.25 * 0.96 + 0.04, 1e-12);
+    // A metal of roughness 0.5: alpha 0.25, n_s = 2 / 0.0625 - 2 = 30, k_s = base * 32 / 8.
+    PhongCoefficients metal = metallicRoughnessCoefficients(base, 1.0, 0.5, 0.5);
+    EXPECT_NEAR(metal.ns, 30.0, 1e-9);
+    EXPECT_NEAR(metal.ks.b, 4.0, 1e-9);
+    EXPECT_NEAR(metal.kd.b, 0.0, 1e-12);
+    EXPECT_NEAR(metal.ka.r, 0.25, 1e-12);  // base * occlusion
+    // Smooth ends at the cap.
+    EXPECT_DOUBLE_EQ(shininessForRoughness(0.0), 2048.0);
+}
+
+// A row of dielectric and a row of metal spheres, roughness across, under one
+// directional light, seen orthographically. Each sphere's mean colour is
+// compared with glTF's BRDF evaluated on the exact sphere at the same
+// pixels. Tolerances, per channel: 10% on the dielectrics (diffuse-dominated;
+// measured within 4%), 20% on the metals (measured 3% to 19% low: GGX's long
+// tails hold more than the Blinn-Phong lobe of the same peak; docs/gltf.md).
+// Roughness 0 and 0.1 are left out: glTF's lobe there is narrower than a
+// pixel, so neither mean means much.
+TEST_F(MaterialTest, MetalRoughnessSpheresMatchGltfsBrdf) {
+    const std::vector<float> roughnesses = {0.2f, 0.35f, 0.5f, 0.75f, 1.0f};
+    const glm::vec3 base(0.9f, 0.6f, 0.3f);
+    const float spacing = 2.5f;
+    SceneBuilder builder;
+    std::vector<glm::vec3> centres;
+    std::vector<Material> materials;
+    for (int row = 0; row < 2; ++row)
+        for (size_t column = 0; column < roughnesses.size(); ++column) {
+            glm::vec3 centre(spacing * float(column), -spacing * float(row), 0.0f);
+            Material m = metallicRoughness(base, float(row), roughnesses[column]);
+            builder.addModel(modelOf(makeSphere(96, 48)), glm::translate(glm::mat4(1.0f), centre), m);
+            centres.push_back(centre);
+            materials.push_back(m);
+        }
+    Scene scene;
+    builder.finish(scene);
+    glm::vec3 middle = (centres.front() + centres.back()) * 0.5f;
+    scene.camera.eye = middle + glm::vec3(0.0f, 0.0f, 10.0f);
+    scene.camera.target = middle;
+    scene.camera.orthoHeight = 2.0f * spacing;
+    scene.ambient = glm::vec3(0.0f);
+    glm::dvec3 L = glm::normalize(glm::dvec3(0.4, 0.5, 1.0));  // towards the light
+    scene.lights = {directionalLight(-glm::vec3(L), glm::vec3(1.0f))};
+
+    RenderSettings settings{400, 160, Shading::Phong, Specular::Blinn};
+    RenderResult result = render(scene, settings);
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    std::vector<glm::dvec3> gpuSum(centres.size(), glm::dvec3(0.0)), gltfSum(centres.size(), glm::dvec3(0.0));
+    std::vector<size_t> pixels(centres.size(), 0);
+    for (uint32_t y = 0; y < settings.height; ++y)
+        for (uint32_t x = 0; x < settings.width; ++x) {
+            size_t i = size_t(y) * settings.width + x;
+            if (!result.triangleIds[i]) continue;
+            glm::dvec3 origin, direction;
+            pixelRay(camera, settings.width, settings.height, x, y, origin, direction);
+            for (size_t s = 0; s < centres.size(); ++s) {
+                glm::dvec3 toCentre = glm::dvec3(centres[s]) - origin;
+                double along = glm::dot(toCentre, direction);
+                double miss2 = glm::dot(toCentre, toCentre) - along * along;
+                if (miss2 >= 0.98) continue;  // off this sphere, or on its tessellated rim
+                glm::dvec3 P = origin + direction * (along - std::sqrt(1.0 - miss2));
+                glm::dvec3 N = glm::normalize(P - glm::dvec3(centres[s]));
+                // V as the model has it: towards the eye's position, also under an orthographic camera.
+                glm::dvec3 V = glm::normalize(glm::dvec3(scene.camera.eye) - P);
+                const Material& m = materials[s];
+                gltfSum[s] += gltfRadiance(glm::dvec3(m.baseColor), m.metallic, m.roughness, N, L, V);
+                gpuSum[s] += glm::dvec3(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
+                ++pixels[s];
+            }
+        }
+    for (size_t s = 0; s < centres.size(); ++s) {
+        SCOPED_TRACE("metallic " + std::to_string(materials[s].metallic) + ", roughness " +
+                     std::to_string(materials[s].roughness));
+        ASSERT_GT(pixels[s], size_t(2000));
+        glm::dvec3 gpu = gpuSum[s] / double(pixels[s]), gltf = gltfSum[s] / double(pixels[s]);
+        double tolerance = materials[s].metallic > 0.5f ? 0.20 : 0.10;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(gpu[k] / gltf[k], 1.0, tolerance) << "channel " << k << ": illum " << gpu[k] << ", glTF " << gltf[k];
+        std::printf("[ sphere   ] metallic %.0f roughness %.2f: illum / glTF = %.3f %.3f %.3f\n", materials[s].metallic,
+                    materials[s].roughness, gpu.r / gltf.r, gpu.g / gltf.g, gpu.b / gltf.b);
+    }
+}
+
+Texture texture4x4(uint32_t a, uint32_t b) {
+    Texture t{4, 4, {}};
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) t.texels.push_back(((x + y) % 2) ? a : b);
+    return t;
+}
+
+// A plane with every per-pixel input at once, and an unlit plane beside it.
+Scene texturedPlanes() {
+    Model model = modelOf(makePlane(4));
+    MeshPart& plane = model.parts[0];
+    for (size_t i = 0; i < plane.positions.size(); ++i) {
+        glm::vec2 uv = plane.texcoords[i];
+        plane.texcoords1.push_back(glm::vec2(uv.y * 2.0f, 1.0f - uv.x));
+        plane.colours.push_back(glm::vec3(0.5f + 0.5f * uv.x, 1.0f - 0.5f * uv.y, 0.8f));
+    }
+    model.parts.push_back(model.parts[0]);
+    for (glm::vec3& p : model.parts[1].positions) p += glm::vec3(2.2f, 0.0f, 0.0f);
+    // RGBA8, R in the low byte.
+    model.textures.push_back(texture4x4(0xff2060e0u, 0xffe0c040u));  // base colour
+    model.textures.push_back(texture4x4(0xff10ff00u, 0xffe03000u));  // B metallic, G roughness: metal-smooth / dielectric-rough
+    model.textures.push_back(Texture{2, 1, {0xff000040u, 0xff0000ffu}});  // occlusion in R
+    model.textures.push_back(Texture{2, 1, {0xff0000ffu, 0xff00ff00u}});  // emission
+    Material m = metallicRoughness({0.8f, 0.7f, 0.6f}, 0.9f, 0.8f);
+    m.baseColorTexture.index = 0;
+    m.metallicRoughnessTexture = {1, 0, glm::mat3x2(glm::vec2(0.0f, -1.5f), glm::vec2(1.5f, 0.0f), glm::vec2(0.25f, 0.1f))};
+    m.occlusionTexture = {2, 1, glm::mat3x2(1.0f)};
+    m.occlusionStrength = 0.7f;
+    m.emissionTexture.index = 3;
+    m.emission = {0.1f, 0.05f, 0.2f};
+    Material unlit = metallicRoughness({0.3f, 0.6f, 0.9f}, 0.0f, 1.0f);
+    unlit.kind = MaterialKind::Unlit;
+    unlit.baseColorTexture = {0, 1, glm::mat3x2(1.0f)};
+    model.materials = {m, unlit};
+    model.parts[0].material = 0;
+    model.parts[1].material = 1;
+    SceneBuilder builder;
+    builder.addModel(model, glm::mat4(1.0f), std::nullopt);
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {1.1f, 2.5f, 2.5f};
+    scene.camera.target = {1.1f, 0.0f, 0.0f};
+    scene.ambient = {0.3f, 0.3f, 0.3f};
+    scene.lights = {pointLight({0.3f, 1.0f, 0.4f}, {2.0f, 1.8f, 1.5f}, {1.0f, 0.0f, 0.5f}),
+                    directionalLight({-0.3f, -1.0f, -0.2f}, {0.4f, 0.4f, 0.5f})};
+    return scene;
+}
+
+TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethod) {
+    Scene scene = texturedPlanes();
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Specular specular : {Specular::Blinn, Specular::Phong})
+            for (View view : {View::Shaded, View::Ambient, View::Specular}) {
+                RenderSettings settings{96, 64, shading, specular};
+                settings.view = view;
+                SCOPED_TRACE(std::string(nameOf(kShadingNames, shading)) + " " +
+                             std::string(nameOf(kSpecularNames, specular)) + " " + std::string(nameOf(kViewNames, view)));
+                RenderResult result = render(scene, settings);
+                Comparison c = compareWithReference(scene, settings, result);
+                EXPECT_GT(c.covered, size_t(1500));
+                EXPECT_LE(c.maxError, 2e-3) << c.describe();
+            }
+}
+
+// Each input changes the image, so the comparison above cannot pass with one ignored.
+TEST_F(MaterialTest, EveryInputChangesThePicture) {
+    Scene scene = texturedPlanes();
+    RenderSettings settings{96, 64, Shading::Phong, Specular::Blinn};
+    std::vector<float> all = render(scene, settings).rgba;
+    auto without = [&](const char* what, auto change) {
+        Scene changed = scene;
+        change(changed);
+        EXPECT_NE(render(changed, settings).rgba, all) << what << " has no effect";
+    };
+    without("the metallic-roughness texture", [](Scene& s) { s.materials[0].metallicRoughnessTexture.index = -1; });
+    without("its transform", [](Scene& s) { s.materials[0].metallicRoughnessTexture.transform = glm::mat3x2(1.0f); });
+    without("the occlusion texture", [](Scene& s) { s.materials[0].occlusionTexture.index = -1; });
+    without("TEXCOORD_1", [](Scene& s) { s.materials[0].occlusionTexture.texCoord = 0; });
+    without("the vertex colours", [](Scene& s) {
+        for (Vertex& v : s.vertices) v.colour = glm::vec3(1.0f);
+    });
+    without("the unlit base colour", [](Scene& s) { s.materials[1].baseColor = glm::vec3(1.0f); });
+}
+
+}  // namespace
+}  // namespace illum::test
