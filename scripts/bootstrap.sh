@@ -12,7 +12,7 @@ case "${ID:-}:${VERSION_CODENAME:-}" in
 esac
 
 # What each package is for: README.md, "Dependencies". Debian 12 and 13 name
-# them alike; the versions differ (tinygltf 2.8 / 2.9, Dear ImGui 1.86 / 1.90,
+# them alike; the versions differ (tinygltf 2.7 / 2.9, Dear ImGui 1.86 / 1.90,
 # Mesa 22.3 / 25.0), and src/tinygltf_compat.h and src/imgui_vulkan_compat.h
 # are the only code that knows it.
 packages=(

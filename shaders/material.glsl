@@ -20,9 +20,25 @@ Coefficients materialCoefficients(Material m) {
 // The texture in `slot` (ILLUM_SLOT_*) at the pixel: its TEXCOORD set, then
 // its KHR_texture_transform.
 vec3 sampleSlot(Material m, int slot, vec4 texcoords, bool srgb) {
-    vec3 uv = vec3(m.texCoords[slot] == 1u ? texcoords.zw : texcoords.xy, 1.0);
-    return sampleTexture(m.textures[slot], vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)),
-                         srgb);
+    vec3 uv = vec3(m.texCoords[slot / 4][slot % 4] == 1u ? texcoords.zw : texcoords.xy, 1.0);
+    return sampleTexture(m.textures[slot / 4][slot % 4],
+                         vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)), srgb);
+}
+
+// The normal under a normal map, for Phong shading (flat and Gouraud sum the
+// lights at the face or vertex, before any pixel's map is known): the map's
+// tangent-space normal, x and y times the scale, in the frame of the
+// interpolated normal N and tangent (bitangent = cross(N, T) times the sign).
+vec3 mappedNormal(Material m, vec4 texcoords, vec3 N, vec4 tangent) {
+    if (m.textures[ILLUM_SLOT_NORMAL / 4][ILLUM_SLOT_NORMAL % 4] == ILLUM_NO_TEXTURE) return N;
+    vec3 t = sampleSlot(m, ILLUM_SLOT_NORMAL, texcoords, false) * 2.0 - 1.0;
+    t.xy *= m.normalScale.x;
+    vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
+    if (dot(T, T) < 1e-12) return N;
+    T = normalize(T);
+    vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 n = T * t.x + B * t.y + N * t.z;
+    return dot(n, n) > 0.0 ? normalize(n) : N;
 }
 
 float shininessForRoughness(float roughness) {

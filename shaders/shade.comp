@@ -36,20 +36,21 @@ void main() {
     vec3 P = surfacePoint(t, pixel, b);
 
     Material m = materials[triangleMaterial(t)];
+    vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
+                       b.z * vertices[t.index[2]].normal.xyz);
+    if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
     Coefficients c = materialCoefficients(m);
     if (MATERIAL_INPUTS) {
-        vec4 texcoords = vec4(0.0);
+        vec4 texcoords = vec4(0.0), tangent = vec4(0.0);
         vec3 colour = vec3(0.0);
         for (int k = 0; k < 3; ++k) {
             texcoords += b[k] * vertices[t.index[k]].texcoord;
             colour += b[k] * vertices[t.index[k]].colour.rgb;
+            tangent += b[k] * vertices[t.index[k]].tangent;
         }
         c = pixelCoefficients(m, texcoords, colour, SHADING == ILLUM_SHADING_PHONG);
+        if (SHADING == ILLUM_SHADING_PHONG) N = mappedNormal(m, texcoords, N, tangent);
     }
-
-    vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
-                       b.z * vertices[t.index[2]].normal.xyz);
-    if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
     if (VIEW == ILLUM_VIEW_NORMALS) {
         imageStore(outputImage, ivec2(pixel), vec4(N * 0.5 + 0.5, 1.0));
         return;

@@ -75,6 +75,8 @@ using mat4 = glm::mat4;
 #define ILLUM_SLOT_EMISSION 1
 #define ILLUM_SLOT_METALLIC_ROUGHNESS 2
 #define ILLUM_SLOT_OCCLUSION 3
+#define ILLUM_SLOT_NORMAL 4
+#define ILLUM_SLOTS 5
 
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
@@ -111,6 +113,7 @@ struct Vertex {
     vec4 normal;    // xyz unit normal; w: material index (as float, exact below 2^24)
     vec4 texcoord;  // xy TEXCOORD_0; zw TEXCOORD_1
     vec4 colour;    // rgb COLOR_0 (1 without); w unused
+    vec4 tangent;   // xyz unit tangent; w: the bitangent's sign (normal maps)
 };
 
 struct Light {
@@ -131,9 +134,10 @@ struct Material {
     vec4 ksShininess;        // rgb k_s; w: n_s
     vec4 emission;           // rgb I_e; w: roughness
     vec4 baseColor;          // rgb; w: metallic
-    uvec4 textures;          // per slot: texture index or ILLUM_NO_TEXTURE
-    uvec4 texCoords;         // per slot: the TEXCOORD set, 0 or 1
-    vec4 transforms[8];      // per slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
+    vec4 normalScale;        // x: the normal map's scale; yzw unused
+    uvec4 textures[2];       // slot k at [k / 4][k % 4]: texture index or ILLUM_NO_TEXTURE
+    uvec4 texCoords[2];      // likewise: the slot's TEXCOORD set, 0 or 1
+    vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
 
 // A texture inside the texel buffer: RGBA8, sRGB-encoded, rows top to bottom.

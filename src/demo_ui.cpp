@@ -190,11 +190,22 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         ImGui::SliderInt("material", &s.selectedMaterial, 0, int(s.materials.size()) - 1);
         Material& m = s.materials[size_t(s.selectedMaterial)];
         bool changed = false;
-        changed |= ImGui::ColorEdit3("ka", &m.ka.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::DragFloat("ns", &m.ns, 0.5f, 0.0f, 4096.0f);
-        changed |= ImGui::ColorEdit3("emission", &m.emission.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        // A glTF material's k_a, k_d, k_s and n_s follow from these (docs/gltf.md).
+        if (m.kind == MaterialKind::Coefficients) {
+            changed |= ImGui::ColorEdit3("ka", &m.ka.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::DragFloat("ns", &m.ns, 0.5f, 0.0f, 4096.0f);
+        } else {
+            changed |= ImGui::ColorEdit3(m.kind == MaterialKind::Unlit ? "colour (unlit)" : "base colour", &m.baseColor.x,
+                                         ImGuiColorEditFlags_Float);
+        }
+        if (m.kind == MaterialKind::MetallicRoughness) {
+            changed |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f);
+            changed |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f);
+        }
+        if (m.kind != MaterialKind::Unlit)
+            changed |= ImGui::ColorEdit3("emission", &m.emission.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
         m.ns = std::max(m.ns, 0.0f);
         s.materialsChanged |= changed;
     }

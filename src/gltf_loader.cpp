@@ -320,6 +320,20 @@ private:
         return readVec3(index, "NORMAL", {{TINYGLTF_TYPE_VEC3}, true, kSignedInts, {}});
     }
 
+    // Unit xyz, and w the bitangent's sign (glTF's is 1 or -1).
+    std::vector<glm::vec4> readTangents(int index) const {
+        Elements e = readElements(index, "TANGENT", {{TINYGLTF_TYPE_VEC4}, true, kSignedInts, {}});
+        std::vector<glm::vec4> out(e.count);
+        for (size_t i = 0; i < e.count; ++i) {
+            glm::vec3 t(e.at(i, 0), e.at(i, 1), e.at(i, 2));
+            float length = glm::length(t);
+            if (!(length > 0.0f) || !std::isfinite(length) || !std::isfinite(e.at(i, 3)))
+                fail(path_, "TANGENT " + std::to_string(i) + " is zero or not finite");
+            out[i] = glm::vec4(t / length, e.at(i, 3) < 0.0 ? -1.0f : 1.0f);
+        }
+        return out;
+    }
+
     std::vector<glm::vec2> readTexcoords(int index, const std::string& what) const {
         Elements e = readElements(index, what, {{TINYGLTF_TYPE_VEC2}, true, kAllSmallInts, kAllSmallInts});
         std::vector<glm::vec2> out(e.count);
@@ -411,6 +425,10 @@ private:
             part.colours = readColours(*colour);
             sameCount(part.colours.size(), "COLOR_0");
         }
+        if (std::optional<int> tangent = attribute("TANGENT")) {
+            part.tangents = readTangents(*tangent);
+            sameCount(part.tangents.size(), "TANGENT");
+        }
         if (prim.material >= 0 || prim.material < -1) checkIndex(prim.material, gltf_.materials, "material");
         part.material = prim.material;
         std::vector<uint32_t> indices;
@@ -421,6 +439,14 @@ private:
             for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint32_t(i);
         }
         part.indices = triangles(std::move(indices), mode);
+        // A normal map needs tangents: generated where the file has none, as glTF asks.
+        const TextureSlot* normalMap = part.material >= 0 ? &model.materials[size_t(part.material)].normalTexture : nullptr;
+        if (normalMap && normalMap->index >= 0 && part.tangents.empty()) {
+            if (part.normals.empty()) part.normals = averagedFaceNormals(part.positions, part.indices);
+            std::vector<glm::vec2> uvs = normalMap->texCoord == 1 ? part.texcoords1 : part.texcoords;
+            uvs.resize(part.positions.size(), glm::vec2(0.0f));  // none: every direction is as good
+            part.tangents = generatedTangents(part.positions, part.normals, uvs, part.indices);
+        }
         totalVertices_ += part.positions.size();
         if (totalVertices_ > kMaxVertices) fail(path_, "more than " + std::to_string(kMaxVertices) + " vertices");
         transformPart(part, world);
@@ -638,6 +664,12 @@ private:
             out.occlusionTexture = readTextureSlot(m.occlusionTexture.index, m.occlusionTexture.texCoord,
                                                    m.occlusionTexture.extensions, name + " occlusionTexture");
             out.occlusionStrength = unit(m.occlusionTexture.strength, "occlusion strength");
+        }
+        if (m.normalTexture.index >= 0) {
+            out.normalTexture = readTextureSlot(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions,
+                                                name + " normalTexture");
+            out.normalScale = float(m.normalTexture.scale);
+            if (!std::isfinite(out.normalScale)) fail(path_, name + " has a non-finite normal scale");
         }
         if (m.extensions.count("KHR_materials_unlit")) out.kind = MaterialKind::Unlit;
         return out;

@@ -12,7 +12,7 @@ std::vector<gpu::Vertex> gpuVertices(const Scene& scene) {
     out.reserve(scene.vertices.size());
     for (const Vertex& v : scene.vertices)
         out.push_back({glm::vec4(v.position, 1.0f), glm::vec4(v.normal, float(v.material)),
-                       glm::vec4(v.texcoord, v.texcoord1), glm::vec4(v.colour, 1.0f)});
+                       glm::vec4(v.texcoord, v.texcoord1), glm::vec4(v.colour, 1.0f), v.tangent});
     return out;
 }
 
@@ -48,10 +48,12 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) 
         g.ksShininess = glm::vec4(ks, ns);
         g.emission = glm::vec4(emission, m.roughness);
         g.baseColor = glm::vec4(m.baseColor, m.metallic);
+        g.normalScale = glm::vec4(m.normalScale, 0.0f, 0.0f, 0.0f);
         auto slots = textureSlots(m);
+        static_assert(std::tuple_size_v<decltype(slots)> == ILLUM_SLOTS);
         for (int k = 0; k < int(slots.size()); ++k) {
-            g.textures[k] = slots[size_t(k)]->index < 0 ? ILLUM_NO_TEXTURE : uint32_t(slots[size_t(k)]->index);
-            g.texCoords[k] = uint32_t(slots[size_t(k)]->texCoord);
+            g.textures[k / 4][k % 4] = slots[size_t(k)]->index < 0 ? ILLUM_NO_TEXTURE : uint32_t(slots[size_t(k)]->index);
+            g.texCoords[k / 4][k % 4] = uint32_t(slots[size_t(k)]->texCoord);
             const glm::mat3x2& t = slots[size_t(k)]->transform;
             g.transforms[2 * k] = glm::vec4(t[0].x, t[1].x, t[2].x, 0.0f);
             g.transforms[2 * k + 1] = glm::vec4(t[0].y, t[1].y, t[2].y, 0.0f);

@@ -18,6 +18,7 @@ struct MeshPart {
     std::vector<glm::vec2> texcoords;  // TEXCOORD_0; empty: all (0, 0)
     std::vector<glm::vec2> texcoords1; // TEXCOORD_1; likewise
     std::vector<glm::vec3> colours;    // COLOR_0; empty: all (1, 1, 1)
+    std::vector<glm::vec4> tangents;   // TANGENT: xyz unit, w the bitangent's sign; empty: none (no normal map)
     std::vector<uint32_t> indices;     // triangle list, each below positions.size()
     int material = -1;                 // into Model::materials; -1: the default material
 };
@@ -31,14 +32,23 @@ struct Model {
     std::vector<std::string> notes;   // one line each: what the file has that illum ignores
 };
 
-// Applies `transform` to positions and normals (by the inverse transpose);
-// a mirroring transform reverses the winding so faces keep their facing.
+// Applies `transform` to positions, normals (by the inverse transpose) and
+// tangents; a mirroring transform reverses the winding so faces keep their
+// facing, and flips the tangents' w so bitangents keep theirs.
 void transformPart(MeshPart& part, const glm::mat4& transform);
 
 // Per-vertex normals as the model defines them for meshes without normals:
 // the normalised sum of the unit normals of the faces around each vertex.
 std::vector<glm::vec3> averagedFaceNormals(const std::vector<glm::vec3>& positions,
                                            const std::vector<uint32_t>& indices);
+
+// Tangents where a model has none, as glTF asks (MikkTSpace's definition, in
+// a small form): per face, the direction of increasing u and of decreasing v
+// (glTF's v runs down the image, its normal maps' green up); summed at each
+// vertex weighted by the face's angle there; then made perpendicular to the
+// vertex normal, with w = -1 where the v direction is mirrored.
+std::vector<glm::vec4> generatedTangents(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                                         const std::vector<glm::vec2>& texcoords, const std::vector<uint32_t>& indices);
 
 Light transformLight(Light light, const glm::mat4& transform);
 Camera transformCamera(Camera camera, const glm::mat4& transform);

@@ -60,12 +60,15 @@ struct Material {
     TextureSlot emissionTexture;           // sRGB; scales emission
     TextureSlot metallicRoughnessTexture;  // linear; B scales metallic, G roughness
     TextureSlot occlusionTexture;          // linear; R scales the ambient term
+    TextureSlot normalTexture;             // linear; tangent-space normals (Phong shading only)
+    float normalScale = 1.0f;              // scales the normal map's x and y
 };
 
 // A material's four texture slots, in the order above (Material or const Material).
 template <typename M>
 auto textureSlots(M& m) {
-    return std::array{&m.baseColorTexture, &m.emissionTexture, &m.metallicRoughnessTexture, &m.occlusionTexture};
+    return std::array{&m.baseColorTexture, &m.emissionTexture, &m.metallicRoughnessTexture, &m.occlusionTexture,
+                      &m.normalTexture};
 }
 
 // RGBA8, sRGB-encoded, rows top to bottom (as glTF images are stored).
@@ -91,6 +94,7 @@ struct Vertex {
     glm::vec2 texcoord{0.0f};   // TEXCOORD_0
     glm::vec2 texcoord1{0.0f};  // TEXCOORD_1
     glm::vec3 colour{1.0f};     // COLOR_0: scales the base colour (k_a and k_d)
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz unit tangent, w bitangent sign (normal maps)
     uint32_t material = 0;
 };
 

@@ -47,6 +47,7 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
             v.normal = part.normals[i];
             if (!part.texcoords.empty()) v.texcoord = part.texcoords[i];
             if (!part.texcoords1.empty()) v.texcoord1 = part.texcoords1[i];
+            if (!part.tangents.empty()) v.tangent = part.tangents[i];
             // A material given in the scene file replaces the model's look, vertex colours too.
             if (!part.colours.empty() && !override) v.colour = part.colours[i];
             v.material = material;

@@ -72,6 +72,7 @@ public:
         auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
         if (!unit(m.metallic) || !unit(m.roughness) || !unit(m.occlusionStrength))
             fail(what, "metallic, roughness and occlusion strength must be in [0, 1]");
+        if (!std::isfinite(m.normalScale)) fail(what, "the normal scale must be finite");
         for (const TextureSlot* slot : textureSlots(m)) {
             if (slot->index < -1 || (slot->index >= 0 && size_t(slot->index) >= textures))
                 fail(what, "texture " + std::to_string(slot->index) + " does not exist");
@@ -103,6 +104,8 @@ public:
             if (!finite(v.texcoord) || !finite(v.texcoord1))
                 fail("vertex " + std::to_string(i), "texture coordinate is not finite");
             if (!nonNegative(v.colour)) fail("vertex " + std::to_string(i), "colour is not finite and >= 0");
+            if (!usableDirection(glm::vec3(v.tangent)) || !(std::abs(v.tangent.w) == 1.0f))
+                fail("vertex " + std::to_string(i), "tangent is zero or not finite, or its w is not 1 or -1");
             if (v.material >= scene.materials.size()) fail("vertex " + std::to_string(i), "material does not exist");
         }
         for (size_t i = 0; i < scene.indices.size(); ++i)

@@ -1,4 +1,4 @@
-// The one place that knows which tinygltf a Debian release ships: 2.8 on
+// The one place that knows which tinygltf a Debian release ships: 2.7 on
 // Debian 12, 2.9 on Debian 13. 2.9 adds FsCallbacks::GetFileSizeInBytes, and
 // its SetFsCallbacks returns false and keeps its own file access (reading
 // anywhere on disk) when any member is missing, so a file-size callback is
@@ -13,7 +13,7 @@
 
 namespace illum {
 
-// Plain function pointers: 2.8's callbacks are pointers, 2.9's std::function.
+// Plain function pointers: 2.7's callbacks are pointers, 2.9's std::function.
 struct GltfFileAccess {
     bool (*exists)(const std::string& file, void* user);
     std::string (*expand)(const std::string& file, void* user);

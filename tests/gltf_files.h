@@ -45,6 +45,45 @@ inline TriangleGltf triangleGltf() {
     return t;
 }
 
+// Appends `bytes` (padded to 4) to the buffer as a new buffer view; returns its index.
+inline int addBufferView(TriangleGltf& t, const std::vector<unsigned char>& bytes) {
+    size_t offset = t.bin.size();
+    t.bin.insert(t.bin.end(), bytes.begin(), bytes.end());
+    while (t.bin.size() % 4) t.bin.push_back(0);
+    t.json["buffers"][0]["byteLength"] = t.bin.size();
+    t.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes.size()}});
+    return int(t.json["bufferViews"].size()) - 1;
+}
+
+// An accessor with `fields` (componentType, count, type, ...) over `bytes`; returns its index.
+inline int addAccessor(TriangleGltf& t, const std::vector<unsigned char>& bytes, nlohmann::json fields) {
+    fields["bufferView"] = addBufferView(t, bytes);
+    t.json["accessors"].push_back(fields);
+    return int(t.json["accessors"].size()) - 1;
+}
+
+template <typename T>
+std::vector<unsigned char> bytesOf(std::initializer_list<T> values) {
+    std::vector<unsigned char> out(values.size() * sizeof(T));
+    std::memcpy(out.data(), values.begin(), out.size());
+    return out;
+}
+
+// The triangle's TEXCOORD_0 as a sparse accessor: no buffer view (zeros),
+// then `indices` (unsigned bytes) replaced by `values` (float VEC2 each).
+inline int addSparseTexcoords(TriangleGltf& t, std::initializer_list<uint8_t> indices, std::initializer_list<float> values) {
+    nlohmann::json sparse = {{"count", indices.size()},
+                             {"indices", {{"bufferView", addBufferView(t, bytesOf(indices))}, {"componentType", 5121}}},
+                             {"values", {{"bufferView", addBufferView(t, bytesOf(values))}}}};
+    t.json["accessors"].push_back({{"componentType", 5126}, {"count", 3}, {"type", "VEC2"}, {"sparse", sparse}});
+    int accessor = int(t.json["accessors"].size()) - 1;
+    t.json["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = accessor;
+    return accessor;
+}
+
+// A 1 x 1 PNG, for materials that need a texture.
+inline const char* kOnePixelPng = "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8DwHwAFBQIAX8jx0gAAAABJRU5ErkJggg==";
+
 inline void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes) {
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
@@ -191,6 +230,21 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
         {"unknown_required_extension",
          variant("ext", [](auto& t) { t.json["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
          "unsupported extension KHR_draco_mesh_compression"},
+        {"sparse_index_past_count", variant("sparsepast", [](auto& t) { addSparseTexcoords(t, {1, 3}, {1, 0, 0, 1}); }),
+         "has a sparse index past its count"},
+        {"sparse_indices_not_increasing", variant("sparseorder", [](auto& t) { addSparseTexcoords(t, {2, 1}, {1, 0, 0, 1}); }),
+         "sparse indices that do not increase"},
+        {"sparse_values_past_view", variant("sparseshort", [](auto& t) { addSparseTexcoords(t, {1, 2}, {1, 0, 0}); }),
+         "sparse values runs past the end of its buffer view"},
+        {"texcoord_set_2", variant("texcoord2", [&](auto& t) {
+             withTexture(t, kOnePixelPng);
+             t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
+         }), "reads TEXCOORD_2 (illum reads TEXCOORD_0 and TEXCOORD_1)"},
+        {"texture_transform_not_numbers", variant("transform", [&](auto& t) {
+             withTexture(t, kOnePixelPng);
+             t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] =
+                 {{"offset", {"a", 0}}};
+         }), "KHR_texture_transform value that is not a finite number"},
         {"deep_nesting", variant("deep", [&](auto& t) { t.json["extras"] = deep; }), "nested deeper than"},
         {"malformed_json", malformed, "malformed.gltf"},
         {"missing_file", dir + "/nothing.gltf", "no such file"},

@@ -105,6 +105,10 @@ TEST_F(SharedModels, LightsPunctualGivesItsThreeLights) {
     for (const Light& l : scene.lights) {
         if (l.type == LightType::Point) {
             EXPECT_NEAR(l.position.y, 2.0f, 1e-5f);
+            EXPECT_NEAR(l.intensity.g, 0.85f * 20.0f / float(M_PI), 1e-5f);  // glTF's colour x intensity / pi
+        }
+        if (l.type == LightType::Directional) {
+            EXPECT_NEAR(l.intensity.r, 2.0f / float(M_PI), 1e-6f);
         }
         if (l.type == LightType::Spot) {
             EXPECT_NEAR(l.direction.y, -1.0f, 1e-5f);  // -z turned -90 degrees about x
@@ -132,6 +136,88 @@ TEST(GltfLoader, ValidTriangleInAllContainers) {
     writeBytes(dir + "/triangle.glb", glbBytes(triangleGltf()));
     Model glb = loadGltf(dir + "/triangle.glb");
     EXPECT_EQ(glb.parts[0].positions, gltf.parts[0].positions);
+}
+
+// Every attribute encoding illum reads, in one triangle: quantized positions
+// and normals (KHR_mesh_quantization), sparse TEXCOORD_0, normalised
+// TEXCOORD_1 and COLOR_0; and a material with both sets, a texture
+// transform, emissive strength, and an optional extension illum ignores.
+TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
+    using nlohmann::json;
+    TriangleGltf t = triangleGltf();
+    json& attributes = t.json["meshes"][0]["primitives"][0]["attributes"];
+    attributes["POSITION"] = addAccessor(t, bytesOf<int16_t>({0, 0, 0, 32767, 0, 0, 0, -32767, 0, 0}),
+                                         {{"componentType", 5122}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
+    attributes["NORMAL"] = addAccessor(t, bytesOf<int8_t>({0, 0, 127, 0, 0, 127, 0, 0, -127, 0, 0, 0}),
+                                       {{"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"},
+                                        {"byteOffset", 0}});
+    t.json["bufferViews"].back()["byteStride"] = 4;
+    addSparseTexcoords(t, {1, 2}, {1.0f, 0.0f, 0.0f, 1.0f});
+    attributes["TEXCOORD_1"] = addAccessor(t, bytesOf<uint8_t>({0, 255, 255, 0, 51, 102, 0, 0}),
+                                           {{"componentType", 5121}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}});
+    attributes["COLOR_0"] = addAccessor(t, bytesOf<uint16_t>({65535, 0, 0, 65535, 0, 65535, 0, 65535, 0, 0, 65535, 0}),
+                                        {{"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC4"}});
+    json transform = {{"offset", {0.5, 0.0}}, {"rotation", 0.5}, {"scale", {2.0, 3.0}}, {"texCoord", 0}};
+    json material = {
+        {"pbrMetallicRoughness",
+         {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}, {"extensions", {{"KHR_texture_transform", transform}}}}},
+          {"metallicRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}},
+        {"emissiveFactor", {0.5, 0.25, 1.0}},
+        {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}};
+    t.json["materials"] = json::array({material, json{{"extensions", {{"KHR_materials_unlit", json::object()}}}}});
+    t.json["textures"] = json::array({json{{"source", 0}}});
+    t.json["images"] = json::array({json{{"uri", std::string("data:image/png;base64,") + kOnePixelPng}}});
+    t.json["meshes"][0]["primitives"][0]["material"] = 0;
+    t.json["extensionsUsed"] = {"KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_emissive_strength",
+                                "KHR_materials_unlit", "EXT_illum_test_optional"};
+    t.json["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_unlit"};
+    std::string dir = testing::TempDir() + "/gltf_encodings";
+    fs::create_directories(dir);
+    Model model = loadGltf(writeGltf(dir, "encodings", t));
+
+    ASSERT_EQ(model.parts.size(), 1u);
+    const MeshPart& part = model.parts[0];
+    EXPECT_EQ(part.positions, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, -1, 0}}));
+    EXPECT_EQ(part.normals, (std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 0}, {-1, 0, 0}}));  // 4 bytes apart (byteStride)
+    EXPECT_EQ(part.texcoords, (std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 1}}));
+    ASSERT_EQ(part.texcoords1.size(), 3u);
+    EXPECT_NEAR(part.texcoords1[2].x, 0.2f, 1e-6f);
+    EXPECT_NEAR(part.texcoords1[2].y, 0.4f, 1e-6f);
+    EXPECT_EQ(part.colours, (std::vector<glm::vec3>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));  // alpha not read
+
+    ASSERT_EQ(model.materials.size(), 2u);
+    const Material& m = model.materials[0];
+    EXPECT_EQ(m.kind, MaterialKind::MetallicRoughness);
+    EXPECT_EQ(m.emission, glm::vec3(2.0f, 1.0f, 4.0f));
+    EXPECT_EQ(m.baseColorTexture.texCoord, 0);  // the transform's override
+    EXPECT_EQ(m.metallicRoughnessTexture.texCoord, 1);
+    // uv' = T R S uv: (1, 0) -> (0.5 + 2 cos 0.5, -2 sin 0.5), (0, 1) -> (0.5 + 3 sin 0.5, 3 cos 0.5).
+    glm::vec2 u = m.baseColorTexture.transform * glm::vec3(1, 0, 1), v = m.baseColorTexture.transform * glm::vec3(0, 1, 1);
+    EXPECT_NEAR(u.x, 0.5f + 2.0f * std::cos(0.5f), 1e-6f);
+    EXPECT_NEAR(u.y, -2.0f * std::sin(0.5f), 1e-6f);
+    EXPECT_NEAR(v.x, 0.5f + 3.0f * std::sin(0.5f), 1e-6f);
+    EXPECT_NEAR(v.y, 3.0f * std::cos(0.5f), 1e-6f);
+    EXPECT_EQ(model.materials[1].kind, MaterialKind::Unlit);
+    EXPECT_EQ(model.notes, (std::vector<std::string>{dir + "/encodings.gltf: ignores the optional extension EXT_illum_test_optional"}));
+}
+
+// The three quads of VertexColours-Generated (float, normalised byte and
+// normalised short COLOR_0) get the same colours, and render as the reference.
+TEST_F(SharedModels, VertexColoursInEveryEncodingLookTheSame) {
+    SKIP_WITHOUT_SHARED();
+    std::string path = sharedGltf() + "/VertexColours-Generated/glTF/VertexColours.gltf";
+    Model model = loadGltf(path);
+    ASSERT_EQ(model.parts.size(), 3u);
+    for (const MeshPart& part : model.parts) {
+        ASSERT_EQ(part.colours.size(), model.parts[0].colours.size());
+        for (size_t i = 0; i < part.colours.size(); ++i)
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(part.colours[i][k], model.parts[0].colours[i][k], 1.0f / 255.0f);
+    }
+    Scene scene = loadScene(path);
+    RenderSettings settings{96, 48, Shading::Gouraud, Specular::Blinn};
+    RenderResult result = render(scene, settings);
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_LE(c.maxError, 1e-3) << c.describe();
 }
 
 // One defect each; every one must be an Error naming the file, with its own message.

@@ -1,7 +1,7 @@
 // glTF's metallic-roughness materials on the model (docs/gltf.md): the
-// mapping against glTF's own BRDF, and the per-pixel inputs (textures, both
-// TEXCOORD sets, texture transforms, vertex colours, occlusion, unlit)
-// against the CPU reference in every method.
+// mapping against glTF's own BRDF, generated tangents, and the per-pixel
+// inputs (textures, both TEXCOORD sets, texture transforms, vertex colours,
+// occlusion, normal maps, unlit) against the CPU reference in every method.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,6 +13,7 @@
 #include "camera.h"
 #include "gpu_test.h"
 #include "material_mapping.h"
+#include "model.h"
 #include "reference_render.h"
 #include "test_scenes.h"
 
@@ -139,6 +140,32 @@ TEST_F(MaterialTest, MetalRoughnessSpheresMatchGltfsBrdf) {
     }
 }
 
+// A quad in the xy plane, facing +z, with glTF's texture coordinates (v down
+// the image, so up the quad): the tangent is +x, and the bitangent (+y, the
+// normal map's green) is cross(N, T), so w = 1. Mirrored in u, the tangent
+// turns to -x and w to -1; a mirroring transform flips w back.
+TEST(Tangents, GeneratedAlongTheTextureDirections) {
+    std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<glm::vec3> normals(4, glm::vec3(0, 0, 1));
+    std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3};
+    std::vector<glm::vec2> uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    for (const glm::vec4& t : generatedTangents(positions, normals, uvs, indices)) EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
+    std::vector<glm::vec2> mirrored = {{1, 1}, {0, 1}, {0, 0}, {1, 0}};
+    MeshPart part;
+    part.positions = positions;
+    part.normals = normals;
+    part.indices = indices;
+    part.tangents = generatedTangents(positions, normals, mirrored, indices);
+    for (const glm::vec4& t : part.tangents) EXPECT_EQ(t, glm::vec4(-1, 0, 0, -1));
+    transformPart(part, glm::scale(glm::mat4(1.0f), glm::vec3(-2.0f, 1.0f, 1.0f)));
+    for (const glm::vec4& t : part.tangents) EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
+    // A face without texture-space directions still gets a unit tangent perpendicular to N.
+    for (const glm::vec4& t : generatedTangents(positions, normals, std::vector<glm::vec2>(4), indices)) {
+        EXPECT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-6f);
+        EXPECT_NEAR(t.z, 0.0f, 1e-6f);
+    }
+}
+
 Texture texture4x4(uint32_t a, uint32_t b) {
     Texture t{4, 4, {}};
     for (int y = 0; y < 4; ++y)
@@ -155,7 +182,8 @@ Scene texturedPlanes() {
         plane.texcoords1.push_back(glm::vec2(uv.y * 2.0f, 1.0f - uv.x));
         plane.colours.push_back(glm::vec3(0.5f + 0.5f * uv.x, 1.0f - 0.5f * uv.y, 0.8f));
     }
-    model.parts.push_back(model.parts[0]);
+    plane.tangents = generatedTangents(plane.positions, plane.normals, plane.texcoords1, plane.indices);
+    model.parts.push_back(model.parts[0]);  // `plane` is not used past here: the push may move it
     for (glm::vec3& p : model.parts[1].positions) p += glm::vec3(2.2f, 0.0f, 0.0f);
     // RGBA8, R in the low byte.
     model.textures.push_back(texture4x4(0xff2060e0u, 0xffe0c040u));  // base colour
@@ -169,6 +197,10 @@ Scene texturedPlanes() {
     m.occlusionStrength = 0.7f;
     m.emissionTexture.index = 3;
     m.emission = {0.1f, 0.05f, 0.2f};
+    // Normals tilted four ways and one straight: (x, y, z) * 0.5 + 0.5 in RGB.
+    model.textures.push_back(Texture{2, 2, {0xffd08080u, 0xffd080c0u, 0xffc04080u, 0xffff8080u}});
+    m.normalTexture = {4, 1, glm::mat3x2(1.0f)};
+    m.normalScale = 0.8f;
     Material unlit = metallicRoughness({0.3f, 0.6f, 0.9f}, 0.0f, 1.0f);
     unlit.kind = MaterialKind::Unlit;
     unlit.baseColorTexture = {0, 1, glm::mat3x2(1.0f)};
@@ -191,7 +223,7 @@ TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethod) {
     Scene scene = texturedPlanes();
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Specular specular : {Specular::Blinn, Specular::Phong})
-            for (View view : {View::Shaded, View::Ambient, View::Specular}) {
+            for (View view : {View::Shaded, View::Ambient, View::Specular, View::Normals}) {
                 RenderSettings settings{96, 64, shading, specular};
                 settings.view = view;
                 SCOPED_TRACE(std::string(nameOf(kShadingNames, shading)) + " " +
@@ -219,6 +251,11 @@ TEST_F(MaterialTest, EveryInputChangesThePicture) {
     without("TEXCOORD_1", [](Scene& s) { s.materials[0].occlusionTexture.texCoord = 0; });
     without("the vertex colours", [](Scene& s) {
         for (Vertex& v : s.vertices) v.colour = glm::vec3(1.0f);
+    });
+    without("the normal map", [](Scene& s) { s.materials[0].normalTexture.index = -1; });
+    without("its scale", [](Scene& s) { s.materials[0].normalScale = 1.0f; });
+    without("the tangents", [](Scene& s) {
+        for (Vertex& v : s.vertices) v.tangent.w = -v.tangent.w;
     });
     without("the unlit base colour", [](Scene& s) { s.materials[1].baseColor = glm::vec3(1.0f); });
 }

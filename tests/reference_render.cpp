@@ -50,6 +50,21 @@ glm::dvec3 sampleSlot(const Scene& scene, const TextureSlot& slot, const glm::dv
     return sampleTexture(scene, slot.index, uv, srgb);
 }
 
+// The normal under the material's normal map, as shaders/material.glsl has it.
+glm::dvec3 mappedNormal(const Scene& scene, const Material& m, const glm::dvec2 texcoords[2], glm::dvec3 N,
+                        glm::dvec4 tangent) {
+    if (m.normalTexture.index < 0) return N;
+    glm::dvec3 t = sampleSlot(scene, m.normalTexture, texcoords, false) * 2.0 - 1.0;
+    t.x *= m.normalScale;
+    t.y *= m.normalScale;
+    glm::dvec3 T = glm::dvec3(tangent) - N * glm::dot(N, glm::dvec3(tangent));
+    if (glm::dot(T, T) < 1e-12) return N;
+    T = glm::normalize(T);
+    glm::dvec3 B = glm::cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    glm::dvec3 n = T * t.x + B * t.y + N * t.z;
+    return glm::dot(n, n) > 0.0 ? glm::normalize(n) : N;
+}
+
 // The pixel's coefficients, as shaders/material.glsl makes them.
 struct PixelMaterial {
     PhongCoefficients c;
@@ -149,6 +164,11 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
         N += b[k] * normal(scene, idx[k]);
     }
     N = glm::normalize(N);
+    if (settings.shading == Shading::Phong) {
+        glm::dvec4 tangent(0.0);
+        for (int k = 0; k < 3; ++k) tangent += b[k] * glm::dvec4(scene.vertices[idx[k]].tangent);
+        N = mappedNormal(scene, m, texcoords, N, tangent);
+    }
     glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
     glm::dvec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
     if (glm::dot(faceNormal, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0)
