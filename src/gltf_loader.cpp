@@ -228,16 +228,20 @@ private:
     }
 
     // Accessor `index`, checked and decoded: `count` elements of `components`
-    // numbers each, with its sparse substitutions applied (an accessor without
-    // a buffer view is zeros, as glTF says).
+    // numbers each, as T (float for attributes, uint32_t for indices), with
+    // its sparse substitutions applied (an accessor without a buffer view is
+    // zeros, as glTF says). At most `maxCount` elements, so that a small file
+    // of sparse zeros cannot ask for more memory than a scene may have.
+    template <typename T>
     struct Elements {
         size_t count = 0;
         size_t components = 0;
-        std::vector<double> values;
-        double at(size_t element, size_t k) const { return values[element * components + k]; }
+        std::vector<T> values;
+        T at(size_t element, size_t k) const { return values[element * components + k]; }
     };
 
-    Elements readElements(int index, const std::string& what, const ElementRule& rule) const {
+    template <typename T>
+    Elements<T> readElements(int index, const std::string& what, const ElementRule& rule, uint64_t maxCount) const {
         checkIndex(index, gltf_.accessors, what + " accessor");
         const tinygltf::Accessor& a = gltf_.accessors[size_t(index)];
         std::string name = "accessors[" + std::to_string(index) + "] (" + what + ")";
@@ -249,16 +253,16 @@ private:
                     : std::find(ints.begin(), ints.end(), a.componentType) == ints.end())
             fail(path_, name + " has the wrong component type");
         if (a.count == 0) fail(path_, name + " is empty");
-        if (a.count > kMaxVertices * 3) fail(path_, name + " has too many elements");
+        if (a.count > maxCount) fail(path_, name + " has too many elements");
         size_t componentSize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
-        Elements out;
+        Elements<T> out;
         out.count = a.count;
         out.components = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
-        out.values.assign(out.count * out.components, 0.0);
+        out.values.assign(out.count * out.components, T(0));
         size_t element = componentSize * out.components;
         auto decode = [&](const unsigned char* p, size_t i) {
             for (size_t k = 0; k < out.components; ++k)
-                out.values[i * out.components + k] = component(p + k * componentSize, a.componentType, a.normalized);
+                out.values[i * out.components + k] = T(component(p + k * componentSize, a.componentType, a.normalized));
         };
         if (a.bufferView >= 0 || a.bufferView < -1) {
             checkIndex(a.bufferView, gltf_.bufferViews, name + " bufferView");
@@ -302,7 +306,7 @@ private:
     }
 
     std::vector<glm::vec3> readVec3(int index, const std::string& what, const ElementRule& rule) const {
-        Elements e = readElements(index, what, rule);
+        Elements<float> e = readElements<float>(index, what, rule, kMaxVertices);
         std::vector<glm::vec3> out(e.count);
         for (size_t i = 0; i < e.count; ++i) {
             out[i] = glm::vec3(e.at(i, 0), e.at(i, 1), e.at(i, 2));
@@ -322,7 +326,7 @@ private:
 
     // Unit xyz, and w the bitangent's sign (glTF's is 1 or -1).
     std::vector<glm::vec4> readTangents(int index) const {
-        Elements e = readElements(index, "TANGENT", {{TINYGLTF_TYPE_VEC4}, true, kSignedInts, {}});
+        Elements<float> e = readElements<float>(index, "TANGENT", {{TINYGLTF_TYPE_VEC4}, true, kSignedInts, {}}, kMaxVertices);
         std::vector<glm::vec4> out(e.count);
         for (size_t i = 0; i < e.count; ++i) {
             glm::vec3 t(e.at(i, 0), e.at(i, 1), e.at(i, 2));
@@ -335,7 +339,7 @@ private:
     }
 
     std::vector<glm::vec2> readTexcoords(int index, const std::string& what) const {
-        Elements e = readElements(index, what, {{TINYGLTF_TYPE_VEC2}, true, kAllSmallInts, kAllSmallInts});
+        Elements<float> e = readElements<float>(index, what, {{TINYGLTF_TYPE_VEC2}, true, kAllSmallInts, kAllSmallInts}, kMaxVertices);
         std::vector<glm::vec2> out(e.count);
         for (size_t i = 0; i < e.count; ++i) {
             out[i] = glm::vec2(e.at(i, 0), e.at(i, 1));
@@ -347,7 +351,8 @@ private:
 
     // RGB of a VEC3 or VEC4 COLOR_0 (its alpha is not read).
     std::vector<glm::vec3> readColours(int index) const {
-        Elements e = readElements(index, "COLOR_0", {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true, kUnsignedSmallInts, {}});
+        Elements<float> e = readElements<float>(index, "COLOR_0", {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true, kUnsignedSmallInts, {}},
+                                                kMaxVertices);
         std::vector<glm::vec3> out(e.count);
         for (size_t i = 0; i < e.count; ++i) {
             out[i] = glm::vec3(e.at(i, 0), e.at(i, 1), e.at(i, 2));
@@ -358,18 +363,15 @@ private:
     }
 
     std::vector<uint32_t> readIndices(int index, size_t vertexCount) const {
-        Elements e = readElements(index, "indices",
-                                  {{TINYGLTF_TYPE_SCALAR}, false, {},
-                                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}});
-        std::vector<uint32_t> out(e.count);
-        for (size_t i = 0; i < e.count; ++i) {
-            double value = e.values[i];
-            if (value >= double(vertexCount))
-                fail(path_, "index " + std::to_string(uint64_t(value)) + " is past the vertex count " + std::to_string(vertexCount));
-            out[i] = uint32_t(value);
-        }
-        return out;
+        Elements<uint32_t> e = readElements<uint32_t>(index, "indices",
+                                                      {{TINYGLTF_TYPE_SCALAR}, false, {},
+                                                       {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}},
+                                                      kMaxVertices * 3);
+        for (uint32_t value : e.values)
+            if (value >= vertexCount)
+                fail(path_, "index " + std::to_string(value) + " is past the vertex count " + std::to_string(vertexCount));
+        return std::move(e.values);
     }
 
     // Triangle lists from TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN.
@@ -615,10 +617,13 @@ private:
             // Columns: uv' = (c su u + s sv v + ox, -s su u + c sv v + oy).
             slot.transform = glm::mat3x2(glm::vec2(c * scale.x, -s * scale.x), glm::vec2(s * scale.y, c * scale.y),
                                          glm::vec2(offset));
-            if (t.Has("texCoord")) slot.texCoord = int(number(t.Get("texCoord")));
+            if (t.Has("texCoord")) {
+                double set = number(t.Get("texCoord"));
+                slot.texCoord = set == 0.0 ? 0 : set == 1.0 ? 1 : -1;
+            }
         }
         if (slot.texCoord != 0 && slot.texCoord != 1)
-            fail(path_, what + " reads TEXCOORD_" + std::to_string(slot.texCoord) + " (illum reads TEXCOORD_0 and TEXCOORD_1)");
+            fail(path_, what + " reads a TEXCOORD set other than 0 and 1, which illum does not read");
         return slot;
     }
 

@@ -173,6 +173,24 @@ TEST_F(Cli, ProceduralLightsAndEverySceneKindRender) {
     }
 }
 
+// An optional extension illum does not read is noted once, in one line, and
+// the model still renders; a required one is refused.
+TEST_F(Cli, AnIgnoredOptionalExtensionIsNotedOnce) {
+    TriangleGltf t = triangleGltf();
+    t.json["extensionsUsed"] = {"EXT_illum_test_optional"};
+    std::string path = writeGltf(dir_, "optional", t);
+    Outcome run = illum({"render", path, "--size", "16x16", "--output", dir_ + "/o.png"});
+    EXPECT_EQ(run.status, 0) << run.err;
+    std::string note = "illum: note: " + path + ": ignores the optional extension EXT_illum_test_optional\n";
+    EXPECT_EQ(run.err.rfind(note, 0), 0u) << run.err;
+    EXPECT_EQ(run.err.find("note", note.size()), std::string::npos) << run.err;
+    t.json["extensionsRequired"] = {"EXT_illum_test_optional"};
+    run = illum({"render", writeGltf(dir_, "required", t), "--output", dir_ + "/r.png"});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.err.find("requires the unsupported extension EXT_illum_test_optional"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ + "/r.png"));
+}
+
 TEST_F(Cli, EverySceneInDataRenders) {
     size_t scenes = 0;
     for (const auto& entry : fs::directory_iterator(ILLUM_SOURCE_DIR "/data")) {

@@ -239,7 +239,7 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
         {"texcoord_set_2", variant("texcoord2", [&](auto& t) {
              withTexture(t, kOnePixelPng);
              t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
-         }), "reads TEXCOORD_2 (illum reads TEXCOORD_0 and TEXCOORD_1)"},
+         }), "reads a TEXCOORD set other than 0 and 1"},
         {"texture_transform_not_numbers", variant("transform", [&](auto& t) {
              withTexture(t, kOnePixelPng);
              t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] =
