@@ -140,7 +140,7 @@ struct Material {
     vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
 
-// A texture inside the texel buffer: RGBA8, sRGB-encoded, rows top to bottom.
+// A texture inside the texel buffer: RGBA8 as stored (sRGB or linear by the slot that reads it), rows top to bottom.
 struct TextureInfo {
     uvec4 offsetSize;  // x: first texel, y: width, z: height, w unused
 };

@@ -71,7 +71,8 @@ auto textureSlots(M& m) {
                       &m.normalTexture};
 }
 
-// RGBA8, sRGB-encoded, rows top to bottom (as glTF images are stored).
+// RGBA8 as the image stores it, rows top to bottom (as glTF images are). A
+// colour slot reads it as sRGB, a data slot as linear (Material).
 struct Texture {
     uint32_t width = 0;
     uint32_t height = 0;
