@@ -15,6 +15,10 @@ CameraRays cameraRays(const Camera& camera, uint32_t width, uint32_t height) {
     glm::dvec3 right = glm::normalize(glm::cross(rays.forward, up));
     glm::dvec3 trueUp = glm::cross(right, rays.forward);
     glm::dmat4 view = glm::lookAt(eye, target, up);
+    // Reversed depth: near maps to 1 and far to 0 (the planes passed swapped).
+    // A float depth buffer then has its finest steps far away, where 1 / z
+    // has its smallest ones, so a near plane of 0.05 with a far one of 1e6
+    // does not z-fight (docs/design.md).
     glm::dmat4 projection;
     if (camera.orthoHeight > 0.0f) {
         double halfHeight = camera.orthoHeight * 0.5, halfWidth = halfHeight * aspect;
@@ -22,13 +26,13 @@ CameraRays cameraRays(const Camera& camera, uint32_t width, uint32_t height) {
         rays.right = right * halfWidth;
         rays.up = trueUp * halfHeight;
         projection = glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight,
-                                double(camera.nearPlane), double(camera.farPlane));
+                                double(camera.farPlane), double(camera.nearPlane));
     } else {
         double tanHalf = std::tan(glm::radians(double(camera.fovYDeg)) * 0.5);
         rays.right = right * (tanHalf * aspect);
         rays.up = trueUp * tanHalf;
         projection = glm::perspective(glm::radians(double(camera.fovYDeg)), aspect,
-                                      double(camera.nearPlane), double(camera.farPlane));
+                                      double(camera.farPlane), double(camera.nearPlane));
     }
     projection[1][1] *= -1.0;  // Vulkan's y points down
     rays.viewProjection = projection * view;

@@ -11,7 +11,7 @@
 namespace illum {
 
 struct CameraRays {
-    glm::dmat4 viewProjection;  // Vulkan clip space: y down, depth in [0, 1]
+    glm::dmat4 viewProjection;  // Vulkan clip space: y down, depth 1 at the near plane and 0 at the far one
     glm::dvec3 eye;
     glm::dvec3 forward;  // unit
     glm::dvec3 right;    // half the view's width at distance 1 (orthographic: in world units)

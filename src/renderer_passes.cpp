@@ -94,7 +94,7 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil.depth = 1.0f;
+    depth.clearValue.depthStencil.depth = 0.0f;  // the far plane, under reversed depth
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, {width, height}};
     rendering.layerCount = 1;

@@ -412,6 +412,36 @@ TEST_F(ShadingTest, SameRenderTwiceGivesIdenticalValues) {
     EXPECT_EQ(a.triangleIds, b.triangleIds);
 }
 
+// Two parallel planes 100 units away and 5 mm apart, with a near plane of
+// 0.05 and a far one of 1e6 (2CylinderEngine's camera). A [0, 1] depth with
+// near at 0 cannot tell them apart there (2.5e-8 apart, under one float step
+// near 1); reversed depth can (about 400 steps). Each order of drawing must
+// show the nearer plane at every pixel.
+TEST_F(ShadingTest, DepthSeparatesSurfacesFarFromANearNearPlane) {
+    for (bool nearerFirst : {true, false}) {
+        SCOPED_TRACE(nearerFirst ? "nearer plane drawn first" : "nearer plane drawn last");
+        SceneBuilder builder;
+        glm::mat4 facing = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0));  // the plane faces +z
+        for (float z : nearerFirst ? std::vector<float>{0.005f, 0.0f} : std::vector<float>{0.0f, 0.005f})
+            builder.addModel(modelOf(makePlane(1)), glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, z)) * facing,
+                             testMaterial({0.5f, 0.5f, 0.5f}, {0.0f, 0.0f, 0.0f}, 1.0f));
+        Scene scene;
+        builder.finish(scene);
+        scene.camera.eye = {0.0f, 0.0f, 100.0f};
+        scene.camera.target = {0.0f, 0.0f, 0.0f};
+        scene.camera.fovYDeg = 0.5f;  // the planes fill the view
+        scene.camera.nearPlane = 0.05f;
+        scene.camera.farPlane = 1e6f;
+        scene.lights = {directionalLight({0, 0, -1}, {1, 1, 1})};
+        RenderResult result = render(scene, {32, 32, Shading::Flat, Specular::Blinn});
+        uint32_t nearerFirstTriangle = nearerFirst ? 1u : 3u;  // ids are triangle + 1; two triangles a plane
+        for (uint32_t id : result.triangleIds) {
+            ASSERT_NE(id, 0u) << "the planes should fill the view";
+            EXPECT_TRUE(id == nearerFirstTriangle || id == nearerFirstTriangle + 1) << "id " << id;
+        }
+    }
+}
+
 TEST_F(ShadingTest, EmptySceneGivesBackground) {
     Scene scene;
     scene.background = {0.25f, 0.5f, 0.75f};
