@@ -48,7 +48,7 @@ std::string format(double value) {
 }  // namespace
 
 int runBench(const BenchCommand& command) {
-    Scene base = loadSceneForCommand(command.scene);
+    Scene base = loadSceneForCommand(command.scene, command.sceneOptions);
     base.lights.clear();  // the benchmark's own lights only
     uint32_t before = validationMessageCount();
     BenchReport report;

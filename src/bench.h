@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "renderer.h"
+#include "scene_loader.h"
 
 namespace illum {
 
 struct BenchCommand {
     std::string scene = "builtin:city";
+    SceneOptions sceneOptions;  // --camera, --scene
     std::vector<uint32_t> lights = {1, 16, 256, 1024, 4096, 16384, 65536};
     std::vector<Shading> shadings = {Shading::Phong};
     std::vector<Culling> cullings = {Culling::None, Culling::Tiled};

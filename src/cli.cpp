@@ -64,13 +64,24 @@ const char* const kSceneHelp =
     "default light), or builtin:NAME: builtin:default, builtin:shapes, or builtin:city?blocks=N&detail=D (many boxes "
     "and spheres, for benchmarks)";
 
-// SCENE, --seed, --device and --validation, which every command that renders takes.
+// SCENE, --seed, --camera, --scene, --device and --validation, which every command that renders takes.
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_option("SCENE", command.scene, wrap(sceneHelp + " (default " + command.scene + ")"));
     value(app, "--seed", "S", "seed of the procedural lights (default " + std::to_string(command.seed) + ")", [&](const std::string& flag, const std::string& v) {
         command.seed = parseInteger<uint64_t>(flag, v, 0, std::numeric_limits<uint64_t>::max());
     });
+    value(app, "--camera", "fit|N|NAME",
+          "the view: fit (frame the scene's bounds, near and far from them), or a glTF camera the scene places, by "
+          "index or name (default: the scene's own camera, else fit)",
+          [&](const std::string& flag, const std::string& v) {
+              if (v.empty()) throw UsageError(flag + ": needs fit, a camera index or a camera name");
+              command.sceneOptions.camera = v;
+          });
+    value(app, "--scene", "N", "which scene of a glTF file to show (default: the file's 'scene', else 0)",
+          [&](const std::string& flag, const std::string& v) {
+              command.sceneOptions.scene = parseInteger<uint32_t>(flag, v, 0, std::numeric_limits<uint32_t>::max());
+          });
     value(app, "--device", "NAME|INDEX",
           "the Vulkan device to use (see 'illum devices'; default: a discrete GPU if there is one)",
           [&](const std::string&, const std::string& v) { command.device = v; });

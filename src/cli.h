@@ -13,11 +13,13 @@
 #include "demo.h"
 #include "image_output.h"
 #include "renderer.h"
+#include "scene_loader.h"
 
 namespace illum {
 
 struct RenderCommand {
     std::string scene = "builtin:default";
+    SceneOptions sceneOptions;  // --camera, --scene
     RenderSettings settings;          // settings.shading is ignored: see shadings
     std::vector<Shading> shadings = {Shading::Phong};  // several: panels side by side
     std::optional<uint32_t> proceduralLights;  // --lights N

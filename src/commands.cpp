@@ -26,7 +26,7 @@ int failOnValidationMessages(bool validation, uint32_t before) {
 
 int runRender(const RenderCommand& command) {
     // Input first: a bad scene fails before any GPU work.
-    Scene scene = loadSceneForCommand(command.scene);
+    Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
     if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
     scene.lights = animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time);
 

@@ -448,7 +448,7 @@ private:
 }  // namespace
 
 int runDemo(const DemoCommand& command) {
-    Scene scene = loadSceneForCommand(command.scene);
+    Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
     uint32_t before = validationMessageCount();
     {
         Demo demo(command, std::move(scene));

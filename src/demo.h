@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer.h"
+#include "scene_loader.h"
 
 namespace illum {
 
@@ -26,6 +27,7 @@ struct DemoAction {
 
 struct DemoCommand {
     std::string scene = "builtin:default";
+    SceneOptions sceneOptions;  // --camera, --scene
     RenderSettings settings{1280, 720};
     bool split = false;
     std::optional<uint32_t> proceduralLights;

@@ -158,7 +158,8 @@ bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string
 // Validates a tinygltf model, then reads it into a Model.
 class Reader {
 public:
-    Reader(const std::string& path, const tinygltf::Model& gltf) : path_(path), gltf_(gltf) {}
+    Reader(const std::string& path, const tinygltf::Model& gltf, const GltfOptions& options)
+        : path_(path), gltf_(gltf), options_(options) {}
 
     Model read() {
         for (const std::string& ext : gltf_.extensionsRequired)
@@ -493,8 +494,11 @@ private:
     // set: a cycle, or a node with two parents, is an error.
     void walkNodes(Model& model) {
         std::vector<int> roots;
+        if (options_.scene && *options_.scene >= gltf_.scenes.size())
+            fail(path_, "--scene " + std::to_string(*options_.scene) + ": the file has " +
+                            std::to_string(gltf_.scenes.size()) + " scene(s)");
         if (!gltf_.scenes.empty()) {
-            int scene = gltf_.defaultScene >= 0 ? gltf_.defaultScene : 0;
+            int scene = options_.scene ? int(*options_.scene) : gltf_.defaultScene >= 0 ? gltf_.defaultScene : 0;
             checkIndex(scene, gltf_.scenes, "scene");
             roots = gltf_.scenes[size_t(scene)].nodes;
         } else {
@@ -521,7 +525,10 @@ private:
                 for (const tinygltf::Primitive& prim : gltf_.meshes[size_t(node.mesh)].primitives)
                     readPrimitive(prim, world, model);
             }
-            if (node.camera >= 0 && !model.camera) model.camera = readCamera(node.camera, world);
+            if (node.camera >= 0 || node.camera < -1) {
+                checkIndex(node.camera, gltf_.cameras, "camera");
+                model.cameras.push_back({node.camera, gltf_.cameras[size_t(node.camera)].name, readCamera(node.camera, world)});
+            }
             if (auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end() &&
                                                                         ext->second.Has("light"))
                 model.lights.push_back(readLight(ext->second.Get("light").GetNumberAsInt(), world));
@@ -716,6 +723,7 @@ private:
 
     std::string path_;
     const tinygltf::Model& gltf_;
+    GltfOptions options_;
     std::vector<Texture> textures_;
     std::map<int, int> decoded_;
     std::vector<std::string> notes_;
@@ -724,11 +732,11 @@ private:
 
 }  // namespace
 
-Model loadGltf(const std::string& path) {
-    return loadGltfFromMemory(readInputFile(path, kMaxFileBytes, "larger than 512 MiB"), path);
+Model loadGltf(const std::string& path, const GltfOptions& options) {
+    return loadGltfFromMemory(readInputFile(path, kMaxFileBytes, "larger than 512 MiB"), path, options);
 }
 
-Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path) {
+Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path, const GltfOptions& options) {
     if (bytes.size() > kMaxFileBytes) fail(path, "larger than 512 MiB");
     bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     std::string lower = path;
@@ -763,7 +771,7 @@ Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::str
         while (!err.empty() && (err.back() == ' ' || err.back() == ';')) err.pop_back();
         fail(path, err.empty() ? "could not be loaded" : err);
     }
-    return Reader(path, gltf).read();
+    return Reader(path, gltf, options).read();
 }
 
 }  // namespace illum

@@ -4,14 +4,15 @@
 // them, restricts file access to the model's folder, decodes images itself
 // with a size cap, and validates every index, range and value before reading.
 //
-// What it reads: every node of the default scene (matrices or TRS, mirrored
-// nodes keep their facing), every primitive of mode TRIANGLES (strips and fans
-// are converted; points and lines are skipped), POSITION, NORMAL (computed
-// when absent), TEXCOORD_n of the base colour texture, materials, the first
-// camera, and KHR_lights_punctual lights. docs/gltf.md says how materials and
-// lights map onto the model.
+// What it reads: every node of one scene (matrices or TRS, mirrored nodes
+// keep their facing), the triangles of every primitive, their attributes,
+// materials and textures, every placed camera, and KHR_lights_punctual
+// lights. docs/gltf.md lists exactly what, and how materials and lights map
+// onto the model.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,17 @@
 
 namespace illum {
 
+struct GltfOptions {
+    std::optional<uint32_t> scene;  // --scene: which of the file's scenes; default its 'scene', else 0
+};
+
 // Throws illum::Error "<path>: <problem>" for anything it cannot use.
-Model loadGltf(const std::string& path);
+Model loadGltf(const std::string& path, const GltfOptions& options = {});
 
 // The same for a file's bytes already in memory (the fuzzer's entry point):
 // `path` names it in errors, and its folder is the only one that external
 // buffers and images may be read from.
-Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path);
+Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::string& path,
+                         const GltfOptions& options = {});
 
 }  // namespace illum

@@ -23,12 +23,19 @@ struct MeshPart {
     int material = -1;                 // into Model::materials; -1: the default material
 };
 
+// A camera that a file places (glTF: a node with a camera), in model space.
+struct ModelCamera {
+    int index = 0;     // glTF's camera index
+    std::string name;  // glTF's camera name, or ""
+    Camera camera;
+};
+
 struct Model {
     std::vector<MeshPart> parts;
     std::vector<Material> materials;
     std::vector<Texture> textures;    // the materials' texture indices index these
     std::vector<Light> lights;        // KHR_lights_punctual, in model space
-    std::optional<Camera> camera;     // the first glTF camera, in model space
+    std::vector<ModelCamera> cameras; // every placed camera of the scene read, in node order
     std::vector<std::string> notes;   // one line each: what the file has that illum ignores
 };
 

@@ -57,7 +57,10 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
     }
     geometry_.notes.insert(geometry_.notes.end(), model.notes.begin(), model.notes.end());
     for (const Light& light : model.lights) modelLights_.push_back(transformLight(light, transform));
-    if (model.camera && !modelCamera_) modelCamera_ = transformCamera(*model.camera, transform);
+    for (ModelCamera placed : model.cameras) {
+        placed.camera = transformCamera(placed.camera, transform);
+        modelCameras_.push_back(std::move(placed));
+    }
 }
 
 void SceneBuilder::finish(Scene& scene) {
@@ -78,12 +81,35 @@ void SceneBuilder::finish(Scene& scene) {
     scene.bounds = bounds;
 }
 
-Scene sceneFromModel(const Model& model) {
+std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<ModelCamera>& cameras,
+                                   const Bounds& bounds) {
+    if (choice.empty()) return std::nullopt;
+    if (choice == "fit") return fitCamera(bounds);
+    std::string flag = "--camera " + choice + ": ";
+    if (cameras.empty()) throw Error(flag + "the scene places no camera to choose (use fit, or leave --camera out)");
+    bool isIndex = std::all_of(choice.begin(), choice.end(), [](char c) { return c >= '0' && c <= '9'; });
+    for (const ModelCamera& c : cameras)
+        if (isIndex ? std::to_string(c.index) == choice : c.name == choice) return c.camera;
+    std::vector<const ModelCamera*> byIndex;
+    for (const ModelCamera& c : cameras) byIndex.push_back(&c);
+    std::stable_sort(byIndex.begin(), byIndex.end(), [](auto* a, auto* b) { return a->index < b->index; });
+    std::string known;
+    for (const ModelCamera* c : byIndex)
+        known += (known.empty() ? "" : ", ") + std::to_string(c->index) + (c->name.empty() ? "" : " '" + c->name + "'");
+    throw Error(flag + "no camera of that " + (isIndex ? "index" : "name") + " is placed in the scene (placed: " +
+                known + ")");
+}
+
+Scene sceneFromModel(const Model& model, const std::string& cameraChoice) {
     SceneBuilder builder;
     builder.addModel(model, glm::mat4(1.0f), std::nullopt);
     Scene scene;
     builder.finish(scene);
-    scene.camera = builder.modelCamera() ? *builder.modelCamera() : fitCamera(scene.bounds);
+    const std::vector<ModelCamera>& cameras = builder.modelCameras();
+    if (std::optional<Camera> chosen = chosenCamera(cameraChoice, cameras, scene.bounds))
+        scene.camera = *chosen;
+    else
+        scene.camera = cameras.empty() ? fitCamera(scene.bounds) : cameras.front().camera;
     scene.lights = builder.modelLights();
     if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
     return scene;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "model.h"
 #include "scene.h"
@@ -18,9 +19,9 @@ public:
     void addModel(const Model& model, const glm::mat4& transform,
                   const std::optional<Material>& override);
 
-    // Lights and the first camera that the added models carried (glTF).
+    // Lights and cameras that the added models carried (glTF), in world space.
     const std::vector<Light>& modelLights() const { return modelLights_; }
-    const std::optional<Camera>& modelCamera() const { return modelCamera_; }
+    const std::vector<ModelCamera>& modelCameras() const { return modelCameras_; }
 
     // Moves the geometry into `scene` and computes its bounds.
     void finish(Scene& scene);
@@ -28,11 +29,20 @@ public:
 private:
     Scene geometry_;
     std::vector<Light> modelLights_;
-    std::optional<Camera> modelCamera_;
+    std::vector<ModelCamera> modelCameras_;
 };
 
-// A scene of one model as it is: its own camera and lights, or fitted ones.
-Scene sceneFromModel(const Model& model);
+// --camera: "" the scene's own camera (a model's first, or fitted), "fit"
+// (framing the bounds, with near and far from them), or one of the models'
+// cameras by glTF index or name. Returns the camera it chooses, or nullopt
+// for "" (the caller's default); throws Error "--camera X: why" for one that
+// is not there.
+std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<ModelCamera>& cameras,
+                                   const Bounds& bounds);
+
+// A scene of one model as it is: its own camera (or the one `cameraChoice`
+// names, as chosenCamera) and lights, or fitted ones.
+Scene sceneFromModel(const Model& model, const std::string& cameraChoice = "");
 
 // A perspective camera that sees the whole of `bounds`, from the front and a little above.
 Camera fitCamera(const Bounds& bounds);

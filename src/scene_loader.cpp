@@ -185,7 +185,7 @@ Model loadMesh(const std::string& mesh, const std::filesystem::path& sceneDir) {
 
 }  // namespace
 
-Scene parseSceneJson(const std::string& text, const std::string& path) {
+Scene parseSceneJson(const std::string& text, const std::string& path, const std::string& cameraChoice) {
     checkJsonDepth(path, text.data(), text.size());
     json document;
     try {
@@ -227,10 +227,18 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
     }
     builder.finish(scene);
 
-    if (root.has("camera"))
+    std::optional<Camera> chosen;
+    try {
+        chosen = chosenCamera(cameraChoice, builder.modelCameras(), scene.bounds);
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+    if (chosen)
+        scene.camera = *chosen;
+    else if (root.has("camera"))
         scene.camera = readCamera(root.child("camera"));
     else
-        scene.camera = builder.modelCamera() ? *builder.modelCamera() : fitCamera(scene.bounds);
+        scene.camera = builder.modelCameras().empty() ? fitCamera(scene.bounds) : builder.modelCameras().front().camera;
 
     if (root.has("lights")) {
         if (!root.raw("lights").is_array()) root.fail("'lights' must be an array");
@@ -245,21 +253,40 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
     return scene;
 }
 
-Scene loadScene(const std::string& argument) {
+Scene loadScene(const std::string& argument, const SceneOptions& options) {
     std::string lower = argument;
     for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (argument.rfind("builtin:", 0) == 0 || endsWith(lower, ".gltf") || endsWith(lower, ".glb")) {
-        Scene scene = argument.rfind("builtin:", 0) == 0 ? builtinScene(argument) : sceneFromModel(loadGltf(argument));
+    bool builtin = argument.rfind("builtin:", 0) == 0, gltf = endsWith(lower, ".gltf") || endsWith(lower, ".glb");
+    if (options.scene && !gltf)
+        throw Error(argument + ": --scene " + std::to_string(*options.scene) + ": only a glTF file has scenes to choose");
+    if (builtin) {
+        Scene scene = builtinScene(argument);
+        try {
+            if (std::optional<Camera> chosen = chosenCamera(options.camera, {}, scene.bounds)) scene.camera = *chosen;
+        } catch (const Error& e) {
+            throw Error(argument + ": " + e.what());
+        }
+        checkScene(scene, argument);
+        return scene;
+    }
+    if (gltf) {
+        Model model = loadGltf(argument, GltfOptions{options.scene});
+        Scene scene;
+        try {
+            scene = sceneFromModel(model, options.camera);
+        } catch (const Error& e) {
+            throw Error(argument + ": " + e.what());
+        }
         checkScene(scene, argument);
         return scene;
     }
 
     std::vector<unsigned char> bytes = readInputFile(argument, kMaxSceneFileBytes, "scene file larger than 64 MiB");
-    return parseSceneJson(std::string(bytes.begin(), bytes.end()), argument);
+    return parseSceneJson(std::string(bytes.begin(), bytes.end()), argument, options.camera);
 }
 
-Scene loadSceneForCommand(const std::string& argument) {
-    Scene scene = loadScene(argument);
+Scene loadSceneForCommand(const std::string& argument, const SceneOptions& options) {
+    Scene scene = loadScene(argument, options);
     for (const std::string& note : scene.notes) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
     return scene;
 }

@@ -5,19 +5,31 @@
 // Every failure is an illum::Error whose message names the file and the problem.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "scene.h"
 
 namespace illum {
 
-Scene loadScene(const std::string& argument);
+// What a command asks of the scene it loads.
+struct SceneOptions {
+    std::string camera;             // --camera: "", "fit", or a glTF camera's index or name (chosenCamera)
+    std::optional<uint32_t> scene;  // --scene: which scene of a glTF file
+};
+
+// A scene file, a glTF file or a built-in scene (SCENE of every command).
+// Throws Error "<argument>: <problem>".
+Scene loadScene(const std::string& argument, const SceneOptions& options = {});
 
 // loadScene for a command: also writes each of the scene's notes (what it
 // has that illum ignores) to stderr, one line each.
-Scene loadSceneForCommand(const std::string& argument);
+Scene loadSceneForCommand(const std::string& argument, const SceneOptions& options);
 
-// Parses scene-file text; `path` names it in errors and anchors relative mesh paths.
-Scene parseSceneJson(const std::string& text, const std::string& path);
+// Parses scene-file text; `path` names it in errors and anchors relative
+// mesh paths. `cameraChoice` as SceneOptions::camera; a chosen camera
+// replaces the file's own.
+Scene parseSceneJson(const std::string& text, const std::string& path, const std::string& cameraChoice = "");
 
 }  // namespace illum

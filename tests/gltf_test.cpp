@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "errors.h"
@@ -199,6 +200,54 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
     EXPECT_NEAR(v.y, 3.0f * std::cos(0.5f), 1e-6f);
     EXPECT_EQ(model.materials[1].kind, MaterialKind::Unlit);
     EXPECT_EQ(model.notes, (std::vector<std::string>{dir + "/encodings.gltf: ignores the optional extension EXT_illum_test_optional"}));
+}
+
+// --camera and --scene: a file with two scenes, the first placing cameras
+// 'a' (index 0, at z = 5) and 'b' (index 1, at z = 7), the second none.
+TEST(GltfLoader, CamerasAndScenesAreChosenByIndexOrName) {
+    using nlohmann::json;
+    TriangleGltf t = triangleGltf();
+    json perspective = {{"yfov", 0.8}, {"znear", 0.1}};
+    t.json["cameras"] = json::array({json{{"type", "perspective"}, {"name", "a"}, {"perspective", perspective}},
+                                     json{{"type", "perspective"}, {"name", "b"}, {"perspective", perspective}}});
+    t.json["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+    t.json["nodes"].push_back({{"camera", 1}, {"translation", {0, 0, 7}}});
+    t.json["scenes"] = json::array({json{{"nodes", {0, 1, 2}}}, json{{"nodes", json::array({0})}}});
+    std::string dir = testing::TempDir() + "/gltf_cameras";
+    fs::create_directories(dir);
+    std::string path = writeGltf(dir, "cameras", t);
+
+    auto eyeZ = [&](SceneOptions options) { return loadScene(path, options).camera.eye.z; };
+    EXPECT_FLOAT_EQ(eyeZ({}), 5.0f);  // the first placed
+    EXPECT_FLOAT_EQ(eyeZ({"1", std::nullopt}), 7.0f);
+    EXPECT_FLOAT_EQ(eyeZ({"b", std::nullopt}), 7.0f);
+    Scene fitted = loadScene(path, {"fit", std::nullopt});
+    EXPECT_EQ(fitted.camera.eye, fitCamera(fitted.bounds).eye);
+    EXPECT_EQ(loadScene(path, {"", 1u}).camera.eye, fitted.camera.eye);  // scene 1 places no camera
+
+    auto error = [&](SceneOptions options) {
+        try {
+            loadScene(path, options);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error({"2", std::nullopt}),
+              path + ": --camera 2: no camera of that index is placed in the scene (placed: 0 'a', 1 'b')");
+    EXPECT_EQ(error({"c", std::nullopt}),
+              path + ": --camera c: no camera of that name is placed in the scene (placed: 0 'a', 1 'b')");
+    EXPECT_EQ(error({"a", 1u}), path + ": --camera a: the scene places no camera to choose (use fit, or leave --camera out)");
+    EXPECT_EQ(error({"", 2u}), path + ": --scene 2: the file has 2 scene(s)");
+    EXPECT_EQ(error({"", 0u}), "no error");
+    // A scene file: fit replaces its own camera; a glTF object's camera can be chosen by name.
+    std::string sceneFile = dir + "/scene.json";
+    std::ofstream(sceneFile) << R"({"camera": {"eye": [0, 0, 9], "target": [0, 0, 0]}, "objects": [{"mesh": "cameras.gltf"}]})";
+    EXPECT_FLOAT_EQ(loadScene(sceneFile).camera.eye.z, 9.0f);
+    EXPECT_FLOAT_EQ(loadScene(sceneFile, {"b", std::nullopt}).camera.eye.z, 7.0f);
+    EXPECT_EQ(loadScene(sceneFile, {"fit", std::nullopt}).camera.eye, fitted.camera.eye);
+    EXPECT_EQ(loadScene("builtin:default", {"fit", std::nullopt}).camera.eye,
+              fitCamera(loadScene("builtin:default").bounds).eye);
 }
 
 // The three quads of VertexColours-Generated (float, normalised byte and
