@@ -138,6 +138,17 @@ void declareRender(CLI::App& app, RenderCommand& command) {
     value(app, "--time", "T",
           "the lights as 'illum demo' animates them, T seconds in (they turn 0.5 rad/s about the scene's centre)",
           [&](const std::string& flag, const std::string& v) { command.time = parseNumber(flag, v, "a number of seconds"); });
+    value(app, "--samples", "N",
+          "anti-aliasing: N samples per pixel on a regular sqrt(N) x sqrt(N) grid (the image rendered sqrt(N) "
+          "times larger), averaged in linear light; N is 1, 4, 9, 16, 25, 36, 49 or 64 (default " +
+              std::to_string(command.samples) + ")",
+          [&](const std::string& flag, const std::string& v) {
+              uint32_t n = parseInteger<uint32_t>(flag, v, 1, 64);
+              uint32_t side = 1;
+              while (side * side < n) ++side;
+              if (side * side != n) throw UsageError(flag + ": " + v + " is not a square (1, 4, 9, ... 64)");
+              command.samples = n;
+          });
 }
 
 void declareDemo(CLI::App& app, DemoCommand& command) {

@@ -27,6 +27,7 @@ struct RenderCommand {
     std::string output = "illum.png";
     Encoding encoding = Encoding::Srgb;
     double time = 0.0;  // the lights as the demo's animation has them at this time
+    uint32_t samples = 1;  // --samples: a square; the image is rendered sqrt(samples) times larger and box-filtered
     std::string device;
     bool validation = false;
 };

@@ -34,35 +34,48 @@ int runRender(const RenderCommand& command) {
     if (uint64_t(command.settings.width) * panels > 65536)
         throw UsageError("--size: " + std::to_string(panels) + " panels of width " +
                          std::to_string(command.settings.width) + " are wider than 65536 pixels");
+    // --samples: each pixel is a grid of factor x factor pixels of a larger render.
+    uint32_t factor = 1;
+    while (factor * factor < command.samples) ++factor;
+    const uint32_t width = command.settings.width, height = command.settings.height;
     uint32_t before = validationMessageCount();
     std::vector<RenderResult> results;
     std::string deviceName;
     {
         VulkanContext context({command.validation, command.device});
         deviceName = context.chosenDevice().name;
-        Renderer::checkImageSize(context, command.settings.width, command.settings.height);
+        try {
+            Renderer::checkImageSize(context, width * factor, height * factor);
+        } catch (const Error& e) {
+            throw Error(factor > 1 ? "--samples " + std::to_string(command.samples) + ": " + e.what() : e.what());
+        }
         Renderer renderer(context, scene);
         for (Shading shading : command.shadings) {
             RenderSettings settings = command.settings;
             settings.shading = shading;
+            settings.width = width * factor;
+            settings.height = height * factor;
             results.push_back(renderer.render(settings));
         }
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;
 
-    // Panels side by side, left to right, in the order given.
-    const uint32_t width = command.settings.width, height = command.settings.height;
+    // Panels side by side, left to right, in the order given, each resolved in linear light.
     std::vector<float> image(size_t(width) * panels * height * 4);
-    for (uint32_t p = 0; p < panels; ++p)
+    for (uint32_t p = 0; p < panels; ++p) {
+        std::vector<float> panel = factor > 1 ? boxDownsample(results[p].rgba, width * factor, height * factor, factor)
+                                              : std::move(results[p].rgba);
         for (uint32_t y = 0; y < height; ++y)
-            std::copy_n(&results[p].rgba[size_t(y) * width * 4], size_t(width) * 4,
+            std::copy_n(&panel[size_t(y) * width * 4], size_t(width) * 4,
                         &image[(size_t(y) * width * panels + size_t(p) * width) * 4]);
+    }
     writeImage(command.output, width * panels, height, image, command.encoding);
 
     std::string methods;
     for (Shading shading : command.shadings) methods += std::string(methods.empty() ? "" : ",") + shadingName(shading);
-    std::fprintf(stderr, "illum: wrote %s (%ux%u, %s shading, %s specular, %zu triangles, %zu lights) on %s; GPU ms",
-                 command.output.c_str(), width * panels, height, methods.c_str(),
+    std::string samples = command.samples > 1 ? ", " + std::to_string(command.samples) + " samples per pixel" : "";
+    std::fprintf(stderr, "illum: wrote %s (%ux%u%s, %s shading, %s specular, %zu triangles, %zu lights) on %s; GPU ms",
+                 command.output.c_str(), width * panels, height, samples.c_str(), methods.c_str(),
                  specularName(command.settings.specular), scene.triangleCount(), scene.lights.size(),
                  deviceName.c_str());
     for (size_t p = 0; p < results.size(); ++p) {

@@ -113,4 +113,20 @@ bool readPfm(const std::string& path, uint32_t& width, uint32_t& height, std::ve
     return true;
 }
 
+std::vector<float> boxDownsample(const std::vector<float>& rgba, uint32_t width, uint32_t height, uint32_t factor) {
+    uint32_t w = width / factor, h = height / factor;
+    std::vector<float> out(size_t(w) * h * 4, 0.0f);
+    const float weight = 1.0f / float(factor * factor);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            for (int k = 0; k < 4; ++k) {
+                double sum = 0.0;
+                for (uint32_t dy = 0; dy < factor; ++dy)
+                    for (uint32_t dx = 0; dx < factor; ++dx)
+                        sum += rgba[((size_t(y) * factor + dy) * width + size_t(x) * factor + dx) * 4 + size_t(k)];
+                out[(size_t(y) * w + x) * 4 + size_t(k)] = float(sum * weight);
+            }
+    return out;
+}
+
 }  // namespace illum

@@ -27,6 +27,11 @@ void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& by
 // Writes 8-bit RGBA (rows top to bottom) as a PNG, all or nothing.
 void writePng(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba8);
 
+// Averages each `factor` x `factor` block of an RGBA float image (a box
+// filter, in whatever light the values are in: linear, for illum's renders).
+// `width` and `height` are the large image's, multiples of `factor`.
+std::vector<float> boxDownsample(const std::vector<float>& rgba, uint32_t width, uint32_t height, uint32_t factor);
+
 // True for the extensions writeImage takes (checked before rendering).
 bool isSupportedImagePath(const std::string& path);
 

@@ -59,6 +59,8 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "--lights", "-1"}, 2, "--lights: -1 is out of range"},
         {{"render", "--lights", "many"}, 2, "--lights: 'many' is not a whole number"},
         {{"render", "--scene", "first"}, 2, "--scene: 'first' is not a whole number"},
+        {{"render", "--samples", "8"}, 2, "--samples: 8 is not a square"},
+        {{"render", "--samples", "0"}, 2, "--samples: 0 is out of range"},
         {{"render", "--camera", "0"}, 1, "builtin:default: --camera 0: the scene places no camera to choose"},
         {{"bench", "--scene", "1", "--lights", "1"}, 1, "builtin:city: --scene 1: only a glTF file has scenes to choose"},
         {{"render", "--encoding", "gamma"}, 2, "--encoding: unknown encoding"},
@@ -192,6 +194,32 @@ TEST_F(Cli, AnIgnoredOptionalExtensionIsNotedOnce) {
     EXPECT_EQ(run.status, 1);
     EXPECT_NE(run.err.find("requires the unsupported extension EXT_illum_test_optional"), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir_ + "/r.png"));
+}
+
+// --samples 4 is a 2 x 2 grid per pixel, averaged in linear light: the image
+// equals a render at twice the size, box-filtered 2 x 2 (here, in the test).
+TEST_F(Cli, FourSamplesEqualATwiceLargerRenderBoxFiltered) {
+    Outcome small = illum({"render", "builtin:shapes", "--samples", "4", "--size", "40x24", "--output", dir_ + "/aa.pfm"});
+    ASSERT_EQ(small.status, 0) << small.err;
+    EXPECT_NE(small.err.find("(40x24, 4 samples per pixel,"), std::string::npos) << small.err;
+    Outcome large = illum({"render", "builtin:shapes", "--size", "80x48", "--output", dir_ + "/large.pfm"});
+    ASSERT_EQ(large.status, 0) << large.err;
+    uint32_t w = 0, h = 0, W = 0, H = 0;
+    std::vector<float> aa, big;
+    ASSERT_TRUE(readPfm(dir_ + "/aa.pfm", w, h, aa));
+    ASSERT_TRUE(readPfm(dir_ + "/large.pfm", W, H, big));
+    ASSERT_EQ(W, 2 * w);
+    ASSERT_EQ(H, 2 * h);
+    size_t edges = 0;  // pixels whose four samples differ: where anti-aliasing shows
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            for (int k = 0; k < 3; ++k) {
+                auto at = [&](uint32_t dx, uint32_t dy) { return big[((2 * y + dy) * size_t(W) + 2 * x + dx) * 3 + size_t(k)]; };
+                float mean = (at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1)) / 4.0f;
+                EXPECT_NEAR(aa[(size_t(y) * w + x) * 3 + size_t(k)], mean, 1e-5f * std::max(1.0f, std::abs(mean)));
+                edges += k == 0 && std::abs(at(0, 0) - at(1, 1)) > 0.05f;
+            }
+    EXPECT_GT(edges, size_t(10)) << "the scene should have edges for the samples to smooth";
 }
 
 TEST_F(Cli, EverySceneInDataRenders) {
