@@ -18,11 +18,12 @@ Coefficients materialCoefficients(Material m) {
 }
 
 // The texture in `slot` (ILLUM_SLOT_*) at the pixel: its TEXCOORD set, then
-// its KHR_texture_transform.
+// its KHR_texture_transform, then its sampler.
 vec3 sampleSlot(Material m, int slot, vec4 texcoords, bool srgb) {
     vec3 uv = vec3(m.texCoords[slot / 4][slot % 4] == 1u ? texcoords.zw : texcoords.xy, 1.0);
     return sampleTexture(m.textures[slot / 4][slot % 4],
-                         vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)), srgb);
+                         vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)),
+                         m.samplers[slot / 4][slot % 4], srgb);
 }
 
 // The normal under a normal map, for Phong shading (flat and Gouraud sum the

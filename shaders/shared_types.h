@@ -77,6 +77,12 @@ using mat4 = glm::mat4;
 #define ILLUM_SLOT_OCCLUSION 3
 #define ILLUM_SLOT_NORMAL 4
 #define ILLUM_SLOTS 5
+// Material::samplers, per slot: bits 0-1 the u wrap, 2-3 the v wrap
+// (ILLUM_WRAP_*), bit 4 nearest (else bilinear).
+#define ILLUM_WRAP_REPEAT 0u
+#define ILLUM_WRAP_CLAMP_TO_EDGE 1u
+#define ILLUM_WRAP_MIRRORED_REPEAT 2u
+#define ILLUM_SAMPLER_NEAREST 16u
 
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
@@ -137,6 +143,7 @@ struct Material {
     vec4 normalScale;        // x: the normal map's scale; yzw unused
     uvec4 textures[2];       // slot k at [k / 4][k % 4]: texture index or ILLUM_NO_TEXTURE
     uvec4 texCoords[2];      // likewise: the slot's TEXCOORD set, 0 or 1
+    uvec4 samplers[2];       // likewise: wrap modes and filter (ILLUM_WRAP_*, ILLUM_SAMPLER_NEAREST)
     vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
 

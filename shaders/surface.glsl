@@ -71,24 +71,40 @@ float srgbToLinear(float c) {
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }
 
-vec3 texel(TextureInfo info, int x, int y, bool srgb) {
+// Texel index i on an axis of n texels, wrapped as `mode` (ILLUM_WRAP_*).
+int wrapTexel(int i, int n, uint mode) {
+    if (mode == ILLUM_WRAP_CLAMP_TO_EDGE) return clamp(i, 0, n - 1);
+    if (mode == ILLUM_WRAP_MIRRORED_REPEAT) {
+        int period = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return period < n ? period : 2 * n - 1 - period;
+    }
+    return ((i % n) + n) % n;
+}
+
+vec3 texel(TextureInfo info, int x, int y, uint samplerMode, bool srgb) {
     int w = int(info.offsetSize.y), h = int(info.offsetSize.z);
-    x = ((x % w) + w) % w;  // REPEAT wrapping
-    y = ((y % h) + h) % h;
+    x = wrapTexel(x, w, samplerMode & 3u);
+    y = wrapTexel(y, h, (samplerMode >> 2) & 3u);
     vec3 c = unpackUnorm4x8(texels[info.offsetSize.x + uint(y * w + x)]).rgb;
     return srgb ? vec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
 }
 
-// Bilinear, REPEAT, no mipmaps; sRGB textures are decoded to linear before filtering.
-vec3 sampleTexture(uint textureIndex, vec2 uv, bool srgb) {
+// Nearest or bilinear as `samplerMode` says (Material::samplers), no mipmaps;
+// sRGB textures are decoded to linear before filtering.
+vec3 sampleTexture(uint textureIndex, vec2 uv, uint samplerMode, bool srgb) {
     if (textureIndex == ILLUM_NO_TEXTURE) return vec3(1.0);
     TextureInfo info = textures[textureIndex];
-    vec2 coord = uv * vec2(info.offsetSize.yz) - 0.5;
+    vec2 size = vec2(info.offsetSize.yz);
+    if ((samplerMode & ILLUM_SAMPLER_NEAREST) != 0u) {
+        vec2 nearest = floor(uv * size);
+        return texel(info, int(nearest.x), int(nearest.y), samplerMode, srgb);
+    }
+    vec2 coord = uv * size - 0.5;
     vec2 base = floor(coord);
     vec2 f = coord - base;
     int x = int(base.x), y = int(base.y);
-    vec3 top = mix(texel(info, x, y, srgb), texel(info, x + 1, y, srgb), f.x);
-    vec3 bottom = mix(texel(info, x, y + 1, srgb), texel(info, x + 1, y + 1, srgb), f.x);
+    vec3 top = mix(texel(info, x, y, samplerMode, srgb), texel(info, x + 1, y, samplerMode, srgb), f.x);
+    vec3 bottom = mix(texel(info, x, y + 1, samplerMode, srgb), texel(info, x + 1, y + 1, samplerMode, srgb), f.x);
     return mix(top, bottom, f.y);
 }
 

@@ -599,12 +599,35 @@ private:
         return transformLight(light, world);
     }
 
+    // glTF's sampler: wrapS and wrapT, and magFilter (NEAREST or LINEAR; the
+    // minFilter waits for mipmaps). No sampler: REPEAT and bilinear.
+    void readSampler(int index, TextureSlot& slot, const std::string& what) const {
+        if (index == -1) return;
+        checkIndex(index, gltf_.samplers, what + " sampler");
+        const tinygltf::Sampler& sampler = gltf_.samplers[size_t(index)];
+        auto wrap = [&](int mode) {
+            switch (mode) {
+                case TINYGLTF_TEXTURE_WRAP_REPEAT: return Wrap::Repeat;
+                case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
+                case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
+                default: fail(path_, "sampler " + std::to_string(index) + " has an unknown wrap mode " + std::to_string(mode));
+            }
+        };
+        slot.wrapU = wrap(sampler.wrapS);
+        slot.wrapV = wrap(sampler.wrapT);
+        if (sampler.magFilter != -1 && sampler.magFilter != TINYGLTF_TEXTURE_FILTER_NEAREST &&
+            sampler.magFilter != TINYGLTF_TEXTURE_FILTER_LINEAR)
+            fail(path_, "sampler " + std::to_string(index) + " has an unknown magFilter " + std::to_string(sampler.magFilter));
+        slot.nearest = sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+    }
+
     // KHR_texture_transform's offset, rotation and scale as one matrix
     // (translation * rotation * scale), and its texCoord override.
     TextureSlot readTextureSlot(int texture, int texCoord, const tinygltf::ExtensionMap& extensions, const std::string& what) {
         TextureSlot slot;
         slot.index = textureFor(texture);
         slot.texCoord = texCoord;
+        readSampler(gltf_.textures[size_t(texture)].sampler, slot, what);
         if (auto ext = extensions.find("KHR_texture_transform"); ext != extensions.end()) {
             const tinygltf::Value& t = ext->second;
             auto number = [&](const tinygltf::Value& v) {

@@ -54,6 +54,11 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) 
         for (int k = 0; k < int(slots.size()); ++k) {
             g.textures[k / 4][k % 4] = slots[size_t(k)]->index < 0 ? ILLUM_NO_TEXTURE : uint32_t(slots[size_t(k)]->index);
             g.texCoords[k / 4][k % 4] = uint32_t(slots[size_t(k)]->texCoord);
+            auto wrap = [](Wrap w) {
+                return w == Wrap::Repeat ? ILLUM_WRAP_REPEAT : w == Wrap::ClampToEdge ? ILLUM_WRAP_CLAMP_TO_EDGE : ILLUM_WRAP_MIRRORED_REPEAT;
+            };
+            g.samplers[k / 4][k % 4] = wrap(slots[size_t(k)]->wrapU) | (wrap(slots[size_t(k)]->wrapV) << 2) |
+                                       (slots[size_t(k)]->nearest ? ILLUM_SAMPLER_NEAREST : 0u);
             const glm::mat3x2& t = slots[size_t(k)]->transform;
             g.transforms[2 * k] = glm::vec4(t[0].x, t[1].x, t[2].x, 0.0f);
             g.transforms[2 * k + 1] = glm::vec4(t[0].y, t[1].y, t[2].y, 0.0f);

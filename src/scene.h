@@ -30,12 +30,19 @@ struct Light {
     float range = 0.0f;                      // 0: no window, no cut-off
 };
 
+// How a texture coordinate outside [0, 1] wraps (glTF's sampler wrapS, wrapT).
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+
 // Where a material reads a texture: which one, which TEXCOORD set (0 or 1),
-// and KHR_texture_transform's matrix, uv' = transform * (uv, 1).
+// KHR_texture_transform's matrix, uv' = transform * (uv, 1), and the
+// sampler's wrap modes and filter.
 struct TextureSlot {
     int index = -1;  // into Scene::textures; -1: none (the texture reads as 1)
     int texCoord = 0;
     glm::mat3x2 transform{1.0f};
+    Wrap wrapU = Wrap::Repeat;
+    Wrap wrapV = Wrap::Repeat;
+    bool nearest = false;  // the nearest texel, not bilinear
 };
 
 // Coefficients: k_a, k_d, k_s and n_s as given (scene files, built-in scenes).

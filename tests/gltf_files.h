@@ -240,6 +240,11 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
              withTexture(t, kOnePixelPng);
              t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
          }), "reads a TEXCOORD set other than 0 and 1"},
+        {"sampler_unknown_wrap", variant("wrap", [&](auto& t) {
+             withTexture(t, kOnePixelPng);
+             t.json["textures"][0]["sampler"] = 0;
+             t.json["samplers"] = json::array({json{{"wrapS", 1234}}});
+         }), "sampler 0 has an unknown wrap mode 1234"},
         {"texture_transform_not_numbers", variant("transform", [&](auto& t) {
              withTexture(t, kOnePixelPng);
              t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] =

@@ -142,7 +142,8 @@ TEST(GltfLoader, ValidTriangleInAllContainers) {
 // Every attribute encoding illum reads, in one triangle: quantized positions
 // and normals (KHR_mesh_quantization), sparse TEXCOORD_0, normalised
 // TEXCOORD_1 and COLOR_0; and a material with both sets, a texture
-// transform, emissive strength, and an optional extension illum ignores.
+// transform, a sampler, emissive strength, and an optional extension illum
+// ignores.
 TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
     using nlohmann::json;
     TriangleGltf t = triangleGltf();
@@ -166,7 +167,8 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
         {"emissiveFactor", {0.5, 0.25, 1.0}},
         {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}};
     t.json["materials"] = json::array({material, json{{"extensions", {{"KHR_materials_unlit", json::object()}}}}});
-    t.json["textures"] = json::array({json{{"source", 0}}});
+    t.json["textures"] = json::array({json{{"source", 0}, {"sampler", 0}}});
+    t.json["samplers"] = json::array({json{{"wrapS", 33648}, {"wrapT", 33071}, {"magFilter", 9728}}});
     t.json["images"] = json::array({json{{"uri", std::string("data:image/png;base64,") + kOnePixelPng}}});
     t.json["meshes"][0]["primitives"][0]["material"] = 0;
     t.json["extensionsUsed"] = {"KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_emissive_strength",
@@ -192,6 +194,9 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
     EXPECT_EQ(m.emission, glm::vec3(2.0f, 1.0f, 4.0f));
     EXPECT_EQ(m.baseColorTexture.texCoord, 0);  // the transform's override
     EXPECT_EQ(m.metallicRoughnessTexture.texCoord, 1);
+    EXPECT_EQ(m.baseColorTexture.wrapU, Wrap::MirroredRepeat);
+    EXPECT_EQ(m.baseColorTexture.wrapV, Wrap::ClampToEdge);
+    EXPECT_TRUE(m.baseColorTexture.nearest);
     // uv' = T R S uv: (1, 0) -> (0.5 + 2 cos 0.5, -2 sin 0.5), (0, 1) -> (0.5 + 3 sin 0.5, 3 cos 0.5).
     glm::vec2 u = m.baseColorTexture.transform * glm::vec3(1, 0, 1), v = m.baseColorTexture.transform * glm::vec3(0, 1, 1);
     EXPECT_NEAR(u.x, 0.5f + 2.0f * std::cos(0.5f), 1e-6f);

@@ -1,7 +1,8 @@
 // glTF's metallic-roughness materials on the model (docs/gltf.md): the
 // mapping against glTF's own BRDF, generated tangents, and the per-pixel
-// inputs (textures, both TEXCOORD sets, texture transforms, vertex colours,
-// occlusion, normal maps, unlit) against the CPU reference in every method.
+// inputs (textures, both TEXCOORD sets, texture transforms, samplers, vertex
+// colours, occlusion, normal maps, unlit) against the CPU reference in every
+// method.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -191,11 +192,14 @@ Scene texturedPlanes() {
     model.textures.push_back(Texture{2, 1, {0xff000040u, 0xff0000ffu}});  // occlusion in R
     model.textures.push_back(Texture{2, 1, {0xff0000ffu, 0xff00ff00u}});  // emission
     Material m = metallicRoughness({0.8f, 0.7f, 0.6f}, 0.9f, 0.8f);
-    m.baseColorTexture.index = 0;
+    // u, v in [-1, 2]: mirrored across u, clamped along v.
+    m.baseColorTexture = {0, 0, glm::mat3x2(glm::vec2(3.0f, 0.0f), glm::vec2(0.0f, 3.0f), glm::vec2(-1.0f)),
+                          Wrap::MirroredRepeat, Wrap::ClampToEdge, false};
     m.metallicRoughnessTexture = {1, 0, glm::mat3x2(glm::vec2(0.0f, -1.5f), glm::vec2(1.5f, 0.0f), glm::vec2(0.25f, 0.1f))};
     m.occlusionTexture = {2, 1, glm::mat3x2(1.0f)};
     m.occlusionStrength = 0.7f;
     m.emissionTexture.index = 3;
+    m.emissionTexture.nearest = true;
     m.emission = {0.1f, 0.05f, 0.2f};
     // Normals tilted four ways and one straight: (x, y, z) * 0.5 + 0.5 in RGB.
     model.textures.push_back(Texture{2, 2, {0xffd08080u, 0xffd080c0u, 0xffc04080u, 0xffff8080u}});
@@ -252,6 +256,9 @@ TEST_F(MaterialTest, EveryInputChangesThePicture) {
     without("the vertex colours", [](Scene& s) {
         for (Vertex& v : s.vertices) v.colour = glm::vec3(1.0f);
     });
+    without("the base colour's wrap modes", [](Scene& s) { s.materials[0].baseColorTexture.wrapU = Wrap::Repeat; });
+    without("the clamp", [](Scene& s) { s.materials[0].baseColorTexture.wrapV = Wrap::Repeat; });
+    without("the emission's nearest filter", [](Scene& s) { s.materials[0].emissionTexture.nearest = false; });
     without("the normal map", [](Scene& s) { s.materials[0].normalTexture.index = -1; });
     without("its scale", [](Scene& s) { s.materials[0].normalScale = 1.0f; });
     without("the tangents", [](Scene& s) {

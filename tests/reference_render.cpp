@@ -23,31 +23,45 @@ glm::dvec3 normal(const Scene& scene, uint32_t index) { return glm::dvec3(scene.
 
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
-glm::dvec3 texel(const Texture& t, int x, int y, bool srgb) {
-    int w = int(t.width), h = int(t.height);
-    x = ((x % w) + w) % w;
-    y = ((y % h) + h) % h;
+int wrapTexel(int i, int n, Wrap mode) {
+    if (mode == Wrap::ClampToEdge) return std::clamp(i, 0, n - 1);
+    if (mode == Wrap::MirroredRepeat) {
+        int period = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return period < n ? period : 2 * n - 1 - period;
+    }
+    return ((i % n) + n) % n;
+}
+
+glm::dvec3 texel(const Texture& t, int x, int y, const TextureSlot& slot, bool srgb) {
+    x = wrapTexel(x, int(t.width), slot.wrapU);
+    y = wrapTexel(y, int(t.height), slot.wrapV);
     uint32_t packed = t.texels[size_t(y) * t.width + size_t(x)];
     glm::dvec3 c((packed & 0xff) / 255.0, ((packed >> 8) & 0xff) / 255.0, ((packed >> 16) & 0xff) / 255.0);
     return srgb ? glm::dvec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
 }
 
-// Bilinear, REPEAT, sRGB decoded to linear before filtering (as shaders/surface.glsl).
-glm::dvec3 sampleTexture(const Scene& scene, int index, glm::dvec2 uv, bool srgb) {
-    if (index < 0) return glm::dvec3(1.0);
-    const Texture& t = scene.textures[size_t(index)];
-    glm::dvec2 coord = uv * glm::dvec2(t.width, t.height) - 0.5;
+// Nearest or bilinear, wrapped as the slot's sampler says, sRGB decoded to
+// linear before filtering (as shaders/surface.glsl).
+glm::dvec3 sampleTexture(const Scene& scene, const TextureSlot& slot, glm::dvec2 uv, bool srgb) {
+    if (slot.index < 0) return glm::dvec3(1.0);
+    const Texture& t = scene.textures[size_t(slot.index)];
+    glm::dvec2 size(t.width, t.height);
+    if (slot.nearest) {
+        glm::dvec2 nearest = glm::floor(uv * size);
+        return texel(t, int(nearest.x), int(nearest.y), slot, srgb);
+    }
+    glm::dvec2 coord = uv * size - 0.5;
     glm::dvec2 base = glm::floor(coord), f = coord - base;
     int x = int(base.x), y = int(base.y);
-    glm::dvec3 top = glm::mix(texel(t, x, y, srgb), texel(t, x + 1, y, srgb), f.x);
-    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1, srgb), texel(t, x + 1, y + 1, srgb), f.x);
+    glm::dvec3 top = glm::mix(texel(t, x, y, slot, srgb), texel(t, x + 1, y, slot, srgb), f.x);
+    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1, slot, srgb), texel(t, x + 1, y + 1, slot, srgb), f.x);
     return glm::mix(top, bottom, f.y);
 }
 
-// A texture slot at the pixel: its TEXCOORD set, then its transform.
+// A texture slot at the pixel: its TEXCOORD set, then its transform, then its sampler.
 glm::dvec3 sampleSlot(const Scene& scene, const TextureSlot& slot, const glm::dvec2 texcoords[2], bool srgb) {
     glm::dvec2 uv = glm::dmat3x2(slot.transform) * glm::dvec3(texcoords[slot.texCoord == 1 ? 1 : 0], 1.0);
-    return sampleTexture(scene, slot.index, uv, srgb);
+    return sampleTexture(scene, slot, uv, srgb);
 }
 
 // The normal under the material's normal map, as shaders/material.glsl has it.
