@@ -17,12 +17,24 @@ Coefficients materialCoefficients(Material m) {
     return Coefficients(m.ka.rgb, m.kd.rgb, m.ksShininess.rgb, m.ksShininess.w, m.emission.rgb);
 }
 
+// The texture coordinates at a pixel (xy TEXCOORD_0, zw TEXCOORD_1), and
+// how they change to the next pixel right and down (the mip level's footprint).
+struct PixelTexcoords {
+    vec4 at;
+    vec4 dx;
+    vec4 dy;
+};
+
 // The texture in `slot` (ILLUM_SLOT_*) at the pixel: its TEXCOORD set, then
-// its KHR_texture_transform, then its sampler.
-vec3 sampleSlot(Material m, int slot, vec4 texcoords, bool srgb) {
-    vec3 uv = vec3(m.texCoords[slot / 4][slot % 4] == 1u ? texcoords.zw : texcoords.xy, 1.0);
-    return sampleTexture(m.textures[slot / 4][slot % 4],
-                         vec2(dot(m.transforms[2 * slot].xyz, uv), dot(m.transforms[2 * slot + 1].xyz, uv)),
+// its KHR_texture_transform (whose linear part also turns the footprint),
+// then its sampler.
+vec3 sampleSlot(Material m, int slot, PixelTexcoords uv, bool srgb) {
+    bool set1 = m.texCoords[slot / 4][slot % 4] == 1u;
+    vec3 at = vec3(set1 ? uv.at.zw : uv.at.xy, 1.0);
+    vec2 dx = set1 ? uv.dx.zw : uv.dx.xy, dy = set1 ? uv.dy.zw : uv.dy.xy;
+    vec3 row0 = m.transforms[2 * slot].xyz, row1 = m.transforms[2 * slot + 1].xyz;
+    return sampleTexture(m.textures[slot / 4][slot % 4], vec2(dot(row0, at), dot(row1, at)),
+                         vec2(dot(row0.xy, dx), dot(row1.xy, dx)), vec2(dot(row0.xy, dy), dot(row1.xy, dy)),
                          m.samplers[slot / 4][slot % 4], srgb);
 }
 
@@ -30,7 +42,7 @@ vec3 sampleSlot(Material m, int slot, vec4 texcoords, bool srgb) {
 // lights at the face or vertex, before any pixel's map is known): the map's
 // tangent-space normal, x and y times the scale, in the frame of the
 // interpolated normal N and tangent (bitangent = cross(N, T) times the sign).
-vec3 mappedNormal(Material m, vec4 texcoords, vec3 N, vec4 tangent) {
+vec3 mappedNormal(Material m, PixelTexcoords texcoords, vec3 N, vec4 tangent) {
     if (m.textures[ILLUM_SLOT_NORMAL / 4][ILLUM_SLOT_NORMAL % 4] == ILLUM_NO_TEXTURE) return N;
     vec3 t = sampleSlot(m, ILLUM_SLOT_NORMAL, texcoords, false) * 2.0 - 1.0;
     t.xy *= m.normalScale.x;
@@ -47,10 +59,10 @@ float shininessForRoughness(float roughness) {
     return clamp(2.0 / max(alpha * alpha, 1e-8) - 2.0, 1.0, 2048.0);
 }
 
-// `texcoords` xy TEXCOORD_0, zw TEXCOORD_1. `textureRoughness`: false for
+// `textureRoughness`: false for
 // flat and Gouraud, whose sums were made at the vertex or face with the
 // material's n_s, so roughness there is the factor alone.
-Coefficients pixelCoefficients(Material m, vec4 texcoords, vec3 vertexColour, bool textureRoughness) {
+Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertexColour, bool textureRoughness) {
     Coefficients c = materialCoefficients(m);
     vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true) * vertexColour;
     c.emission *= sampleSlot(m, ILLUM_SLOT_EMISSION, texcoords, true);

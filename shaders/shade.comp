@@ -41,10 +41,16 @@ void main() {
     if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
     Coefficients c = materialCoefficients(m);
     if (MATERIAL_INPUTS) {
-        vec4 texcoords = vec4(0.0), tangent = vec4(0.0);
+        vec3 centre, right, below;
+        footprintBarycentrics(t, pixel, centre, right, below);
+        PixelTexcoords texcoords = PixelTexcoords(vec4(0.0), vec4(0.0), vec4(0.0));
+        vec4 tangent = vec4(0.0);
         vec3 colour = vec3(0.0);
         for (int k = 0; k < 3; ++k) {
-            texcoords += b[k] * vertices[t.index[k]].texcoord;
+            vec4 uv = vertices[t.index[k]].texcoord;
+            texcoords.at += b[k] * uv;
+            texcoords.dx += (right[k] - centre[k]) * uv;
+            texcoords.dy += (below[k] - centre[k]) * uv;
             colour += b[k] * vertices[t.index[k]].colour.rgb;
             tangent += b[k] * vertices[t.index[k]].tangent;
         }

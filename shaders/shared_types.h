@@ -78,11 +78,17 @@ using mat4 = glm::mat4;
 #define ILLUM_SLOT_NORMAL 4
 #define ILLUM_SLOTS 5
 // Material::samplers, per slot: bits 0-1 the u wrap, 2-3 the v wrap
-// (ILLUM_WRAP_*), bit 4 nearest (else bilinear).
+// (ILLUM_WRAP_*), bit 4 nearest when magnified, bit 5 nearest when minified
+// (else bilinear), bits 6-7 between mip levels (ILLUM_MIP_*).
 #define ILLUM_WRAP_REPEAT 0u
 #define ILLUM_WRAP_CLAMP_TO_EDGE 1u
 #define ILLUM_WRAP_MIRRORED_REPEAT 2u
-#define ILLUM_SAMPLER_NEAREST 16u
+#define ILLUM_SAMPLER_MAGNIFY_NEAREST 16u
+#define ILLUM_SAMPLER_MINIFY_NEAREST 32u
+#define ILLUM_MIP_NONE 0u
+#define ILLUM_MIP_NEAREST 1u
+#define ILLUM_MIP_LINEAR 2u
+#define ILLUM_MIP_SHIFT 6
 
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
@@ -143,13 +149,16 @@ struct Material {
     vec4 normalScale;        // x: the normal map's scale; yzw unused
     uvec4 textures[2];       // slot k at [k / 4][k % 4]: texture index or ILLUM_NO_TEXTURE
     uvec4 texCoords[2];      // likewise: the slot's TEXCOORD set, 0 or 1
-    uvec4 samplers[2];       // likewise: wrap modes and filter (ILLUM_WRAP_*, ILLUM_SAMPLER_NEAREST)
+    uvec4 samplers[2];       // likewise: wrap modes and filters (ILLUM_WRAP_*, ILLUM_SAMPLER_*, ILLUM_MIP_*)
     vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
 
-// A texture inside the texel buffer: RGBA8 as stored (sRGB or linear by the slot that reads it), rows top to bottom.
+// One mip level of a texture inside the texel buffer: RGBA8 as stored (sRGB
+// or linear by the slot that reads it), rows top to bottom. A texture's
+// levels are consecutive infos, level 0 first; Material::textures holds the
+// index of level 0.
 struct TextureInfo {
-    uvec4 offsetSize;  // x: first texel, y: width, z: height, w unused
+    uvec4 offsetSize;  // x: first texel, y: width, z: height, w: the texture's level count
 };
 
 struct Frame {

@@ -7,6 +7,7 @@ add_library(illum_scene STATIC
   input_file.cpp
   json_depth.cpp
   material_mapping.cpp
+  mipmaps.cpp
   model.cpp
   scene_builder.cpp
   scene_checks.cpp

@@ -599,8 +599,8 @@ private:
         return transformLight(light, world);
     }
 
-    // glTF's sampler: wrapS and wrapT, and magFilter (NEAREST or LINEAR; the
-    // minFilter waits for mipmaps). No sampler: REPEAT and bilinear.
+    // glTF's sampler: wrapS and wrapT, magFilter and minFilter. No sampler:
+    // REPEAT, bilinear, and trilinear between mip levels.
     void readSampler(int index, TextureSlot& slot, const std::string& what) const {
         if (index == -1) return;
         checkIndex(index, gltf_.samplers, what + " sampler");
@@ -618,7 +618,17 @@ private:
         if (sampler.magFilter != -1 && sampler.magFilter != TINYGLTF_TEXTURE_FILTER_NEAREST &&
             sampler.magFilter != TINYGLTF_TEXTURE_FILTER_LINEAR)
             fail(path_, "sampler " + std::to_string(index) + " has an unknown magFilter " + std::to_string(sampler.magFilter));
-        slot.nearest = sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+        slot.magnifyNearest = sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+        switch (sampler.minFilter) {
+            case -1:  // undefined: trilinear, as the sample viewer does
+            case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST: slot.minifyNearest = true, slot.mipmaps = MipFilter::None; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR: slot.mipmaps = MipFilter::None; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: slot.minifyNearest = true, slot.mipmaps = MipFilter::Nearest; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: slot.mipmaps = MipFilter::Nearest; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: slot.minifyNearest = true; break;
+            default: fail(path_, "sampler " + std::to_string(index) + " has an unknown minFilter " + std::to_string(sampler.minFilter));
+        }
     }
 
     // KHR_texture_transform's offset, rotation and scale as one matrix

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "material_mapping.h"
+#include "mipmaps.h"
 
 namespace illum {
 
@@ -30,7 +31,8 @@ std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights) {
     return out;
 }
 
-std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) {
+std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
+                                        const std::vector<uint32_t>& textureFirstLevels) {
     std::vector<gpu::Material> out;
     out.reserve(materials.size());
     for (const Material& m : materials) {
@@ -52,13 +54,19 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials) 
         auto slots = textureSlots(m);
         static_assert(std::tuple_size_v<decltype(slots)> == ILLUM_SLOTS);
         for (int k = 0; k < int(slots.size()); ++k) {
-            g.textures[k / 4][k % 4] = slots[size_t(k)]->index < 0 ? ILLUM_NO_TEXTURE : uint32_t(slots[size_t(k)]->index);
+            int texture = slots[size_t(k)]->index;
+            g.textures[k / 4][k % 4] = texture < 0 ? ILLUM_NO_TEXTURE : textureFirstLevels.at(size_t(texture));
             g.texCoords[k / 4][k % 4] = uint32_t(slots[size_t(k)]->texCoord);
             auto wrap = [](Wrap w) {
                 return w == Wrap::Repeat ? ILLUM_WRAP_REPEAT : w == Wrap::ClampToEdge ? ILLUM_WRAP_CLAMP_TO_EDGE : ILLUM_WRAP_MIRRORED_REPEAT;
             };
-            g.samplers[k / 4][k % 4] = wrap(slots[size_t(k)]->wrapU) | (wrap(slots[size_t(k)]->wrapV) << 2) |
-                                       (slots[size_t(k)]->nearest ? ILLUM_SAMPLER_NEAREST : 0u);
+            const TextureSlot& slot = *slots[size_t(k)];
+            uint32_t mip = slot.mipmaps == MipFilter::None      ? ILLUM_MIP_NONE
+                           : slot.mipmaps == MipFilter::Nearest ? ILLUM_MIP_NEAREST
+                                                                : ILLUM_MIP_LINEAR;
+            g.samplers[k / 4][k % 4] = wrap(slot.wrapU) | (wrap(slot.wrapV) << 2) |
+                                       (slot.magnifyNearest ? ILLUM_SAMPLER_MAGNIFY_NEAREST : 0u) |
+                                       (slot.minifyNearest ? ILLUM_SAMPLER_MINIFY_NEAREST : 0u) | (mip << ILLUM_MIP_SHIFT);
             const glm::mat3x2& t = slots[size_t(k)]->transform;
             g.transforms[2 * k] = glm::vec4(t[0].x, t[1].x, t[2].x, 0.0f);
             g.transforms[2 * k + 1] = glm::vec4(t[0].y, t[1].y, t[2].y, 0.0f);
@@ -74,11 +82,16 @@ bool needsMaterialInputs(const Scene& scene) {
                        [](const Vertex& v) { return v.colour != glm::vec3(1.0f); });
 }
 
-GpuTextures gpuTextures(const std::vector<Texture>& textures) {
+GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials) {
     GpuTextures out;
-    for (const Texture& t : textures) {
-        out.infos.push_back({glm::uvec4(uint32_t(out.texels.size()), t.width, t.height, 0)});
-        out.texels.insert(out.texels.end(), t.texels.begin(), t.texels.end());
+    std::vector<bool> colour = texturesReadAsColour(materials, textures.size());
+    for (size_t i = 0; i < textures.size(); ++i) {
+        std::vector<Texture> chain = mipChain(textures[i], colour[i]);
+        out.firstLevels.push_back(uint32_t(out.infos.size()));
+        for (const Texture& level : chain) {
+            out.infos.push_back({glm::uvec4(uint32_t(out.texels.size()), level.width, level.height, uint32_t(chain.size()))});
+            out.texels.insert(out.texels.end(), level.texels.begin(), level.texels.end());
+        }
     }
     return out;
 }

@@ -17,17 +17,22 @@ static_assert(sizeof(gpu::Frame) == 64 + 14 * 16);
 
 std::vector<gpu::Vertex> gpuVertices(const Scene& scene);
 std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights);
-std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials);
+// `textureFirstLevels`: GpuTextures::firstLevels, where each texture's levels start.
+std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
+                                        const std::vector<uint32_t>& textureFirstLevels);
 
 // Whether anything varies inside a material (textures, vertex colours): the
 // shading pass then evaluates each pixel's coefficients (MATERIAL_INPUTS).
 bool needsMaterialInputs(const Scene& scene);
 
-// All textures in one buffer of RGBA8 texels, and where each one starts.
+// All textures in one buffer of RGBA8 texels, each followed by its mip
+// levels (src/mipmaps.h), and one TextureInfo per level: a texture's levels
+// are consecutive infos, from firstLevels[texture].
 struct GpuTextures {
     std::vector<uint32_t> texels;
     std::vector<gpu::TextureInfo> infos;
+    std::vector<uint32_t> firstLevels;
 };
-GpuTextures gpuTextures(const std::vector<Texture>& textures);
+GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials);
 
 }  // namespace illum

@@ -54,9 +54,10 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       lights_(context) {
     vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    materials_ = uploadBuffer(context, gpuMaterials(scene.materials), kStorage);
     setLights(scene.lights);
-    GpuTextures textures = gpuTextures(scene.textures);
+    GpuTextures textures = gpuTextures(scene.textures, scene.materials);
+    textureFirstLevels_ = textures.firstLevels;
+    materials_ = uploadBuffer(context, gpuMaterials(scene.materials, textureFirstLevels_), kStorage);
     checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
     texels_ = uploadBuffer(context, textures.texels, kStorage);
     textureInfos_ = uploadBuffer(context, textures.infos, kStorage);
@@ -82,7 +83,7 @@ void Renderer::setLights(const std::vector<Light>& lights) {
 }
 
 void Renderer::setMaterials(const std::vector<Material>& materials) {
-    std::vector<gpu::Material> data = gpuMaterials(materials);
+    std::vector<gpu::Material> data = gpuMaterials(materials, textureFirstLevels_);
     if (data.size() * sizeof(gpu::Material) > materials_.size())
         throw Error("setMaterials: more materials than the scene had");
     vkDeviceWaitIdle(context_.device);

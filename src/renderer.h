@@ -117,6 +117,7 @@ private:
     RenderPipelines pipelines_;
     LightBuffers lights_;
     Buffer vertices_, indices_, materials_, pointLighting_, texels_, textureInfos_, frame_;
+    std::vector<uint32_t> textureFirstLevels_;  // GpuTextures::firstLevels, for setMaterials
     Buffer tileLights_, tileCounts_;
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)
     Buffer probeReadback_;  // triangleAt()'s one pixel

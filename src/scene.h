@@ -32,6 +32,9 @@ struct Light {
 
 // How a texture coordinate outside [0, 1] wraps (glTF's sampler wrapS, wrapT).
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+// Between mip levels (glTF's minFilter): none (level 0 only), the nearest
+// level, or a blend of the two nearest (trilinear).
+enum class MipFilter { None, Nearest, Linear };
 
 // Where a material reads a texture: which one, which TEXCOORD set (0 or 1),
 // KHR_texture_transform's matrix, uv' = transform * (uv, 1), and the
@@ -42,7 +45,9 @@ struct TextureSlot {
     glm::mat3x2 transform{1.0f};
     Wrap wrapU = Wrap::Repeat;
     Wrap wrapV = Wrap::Repeat;
-    bool nearest = false;  // the nearest texel, not bilinear
+    bool magnifyNearest = false;  // magnified: the nearest texel, not bilinear
+    bool minifyNearest = false;   // minified: likewise, within a level
+    MipFilter mipmaps = MipFilter::Linear;
 };
 
 // Coefficients: k_a, k_d, k_s and n_s as given (scene files, built-in scenes).

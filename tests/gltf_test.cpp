@@ -196,7 +196,7 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
     EXPECT_EQ(m.metallicRoughnessTexture.texCoord, 1);
     EXPECT_EQ(m.baseColorTexture.wrapU, Wrap::MirroredRepeat);
     EXPECT_EQ(m.baseColorTexture.wrapV, Wrap::ClampToEdge);
-    EXPECT_TRUE(m.baseColorTexture.nearest);
+    EXPECT_TRUE(m.baseColorTexture.magnifyNearest);
     // uv' = T R S uv: (1, 0) -> (0.5 + 2 cos 0.5, -2 sin 0.5), (0, 1) -> (0.5 + 3 sin 0.5, 3 cos 0.5).
     glm::vec2 u = m.baseColorTexture.transform * glm::vec3(1, 0, 1), v = m.baseColorTexture.transform * glm::vec3(0, 1, 1);
     EXPECT_NEAR(u.x, 0.5f + 2.0f * std::cos(0.5f), 1e-6f);

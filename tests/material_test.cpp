@@ -14,6 +14,7 @@
 #include "camera.h"
 #include "gpu_test.h"
 #include "material_mapping.h"
+#include "mipmaps.h"
 #include "model.h"
 #include "reference_render.h"
 #include "test_scenes.h"
@@ -167,6 +168,84 @@ TEST(Tangents, GeneratedAlongTheTextureDirections) {
     }
 }
 
+// Level 1 of a 2 x 2 colour texture is the mean in linear light, encoded
+// again: black and white give sRGB(0.5) = 188, not 128. A data texture's
+// mean is plain (128). An odd edge averages what there is.
+TEST(Mipmaps, LevelsAverageInLinearLightForColour) {
+    Texture t{2, 2, {0xff000000u, 0xffffffffu, 0xffffffffu, 0xff000000u}};
+    std::vector<Texture> colour = mipChain(t, true), data = mipChain(t, false);
+    ASSERT_EQ(colour.size(), 2u);
+    EXPECT_EQ(colour[1].width, 1u);
+    EXPECT_EQ(colour[1].texels[0], 0xffbcbcbcu);
+    EXPECT_EQ(data[1].texels[0], 0xff808080u);
+    Texture odd{3, 1, {0xff000000u, 0xff0000ffu, 0xffffffffu}};
+    std::vector<Texture> chain = mipChain(odd, false);
+    ASSERT_EQ(chain.size(), 2u);
+    EXPECT_EQ(chain[1].width, 1u);
+    EXPECT_EQ(chain[1].texels[0], 0xff000080u);  // texels 0 and 1: R (255 + 0) / 2, rounded
+}
+
+// A checker floor seen towards the horizon, every filter: against the
+// reference in all three methods, and, with mipmaps, the far rows are near
+// the checker's mean rather than moire.
+TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
+    Texture checker{64, 64, {}};
+    for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x) checker.texels.push_back(((x / 4 + y / 4) % 2) ? 0xffffffffu : 0xff000000u);
+    Model model = modelOf(makePlane(1));
+    for (glm::vec2& uv : model.parts[0].texcoords) uv *= 8.0f;
+    model.textures.push_back(checker);
+    Material m = testMaterial({1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 0.0f, 0.0f});
+    m.baseColorTexture.index = 0;
+    model.materials.push_back(m);
+    model.parts[0].material = 0;
+    SceneBuilder builder;
+    builder.addModel(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)), std::nullopt);
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 1.0f, 20.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.farPlane = 100.0f;
+    scene.ambient = glm::vec3(0.0f);
+    scene.lights = {directionalLight({0, -1, 0}, {1, 1, 1})};
+    auto farRowSpread = [](const RenderResult& r) {  // mean absolute deviation of the top covered rows
+        std::vector<float> values;
+        for (uint32_t y = 0; y < r.height / 2; ++y)
+            for (uint32_t x = 0; x < r.width; ++x)
+                if (r.triangleIds[size_t(y) * r.width + x]) values.push_back(r.rgba[4 * (size_t(y) * r.width + x)]);
+        double mean = 0.0, spread = 0.0;
+        for (float v : values) mean += v;
+        mean /= double(values.size());
+        for (float v : values) spread += std::abs(v - mean);
+        return values.size() > 100 ? spread / double(values.size()) : -1.0;
+    };
+    double spread[3] = {0, 0, 0};
+    for (MipFilter mipmaps : {MipFilter::None, MipFilter::Nearest, MipFilter::Linear})
+        for (bool nearest : {false, true})
+            for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+                SCOPED_TRACE("mip filter " + std::to_string(int(mipmaps)) + (nearest ? ", nearest" : ", bilinear") +
+                             ", " + std::string(nameOf(kShadingNames, shading)));
+                scene.materials[0].baseColorTexture.mipmaps = mipmaps;
+                scene.materials[0].baseColorTexture.minifyNearest = nearest;
+                RenderSettings settings{96, 64, shading, Specular::Blinn};
+                RenderResult result = render(scene, settings);
+                Comparison c = compareWithReference(scene, settings, result);
+                EXPECT_GT(c.covered, size_t(1500));
+                if (mipmaps == MipFilter::Linear && !nearest) {
+                    EXPECT_LE(c.maxError, 2e-3) << c.describe();
+                } else {
+                    // The nearest level, and the nearest texel, jump where float and double
+                    // disagree on which side of a boundary a pixel is: 2% of pixels may.
+                    EXPECT_LE(c.pixelsOff, c.covered / 50) << c.describe();
+                }
+                if (shading == Shading::Phong && !nearest) spread[int(mipmaps)] = farRowSpread(result);
+            }
+    EXPECT_GT(spread[0], 0.0);
+    EXPECT_LT(spread[2], spread[0] / 3.0) << "trilinear " << spread[2] << ", level 0 only " << spread[0];
+    std::printf("[ moire    ] far rows' mean deviation: level 0 only %.3f, nearest level %.3f, trilinear %.3f\n",
+                spread[0], spread[1], spread[2]);
+}
+
 Texture texture4x4(uint32_t a, uint32_t b) {
     Texture t{4, 4, {}};
     for (int y = 0; y < 4; ++y)
@@ -199,7 +278,7 @@ Scene texturedPlanes() {
     m.occlusionTexture = {2, 1, glm::mat3x2(1.0f)};
     m.occlusionStrength = 0.7f;
     m.emissionTexture.index = 3;
-    m.emissionTexture.nearest = true;
+    m.emissionTexture.magnifyNearest = true;
     m.emission = {0.1f, 0.05f, 0.2f};
     // Normals tilted four ways and one straight: (x, y, z) * 0.5 + 0.5 in RGB.
     model.textures.push_back(Texture{2, 2, {0xffd08080u, 0xffd080c0u, 0xffc04080u, 0xffff8080u}});
@@ -258,7 +337,7 @@ TEST_F(MaterialTest, EveryInputChangesThePicture) {
     });
     without("the base colour's wrap modes", [](Scene& s) { s.materials[0].baseColorTexture.wrapU = Wrap::Repeat; });
     without("the clamp", [](Scene& s) { s.materials[0].baseColorTexture.wrapV = Wrap::Repeat; });
-    without("the emission's nearest filter", [](Scene& s) { s.materials[0].emissionTexture.nearest = false; });
+    without("the emission's nearest filter", [](Scene& s) { s.materials[0].emissionTexture.magnifyNearest = false; });
     without("the normal map", [](Scene& s) { s.materials[0].normalTexture.index = -1; });
     without("its scale", [](Scene& s) { s.materials[0].normalScale = 1.0f; });
     without("the tangents", [](Scene& s) {

@@ -7,6 +7,7 @@
 
 #include "camera.h"
 #include "material_mapping.h"
+#include "mipmaps.h"
 #include "reference_model.h"
 
 namespace illum::test {
@@ -40,15 +41,12 @@ glm::dvec3 texel(const Texture& t, int x, int y, const TextureSlot& slot, bool s
     return srgb ? glm::dvec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
 }
 
-// Nearest or bilinear, wrapped as the slot's sampler says, sRGB decoded to
-// linear before filtering (as shaders/surface.glsl).
-glm::dvec3 sampleTexture(const Scene& scene, const TextureSlot& slot, glm::dvec2 uv, bool srgb) {
-    if (slot.index < 0) return glm::dvec3(1.0);
-    const Texture& t = scene.textures[size_t(slot.index)];
+// One level, nearest or bilinear, sRGB decoded to linear before filtering.
+glm::dvec3 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const TextureSlot& slot, bool srgb) {
     glm::dvec2 size(t.width, t.height);
-    if (slot.nearest) {
-        glm::dvec2 nearest = glm::floor(uv * size);
-        return texel(t, int(nearest.x), int(nearest.y), slot, srgb);
+    if (nearest) {
+        glm::dvec2 at = glm::floor(uv * size);
+        return texel(t, int(at.x), int(at.y), slot, srgb);
     }
     glm::dvec2 coord = uv * size - 0.5;
     glm::dvec2 base = glm::floor(coord), f = coord - base;
@@ -58,17 +56,60 @@ glm::dvec3 sampleTexture(const Scene& scene, const TextureSlot& slot, glm::dvec2
     return glm::mix(top, bottom, f.y);
 }
 
+// Each texture's mip chain (src/mipmaps.h), made once per comparison.
+using MipChains = std::vector<std::vector<Texture>>;
+
+MipChains mipChains(const Scene& scene) {
+    MipChains chains;
+    std::vector<bool> colour = texturesReadAsColour(scene.materials, scene.textures.size());
+    for (size_t i = 0; i < scene.textures.size(); ++i) chains.push_back(mipChain(scene.textures[i], colour[i]));
+    return chains;
+}
+
+// As shaders/surface.glsl: the footprint's longer side in level-0 texels
+// gives the level of detail; magnified, minified within level 0, the
+// nearest level, or a blend of the two nearest.
+glm::dvec3 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::dvec2 uv, glm::dvec2 dx, glm::dvec2 dy,
+                         bool srgb) {
+    if (slot.index < 0) return glm::dvec3(1.0);
+    const std::vector<Texture>& chain = chains[size_t(slot.index)];
+    glm::dvec2 size(chain[0].width, chain[0].height);
+    glm::dvec2 a = dx * size, b = dy * size;
+    double lod = 0.5 * std::log2(std::max(std::max(glm::dot(a, a), glm::dot(b, b)), 1e-30));
+    if (!(lod > 0.0)) return sampleLevel(chain[0], uv, slot.magnifyNearest, slot, srgb);
+    double top = double(chain.size() - 1);
+    switch (slot.mipmaps) {
+        case MipFilter::None: return sampleLevel(chain[0], uv, slot.minifyNearest, slot, srgb);
+        case MipFilter::Nearest:
+            return sampleLevel(chain[size_t(std::min(std::floor(lod + 0.5), top))], uv, slot.minifyNearest, slot, srgb);
+        case MipFilter::Linear: break;
+    }
+    double level = std::min(lod, top);
+    size_t lower = size_t(std::floor(level)), upper = std::min(lower + 1, chain.size() - 1);
+    return glm::mix(sampleLevel(chain[lower], uv, slot.minifyNearest, slot, srgb),
+                    sampleLevel(chain[upper], uv, slot.minifyNearest, slot, srgb), level - double(lower));
+}
+
+// The texture coordinates at the pixel, per set, and their change to the
+// next pixel right and down (shaders/material.glsl's PixelTexcoords).
+struct Texcoords {
+    glm::dvec2 at[2], dx[2], dy[2];
+};
+
 // A texture slot at the pixel: its TEXCOORD set, then its transform, then its sampler.
-glm::dvec3 sampleSlot(const Scene& scene, const TextureSlot& slot, const glm::dvec2 texcoords[2], bool srgb) {
-    glm::dvec2 uv = glm::dmat3x2(slot.transform) * glm::dvec3(texcoords[slot.texCoord == 1 ? 1 : 0], 1.0);
-    return sampleTexture(scene, slot, uv, srgb);
+glm::dvec3 sampleSlot(const MipChains& chains, const TextureSlot& slot, const Texcoords& uv, bool srgb) {
+    int set = slot.texCoord == 1 ? 1 : 0;
+    glm::dmat3x2 transform(slot.transform);
+    glm::dmat2 linear(transform[0], transform[1]);
+    return sampleTexture(chains, slot, transform * glm::dvec3(uv.at[set], 1.0), linear * uv.dx[set], linear * uv.dy[set],
+                         srgb);
 }
 
 // The normal under the material's normal map, as shaders/material.glsl has it.
-glm::dvec3 mappedNormal(const Scene& scene, const Material& m, const glm::dvec2 texcoords[2], glm::dvec3 N,
+glm::dvec3 mappedNormal(const MipChains& chains, const Material& m, const Texcoords& texcoords, glm::dvec3 N,
                         glm::dvec4 tangent) {
     if (m.normalTexture.index < 0) return N;
-    glm::dvec3 t = sampleSlot(scene, m.normalTexture, texcoords, false) * 2.0 - 1.0;
+    glm::dvec3 t = sampleSlot(chains, m.normalTexture, texcoords, false) * 2.0 - 1.0;
     t.x *= m.normalScale;
     t.y *= m.normalScale;
     glm::dvec3 T = glm::dvec3(tangent) - N * glm::dot(N, glm::dvec3(tangent));
@@ -85,19 +126,19 @@ struct PixelMaterial {
     glm::dvec3 emission{0.0};
 };
 
-PixelMaterial pixelMaterial(const Scene& scene, const Material& m, const glm::dvec2 texcoords[2],
+PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
                             const glm::dvec3& vertexColour, bool textureRoughness) {
     PixelMaterial p;
-    glm::dvec3 surface = sampleSlot(scene, m.baseColorTexture, texcoords, true) * vertexColour;
-    glm::dvec3 glow = sampleSlot(scene, m.emissionTexture, texcoords, true);
+    glm::dvec3 surface = sampleSlot(chains, m.baseColorTexture, texcoords, true) * vertexColour;
+    glm::dvec3 glow = sampleSlot(chains, m.emissionTexture, texcoords, true);
     switch (m.kind) {
         case MaterialKind::Coefficients:
             p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns)};
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         case MaterialKind::MetallicRoughness: {
-            glm::dvec3 metallicRoughness = sampleSlot(scene, m.metallicRoughnessTexture, texcoords, false);
-            double occlusion = 1.0 + m.occlusionStrength * (sampleSlot(scene, m.occlusionTexture, texcoords, false).r - 1.0);
+            glm::dvec3 metallicRoughness = sampleSlot(chains, m.metallicRoughnessTexture, texcoords, false);
+            double occlusion = 1.0 + m.occlusionStrength * (sampleSlot(chains, m.occlusionTexture, texcoords, false).r - 1.0);
             double roughness = m.roughness * (textureRoughness ? metallicRoughness.g : 1.0);
             p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
                                                 roughness, occlusion);
@@ -153,23 +194,34 @@ double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, u
     return inside;
 }
 
-glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
-                          uint32_t triangleId) {
+namespace {
+
+glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
+                          uint32_t y, uint32_t triangleId) {
     if (triangleId == 0) return glm::dvec3(scene.background);
     uint32_t triangle = triangleId - 1;
     const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
-    glm::dvec3 b = glm::max(rayBarycentrics(scene, settings, x, y, triangle), glm::dvec3(0.0));
+    glm::dvec3 centre = rayBarycentrics(scene, settings, x, y, triangle);
+    glm::dvec3 b = glm::max(centre, glm::dvec3(0.0));
     b /= b.x + b.y + b.z;
 
     const Material& m = scene.materials[scene.vertices[idx[0]].material];
-    glm::dvec2 texcoords[2] = {glm::dvec2(0.0), glm::dvec2(0.0)};
+    // The footprint: the unclamped barycentrics of the next pixels' rays, less this one's.
+    glm::dvec3 right = rayBarycentrics(scene, settings, x + 1, y, triangle) - centre;
+    glm::dvec3 below = rayBarycentrics(scene, settings, x, y + 1, triangle) - centre;
+    Texcoords texcoords{};
     glm::dvec3 colour(0.0);
     for (int k = 0; k < 3; ++k) {
-        texcoords[0] += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord);
-        texcoords[1] += b[k] * glm::dvec2(scene.vertices[idx[k]].texcoord1);
-        colour += b[k] * glm::dvec3(scene.vertices[idx[k]].colour);
+        const Vertex& v = scene.vertices[idx[k]];
+        glm::dvec2 uv[2] = {glm::dvec2(v.texcoord), glm::dvec2(v.texcoord1)};
+        for (int set = 0; set < 2; ++set) {
+            texcoords.at[set] += b[k] * uv[set];
+            texcoords.dx[set] += right[k] * uv[set];
+            texcoords.dy[set] += below[k] * uv[set];
+        }
+        colour += b[k] * glm::dvec3(v.colour);
     }
-    PixelMaterial pixel = pixelMaterial(scene, m, texcoords, colour, settings.shading == Shading::Phong);
+    PixelMaterial pixel = pixelMaterial(chains, m, texcoords, colour, settings.shading == Shading::Phong);
     const PhongCoefficients& c = pixel.c;
 
     glm::dvec3 P(0.0), N(0.0);
@@ -181,7 +233,7 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     if (settings.shading == Shading::Phong) {
         glm::dvec4 tangent(0.0);
         for (int k = 0; k < 3; ++k) tangent += b[k] * glm::dvec4(scene.vertices[idx[k]].tangent);
-        N = mappedNormal(scene, m, texcoords, N, tangent);
+        N = mappedNormal(chains, m, texcoords, N, tangent);
     }
     glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
     glm::dvec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
@@ -212,7 +264,15 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     }
 }
 
+}  // namespace
+
+glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                          uint32_t triangleId) {
+    return referencePixel(scene, mipChains(scene), settings, x, y, triangleId);
+}
+
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {
+    MipChains chains = mipChains(scene);
     Comparison c;
     if (result.triangleIds.size() != size_t(result.width) * result.height) {
         c.maxError = std::numeric_limits<double>::infinity();  // fails every tolerance
@@ -226,10 +286,12 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
                 ++c.covered;
                 if (pixelInsideTriangle(scene, settings, x, y, id - 1) < -0.01) ++c.badIds;
             }
-            glm::dvec3 ref = referencePixel(scene, settings, x, y, id);
+            glm::dvec3 ref = referencePixel(scene, chains, settings, x, y, id);
             glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
+            bool off = false;
             for (int k = 0; k < 3; ++k) {
                 double error = std::abs(gpu[k] - ref[k]) / std::max(1.0, std::abs(ref[k]));
+                off |= !(error <= Comparison::kPixelOff);
                 if (!(error <= c.maxError)) {  // also catches NaN
                     c.maxError = std::isnan(error) ? INFINITY : error;
                     c.worstX = x;
@@ -238,6 +300,7 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
                     c.worstReference = ref;
                 }
             }
+            c.pixelsOff += off;
         }
     return c;
 }
@@ -246,7 +309,8 @@ std::string Comparison::describe() const {
     std::ostringstream out;
     out << "max error " << maxError << " at (" << worstX << ", " << worstY << "): gpu (" << worstGpu.x << ", "
         << worstGpu.y << ", " << worstGpu.z << ") reference (" << worstReference.x << ", " << worstReference.y
-        << ", " << worstReference.z << "); " << covered << " pixels covered, " << badIds << " with a doubtful id";
+        << ", " << worstReference.z << "); " << covered << " pixels covered, " << badIds << " with a doubtful id, "
+        << pixelsOff << " off by more than " << kPixelOff;
     return out.str();
 }
 

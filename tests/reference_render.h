@@ -35,6 +35,8 @@ struct Comparison {
     glm::dvec3 worstGpu{0.0}, worstReference{0.0};
     size_t covered = 0;      // pixels with a triangle
     size_t badIds = 0;       // pixels more than 0.01 pixel outside their triangle
+    size_t pixelsOff = 0;    // pixels with some channel's error over kPixelOff
+    static constexpr double kPixelOff = 2e-3;
     std::string describe() const;
 };
 

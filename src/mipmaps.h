@@ -1,0 +1,21 @@
+// Mip chains for the textures: each level half the one before (rounded
+// down, at least 1), each texel the mean of the 2 x 2 (or fewer, at an odd
+// edge) texels below it. Colour textures are averaged in linear light and
+// stored sRGB-encoded again; data textures are averaged as they are.
+#pragma once
+
+#include <vector>
+
+#include "scene.h"
+
+namespace illum {
+
+// Level 0 (the texture itself) and every level down to 1 x 1.
+std::vector<Texture> mipChain(const Texture& texture, bool srgb);
+
+// Whether a colour slot (base colour, emission) reads each texture: its
+// chain is then made in linear light (a texture read both ways is rare,
+// and gets that chain in both).
+std::vector<bool> texturesReadAsColour(const std::vector<Material>& materials, size_t textureCount);
+
+}  // namespace illum
