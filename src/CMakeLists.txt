@@ -7,7 +7,6 @@ add_library(illum_scene STATIC
   input_file.cpp
   json_depth.cpp
   material_mapping.cpp
-  mipmaps.cpp
   model.cpp
   scene_builder.cpp
   scene_checks.cpp
@@ -34,6 +33,7 @@ add_library(illum_core STATIC
   light_animation.cpp
   light_buffers.cpp
   light_grid.cpp
+  mipmaps.cpp
   orbit_camera.cpp
   reference_model.cpp
   render_pipelines.cpp

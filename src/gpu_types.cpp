@@ -31,6 +31,18 @@ std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights) {
     return out;
 }
 
+namespace {
+
+uint32_t wrapBits(Wrap w) {
+    return w == Wrap::Repeat ? ILLUM_WRAP_REPEAT : w == Wrap::ClampToEdge ? ILLUM_WRAP_CLAMP_TO_EDGE : ILLUM_WRAP_MIRRORED_REPEAT;
+}
+
+uint32_t mipBits(MipFilter f) {
+    return f == MipFilter::None ? ILLUM_MIP_NONE : f == MipFilter::Nearest ? ILLUM_MIP_NEAREST : ILLUM_MIP_LINEAR;
+}
+
+}  // namespace
+
 std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
                                         const std::vector<uint32_t>& textureFirstLevels) {
     std::vector<gpu::Material> out;
@@ -54,22 +66,15 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
         auto slots = textureSlots(m);
         static_assert(std::tuple_size_v<decltype(slots)> == ILLUM_SLOTS);
         for (int k = 0; k < int(slots.size()); ++k) {
-            int texture = slots[size_t(k)]->index;
-            g.textures[k / 4][k % 4] = texture < 0 ? ILLUM_NO_TEXTURE : textureFirstLevels.at(size_t(texture));
-            g.texCoords[k / 4][k % 4] = uint32_t(slots[size_t(k)]->texCoord);
-            auto wrap = [](Wrap w) {
-                return w == Wrap::Repeat ? ILLUM_WRAP_REPEAT : w == Wrap::ClampToEdge ? ILLUM_WRAP_CLAMP_TO_EDGE : ILLUM_WRAP_MIRRORED_REPEAT;
-            };
             const TextureSlot& slot = *slots[size_t(k)];
-            uint32_t mip = slot.mipmaps == MipFilter::None      ? ILLUM_MIP_NONE
-                           : slot.mipmaps == MipFilter::Nearest ? ILLUM_MIP_NEAREST
-                                                                : ILLUM_MIP_LINEAR;
-            g.samplers[k / 4][k % 4] = wrap(slot.wrapU) | (wrap(slot.wrapV) << 2) |
+            g.textures[k / 4][k % 4] = slot.index < 0 ? ILLUM_NO_TEXTURE : textureFirstLevels.at(size_t(slot.index));
+            g.texCoords[k / 4][k % 4] = uint32_t(slot.texCoord);
+            g.samplers[k / 4][k % 4] = wrapBits(slot.wrapU) | (wrapBits(slot.wrapV) << 2) |
                                        (slot.magnifyNearest ? ILLUM_SAMPLER_MAGNIFY_NEAREST : 0u) |
-                                       (slot.minifyNearest ? ILLUM_SAMPLER_MINIFY_NEAREST : 0u) | (mip << ILLUM_MIP_SHIFT);
-            const glm::mat3x2& t = slots[size_t(k)]->transform;
-            g.transforms[2 * k] = glm::vec4(t[0].x, t[1].x, t[2].x, 0.0f);
-            g.transforms[2 * k + 1] = glm::vec4(t[0].y, t[1].y, t[2].y, 0.0f);
+                                       (slot.minifyNearest ? ILLUM_SAMPLER_MINIFY_NEAREST : 0u) |
+                                       (mipBits(slot.mipmaps) << ILLUM_MIP_SHIFT);
+            g.transforms[2 * k] = glm::vec4(slot.transform[0].x, slot.transform[1].x, slot.transform[2].x, 0.0f);
+            g.transforms[2 * k + 1] = glm::vec4(slot.transform[0].y, slot.transform[1].y, slot.transform[2].y, 0.0f);
         }
         out.push_back(g);
     }

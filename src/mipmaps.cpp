@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "image_output.h"
+
 namespace illum {
 namespace {
 
@@ -18,7 +20,6 @@ const std::array<double, 256>& decodedSrgb() {
     }();
     return table;
 }
-double linearToSrgb(double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
 
 Texture halfSize(const Texture& t, bool srgb) {
     const std::array<double, 256>& decoded = decodedSrgb();
@@ -38,11 +39,9 @@ Texture halfSize(const Texture& t, bool srgb) {
                     }
                 }
             uint32_t packed = 0;
-            for (int k = 0; k < 4; ++k) {
-                double mean = sum[k] / 4.0;
-                if (srgb && k < 3) mean = linearToSrgb(mean);
-                packed |= uint32_t(std::lround(std::clamp(mean, 0.0, 1.0) * 255.0)) << (8 * k);
-            }
+            for (int k = 0; k < 4; ++k)
+                packed |= uint32_t(encodeChannel(float(sum[k] / 4.0), srgb && k < 3 ? Encoding::Srgb : Encoding::Linear))
+                          << (8 * k);
             out.texels[size_t(y) * out.width + x] = packed;
         }
     return out;

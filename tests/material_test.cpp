@@ -199,10 +199,7 @@ TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
     m.baseColorTexture.index = 0;
     model.materials.push_back(m);
     model.parts[0].material = 0;
-    SceneBuilder builder;
-    builder.addModel(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)), std::nullopt);
-    Scene scene;
-    builder.finish(scene);
+    Scene scene = sceneOf(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)));
     scene.camera.eye = {0.0f, 1.0f, 20.0f};
     scene.camera.target = {0.0f, 0.0f, 0.0f};
     scene.camera.farPlane = 100.0f;
@@ -290,10 +287,7 @@ Scene texturedPlanes() {
     model.materials = {m, unlit};
     model.parts[0].material = 0;
     model.parts[1].material = 1;
-    SceneBuilder builder;
-    builder.addModel(model, glm::mat4(1.0f), std::nullopt);
-    Scene scene;
-    builder.finish(scene);
+    Scene scene = sceneOf(model);
     scene.camera.eye = {1.1f, 2.5f, 2.5f};
     scene.camera.target = {1.1f, 0.0f, 0.0f};
     scene.ambient = {0.3f, 0.3f, 0.3f};

@@ -183,10 +183,7 @@ TEST_F(ShadingTest, GouraudReproducesTheWorkedExampleInScreenSpace) {
     for (float intensity : intensities)
         triangle.normals.emplace_back(std::sqrt(1.0f - intensity * intensity), 0.0f, intensity);
     triangle.indices = {0, 1, 2};
-    SceneBuilder builder;
-    builder.addModel(modelOf(triangle), glm::mat4(1.0f), testMaterial({1, 1, 1}, {0, 0, 0}, 1.0f, {0, 0, 0}));
-    Scene scene;
-    builder.finish(scene);
+    Scene scene = sceneOf(modelOf(triangle), glm::mat4(1.0f), testMaterial({1, 1, 1}, {0, 0, 0}, 1.0f, {0, 0, 0}));
     scene.ambient = glm::vec3(0.0f);
     scene.lights = {directionalLight({0.0f, 0.0f, -1.0f}, {1.0f, 1.0f, 1.0f})};
     // 16 x 16 pixels of 0.5 units over [-0.25, 7.75]^2: pixel centres at
@@ -233,10 +230,7 @@ TEST_F(ShadingTest, TexturesScaleKdAndEmissionPerPixelInEveryMethod) {
     model.textures.push_back(Texture{2, 1, {0xff0000ffu, 0xff00ff00u}});  // red, green
     model.materials.push_back(m);
     model.parts[0].material = 0;
-    SceneBuilder builder;
-    builder.addModel(model, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)), std::nullopt);
-    Scene scene;
-    builder.finish(scene);
+    Scene scene = sceneOf(model, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)));
     scene.camera.eye = {0.0f, 3.0f, 3.0f};
     scene.camera.target = {0.0f, 0.0f, 0.0f};
     scene.lights = {pointLight({1.0f, 2.0f, 1.0f}, {1.0f, 1.0f, 1.0f}), directionalLight({0, -1, 0}, {0.3f, 0.3f, 0.3f})};

@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <optional>
 #include <vector>
 
 #include "builtin_meshes.h"
@@ -16,6 +17,16 @@ inline Model modelOf(MeshPart part) {
     Model model;
     model.parts.push_back(std::move(part));
     return model;
+}
+
+// A scene of one model, placed by `transform`, with its own materials or `material`.
+inline Scene sceneOf(const Model& model, const glm::mat4& transform = glm::mat4(1.0f),
+                     const std::optional<Material>& material = std::nullopt) {
+    SceneBuilder builder;
+    builder.addModel(model, transform, material);
+    Scene scene;
+    builder.finish(scene);
+    return scene;
 }
 
 inline Material testMaterial(glm::vec3 kd, glm::vec3 ks, float ns, glm::vec3 ka = glm::vec3(0.2f),
