@@ -4,17 +4,16 @@
 #ifndef ILLUM_BINDINGS_GLSL
 #define ILLUM_BINDINGS_GLSL
 
+#include "material_bindings.glsl"
 layout(std140, set = 0, binding = ILLUM_BINDING_FRAME) uniform FrameBlock { Frame frame; };
 layout(std430, set = 0, binding = ILLUM_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
-layout(std430, set = 0, binding = ILLUM_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
-// Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular.
+// Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular;
+// Gouraud's flipped normals after the vertex count's (light_points.comp).
 layout(std430, set = 0, binding = ILLUM_BINDING_POINT_LIGHTING) buffer PointLighting { vec4 pointLighting[]; };
 layout(set = 0, binding = ILLUM_BINDING_VISIBILITY, r32ui) uniform readonly uimage2D visibility;
 layout(set = 0, binding = ILLUM_BINDING_OUTPUT, rgba32f) uniform writeonly image2D outputImage;
-layout(std430, set = 0, binding = ILLUM_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
-layout(std430, set = 0, binding = ILLUM_BINDING_TEXTURE_INFOS) readonly buffer Textures { TextureInfo textures[]; };
 // Tiled culling. The light grid: per cell (x + dims.x * (y + dims.y * z)) the
 // first index into gridLights and the count; lights without a range apart.
 layout(std430, set = 0, binding = ILLUM_BINDING_GRID_CELLS) readonly buffer GridCells { uvec2 gridCells[]; };

@@ -2,6 +2,30 @@
 // The G-buffer is a visibility buffer: the triangle id (+1, 0 is background)
 // of the nearest surface. shade.comp recovers position, normal, texture
 // coordinates and barycentrics from it, for all three shading methods.
+//
+// With FACE_TESTS (gpu_types.h, faceRules) each fragment looks at its
+// material first: a single-sided face seen from behind is dropped (where the
+// pipeline cannot cull them all), and so is a fragment that its alpha
+// (glTF's MASK, or BLEND as stochastic transparency) does not keep.
+#extension GL_GOOGLE_include_directive : require
+#include "shared_types.h"
+layout(constant_id = ILLUM_CONST_FACE_TESTS) const bool FACE_TESTS = false;
+layout(location = 0) flat in uint material;
+layout(location = 1) in vec4 texcoord;
+layout(location = 2) in float vertexAlpha;
 layout(location = 0) out uint triangleId;
 
-void main() { triangleId = uint(gl_PrimitiveID) + 1u; }
+#include "material_bindings.glsl"
+#include "material.glsl"
+
+void main() {
+    if (FACE_TESTS) {
+        // The footprint for the mip level, before any fragment of the quad is discarded.
+        PixelTexcoords uv = PixelTexcoords(texcoord, dFdx(texcoord), dFdy(texcoord));
+        Material m = materials[material];
+        if (!gl_FrontFacing && !doubleSided(m)) discard;
+        if (!alphaKeeps(m, pixelAlpha(m, uv, vertexAlpha), blendThreshold(uvec2(gl_FragCoord.xy), uint(gl_PrimitiveID))))
+            discard;
+    }
+    triangleId = uint(gl_PrimitiveID) + 1u;
+}

@@ -4,6 +4,11 @@
 // and Gouraud (one per vertex, with the vertex normal). shade.comp reads the
 // sums back. Phong does not run this pass. Under culling, each point takes
 // only the lights of its cell of the world-space light grid (light_grid.h).
+// A double-sided face seen from behind is lit with its normal flipped: flat
+// knows per face which side the camera sees; Gouraud's vertices are shared
+// by faces seen from either side, so a second dispatch
+// (ILLUM_PASS_BACK_FACES) sums each double-sided vertex's lights for its
+// flipped normal too, into the second half of pointLighting.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_GOURAUD;
@@ -15,26 +20,33 @@ layout(local_size_x = ILLUM_POINTS_GROUP) in;
 #include "illumination.glsl"
 #include "light_loops.glsl"
 #include "surface.glsl"
+#include "material.glsl"
 
 void main() {
     // Large meshes are dispatched as a 2-D grid of groups (maxComputeWorkGroupCount).
     uint i = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * ILLUM_POINTS_GROUP + gl_GlobalInvocationID.x;
     vec3 P, N;
-    uint material;
+    uint slot = 2u * i;
+    Material m;
     if (SHADING == ILLUM_SHADING_FLAT) {
         if (i >= frame.counts.w) return;
         Triangle t = loadTriangle(i);
         P = (t.position[0] + t.position[1] + t.position[2]) / 3.0;
-        N = faceNormal(t);
-        material = triangleMaterial(t);
+        m = materials[triangleMaterial(t)];
+        N = doubleSided(m) && seenFromBehind(t) ? -faceNormal(t) : faceNormal(t);
     } else {
         if (i >= frame.counts2.x) return;
         P = vertices[i].position.xyz;
         N = vertices[i].normal.xyz;
-        material = uint(vertices[i].normal.w);
+        m = materials[uint(vertices[i].normal.w)];
+        if ((lightPass.z & ILLUM_PASS_BACK_FACES) != 0u) {
+            if (!doubleSided(m)) return;
+            N = -N;
+            slot = 2u * (frame.counts2.x + i);
+        }
     }
-    float ns = materials[material].ksShininess.w;
+    float ns = m.ksShininess.w;
     LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
-    pointLighting[2 * i] = vec4(sums.diffuse, 0.0);
-    pointLighting[2 * i + 1] = vec4(sums.specular, 0.0);
+    pointLighting[slot] = vec4(sums.diffuse, 0.0);
+    pointLighting[slot + 1u] = vec4(sums.specular, 0.0);
 }

@@ -5,6 +5,8 @@
 #ifndef ILLUM_MATERIAL_GLSL
 #define ILLUM_MATERIAL_GLSL
 
+#include "textures.glsl"
+
 struct Coefficients {
     vec3 ka;
     vec3 kd;
@@ -28,7 +30,7 @@ struct PixelTexcoords {
 // The texture in `slot` (ILLUM_SLOT_*) at the pixel: its TEXCOORD set, then
 // its KHR_texture_transform (whose linear part also turns the footprint),
 // then its sampler.
-vec3 sampleSlot(Material m, int slot, PixelTexcoords uv, bool srgb) {
+vec4 sampleSlot(Material m, int slot, PixelTexcoords uv, bool srgb) {
     bool set1 = m.texCoords[slot / 4][slot % 4] == 1u;
     vec3 at = vec3(set1 ? uv.at.zw : uv.at.xy, 1.0);
     vec2 dx = set1 ? uv.dx.zw : uv.dx.xy, dy = set1 ? uv.dy.zw : uv.dy.xy;
@@ -44,7 +46,7 @@ vec3 sampleSlot(Material m, int slot, PixelTexcoords uv, bool srgb) {
 // interpolated normal N and tangent (bitangent = cross(N, T) times the sign).
 vec3 mappedNormal(Material m, PixelTexcoords texcoords, vec3 N, vec4 tangent) {
     if (m.textures[ILLUM_SLOT_NORMAL / 4][ILLUM_SLOT_NORMAL % 4] == ILLUM_NO_TEXTURE) return N;
-    vec3 t = sampleSlot(m, ILLUM_SLOT_NORMAL, texcoords, false) * 2.0 - 1.0;
+    vec3 t = sampleSlot(m, ILLUM_SLOT_NORMAL, texcoords, false).rgb * 2.0 - 1.0;
     t.xy *= m.normalScale.x;
     vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
     if (dot(T, T) < 1e-12) return N;
@@ -64,14 +66,14 @@ float shininessForRoughness(float roughness) {
 // material's n_s, so roughness there is the factor alone.
 Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertexColour, bool textureRoughness) {
     Coefficients c = materialCoefficients(m);
-    vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true) * vertexColour;
-    c.emission *= sampleSlot(m, ILLUM_SLOT_EMISSION, texcoords, true);
+    vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true).rgb * vertexColour;
+    c.emission *= sampleSlot(m, ILLUM_SLOT_EMISSION, texcoords, true).rgb;
     int kind = int(m.kd.w);
     if (kind == ILLUM_MATERIAL_COEFFICIENTS) {
         c.ka *= surface;
         c.kd *= surface;
     } else if (kind == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
-        vec3 metallicRoughness = sampleSlot(m, ILLUM_SLOT_METALLIC_ROUGHNESS, texcoords, false);
+        vec3 metallicRoughness = sampleSlot(m, ILLUM_SLOT_METALLIC_ROUGHNESS, texcoords, false).rgb;
         float occlusion = 1.0 + m.ka.w * (sampleSlot(m, ILLUM_SLOT_OCCLUSION, texcoords, false).r - 1.0);
         float metallic = m.baseColor.w * metallicRoughness.b;
         float roughness = m.emission.w * (textureRoughness ? metallicRoughness.g : 1.0);
@@ -86,5 +88,37 @@ Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertex
     }
     return c;
 }
+
+// glTF's alpha at a pixel: the factor, the base colour texture's alpha and
+// COLOR_0's alpha (`vertexAlpha`).
+float pixelAlpha(Material m, PixelTexcoords texcoords, float vertexAlpha) {
+    return m.normalScale.y * vertexAlpha * sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true).a;
+}
+
+// Whether the pixel keeps the surface, by its alpha mode (Material::normalScale.w):
+// opaque always; masked where alpha >= the cutoff; blended with probability
+// alpha, against `threshold`, uniform in [0, 1) (stochastic transparency).
+bool alphaKeeps(Material m, float alpha, float threshold) {
+    uint flags = uint(m.normalScale.w);
+    if ((flags & ILLUM_ALPHA_MASK) != 0u) return alpha >= m.normalScale.z;
+    if ((flags & ILLUM_ALPHA_BLEND) != 0u) return alpha > threshold;
+    return true;
+}
+
+// The threshold a blended fragment's alpha must pass: uniform in [0, 1), a
+// hash of the pixel and the triangle, so that neighbouring pixels and the
+// layers behind one another are uncorrelated, and every frame is the same.
+// tests/reference_render.cpp has the same hash.
+float blendThreshold(uvec2 pixel, uint triangle) {
+    uint h = pixel.x * 0x8da6b343u ^ pixel.y * 0xd8163841u ^ triangle * 0xcb1ab31fu;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return float(h >> 8) * (1.0 / 16777216.0);
+}
+
+bool doubleSided(Material m) { return (uint(m.normalScale.w) & ILLUM_DOUBLE_SIDED) != 0u; }
 
 #endif

@@ -57,6 +57,10 @@ void main() {
         c = pixelCoefficients(m, texcoords, colour, SHADING == ILLUM_SHADING_PHONG);
         if (SHADING == ILLUM_SHADING_PHONG) N = mappedNormal(m, texcoords, N, tangent);
     }
+    // A face seen from behind is double-sided (the G-buffer pass culled the
+    // others): it is lit with its normal flipped toward the viewer.
+    bool back = doubleSided(m) && seenFromBehind(t);
+    if (back) N = -N;
     if (VIEW == ILLUM_VIEW_NORMALS) {
         imageStore(outputImage, ivec2(pixel), vec4(N * 0.5 + 0.5, 1.0));
         return;
@@ -73,9 +77,11 @@ void main() {
         sums.specular = pointLighting[2 * triangle + 1].rgb;
     } else if (SHADING == ILLUM_SHADING_GOURAUD) {
         sums = LightSums(vec3(0.0), vec3(0.0));
+        // The back faces' sums are in pointLighting's second half (light_points.comp).
+        uint backHalf = back ? frame.counts2.x : 0u;
         for (int k = 0; k < 3; ++k) {
-            sums.diffuse += b[k] * pointLighting[2 * t.index[k]].rgb;
-            sums.specular += b[k] * pointLighting[2 * t.index[k] + 1].rgb;
+            sums.diffuse += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
+            sums.specular += b[k] * pointLighting[2u * (backHalf + t.index[k]) + 1u].rgb;
         }
     } else if (CULLING) {
         uvec2 tile = pixel / ILLUM_TILE_SIZE;

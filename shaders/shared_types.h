@@ -57,6 +57,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_MATERIAL_INPUTS 2
 #define ILLUM_CONST_VIEW 3
 #define ILLUM_CONST_CULLING 4
+#define ILLUM_CONST_FACE_TESTS 5  // gbuffer.frag
 
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1
@@ -90,6 +91,11 @@ using mat4 = glm::mat4;
 #define ILLUM_MIP_LINEAR 2u
 #define ILLUM_MIP_SHIFT 6
 
+// Material::normalScale.w, as float: the alpha mode and the sides.
+#define ILLUM_ALPHA_MASK 1u
+#define ILLUM_ALPHA_BLEND 2u
+#define ILLUM_DOUBLE_SIDED 4u
+
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
 // ILLUM_TILE_OVERFLOW and shades with every light (slower, never wrong).
@@ -112,6 +118,10 @@ using mat4 = glm::mat4;
 #define ILLUM_PASS_IN_BLOCKS 1u
 #define ILLUM_PASS_FIRST 2u
 #define ILLUM_PASS_LAST 4u
+// light_points.comp: the second Gouraud dispatch, which sums each
+// double-sided vertex's lights for its flipped normal (the faces seen from
+// behind), into the second half of pointLighting.
+#define ILLUM_PASS_BACK_FACES 8u
 #define ILLUM_LIGHT_CHUNK 1024u
 
 // Compute workgroup sizes.
@@ -124,7 +134,7 @@ struct Vertex {
     vec4 position;  // xyz; w unused (1)
     vec4 normal;    // xyz unit normal; w: material index (as float, exact below 2^24)
     vec4 texcoord;  // xy TEXCOORD_0; zw TEXCOORD_1
-    vec4 colour;    // rgb COLOR_0 (1 without); w unused
+    vec4 colour;    // COLOR_0 (1 without): rgb, and w the alpha
     vec4 tangent;   // xyz unit tangent; w: the bitangent's sign (normal maps)
 };
 
@@ -146,7 +156,7 @@ struct Material {
     vec4 ksShininess;        // rgb k_s; w: n_s
     vec4 emission;           // rgb I_e; w: roughness
     vec4 baseColor;          // rgb; w: metallic
-    vec4 normalScale;        // x: the normal map's scale; yzw unused
+    vec4 normalScale;        // x: the normal map's scale; y: alpha; z: alpha cutoff; w: ILLUM_ALPHA_*, ILLUM_DOUBLE_SIDED bits as float
     uvec4 textures[2];       // slot k at [k / 4][k % 4]: texture index or ILLUM_NO_TEXTURE
     uvec4 texCoords[2];      // likewise: the slot's TEXCOORD set, 0 or 1
     uvec4 samplers[2];       // likewise: wrap modes and filters (ILLUM_WRAP_*, ILLUM_SAMPLER_*, ILLUM_MIP_*)

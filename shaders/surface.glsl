@@ -29,6 +29,16 @@ vec3 faceNormal(Triangle t) {
     return dot(n, vertexSide) < 0.0 ? -n : n;
 }
 
+// Whether the camera sees t from behind: glTF's front is the side from which
+// its corners run counter-clockwise, the side cross(p1 - p0, p2 - p0) points
+// to. The same for every point of the triangle (it is flat), and the same
+// rule as the G-buffer pipeline's culling.
+bool seenFromBehind(Triangle t) {
+    vec3 n = cross(t.position[1] - t.position[0], t.position[2] - t.position[0]);
+    vec3 toEye = frame.eye.w > 0.5 ? -frame.forward.xyz : frame.eye.xyz - t.position[0];
+    return dot(n, toEye) < 0.0;
+}
+
 // The ray through `position` on the image, in pixels (pixel centres are at
 // +0.5): a pixel's own ray, or a neighbour's for a texture's footprint.
 void cameraRayAt(vec2 position, out vec3 origin, out vec3 direction) {
@@ -89,64 +99,6 @@ vec3 surfacePoint(Triangle t, uvec2 pixel, out vec3 b) {
     cameraRay(pixel, origin, direction);
     b = rayBarycentrics(t, origin, direction);
     return b.x * t.position[0] + b.y * t.position[1] + b.z * t.position[2];
-}
-
-float srgbToLinear(float c) {
-    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-}
-
-// Texel index i on an axis of n texels, wrapped as `mode` (ILLUM_WRAP_*).
-int wrapTexel(int i, int n, uint mode) {
-    if (mode == ILLUM_WRAP_CLAMP_TO_EDGE) return clamp(i, 0, n - 1);
-    if (mode == ILLUM_WRAP_MIRRORED_REPEAT) {
-        int period = ((i % (2 * n)) + 2 * n) % (2 * n);
-        return period < n ? period : 2 * n - 1 - period;
-    }
-    return ((i % n) + n) % n;
-}
-
-vec3 texel(TextureInfo info, int x, int y, uint samplerMode, bool srgb) {
-    int w = int(info.offsetSize.y), h = int(info.offsetSize.z);
-    x = wrapTexel(x, w, samplerMode & 3u);
-    y = wrapTexel(y, h, (samplerMode >> 2) & 3u);
-    vec3 c = unpackUnorm4x8(texels[info.offsetSize.x + uint(y * w + x)]).rgb;
-    return srgb ? vec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
-}
-
-// One level, bilinear, or nearest: the same four texels, with the weights
-// snapped to 0 or 1 (lavapipe runs both sides of a branch, so one path
-// serves both filters). sRGB textures are decoded to linear before filtering.
-vec3 sampleLevel(TextureInfo info, vec2 uv, bool nearest, uint samplerMode, bool srgb) {
-    vec2 coord = uv * vec2(info.offsetSize.yz) - 0.5;
-    vec2 base = floor(coord);
-    vec2 f = coord - base;
-    if (nearest) f = step(vec2(0.5), f);
-    int x = int(base.x), y = int(base.y);
-    vec3 top = mix(texel(info, x, y, samplerMode, srgb), texel(info, x + 1, y, samplerMode, srgb), f.x);
-    vec3 bottom = mix(texel(info, x, y + 1, samplerMode, srgb), texel(info, x + 1, y + 1, samplerMode, srgb), f.x);
-    return mix(top, bottom, f.y);
-}
-
-// The texture at `uv`, filtered as `samplerMode` says (Material::samplers).
-// `dx`, `dy`: how uv changes to the next pixel right and down. Their longer
-// side, in level-0 texels, is the footprint: its log2 is the level of detail
-// (0 or less: magnified, level 0 with the magnification filter). Minified,
-// the levels are level 0 (no mipmaps), the nearest level, or the two
-// nearest blended (trilinear). Always two samples, for the same reason as above.
-vec3 sampleTexture(uint firstLevel, vec2 uv, vec2 dx, vec2 dy, uint samplerMode, bool srgb) {
-    if (firstLevel == ILLUM_NO_TEXTURE) return vec3(1.0);
-    TextureInfo info = textures[firstLevel];
-    vec2 size = vec2(info.offsetSize.yz);
-    vec2 a = dx * size, b = dy * size;
-    float lod = 0.5 * log2(max(max(dot(a, a), dot(b, b)), 1e-30));
-    bool magnified = !(lod > 0.0);
-    uint mip = magnified ? ILLUM_MIP_NONE : (samplerMode >> ILLUM_MIP_SHIFT) & 3u;
-    bool nearest = (samplerMode & (magnified ? ILLUM_SAMPLER_MAGNIFY_NEAREST : ILLUM_SAMPLER_MINIFY_NEAREST)) != 0u;
-    float top = float(info.offsetSize.w - 1u);
-    float level = mip == ILLUM_MIP_NONE ? 0.0 : mip == ILLUM_MIP_NEAREST ? min(floor(lod + 0.5), top) : min(lod, top);
-    uint lower = uint(floor(level)), upper = min(lower + 1u, uint(top));
-    return mix(sampleLevel(textures[firstLevel + lower], uv, nearest, samplerMode, srgb),
-               sampleLevel(textures[firstLevel + upper], uv, nearest, samplerMode, srgb), level - float(lower));
 }
 
 // V points from the surface to the eye, under either camera.

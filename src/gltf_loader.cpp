@@ -170,6 +170,10 @@ public:
         checkBufferViews();
         Model model;
         for (size_t i = 0; i < gltf_.materials.size(); ++i) model.materials.push_back(readMaterial(int(i)));
+        if (std::any_of(model.materials.begin(), model.materials.end(),
+                        [](const Material& m) { return m.alphaMode == AlphaMode::Blend; }))
+            notes_.push_back(path_ + ": blended materials are drawn by stochastic transparency (docs/gltf.md, \"Alpha\"); "
+                                     "--samples 16 smooths their grain");
         walkNodes(model);
         model.textures = std::move(textures_);
         model.notes = std::move(notes_);
@@ -350,15 +354,16 @@ private:
         return out;
     }
 
-    // RGB of a VEC3 or VEC4 COLOR_0 (its alpha is not read).
-    std::vector<glm::vec3> readColours(int index) const {
+    // A VEC3 or VEC4 COLOR_0 (a VEC3's alpha is 1).
+    std::vector<glm::vec4> readColours(int index) const {
         Elements<float> e = readElements<float>(index, "COLOR_0", {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true, kUnsignedSmallInts, {}},
                                                 kMaxVertices);
-        std::vector<glm::vec3> out(e.count);
+        std::vector<glm::vec4> out(e.count);
         for (size_t i = 0; i < e.count; ++i) {
-            out[i] = glm::vec3(e.at(i, 0), e.at(i, 1), e.at(i, 2));
+            out[i] = glm::vec4(e.at(i, 0), e.at(i, 1), e.at(i, 2), e.components == 4 ? e.at(i, 3) : 1.0f);
             if (!(out[i].r >= 0.0f && out[i].g >= 0.0f && out[i].b >= 0.0f) || !std::isfinite(out[i].r + out[i].g + out[i].b))
                 fail(path_, "COLOR_0 " + std::to_string(i) + " is negative or not finite");
+            if (!(out[i].a >= 0.0f && out[i].a <= 1.0f)) fail(path_, "COLOR_0 " + std::to_string(i) + " has an alpha outside [0, 1]");
         }
         return out;
     }
@@ -717,6 +722,17 @@ private:
             if (!std::isfinite(out.normalScale)) fail(path_, name + " has a non-finite normal scale");
         }
         if (m.extensions.count("KHR_materials_unlit")) out.kind = MaterialKind::Unlit;
+        if (pbr.baseColorFactor.size() == 4) out.alpha = unit(pbr.baseColorFactor[3], "base colour alpha");
+        if (m.alphaMode == "MASK") {
+            out.alphaMode = AlphaMode::Mask;
+            if (!(m.alphaCutoff >= 0.0) || !std::isfinite(m.alphaCutoff)) fail(path_, name + " has an invalid alphaCutoff");
+            out.alphaCutoff = float(m.alphaCutoff);
+        } else if (m.alphaMode == "BLEND") {
+            out.alphaMode = AlphaMode::Blend;
+        } else if (m.alphaMode != "OPAQUE" && !m.alphaMode.empty()) {
+            fail(path_, name + " has the unknown alphaMode '" + m.alphaMode + "'");
+        }
+        out.doubleSided = m.doubleSided;
         return out;
     }
 

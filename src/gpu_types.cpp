@@ -13,7 +13,7 @@ std::vector<gpu::Vertex> gpuVertices(const Scene& scene) {
     out.reserve(scene.vertices.size());
     for (const Vertex& v : scene.vertices)
         out.push_back({glm::vec4(v.position, 1.0f), glm::vec4(v.normal, float(v.material)),
-                       glm::vec4(v.texcoord, v.texcoord1), glm::vec4(v.colour, 1.0f), v.tangent});
+                       glm::vec4(v.texcoord, v.texcoord1), v.colour, v.tangent});
     return out;
 }
 
@@ -62,7 +62,11 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
         g.ksShininess = glm::vec4(ks, ns);
         g.emission = glm::vec4(emission, m.roughness);
         g.baseColor = glm::vec4(m.baseColor, m.metallic);
-        g.normalScale = glm::vec4(m.normalScale, 0.0f, 0.0f, 0.0f);
+        uint32_t flags = (m.alphaMode == AlphaMode::Mask    ? ILLUM_ALPHA_MASK
+                          : m.alphaMode == AlphaMode::Blend ? ILLUM_ALPHA_BLEND
+                                                            : 0u) |
+                         (m.doubleSided ? ILLUM_DOUBLE_SIDED : 0u);
+        g.normalScale = glm::vec4(m.normalScale, m.alpha, m.alphaCutoff, float(flags));
         auto slots = textureSlots(m);
         static_assert(std::tuple_size_v<decltype(slots)> == ILLUM_SLOTS);
         for (int k = 0; k < int(slots.size()); ++k) {
@@ -84,7 +88,39 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
 bool needsMaterialInputs(const Scene& scene) {
     if (!scene.textures.empty()) return true;
     return std::any_of(scene.vertices.begin(), scene.vertices.end(),
-                       [](const Vertex& v) { return v.colour != glm::vec3(1.0f); });
+                       [](const Vertex& v) { return glm::vec3(v.colour) != glm::vec3(1.0f); });
+}
+
+namespace {
+
+// The materials some triangle uses (each model brings a default material
+// that its parts may not need).
+std::vector<bool> usedMaterials(const Scene& scene) {
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const Vertex& v : scene.vertices)
+        if (v.material < used.size()) used[v.material] = true;
+    return used;
+}
+
+}  // namespace
+
+FaceRules faceRules(const Scene& scene) {
+    std::vector<bool> used = usedMaterials(scene);
+    bool single = false, both = false, alpha = false;
+    for (size_t i = 0; i < scene.materials.size(); ++i) {
+        if (!used[i]) continue;
+        const Material& m = scene.materials[i];
+        alpha |= m.alphaMode != AlphaMode::Opaque;
+        (m.doubleSided ? both : single) = true;
+    }
+    return {single && !both, alpha || (single && both)};
+}
+
+bool anyDoubleSided(const Scene& scene) {
+    std::vector<bool> used = usedMaterials(scene);
+    for (size_t i = 0; i < scene.materials.size(); ++i)
+        if (used[i] && scene.materials[i].doubleSided) return true;
+    return false;
 }
 
 GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials) {

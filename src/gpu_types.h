@@ -25,6 +25,22 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
 // shading pass then evaluates each pixel's coefficients (MATERIAL_INPUTS).
 bool needsMaterialInputs(const Scene& scene);
 
+// How the G-buffer pass treats faces. `cullBackFaces`: every material is
+// single-sided, so the pipeline culls the faces seen from behind.
+// `fragmentTests`: some material is alpha-masked or blended, or single- and
+// double-sided materials are mixed, so each fragment looks at its material
+// (the specialization constant FACE_TESTS of gbuffer.frag). Only the
+// materials some triangle uses count.
+struct FaceRules {
+    bool cullBackFaces = true;
+    bool fragmentTests = false;
+};
+FaceRules faceRules(const Scene& scene);
+
+// Whether any material is double-sided: Gouraud then also sums the lights
+// for each vertex's flipped normal, for the faces seen from behind.
+bool anyDoubleSided(const Scene& scene);
+
 // All textures in one buffer of RGBA8 texels, each followed by its mip
 // levels (src/mipmaps.h), and one TextureInfo per level: a texture's levels
 // are consecutive infos, from firstLevels[texture].

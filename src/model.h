@@ -17,7 +17,7 @@ struct MeshPart {
     std::vector<glm::vec3> normals;    // empty: computed when placed (averaged face normals)
     std::vector<glm::vec2> texcoords;  // TEXCOORD_0; empty: all (0, 0)
     std::vector<glm::vec2> texcoords1; // TEXCOORD_1; likewise
-    std::vector<glm::vec3> colours;    // COLOR_0; empty: all (1, 1, 1)
+    std::vector<glm::vec4> colours;    // COLOR_0 (VEC3: alpha 1); empty: all (1, 1, 1, 1)
     std::vector<glm::vec4> tangents;   // TANGENT: xyz unit, w the bitangent's sign; empty: none (no normal map)
     std::vector<uint32_t> indices;     // triangle list, each below positions.size()
     int material = -1;                 // into Model::materials; -1: the default material

@@ -16,18 +16,21 @@ namespace {
 struct BindingSlot {
     uint32_t binding;
     VkDescriptorType type;
+    VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT;
 };
+// The material bindings gbuffer.frag reads too (material_bindings.glsl).
+constexpr VkShaderStageFlags kMaterialStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
     {ILLUM_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-    {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
     {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-    {ILLUM_BINDING_TEXELS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-    {ILLUM_BINDING_TEXTURE_INFOS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_TEXELS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
+    {ILLUM_BINDING_TEXTURE_INFOS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
     {ILLUM_BINDING_GRID_CELLS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_GRID_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_GLOBAL_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
@@ -64,7 +67,8 @@ static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == IL
 
 }  // namespace
 
-RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs) : context_(context), materialInputs_(materialInputs) {
+RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces)
+    : context_(context), materialInputs_(materialInputs), faces_(faces) {
     createLayouts();
     createGbufferPipeline();
 }
@@ -73,7 +77,7 @@ void RenderPipelines::createLayouts() {
     VkDevice device = context_.device;
     std::array<VkDescriptorSetLayoutBinding, ILLUM_BINDING_COUNT> bindings{};
     for (size_t i = 0; i < kBindings.size(); ++i)
-        bindings[i] = {kBindings[i].binding, kBindings[i].type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        bindings[i] = {kBindings[i].binding, kBindings[i].type, 1, kBindings[i].stages, nullptr};
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     layoutInfo.bindingCount = ILLUM_BINDING_COUNT;
     layoutInfo.pBindings = bindings.data();
@@ -111,6 +115,8 @@ void RenderPipelines::createLayouts() {
 
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
     VkPipelineLayoutCreateInfo gbufferInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    gbufferInfo.setLayoutCount = 1;  // the material bindings, for FACE_TESTS
+    gbufferInfo.pSetLayouts = setLayout_.address();
     gbufferInfo.pushConstantRangeCount = 1;
     gbufferInfo.pPushConstantRanges = &push;
     VK_CHECK_CREATE(vkCreatePipelineLayout(device, &gbufferInfo, nullptr, &layout));
@@ -122,15 +128,24 @@ void RenderPipelines::createGbufferPipeline() {
     OwnedShaderModule frag = loadShaderModule(context_.device, "gbuffer.frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main"};
+    VkBool32 faceTests = faces_.fragmentTests;
+    VkSpecializationMapEntry faceTestsEntry{ILLUM_CONST_FACE_TESTS, 0, sizeof(VkBool32)};
+    VkSpecializationInfo fragmentConstants{1, &faceTestsEntry, sizeof(faceTests), &faceTests};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main",
+                 &fragmentConstants};
 
     VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription position{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)};
+    const VkVertexInputAttributeDescription attributes[] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)},
+        {1, 0, VK_FORMAT_R32_SFLOAT, offsetof(gpu::Vertex, normal) + 3 * sizeof(float)},  // the material
+        {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, texcoord)},
+        {3, 0, VK_FORMAT_R32_SFLOAT, offsetof(gpu::Vertex, colour) + 3 * sizeof(float)},  // the alpha
+    };
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = 1;
-    vertexInput.pVertexAttributeDescriptions = &position;
+    vertexInput.vertexAttributeDescriptionCount = uint32_t(std::size(attributes));
+    vertexInput.pVertexAttributeDescriptions = attributes;
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -138,7 +153,11 @@ void RenderPipelines::createGbufferPipeline() {
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;  // the model has no back-face rule; depth decides
+    // glTF's rule (scene.h, Material::doubleSided); with both kinds of
+    // material the fragment shader culls (FACE_TESTS). Front faces run
+    // counter-clockwise as seen: the projection's flipped y (camera.cpp)
+    // keeps the image upright in Vulkan's framebuffer, and so the winding.
+    raster.cullMode = faces_.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};

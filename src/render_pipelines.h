@@ -37,7 +37,8 @@ struct DescriptorContents {
 class RenderPipelines {
 public:
     // `materialInputs`: whether any material varies per pixel (needsMaterialInputs, a specialization constant).
-    RenderPipelines(const VulkanContext& context, bool materialInputs);
+    // `faces`: how the G-buffer pass culls and tests its fragments (faceRules).
+    RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces);
 
     struct Compute {
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
@@ -66,6 +67,7 @@ private:
 
     const VulkanContext& context_;
     bool materialInputs_;
+    FaceRules faces_;
     OwnedDescriptorSetLayout setLayout_;
     OwnedDescriptorPool descriptorPool_;
     VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool

@@ -25,8 +25,11 @@ uint64_t lightSumBytes(const RenderSettings& settings) {
 uint32_t tilesAcross(uint32_t pixels) { return (pixels + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE; }
 
 // What the light pass of flat (per face) or Gouraud (per vertex) writes: a diffuse and a specular sum per point.
+// A diffuse and a specular sum per face (flat) or per vertex (Gouraud), and
+// per vertex again for the flipped normals when a material is double-sided.
 uint64_t pointLightingBytes(const Scene& scene) {
-    return std::max<uint64_t>(scene.vertices.size(), scene.indices.size() / 3) * 2 * sizeof(glm::vec4);
+    uint64_t vertexSums = uint64_t(scene.vertices.size()) * (anyDoubleSided(scene) ? 2 : 1);
+    return std::max<uint64_t>(vertexSums, scene.indices.size() / 3) * 2 * sizeof(glm::vec4);
 }
 
 // `context`, once the scene is known to fit its limits and illum's: nothing is made before.
@@ -50,7 +53,8 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       bounds_(scene.bounds),
       vertexCount_(uint32_t(scene.vertices.size())),
       indexCount_(uint32_t(scene.indices.size())),
-      pipelines_(context, needsMaterialInputs(scene)),
+      backFaceSums_(anyDoubleSided(scene)),
+      pipelines_(context, needsMaterialInputs(scene), faceRules(scene)),
       lights_(context) {
     vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);

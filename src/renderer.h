@@ -113,6 +113,7 @@ private:
     Bounds bounds_;
     glm::mat4 viewProjection_{1.0f};
     uint32_t vertexCount_ = 0, indexCount_ = 0;
+    bool backFaceSums_ = false;  // some material is double-sided: Gouraud sums the flipped normals too
 
     RenderPipelines pipelines_;
     LightBuffers lights_;

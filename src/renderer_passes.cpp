@@ -108,6 +108,11 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.gbuffer());
+        // The material bindings, for the fragments' alpha and side tests; the
+        // dynamic offset of the uniform lights, which this pass does not read, is 0.
+        VkDescriptorSet set = pipelines_.descriptorSet();
+        uint32_t noOffset = 0;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.gbufferLayout(), 0, 1, &set, 1, &noOffset);
         vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(viewProjection_),
                            &viewProjection_);
         VkDeviceSize offset = 0;
@@ -136,6 +141,15 @@ void Renderer::recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& 
     if (groups > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdDispatch(cmd, groupsX, groupsY, 1);
+        if (settings.shading == Shading::Gouraud && backFaceSums_) {
+            // The same vertices' flipped normals, into pointLighting's second half
+            // (a barrier: both dispatches write the one buffer).
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            glm::uvec4 lightPass(0u, lights_.count(), ILLUM_PASS_BACK_FACES, 0u);
+            vkCmdPushConstants(cmd, pipelines_.computeLayout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(lightPass), &lightPass);
+            vkCmdDispatch(cmd, groupsX, groupsY, 1);
+        }
     }
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);

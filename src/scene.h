@@ -57,6 +57,13 @@ struct TextureSlot {
 // and nothing else.
 enum class MaterialKind { Coefficients, MetallicRoughness, Unlit };
 
+// glTF's alphaMode. The coverage is alpha = `alpha` x the base colour
+// texture's alpha x COLOR_0's alpha. Opaque: alpha is not read. Mask: the
+// surface is there where alpha >= `alphaCutoff`. Blend: stochastic
+// transparency, a pixel keeps the surface with probability alpha
+// (docs/gltf.md, "Alpha").
+enum class AlphaMode { Opaque, Mask, Blend };
+
 struct Material {
     MaterialKind kind = MaterialKind::Coefficients;
     glm::vec3 ka{0.2f};
@@ -74,6 +81,12 @@ struct Material {
     TextureSlot occlusionTexture;          // linear; R scales the ambient term
     TextureSlot normalTexture;             // linear; tangent-space normals (Phong shading only)
     float normalScale = 1.0f;              // scales the normal map's x and y
+    float alpha = 1.0f;                    // the base colour factor's alpha
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;              // Mask only
+    // False: a face seen from behind (its winding clockwise on screen) is
+    // culled. True: it is drawn, lit with its normal flipped toward the viewer.
+    bool doubleSided = false;
 };
 
 // A material's four texture slots, in the order above (Material or const Material).
@@ -106,7 +119,7 @@ struct Vertex {
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     glm::vec2 texcoord{0.0f};   // TEXCOORD_0
     glm::vec2 texcoord1{0.0f};  // TEXCOORD_1
-    glm::vec3 colour{1.0f};     // COLOR_0: scales the base colour (k_a and k_d)
+    glm::vec4 colour{1.0f};     // COLOR_0: rgb scales the base colour (k_a and k_d), a the alpha
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz unit tangent, w bitangent sign (normal maps)
     uint32_t material = 0;
 };

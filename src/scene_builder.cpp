@@ -8,8 +8,8 @@
 
 namespace illum {
 
-void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
-                            const std::optional<Material>& override) {
+void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, const std::optional<Material>& override,
+                            std::optional<bool> doubleSided) {
     uint64_t vertices = geometry_.vertices.size(), indices = geometry_.indices.size();
     for (const MeshPart& part : model.parts) {
         vertices += part.positions.size();
@@ -33,6 +33,8 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform,
         geometry_.materials.push_back(Material{});  // for parts without a material
     }
     uint32_t defaultMaterial = uint32_t(geometry_.materials.size()) - 1;
+    if (doubleSided)
+        for (size_t m = materialBase; m < geometry_.materials.size(); ++m) geometry_.materials[m].doubleSided = *doubleSided;
 
     for (const MeshPart& source : model.parts) {
         MeshPart part = source;

@@ -16,8 +16,10 @@ class SceneBuilder {
 public:
     // Appends the model's triangles in world space. `override` replaces every
     // material of the model (its textures stay with it only without override).
-    void addModel(const Model& model, const glm::mat4& transform,
-                  const std::optional<Material>& override);
+    // `doubleSided`, when given, sets Material::doubleSided on every material
+    // the model's triangles use here.
+    void addModel(const Model& model, const glm::mat4& transform, const std::optional<Material>& override,
+                  std::optional<bool> doubleSided = std::nullopt);
 
     // Lights and cameras that the added models carried (glTF), in world space.
     const std::vector<Light>& modelLights() const { return modelLights_; }

@@ -70,8 +70,9 @@ public:
         if (!(m.ns >= 0.0f) || !std::isfinite(m.ns)) fail(what, "ns must be finite and >= 0");
         if (!nonNegative(m.baseColor)) fail(what, "the base colour must be finite and >= 0");
         auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
-        if (!unit(m.metallic) || !unit(m.roughness) || !unit(m.occlusionStrength))
-            fail(what, "metallic, roughness and occlusion strength must be in [0, 1]");
+        if (!unit(m.metallic) || !unit(m.roughness) || !unit(m.occlusionStrength) || !unit(m.alpha))
+            fail(what, "metallic, roughness, occlusion strength and alpha must be in [0, 1]");
+        if (!(m.alphaCutoff >= 0.0f) || !std::isfinite(m.alphaCutoff)) fail(what, "the alpha cutoff must be finite and >= 0");
         if (!std::isfinite(m.normalScale)) fail(what, "the normal scale must be finite");
         for (const TextureSlot* slot : textureSlots(m)) {
             if (slot->index < -1 || (slot->index >= 0 && size_t(slot->index) >= textures))
@@ -103,7 +104,8 @@ public:
             if (!usableDirection(v.normal)) fail("vertex " + std::to_string(i), "normal is zero or not finite (after its object's transform)");
             if (!finite(v.texcoord) || !finite(v.texcoord1))
                 fail("vertex " + std::to_string(i), "texture coordinate is not finite");
-            if (!nonNegative(v.colour)) fail("vertex " + std::to_string(i), "colour is not finite and >= 0");
+            if (!nonNegative(glm::vec3(v.colour)) || !(v.colour.a >= 0.0f && v.colour.a <= 1.0f))
+                fail("vertex " + std::to_string(i), "colour is not finite and >= 0, or its alpha not in [0, 1]");
             if (!usableDirection(glm::vec3(v.tangent)) || !(std::abs(v.tangent.w) == 1.0f))
                 fail("vertex " + std::to_string(i), "tangent is zero or not finite, or its w is not 1 or -1");
             if (v.material >= scene.materials.size()) fail("vertex " + std::to_string(i), "material does not exist");

@@ -91,6 +91,11 @@ public:
         if (!(glm::length(v) > 0.0f)) failAt(key, "must not be a zero vector");
         return glm::normalize(v);
     }
+    std::optional<bool> boolean(const char* key) const {
+        if (!has(key)) return std::nullopt;
+        if (!value_.at(key).is_boolean()) failAt(key, "must be true or false");
+        return value_.at(key).get<bool>();
+    }
     std::string string(const char* key) const {
         if (!has(key)) fail("missing '" + std::string(key) + "'");
         if (!value_.at(key).is_string()) failAt(key, "must be a string");
@@ -208,10 +213,11 @@ Scene parseSceneJson(const std::string& text, const std::string& path, const std
     const json& objects = root.raw("objects");
     for (size_t i = 0; i < objects.size(); ++i) {
         Reader object(objects[i], path, "objects[" + std::to_string(i) + "]");
-        object.allowOnly({"mesh", "translate", "rotate_deg", "scale", "material"});
+        object.allowOnly({"mesh", "translate", "rotate_deg", "scale", "material", "double_sided"});
         std::string mesh = object.string("mesh");
         std::optional<Material> material;
         if (object.has("material")) material = readMaterial(object.child("material"));
+        std::optional<bool> doubleSided = object.boolean("double_sided");
         glm::mat4 transform = readTransform(object);
         Model model;
         try {
@@ -220,7 +226,7 @@ Scene parseSceneJson(const std::string& text, const std::string& path, const std
             throw Error(path + ": objects[" + std::to_string(i) + "].mesh: " + e.what());
         }
         try {
-            builder.addModel(model, transform, material);
+            builder.addModel(model, transform, material, doubleSided);
         } catch (const Error& e) {
             throw Error(path + ": objects[" + std::to_string(i) + "]: " + e.what());
         }

@@ -89,6 +89,23 @@ TEST_F(SharedModels, ModelWithoutNormalsGetsAveragedFaceNormals) {
     EXPECT_LE(c.maxError, 1e-3) << c.describe();
 }
 
+// glTF's sample of every alpha mode: each material's mode, cutoff and sides
+// as the file gives them, and the note that blending is stochastic.
+TEST_F(SharedModels, AlphaBlendModeTestReadsEveryAlphaMode) {
+    SKIP_WITHOUT_SHARED();
+    Model model = loadGltf(sharedGltf() + "/AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf");
+    ASSERT_EQ(model.materials.size(), 6u);  // MatBed, MatBlend, MatCutoff25, MatCutoff75, MatCutoffDefault, MatOpaque
+    const AlphaMode modes[] = {AlphaMode::Opaque, AlphaMode::Blend, AlphaMode::Mask, AlphaMode::Mask, AlphaMode::Mask, AlphaMode::Opaque};
+    const float cutoffs[] = {0.5f, 0.5f, 0.25f, 0.75f, 0.5f, 0.5f};
+    for (size_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(model.materials[i].alphaMode, modes[i]) << "material " << i;
+        EXPECT_FLOAT_EQ(model.materials[i].alphaCutoff, cutoffs[i]) << "material " << i;
+        EXPECT_EQ(model.materials[i].doubleSided, i != 0) << "material " << i;
+    }
+    ASSERT_EQ(model.notes.size(), 1u);
+    EXPECT_NE(model.notes[0].find("stochastic transparency"), std::string::npos) << model.notes[0];
+}
+
 TEST_F(SharedModels, LightsPunctualGivesItsThreeLights) {
     SKIP_WITHOUT_SHARED();
     Scene scene = loadScene(sharedGltf() + "/Duck-LightsPunctual/glTF/Duck.gltf");
@@ -186,7 +203,7 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
     ASSERT_EQ(part.texcoords1.size(), 3u);
     EXPECT_NEAR(part.texcoords1[2].x, 0.2f, 1e-6f);
     EXPECT_NEAR(part.texcoords1[2].y, 0.4f, 1e-6f);
-    EXPECT_EQ(part.colours, (std::vector<glm::vec3>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));  // alpha not read
+    EXPECT_EQ(part.colours, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0}}));
 
     ASSERT_EQ(model.materials.size(), 2u);
     const Material& m = model.materials[0];

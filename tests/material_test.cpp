@@ -257,7 +257,7 @@ Scene texturedPlanes() {
     for (size_t i = 0; i < plane.positions.size(); ++i) {
         glm::vec2 uv = plane.texcoords[i];
         plane.texcoords1.push_back(glm::vec2(uv.y * 2.0f, 1.0f - uv.x));
-        plane.colours.push_back(glm::vec3(0.5f + 0.5f * uv.x, 1.0f - 0.5f * uv.y, 0.8f));
+        plane.colours.push_back(glm::vec4(0.5f + 0.5f * uv.x, 1.0f - 0.5f * uv.y, 0.8f, 1.0f));
     }
     plane.tangents = generatedTangents(plane.positions, plane.normals, plane.texcoords1, plane.indices);
     model.parts.push_back(model.parts[0]);  // `plane` is not used past here: the push may move it
@@ -327,7 +327,7 @@ TEST_F(MaterialTest, EveryInputChangesThePicture) {
     without("the occlusion texture", [](Scene& s) { s.materials[0].occlusionTexture.index = -1; });
     without("TEXCOORD_1", [](Scene& s) { s.materials[0].occlusionTexture.texCoord = 0; });
     without("the vertex colours", [](Scene& s) {
-        for (Vertex& v : s.vertices) v.colour = glm::vec3(1.0f);
+        for (Vertex& v : s.vertices) v.colour = glm::vec4(1.0f);
     });
     without("the base colour's wrap modes", [](Scene& s) { s.materials[0].baseColorTexture.wrapU = Wrap::Repeat; });
     without("the clamp", [](Scene& s) { s.materials[0].baseColorTexture.wrapV = Wrap::Repeat; });

@@ -170,6 +170,21 @@ TEST(SceneFile, OrthographicCameraAndDefaults) {
     EXPECT_EQ(scene.lights[0].type, LightType::Directional);
 }
 
+// double_sided sets the sides of the object's materials, and only its own;
+// without it, a built-in mesh is single-sided (glTF's default).
+TEST(SceneFile, DoubleSidedIsPerObject) {
+    Scene scene = parseSceneJson(R"({"objects": [{"mesh": "builtin:cube", "double_sided": true},
+                                                 {"mesh": "builtin:plane", "material": {"kd": [1,0,0]}},
+                                                 {"mesh": "builtin:plane", "double_sided": false}]})",
+                                 "sides.json");
+    size_t cube = builtinMesh("builtin:cube").parts[0].positions.size();
+    auto doubleSided = [&](size_t vertex) { return scene.materials[scene.vertices[vertex].material].doubleSided; };
+    EXPECT_TRUE(doubleSided(0));
+    EXPECT_TRUE(doubleSided(cube - 1));
+    EXPECT_FALSE(doubleSided(cube));  // the second object, its material given
+    EXPECT_FALSE(doubleSided(scene.vertices.size() - 1));
+}
+
 TEST(SceneFile, ErrorsNameTheFileAndTheKey) {
     struct Case {
         const char* text;
@@ -187,6 +202,7 @@ TEST(SceneFile, ErrorsNameTheFileAndTheKey) {
         {R"({"objects": [{"mesh": "missing.gltf"}]})", "missing.gltf: no such file"},
         {R"({"objects": [{"mesh": "builtin:cone"}]})", "unknown built-in mesh 'cone'"},
         {R"({"objects": [{"mesh": 3}]})", "objects[0].mesh: must be a string"},
+        {R"({"objects": [{"mesh": "builtin:cube", "double_sided": 1}]})", "bad.json: objects[0].double_sided: must be true or false"},
         {R"({"camera": {"eye": [0,0,0], "target": [0,0,0]}, "objects": []})", "eye and target must differ"},
         {R"({"camera": {"ortho_height": -1}, "objects": []})", "camera.ortho_height: must be > 0"},
         {R"({"ambient": [1, 2], "objects": []})", "ambient: must be an array of 3 numbers"},

@@ -33,16 +33,18 @@ int wrapTexel(int i, int n, Wrap mode) {
     return ((i % n) + n) % n;
 }
 
-glm::dvec3 texel(const Texture& t, int x, int y, const TextureSlot& slot, bool srgb) {
+// RGBA; `srgb` decodes RGB (alpha is always linear).
+glm::dvec4 texel(const Texture& t, int x, int y, const TextureSlot& slot, bool srgb) {
     x = wrapTexel(x, int(t.width), slot.wrapU);
     y = wrapTexel(y, int(t.height), slot.wrapV);
     uint32_t packed = t.texels[size_t(y) * t.width + size_t(x)];
-    glm::dvec3 c((packed & 0xff) / 255.0, ((packed >> 8) & 0xff) / 255.0, ((packed >> 16) & 0xff) / 255.0);
-    return srgb ? glm::dvec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)) : c;
+    glm::dvec4 c((packed & 0xff) / 255.0, ((packed >> 8) & 0xff) / 255.0, ((packed >> 16) & 0xff) / 255.0,
+                 (packed >> 24) / 255.0);
+    return srgb ? glm::dvec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), c.a) : c;
 }
 
 // One level, nearest or bilinear, sRGB decoded to linear before filtering.
-glm::dvec3 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const TextureSlot& slot, bool srgb) {
+glm::dvec4 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const TextureSlot& slot, bool srgb) {
     glm::dvec2 size(t.width, t.height);
     if (nearest) {
         glm::dvec2 at = glm::floor(uv * size);
@@ -51,8 +53,8 @@ glm::dvec3 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const Text
     glm::dvec2 coord = uv * size - 0.5;
     glm::dvec2 base = glm::floor(coord), f = coord - base;
     int x = int(base.x), y = int(base.y);
-    glm::dvec3 top = glm::mix(texel(t, x, y, slot, srgb), texel(t, x + 1, y, slot, srgb), f.x);
-    glm::dvec3 bottom = glm::mix(texel(t, x, y + 1, slot, srgb), texel(t, x + 1, y + 1, slot, srgb), f.x);
+    glm::dvec4 top = glm::mix(texel(t, x, y, slot, srgb), texel(t, x + 1, y, slot, srgb), f.x);
+    glm::dvec4 bottom = glm::mix(texel(t, x, y + 1, slot, srgb), texel(t, x + 1, y + 1, slot, srgb), f.x);
     return glm::mix(top, bottom, f.y);
 }
 
@@ -69,9 +71,9 @@ MipChains mipChains(const Scene& scene) {
 // As shaders/surface.glsl: the footprint's longer side in level-0 texels
 // gives the level of detail; magnified, minified within level 0, the
 // nearest level, or a blend of the two nearest.
-glm::dvec3 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::dvec2 uv, glm::dvec2 dx, glm::dvec2 dy,
+glm::dvec4 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::dvec2 uv, glm::dvec2 dx, glm::dvec2 dy,
                          bool srgb) {
-    if (slot.index < 0) return glm::dvec3(1.0);
+    if (slot.index < 0) return glm::dvec4(1.0);
     const std::vector<Texture>& chain = chains[size_t(slot.index)];
     glm::dvec2 size(chain[0].width, chain[0].height);
     glm::dvec2 a = dx * size, b = dy * size;
@@ -97,7 +99,7 @@ struct Texcoords {
 };
 
 // A texture slot at the pixel: its TEXCOORD set, then its transform, then its sampler.
-glm::dvec3 sampleSlot(const MipChains& chains, const TextureSlot& slot, const Texcoords& uv, bool srgb) {
+glm::dvec4 sampleSlot(const MipChains& chains, const TextureSlot& slot, const Texcoords& uv, bool srgb) {
     int set = slot.texCoord == 1 ? 1 : 0;
     glm::dmat3x2 transform(slot.transform);
     glm::dmat2 linear(transform[0], transform[1]);
@@ -109,7 +111,7 @@ glm::dvec3 sampleSlot(const MipChains& chains, const TextureSlot& slot, const Te
 glm::dvec3 mappedNormal(const MipChains& chains, const Material& m, const Texcoords& texcoords, glm::dvec3 N,
                         glm::dvec4 tangent) {
     if (m.normalTexture.index < 0) return N;
-    glm::dvec3 t = sampleSlot(chains, m.normalTexture, texcoords, false) * 2.0 - 1.0;
+    glm::dvec3 t = glm::dvec3(sampleSlot(chains, m.normalTexture, texcoords, false)) * 2.0 - 1.0;
     t.x *= m.normalScale;
     t.y *= m.normalScale;
     glm::dvec3 T = glm::dvec3(tangent) - N * glm::dot(N, glm::dvec3(tangent));
@@ -129,15 +131,15 @@ struct PixelMaterial {
 PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
                             const glm::dvec3& vertexColour, bool textureRoughness) {
     PixelMaterial p;
-    glm::dvec3 surface = sampleSlot(chains, m.baseColorTexture, texcoords, true) * vertexColour;
-    glm::dvec3 glow = sampleSlot(chains, m.emissionTexture, texcoords, true);
+    glm::dvec3 surface = glm::dvec3(sampleSlot(chains, m.baseColorTexture, texcoords, true)) * vertexColour;
+    glm::dvec3 glow(sampleSlot(chains, m.emissionTexture, texcoords, true));
     switch (m.kind) {
         case MaterialKind::Coefficients:
             p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns)};
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         case MaterialKind::MetallicRoughness: {
-            glm::dvec3 metallicRoughness = sampleSlot(chains, m.metallicRoughnessTexture, texcoords, false);
+            glm::dvec3 metallicRoughness(sampleSlot(chains, m.metallicRoughnessTexture, texcoords, false));
             double occlusion = 1.0 + m.occlusionStrength * (sampleSlot(chains, m.occlusionTexture, texcoords, false).r - 1.0);
             double roughness = m.roughness * (textureRoughness ? metallicRoughness.g : 1.0);
             p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
@@ -196,31 +198,82 @@ double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, u
 
 namespace {
 
+// What a pixel's ray finds on its triangle: the barycentrics (clamped), the
+// texture coordinates with their footprint, and the vertex colour.
+struct SurfaceAt {
+    glm::dvec3 b;
+    Texcoords texcoords{};
+    glm::dvec4 colour{0.0};
+};
+
+SurfaceAt surfaceAt(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t triangle) {
+    const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
+    glm::dvec3 centre = rayBarycentrics(scene, settings, x, y, triangle);
+    SurfaceAt s;
+    s.b = glm::max(centre, glm::dvec3(0.0));
+    s.b /= s.b.x + s.b.y + s.b.z;
+    // The footprint: the unclamped barycentrics of the next pixels' rays, less this one's.
+    glm::dvec3 right = rayBarycentrics(scene, settings, x + 1, y, triangle) - centre;
+    glm::dvec3 below = rayBarycentrics(scene, settings, x, y + 1, triangle) - centre;
+    for (int k = 0; k < 3; ++k) {
+        const Vertex& v = scene.vertices[idx[k]];
+        glm::dvec2 uv[2] = {glm::dvec2(v.texcoord), glm::dvec2(v.texcoord1)};
+        for (int set = 0; set < 2; ++set) {
+            s.texcoords.at[set] += s.b[k] * uv[set];
+            s.texcoords.dx[set] += right[k] * uv[set];
+            s.texcoords.dy[set] += below[k] * uv[set];
+        }
+        s.colour += s.b[k] * glm::dvec4(v.colour);
+    }
+    return s;
+}
+
+// As shaders/surface.glsl's seenFromBehind: the camera is on the side of
+// the triangle's plane that its counter-clockwise normal points away from.
+bool seenFromBehind(const Scene& scene, uint32_t triangle) {
+    const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
+    glm::dvec3 p0 = position(scene, idx[0]);
+    glm::dvec3 n = glm::cross(position(scene, idx[1]) - p0, position(scene, idx[2]) - p0);
+    glm::dvec3 eye(scene.camera.eye);
+    glm::dvec3 toEye = scene.camera.orthoHeight > 0.0f ? eye - glm::dvec3(scene.camera.target) : eye - p0;
+    return glm::dot(n, toEye) < 0.0;
+}
+
+// As shaders/material.glsl's blendThreshold.
+double blendThreshold(uint32_t x, uint32_t y, uint32_t triangle) {
+    uint32_t h = (x * 0x8da6b343u) ^ (y * 0xd8163841u) ^ (triangle * 0xcb1ab31fu);
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return double(h >> 8) / 16777216.0;
+}
+
+// By how much the alpha at the pixel passes its material's test (negative:
+// it fails); +infinity for an opaque material. The G-buffer pass takes the
+// footprint from the fragment's derivatives, this from ray differentials:
+// the two agree closely, not exactly.
+double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x, uint32_t y,
+                   uint32_t triangle) {
+    const Material& m = scene.materials[scene.vertices[scene.indices[3 * size_t(triangle)]].material];
+    if (m.alphaMode == AlphaMode::Opaque) return INFINITY;
+    SurfaceAt s = surfaceAt(scene, settings, x, y, triangle);
+    double alpha = m.alpha * s.colour.a * sampleSlot(chains, m.baseColorTexture, s.texcoords, true).a;
+    if (m.alphaMode == AlphaMode::Mask) return alpha - m.alphaCutoff;
+    return alpha - blendThreshold(x, y, triangle);
+}
+
 glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
                           uint32_t y, uint32_t triangleId) {
     if (triangleId == 0) return glm::dvec3(scene.background);
     uint32_t triangle = triangleId - 1;
     const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
-    glm::dvec3 centre = rayBarycentrics(scene, settings, x, y, triangle);
-    glm::dvec3 b = glm::max(centre, glm::dvec3(0.0));
-    b /= b.x + b.y + b.z;
-
     const Material& m = scene.materials[scene.vertices[idx[0]].material];
-    // The footprint: the unclamped barycentrics of the next pixels' rays, less this one's.
-    glm::dvec3 right = rayBarycentrics(scene, settings, x + 1, y, triangle) - centre;
-    glm::dvec3 below = rayBarycentrics(scene, settings, x, y + 1, triangle) - centre;
-    Texcoords texcoords{};
-    glm::dvec3 colour(0.0);
-    for (int k = 0; k < 3; ++k) {
-        const Vertex& v = scene.vertices[idx[k]];
-        glm::dvec2 uv[2] = {glm::dvec2(v.texcoord), glm::dvec2(v.texcoord1)};
-        for (int set = 0; set < 2; ++set) {
-            texcoords.at[set] += b[k] * uv[set];
-            texcoords.dx[set] += right[k] * uv[set];
-            texcoords.dy[set] += below[k] * uv[set];
-        }
-        colour += b[k] * glm::dvec3(v.colour);
-    }
+    SurfaceAt surface = surfaceAt(scene, settings, x, y, triangle);
+    const glm::dvec3& b = surface.b;
+    const Texcoords& texcoords = surface.texcoords;
+    glm::dvec3 colour(surface.colour);
     PixelMaterial pixel = pixelMaterial(chains, m, texcoords, colour, settings.shading == Shading::Phong);
     const PhongCoefficients& c = pixel.c;
 
@@ -239,6 +292,10 @@ glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const Ren
     glm::dvec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
     if (glm::dot(faceNormal, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0)
         faceNormal = -faceNormal;
+    // A double-sided face seen from behind: every normal flipped toward the viewer.
+    double side = m.doubleSided && seenFromBehind(scene, triangle) ? -1.0 : 1.0;
+    N *= side;
+    faceNormal *= side;
     if (settings.view == View::Normals) return (settings.shading == Shading::Flat ? faceNormal : N) * 0.5 + 0.5;
     if (settings.view == View::Positions)
         return (P - glm::dvec3(scene.bounds.min)) / glm::max(glm::dvec3(scene.bounds.max - scene.bounds.min), 1e-6);
@@ -248,7 +305,7 @@ glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const Ren
         sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, c.ns);
     } else if (settings.shading == Shading::Gouraud) {
         for (int k = 0; k < 3; ++k) {
-            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), normal(scene, idx[k]), c.ns);
+            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), side * normal(scene, idx[k]), c.ns);
             sums.diffuse += b[k] * vertex.diffuse;
             sums.specular += b[k] * vertex.specular;
         }
@@ -271,6 +328,10 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
     return referencePixel(scene, mipChains(scene), settings, x, y, triangleId);
 }
 
+double alphaMargin(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t triangle) {
+    return alphaMargin(scene, mipChains(scene), settings, x, y, triangle);
+}
+
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {
     MipChains chains = mipChains(scene);
     Comparison c;
@@ -284,7 +345,11 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
             uint32_t id = result.triangleIds[i];
             if (id != 0) {
                 ++c.covered;
-                if (pixelInsideTriangle(scene, settings, x, y, id - 1) < -0.01) ++c.badIds;
+                uint32_t triangle = id - 1;
+                const Material& m = scene.materials[scene.vertices[scene.indices[3 * size_t(triangle)]].material];
+                bool culled = !m.doubleSided && seenFromBehind(scene, triangle);
+                bool dropped = alphaMargin(scene, chains, settings, x, y, triangle) < -Comparison::kAlphaSlack;
+                if (pixelInsideTriangle(scene, settings, x, y, triangle) < -0.01 || culled || dropped) ++c.badIds;
             }
             glm::dvec3 ref = referencePixel(scene, chains, settings, x, y, id);
             glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);

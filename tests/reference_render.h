@@ -29,12 +29,22 @@ glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, u
 double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                            uint32_t triangle);
 
+// By how much the alpha at pixel (x, y) on `triangle` passes its material's
+// test (glTF's MASK: alpha - cutoff; BLEND: alpha - the pixel's threshold, as
+// shaders/material.glsl); negative: the G-buffer pass drops the fragment;
+// +infinity for an opaque material.
+double alphaMargin(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t triangle);
+
 struct Comparison {
     double maxError = 0.0;   // max over pixels and channels of |gpu - ref| / max(1, |ref|)
     uint32_t worstX = 0, worstY = 0;
     glm::dvec3 worstGpu{0.0}, worstReference{0.0};
     size_t covered = 0;      // pixels with a triangle
-    size_t badIds = 0;       // pixels more than 0.01 pixel outside their triangle
+    // Pixels whose id the G-buffer pass should not have given: more than 0.01
+    // pixel outside their triangle, a single-sided triangle seen from behind,
+    // or one whose alpha fails its test by more than kAlphaSlack.
+    size_t badIds = 0;
+    static constexpr double kAlphaSlack = 0.02;
     size_t pixelsOff = 0;    // pixels with some channel's error over kPixelOff
     static constexpr double kPixelOff = 2e-3;
     std::string describe() const;
