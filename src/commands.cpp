@@ -27,6 +27,7 @@ int failOnValidationMessages(bool validation, uint32_t before) {
 int runRender(const RenderCommand& command) {
     // Input first: a bad scene fails before any GPU work.
     Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
+    scene.camera = fittedToView(scene.camera, scene.bounds, command.settings.width, command.settings.height);
     if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
     scene.lights = animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time);
 

@@ -288,6 +288,10 @@ private:
             renderer_.setMaterials(state_.materials);
             state_.materialsChanged = false;
         }
+        // A fitted camera frames the bounds in each panel's shape.
+        const uint32_t panels = state_.split ? 3 : 1;
+        camera_.restart(fittedToView(scene_.camera, scene_.bounds, std::max(swapchain_.extent().width / panels, 1u),
+                                     swapchain_.extent().height));
         renderer_.setCamera(camera_.camera());
         renderer_.setAmbient(state_.ambient);
     }

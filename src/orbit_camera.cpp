@@ -25,6 +25,11 @@ void OrbitCamera::reset() {
     moved_ = false;
 }
 
+void OrbitCamera::restart(const Camera& start) {
+    start_ = start;
+    if (!moved_) reset();
+}
+
 void OrbitCamera::orbit(double dx, double dy) {
     constexpr double kLimit = 1.55;  // just short of straight up or down
     yaw_ -= dx * 0.01;

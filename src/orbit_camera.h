@@ -18,6 +18,9 @@ public:
     void pan(double dxPixels, double dyPixels, uint32_t viewportHeight);  // the target follows the cursor
     void zoom(double steps);                                            // 10% closer a step
     void reset();
+    // A new start (a fitted camera refitted to a resized or split view): the
+    // camera takes it now if the user has not moved it, else at the next reset.
+    void restart(const Camera& start);
     Camera camera() const;
 
 private:

@@ -112,6 +112,9 @@ struct Camera {
     float orthoHeight = 0.0f;  // > 0: orthographic, the view's height in world units
     float nearPlane = 0.1f;
     float farPlane = 100.0f;
+    // Made by fitCamera: a command refits it to the shape of the view it
+    // renders (fittedToView), so that a narrow view frames the bounds too.
+    bool fitted = false;
 };
 
 struct Vertex {

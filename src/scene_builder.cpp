@@ -117,19 +117,28 @@ Scene sceneFromModel(const Model& model, const std::string& cameraChoice) {
     return scene;
 }
 
-Camera fitCamera(const Bounds& bounds) {
+Camera fitCamera(const Bounds& bounds, float aspect) {
     Camera camera;
+    camera.fitted = true;
     float radius = std::max(bounds.radius(), 1e-3f);
     camera.fovYDeg = 45.0f;
     camera.target = bounds.centre();
-    // Far enough that the bounding sphere fits the vertical field of view.
-    float distance = radius / std::sin(glm::radians(camera.fovYDeg) * 0.5f) * 1.05f;
+    // Far enough that the bounding sphere fits the narrower field of view:
+    // the vertical one, or in a view taller than wide the horizontal one.
+    float halfY = glm::radians(camera.fovYDeg) * 0.5f;
+    float halfX = std::atan(std::tan(halfY) * std::max(aspect, 1e-3f));
+    float distance = radius / std::sin(std::min(halfX, halfY)) * 1.05f;
     glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.35f, 1.0f));
     camera.eye = camera.target + direction * distance;
     camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
     camera.nearPlane = std::max(distance - radius * 1.5f, distance * 1e-3f);
     camera.farPlane = distance + radius * 1.5f;
     return camera;
+}
+
+Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, uint32_t height) {
+    if (!camera.fitted || width == 0 || height == 0) return camera;
+    return fitCamera(bounds, float(width) / float(height));
 }
 
 Light defaultLight(const Camera& camera) {

@@ -46,8 +46,12 @@ std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<
 // names, as chosenCamera) and lights, or fitted ones.
 Scene sceneFromModel(const Model& model, const std::string& cameraChoice = "");
 
-// A perspective camera that sees the whole of `bounds`, from the front and a little above.
-Camera fitCamera(const Bounds& bounds);
+// A perspective camera that sees the whole of `bounds`, from the front and a
+// little above, in a view `aspect` (width / height) wide: Camera::fitted.
+Camera fitCamera(const Bounds& bounds, float aspect = 1.0f);
+
+// A fitted camera fitted again for a width x height view; any other camera as it is.
+Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, uint32_t height);
 
 // The light a scene gets when neither it nor its models give one: white,
 // directional, from above the camera's left shoulder.

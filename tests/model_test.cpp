@@ -5,6 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -86,6 +87,37 @@ TEST(Camera, PixelRaysMatchTheProjection) {
         EXPECT_NEAR((clip.x / clip.w * 0.5 + 0.5) * 40, 7.5, 1e-9);
         EXPECT_NEAR((clip.y / clip.w * 0.5 + 0.5) * 30, 21.5, 1e-9);
     }
+}
+
+// The largest |x| and |y| in normalised device coordinates of the box's
+// corners, seen by `camera` in a width x height view.
+double ndcExtent(const Camera& camera, const Bounds& box, uint32_t width, uint32_t height) {
+    glm::dmat4 viewProjection = cameraRays(camera, width, height).viewProjection;
+    double extent = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        glm::dvec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                     (corner & 4) ? box.max.z : box.min.z);
+        glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
+        extent = std::max({extent, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+    }
+    return extent;
+}
+
+// A fitted camera frames the bounds in a view of any shape, tall ones
+// included, once fittedToView has refitted it to that view.
+TEST(Camera, FittedCameraFramesTheBoundsInAnyViewShape) {
+    Bounds box{{-1.0f, 0.0f, -0.5f}, {2.0f, 1.0f, 0.5f}};
+    for (uint32_t width : {30u, 50u, 100u, 178u, 300u}) {
+        SCOPED_TRACE(width);
+        Camera camera = fittedToView(fitCamera(box), box, width, 100);
+        double extent = ndcExtent(camera, box, width, 100);
+        EXPECT_LE(extent, 1.0);
+        EXPECT_GT(extent, 0.25);  // not lost in it (the fit frames the bounding sphere, not the box)
+    }
+    EXPECT_GT(ndcExtent(fitCamera(box), box, 30, 100), 1.0);  // fitted for a square view, cut off in a tall one
+    Camera own;
+    own.eye = {0.0f, 0.0f, 9.0f};
+    EXPECT_EQ(fittedToView(own, box, 30, 100).eye, own.eye);  // a camera that was not fitted stays
 }
 
 TEST(Meshes, BuiltinsAreClosedUnitAndFaceOutward) {
