@@ -24,9 +24,9 @@ uint64_t lightSumBytes(const RenderSettings& settings) {
 // Screen tiles of ILLUM_TILE_SIZE pixels across `pixels`.
 uint32_t tilesAcross(uint32_t pixels) { return (pixels + ILLUM_TILE_SIZE - 1) / ILLUM_TILE_SIZE; }
 
-// What the light pass of flat (per face) or Gouraud (per vertex) writes: a diffuse and a specular sum per point.
-// A diffuse and a specular sum per face (flat) or per vertex (Gouraud), and
-// per vertex again for the flipped normals when a material is double-sided.
+// What the light points pass writes: a diffuse and a specular sum per face
+// (flat) or per vertex (Gouraud), and per vertex again for the flipped
+// normals when a material is double-sided.
 uint64_t pointLightingBytes(const Scene& scene) {
     uint64_t vertexSums = uint64_t(scene.vertices.size()) * (anyDoubleSided(scene) ? 2 : 1);
     return std::max<uint64_t>(vertexSums, scene.indices.size() / 3) * 2 * sizeof(glm::vec4);
