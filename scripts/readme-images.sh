@@ -8,3 +8,8 @@ cd "$(dirname "$0")/.."
 # The demo with its panel, under a private X server.
 xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:shapes --lights 16 \
   --size 1280x720 --frames 30 --screenshot docs/images/demo.png
+# Shadows need ray queries: Debian 12 borrows Mesa 25's lavapipe for them.
+rays=()
+grep -q bookworm /etc/os-release && rays=(scripts/mesa25.sh)
+"${rays[@]}" ./build/illum render builtin:default --size 420x300 --output docs/images/shadows-off.png
+"${rays[@]}" ./build/illum render builtin:default --size 420x300 --shadows on --output docs/images/shadows-on.png

@@ -3,3 +3,10 @@ illum_add_shaders(
   TARGET illum_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
   SOURCES gbuffer.vert gbuffer.frag light_points.comp shade.comp cull.comp)
+# The passes that evaluate lights, again with shadow rays (shadows.glsl): a
+# device without VK_KHR_ray_query cannot even load these.
+illum_add_shaders(
+  TARGET illum_shadow_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _shadows DEFINE ILLUM_RAY_QUERIES
+  SOURCES light_points.comp shade.comp)

@@ -36,7 +36,7 @@ float fromOrderedBits(uint u) { return uintBitsToFloat((u & 0x80000000u) != 0u ?
 void append(uint light, uint base) {
     uint slot = atomicAdd(listed, 1u);
     if (slot >= ILLUM_TILE_CAPACITY) return;
-    if (int(lights[light].positionType.w) == ILLUM_LIGHT_POINT) {
+    if ((int(lights[light].positionType.w) & ILLUM_LIGHT_TYPE_MASK) == ILLUM_LIGHT_POINT) {
         tileLights[base + atomicAdd(listedPoints, 1u)] = light;
     } else {
         tileLights[base + ILLUM_TILE_CAPACITY - 1u - atomicAdd(listedOthers, 1u)] = light;

@@ -8,8 +8,8 @@
 //   specular = sum_l f_rad f_ang I_l (V.R)^n_s   or   (N.H)^n_s
 // so that a texture can scale k_d per pixel after Gouraud interpolation
 // (reference_model.cpp's lightSums() is the same loop body). The loops over
-// the lights are in light_loops.glsl. Needs the specialization constant
-// SPECULAR declared before inclusion.
+// the lights are in light_loops.glsl. Needs the specialization constants
+// SPECULAR and SHADOWS declared, and shadows.glsl included, before inclusion.
 #ifndef ILLUM_ILLUMINATION_GLSL
 #define ILLUM_ILLUMINATION_GLSL
 
@@ -42,14 +42,16 @@ struct LightSums {
 // much). ILLUM_LIGHT_ANY reads the type from the light.
 #define ILLUM_LIGHT_ANY (-1)
 void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
-    int type = knownType == ILLUM_LIGHT_ANY ? int(light.positionType.w) : knownType;
+    int code = int(light.positionType.w);
+    int type = knownType == ILLUM_LIGHT_ANY ? (code & ILLUM_LIGHT_TYPE_MASK) : knownType;
     vec3 L;
     float attenuation = 1.0;
+    float d = -1.0;  // no end: a directional light
     if (type == ILLUM_LIGHT_DIRECTIONAL) {
         L = -light.directionCosCutoff.xyz;
     } else {
         vec3 toLight = light.positionType.xyz - P;
-        float d = length(toLight);
+        d = length(toLight);
         L = toLight / d;
         attenuation = radialAttenuation(light, d);
         if (type == ILLUM_LIGHT_SPOT) {
@@ -61,6 +63,9 @@ void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns
     }
     float NdotL = dot(N, L);
     if (NdotL <= 0.0) return;  // no diffuse and no specular from behind
+    // The visibility S: a shadow ray, only where the light contributes (in
+    // front, within range, inside the cone).
+    if (SHADOWS && (code & ILLUM_LIGHT_CASTS_SHADOWS) != 0 && attenuation > 0.0 && !lightVisible(P, N, L, d)) return;
     float specular;
     if (SPECULAR == ILLUM_SPECULAR_PHONG) {
         vec3 R = 2.0 * NdotL * N - L;

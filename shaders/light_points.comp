@@ -1,4 +1,7 @@
 #version 460
+#ifdef ILLUM_RAY_QUERIES
+#extension GL_EXT_ray_query : require
+#endif
 // The lights evaluated at a few points, for the methods that interpolate:
 // flat (one invocation per triangle, at its centroid, with its face normal)
 // and Gouraud (one per vertex, with the vertex normal). shade.comp reads the
@@ -13,14 +16,17 @@
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_GOURAUD;
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+// True: the lights that cast shadows are tested for visibility (shadows.glsl; the *_shadows SPIR-V only).
+layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only the lights the world-space grid lists at the point
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"
+#include "material.glsl"
+#include "surface.glsl"
+#include "shadows.glsl"
 #include "illumination.glsl"
 #include "light_loops.glsl"
-#include "surface.glsl"
-#include "material.glsl"
 
 void main() {
     // Large meshes are dispatched as a 2-D grid of groups (maxComputeWorkGroupCount).

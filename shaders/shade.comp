@@ -1,4 +1,7 @@
 #version 460
+#ifdef ILLUM_RAY_QUERIES
+#extension GL_EXT_ray_query : require
+#endif
 // The shading pass: one invocation per pixel. Flat and Gouraud read the sums
 // light_points.comp left per face or per vertex; Phong evaluates the lights
 // here, with the normal interpolated and renormalised.
@@ -6,6 +9,8 @@
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
+// True: the lights that cast shadows are tested for visibility (shadows.glsl; the *_shadows SPIR-V only).
+layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
 // False when no material varies per pixel (no textures, no vertex colours):
 // lavapipe runs both sides of a branch, so the sampling code would cost every
 // pixel even where no material is textured.
@@ -17,10 +22,11 @@ layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"
+#include "material.glsl"
+#include "surface.glsl"
+#include "shadows.glsl"
 #include "illumination.glsl"
 #include "light_loops.glsl"
-#include "surface.glsl"
-#include "material.glsl"
 
 void main() {
     uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -61,6 +67,7 @@ void main() {
     // others): it is lit with its normal flipped toward the viewer.
     bool back = doubleSided(m) && seenFromBehind(t);
     if (back) N = -N;
+    if (SHADOWS && SHADING == ILLUM_SHADING_PHONG) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
     if (VIEW == ILLUM_VIEW_NORMALS) {
         imageStore(outputImage, ivec2(pixel), vec4(N * 0.5 + 0.5, 1.0));
         return;

@@ -49,7 +49,10 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_TILE_COUNTS 14
 #define ILLUM_BINDING_UNIFORM_LIGHTS 15
 #define ILLUM_BINDING_PARTIAL_SUMS 16
-#define ILLUM_BINDING_COUNT 17
+// The scene's top-level acceleration structure (shadows.glsl): in the set
+// only on a device with ray queries.
+#define ILLUM_BINDING_SHADOW_SCENE 17
+#define ILLUM_BINDING_COUNT 18
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -58,10 +61,19 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_VIEW 3
 #define ILLUM_CONST_CULLING 4
 #define ILLUM_CONST_FACE_TESTS 5  // gbuffer.frag
+#define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
 
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1
 #define ILLUM_LIGHT_DIRECTIONAL 2
+// Light::positionType.w, as an integer: the type in its low bits, and
+// whether the light casts shadows (shadows.glsl).
+#define ILLUM_LIGHT_TYPE_MASK 3
+#define ILLUM_LIGHT_CASTS_SHADOWS 4
+// A shadow ray starts this fraction of the scene's bounding-box diagonal off
+// the surface, along the normal, and ends as far short of a point or spot
+// light (shadows.glsl, docs/design.md "Shadows").
+#define ILLUM_SHADOW_RAY_OFFSET 1e-4
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 
@@ -139,7 +151,7 @@ struct Vertex {
 };
 
 struct Light {
-    vec4 positionType;        // xyz position (point, spot); w: ILLUM_LIGHT_* as float
+    vec4 positionType;        // xyz position (point, spot); w: ILLUM_LIGHT_*, plus ILLUM_LIGHT_CASTS_SHADOWS, as float
     vec4 directionCosCutoff;  // xyz unit direction of travel (spot, directional); w: cos(theta_l)
     vec4 intensityExponent;   // rgb I_l; w: spot exponent a_l
     vec4 attenuationRange;    // a0, a1, a2; w: range (0: no window)
@@ -188,6 +200,9 @@ struct Frame {
     vec4 gridCell;       // xyz: one cell's size
     uvec4 gridDims;      // xyz: cells per axis; w: lights without a range (always in every tile)
     uvec4 tiles;         // x, y: tiles across and down
+    // Shadow rays: x how far their origin moves off the surface, along the
+    // normal; y the length of a directional light's ray (past the scene).
+    vec4 shadowRays;
 };
 
 #ifdef __cplusplus

@@ -17,6 +17,7 @@ target_link_libraries(illum_scene PUBLIC illum::glm illum::tinygltf illum::stb n
 
 # illum_core: everything but main(), so the tests link the same code.
 add_library(illum_core STATIC
+  acceleration_structure.cpp
   bench.cpp
   camera.cpp
   cli.cpp
@@ -49,7 +50,7 @@ target_compile_definitions(illum_core PRIVATE ILLUM_DEFAULT_SHADER_DIR="${ILLUM_
 # {sType} initialisers leave the rest zero on purpose.
 target_compile_options(illum_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(illum_core PUBLIC illum_scene Vulkan::Vulkan illum::glfw illum::imgui CLI11::CLI11)
-add_dependencies(illum_core illum_shaders)
+add_dependencies(illum_core illum_shaders illum_shadow_shaders)
 
 add_executable(illum main.cpp)
 target_link_libraries(illum PRIVATE illum_core)

@@ -57,6 +57,8 @@ int runBench(const BenchCommand& command) {
     report.width = command.width;
     report.height = command.height;
     report.triangles = base.triangleCount();
+    // The benchmark's lights are procedural: --shadows scene gives them none.
+    report.shadows = command.sceneOptions.shadows == ShadowChoice::On;
     for (Shading s : command.shadings)
         if (s != Shading::Phong && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
             report.notes.push_back(std::string(shadingName(s)) + ": tiled culling takes each " +
@@ -82,7 +84,7 @@ int runBench(const BenchCommand& command) {
                                  Culling::Tiled};
             auto measure = [&](float range) {
                 for (Light& l : scene.lights) l.range = range;
-                renderer.setLights(scene.lights);
+                renderer.setLights(withShadows(scene.lights, report.shadows ? ShadowChoice::On : ShadowChoice::Off));
                 renderer.prepareFrame(probe);
                 context.submitAndWait([&](VkCommandBuffer cmd) { renderer.recordFrame(cmd, probe, 0); });
                 return renderer.tileStats();
@@ -150,12 +152,12 @@ int runBench(const BenchCommand& command) {
     // The table: one line per combination.
     std::printf("%s, %s, %ux%u, %zu triangles\n", report.device.c_str(), report.scene.c_str(), report.width,
                 report.height, report.triangles);
-    std::printf("%-8s %-6s %8s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "lights", "gbuffer", "cull",
-                "shade", "total", "cpu", "lights/px", "max");
+    std::printf("%-8s %-6s %8s %7s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "lights", "shadows", "gbuffer",
+                "cull", "shade", "total", "cpu", "lights/px", "max");
     for (size_t i = 0; i + 3 < report.rows.size(); i += 4) {
         const BenchRow& r = report.rows[i];
-        std::printf("%-8s %-6s %8u %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
-                    cullingName(r.culling), r.lights, report.rows[i].medianMs, report.rows[i + 1].medianMs,
+        std::printf("%-8s %-6s %8u %7s %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
+                    cullingName(r.culling), r.lights, report.shadows ? "on" : "off", report.rows[i].medianMs, report.rows[i + 1].medianMs,
                     report.rows[i + 2].medianMs, report.rows[i + 3].medianMs, r.cpuMedianMs, r.meanLightsPerPixel,
                     r.maxLightsPerPixel);
     }
@@ -180,13 +182,13 @@ std::string benchCsv(const BenchReport& report) {
     };
     std::ostringstream out;
     out << "device,scene,width,height,triangles,shading,culling,lights,pass,frames,median_ms,min_ms,max_ms,"
-           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms\n";
+           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms,shadows\n";
     for (const BenchRow& r : report.rows)
         out << quoted(report.device) << ',' << quoted(report.scene) << ',' << report.width << ',' << report.height << ','
             << report.triangles << ',' << shadingName(r.shading) << ',' << cullingName(r.culling) << ',' << r.lights
             << ',' << r.pass << ',' << r.frames << ',' << format(r.medianMs) << ',' << format(r.minMs) << ','
             << format(r.maxMs) << ',' << format(r.meanLightsPerPixel) << ',' << r.maxLightsPerPixel << ','
-            << format(r.cpuMedianMs) << '\n';
+            << format(r.cpuMedianMs) << ',' << (report.shadows ? "on" : "off") << '\n';
     return out.str();
 }
 
@@ -200,7 +202,7 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
     nlohmann::json rows = nlohmann::json::array();
     for (const BenchRow& r : report.rows)
         rows.push_back({{"shading", shadingName(r.shading)}, {"culling", cullingName(r.culling)}, {"lights", r.lights},
-                        {"pass", r.pass}, {"frames", r.frames}, {"median_ms", r.medianMs}, {"min_ms", r.minMs},
+                        {"shadows", report.shadows}, {"pass", r.pass}, {"frames", r.frames}, {"median_ms", r.medianMs}, {"min_ms", r.minMs},
                         {"max_ms", r.maxMs}, {"mean_lights_per_pixel", r.meanLightsPerPixel},
                         {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs}});
     nlohmann::json doc = {{"device", report.device}, {"driver", report.driver},   {"scene", report.scene},

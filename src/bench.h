@@ -46,6 +46,7 @@ struct BenchReport {
     std::string device, driver, scene;
     uint32_t width = 0, height = 0;
     size_t triangles = 0;
+    bool shadows = false;  // --shadows on: every light casts shadows (a column of every row)
     std::vector<BenchRow> rows;
     std::vector<float> ranges;  // the lights' range, per light count
     std::vector<std::string> notes;

@@ -82,6 +82,13 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
           [&](const std::string& flag, const std::string& v) {
               command.sceneOptions.scene = parseInteger<uint32_t>(flag, v, 0, std::numeric_limits<uint32_t>::max());
           });
+    value(app, "--shadows", choices(kShadowChoiceNames),
+          "shadow rays for every light (on), none (off), or the lights the scene file marks \"shadows\": true "
+          "(scene, the default; glTF and procedural lights cast none). Needs a device with ray queries "
+          "(see 'illum devices')",
+          [&](const std::string& flag, const std::string& v) {
+              command.sceneOptions.shadows = parseChoice(flag, v, kShadowChoiceNames, "shadow choice");
+          });
     value(app, "--device", "NAME|INDEX",
           "the Vulkan device to use (see 'illum devices'; default: a discrete GPU if there is one)",
           [&](const std::string&, const std::string& v) { command.device = v; });
@@ -159,6 +166,7 @@ void declareDemo(CLI::App& app, DemoCommand& command) {
   + -       double / halve the procedural lights
   space     pause the lights' animation   R     reset the camera
   S         split view                    V     next debug view
+  H         shadows: as the scene says, on, off (a device with ray queries)
   U         show / hide the panel         P, F12  screenshot (illum-DATE-TIME.png)
   Esc       quit
 
@@ -190,7 +198,7 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
                for (const std::string& a : actions) command.actions.push_back(parseDemoAction(a));
            },
            wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 b plus minus space r "
-                "p f12 s v u escape), resize:WxH, screenshot:FILE.png, or memory:LABEL (prints the resident memory "
+                "p f12 s h v u escape), resize:WxH, screenshot:FILE.png, or memory:LABEL (prints the resident memory "
                 "on stdout)"))
         ->type_name("FRAME:ACTION")
         ->allow_extra_args(false);

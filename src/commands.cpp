@@ -29,7 +29,8 @@ int runRender(const RenderCommand& command) {
     Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
     scene.camera = fittedToView(scene.camera, scene.bounds, command.settings.width, command.settings.height);
     if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
-    scene.lights = animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time);
+    scene.lights = withShadows(animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time),
+                               command.sceneOptions.shadows);
 
     const uint32_t panels = uint32_t(command.shadings.size());
     if (uint64_t(command.settings.width) * panels > 65536)
@@ -106,6 +107,9 @@ int runDevices(const DevicesCommand& command) {
         std::printf("[%u] %s (%s, Vulkan %s, driver %s): %s, %s%s\n", r.index, r.name.c_str(), r.type.c_str(),
                     r.apiVersion.c_str(), r.driver.c_str(), r.usable ? "usable" : "refused", r.reason.c_str(),
                     r.name == chosen ? " (chosen)" : "");
+        if (r.usable)
+            std::printf("    %s\n", r.shadowsLack.empty() ? "shadows: yes (ray queries)"
+                                                         : ("shadows: no (" + r.shadowsLack + ")").c_str());
         for (const std::string& quirk : r.quirks) std::printf("    quirk: %s\n", quirk.c_str());
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;

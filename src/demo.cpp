@@ -28,7 +28,7 @@
 
 namespace illum {
 
-const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "v", "u", "escape", nullptr};
+const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "escape", nullptr};
 
 namespace {
 
@@ -36,7 +36,7 @@ int keyCode(const std::string& name) {
     static const std::map<std::string, int> codes = {
         {"1", GLFW_KEY_1}, {"2", GLFW_KEY_2}, {"3", GLFW_KEY_3}, {"b", GLFW_KEY_B}, {"plus", GLFW_KEY_KP_ADD},
         {"minus", GLFW_KEY_KP_SUBTRACT}, {"space", GLFW_KEY_SPACE}, {"r", GLFW_KEY_R}, {"p", GLFW_KEY_P},
-        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"escape", GLFW_KEY_ESCAPE}};
+        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"h", GLFW_KEY_H}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"escape", GLFW_KEY_ESCAPE}};
     auto it = codes.find(name);
     return it == codes.end() ? GLFW_KEY_UNKNOWN : it->second;
 }
@@ -112,7 +112,8 @@ struct FrameSync {
 
 class Demo {
 public:
-    Demo(const DemoCommand& command, Scene scene)
+    // `filedLights`: the scene's lights with the shadows its file gives them.
+    Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLights)
         : command_(command),
           scene_(std::move(scene)),
           window_(command.settings.width, command.settings.height, "illum: " + command.scene),
@@ -131,10 +132,12 @@ public:
         state_.specular = command.settings.specular;
         state_.view = command.settings.view;
         state_.split = command.split;
+        state_.shadows = command.sceneOptions.shadows;
+        state_.canCastShadows = context_.rayQueries;
         state_.showUi = command.ui;
         state_.paused = command.paused;
         state_.speed = kDefaultAnimationSpeed;
-        state_.lights = scene_.lights;
+        state_.lights = std::move(filedLights);
         state_.proceduralCount = command.proceduralLights.value_or(0);
         state_.seed = command.seed;
         state_.materials = scene_.materials;
@@ -228,6 +231,13 @@ private:
             case GLFW_KEY_P:
             case GLFW_KEY_F12: state_.screenshotRequested = true; break;
             case GLFW_KEY_S: state_.split = !state_.split; break;
+            case GLFW_KEY_H:  // scene, on, off, scene, ...
+                if (!state_.canCastShadows) break;
+                state_.shadows = state_.shadows == ShadowChoice::Scene ? ShadowChoice::On
+                                 : state_.shadows == ShadowChoice::On  ? ShadowChoice::Off
+                                                                       : ShadowChoice::Scene;
+                state_.lightsChanged = true;
+                break;
             case GLFW_KEY_V: state_.view = View((int(state_.view) + 1) % 6); break;
             case GLFW_KEY_U: state_.showUi = !state_.showUi; break;
             case GLFW_KEY_ESCAPE: window_.requestClose(); break;
@@ -281,7 +291,7 @@ private:
             std::vector<Light> all = state_.lights;
             all.insert(all.end(), procedural_.begin(), procedural_.end());
             lastAngle_ = angle;
-            renderer_.setLights(animateLights(all, scene_, angle));
+            renderer_.setLights(withShadows(animateLights(all, scene_, angle), state_.shadows));
             state_.lightsChanged = false;
         }
         if (state_.materialsChanged) {
@@ -452,10 +462,16 @@ private:
 }  // namespace
 
 int runDemo(const DemoCommand& command) {
-    Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
+    // The lights as the scene file marks them, for the panel's "scene"
+    // choice; the renderer starts with the command line's.
+    SceneOptions asFiled = command.sceneOptions;
+    asFiled.shadows = ShadowChoice::Scene;
+    Scene scene = loadSceneForCommand(command.scene, asFiled);
+    std::vector<Light> filedLights = scene.lights;
+    scene.lights = withShadows(std::move(scene.lights), command.sceneOptions.shadows);
     uint32_t before = validationMessageCount();
     {
-        Demo demo(command, std::move(scene));
+        Demo demo(command, std::move(scene), std::move(filedLights));
         demo.run();
     }
     uint32_t messages = validationMessageCount() - before;

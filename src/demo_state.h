@@ -16,6 +16,8 @@ struct DemoState {
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
     bool split = false;  // flat, Gouraud and Phong side by side
+    ShadowChoice shadows = ShadowChoice::Scene;  // H, or the panel: which lights cast shadows
+    bool canCastShadows = false;                 // the device has ray queries
     bool showUi = true;
 
     bool paused = false;

@@ -180,6 +180,16 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         ImGui::TextUnformatted("(B)");
         comboOf("view (V)", s.view, kViewNames);
         ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
+        ImGui::BeginDisabled(!s.canCastShadows);
+        ImGui::TextUnformatted(s.canCastShadows ? "shadows (H):" : "shadows: the device has no ray queries");
+        for (const auto& choice : kShadowChoiceNames) {
+            ImGui::SameLine();
+            if (ImGui::RadioButton(choice.name, s.shadows == choice.value) && s.shadows != choice.value) {
+                s.shadows = choice.value;
+                s.lightsChanged = true;
+            }
+        }
+        ImGui::EndDisabled();
     }
 
     if (s.materialPicked) {

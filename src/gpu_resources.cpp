@@ -43,8 +43,10 @@ bool isHostVisible(const VulkanContext& context, uint32_t type) {
 }
 
 OwnedMemory allocate(const VulkanContext& context, const VkMemoryRequirements& req, MemoryUse use,
-                     uint32_t* typeOut = nullptr) {
-    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+                     uint32_t* typeOut = nullptr, bool deviceAddress = false) {
+    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, deviceAddress ? &flags : nullptr};
     info.allocationSize = req.size;
     info.memoryTypeIndex = findMemoryType(context, req.memoryTypeBits, use);
     if (typeOut) *typeOut = info.memoryTypeIndex;
@@ -73,8 +75,14 @@ Buffer::Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFla
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device, buffer_, &req);
     uint32_t type = 0;
-    memory_ = allocate(context, req, use, &type);
+    bool deviceAddress = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
+    memory_ = allocate(context, req, use, &type, deviceAddress);
     VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
+    if (deviceAddress) {
+        VkBufferDeviceAddressInfo address{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+        address.buffer = buffer_;
+        address_ = vkGetBufferDeviceAddress(device, &address);
+    }
     if (isHostVisible(context, type)) VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 

@@ -35,6 +35,7 @@ public:
         memory_ = std::move(other.memory_);
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
+        address_ = std::exchange(other.address_, 0);
         return *this;
     }
 
@@ -42,6 +43,8 @@ public:
     VkDeviceSize size() const { return size_; }
     // Host-visible buffers stay mapped; nullptr for device-local ones.
     void* mapped() const { return mapped_; }
+    // Made with VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT: its device address; else 0.
+    VkDeviceAddress address() const { return address_; }
 
 private:
     // The buffer goes first, then its memory (which unmaps it).
@@ -49,6 +52,7 @@ private:
     OwnedBuffer buffer_;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
+    VkDeviceAddress address_ = 0;
 };
 
 // A device-local buffer holding `bytes` (copied through a staging buffer

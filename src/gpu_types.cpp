@@ -21,11 +21,12 @@ std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights) {
     std::vector<gpu::Light> out;
     out.reserve(lights.size());
     for (const Light& l : lights) {
-        float type = l.type == LightType::Point  ? ILLUM_LIGHT_POINT
-                     : l.type == LightType::Spot ? ILLUM_LIGHT_SPOT
-                                                 : ILLUM_LIGHT_DIRECTIONAL;
+        int type = l.type == LightType::Point  ? ILLUM_LIGHT_POINT
+                   : l.type == LightType::Spot ? ILLUM_LIGHT_SPOT
+                                               : ILLUM_LIGHT_DIRECTIONAL;
+        if (l.shadows) type |= ILLUM_LIGHT_CASTS_SHADOWS;
         float cosCutoff = float(std::cos(double(l.cutoffDeg) * M_PI / 180.0));
-        out.push_back({glm::vec4(l.position, type), glm::vec4(l.direction, cosCutoff),
+        out.push_back({glm::vec4(l.position, float(type)), glm::vec4(l.direction, cosCutoff),
                        glm::vec4(l.intensity, l.exponent), glm::vec4(l.attenuation, l.range)});
     }
     return out;

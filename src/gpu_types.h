@@ -13,7 +13,7 @@ static_assert(sizeof(gpu::Vertex) == 80);
 static_assert(sizeof(gpu::Light) == 64);
 static_assert(sizeof(gpu::Material) == 22 * 16);
 static_assert(sizeof(gpu::TextureInfo) == 16);
-static_assert(sizeof(gpu::Frame) == 64 + 14 * 16);
+static_assert(sizeof(gpu::Frame) == 64 + 15 * 16);
 
 std::vector<gpu::Vertex> gpuVertices(const Scene& scene);
 std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights);

@@ -22,21 +22,24 @@ double angularAttenuation(const Light& light, const glm::dvec3& lightToPoint) {
 }
 
 LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const glm::dvec3& N,
-                    const glm::dvec3& V, double ns, SpecularTerm term) {
+                    const glm::dvec3& V, double ns, SpecularTerm term, const Visibility& visible) {
     LightSums sums;
     for (const Light& light : lights) {
         glm::dvec3 L;
-        double f = 1.0;
+        double f = 1.0, d = -1.0;
         if (light.type == LightType::Directional) {
             L = -glm::dvec3(light.direction);
         } else {
             glm::dvec3 toLight = glm::dvec3(light.position) - P;
-            L = glm::normalize(toLight);
-            f = radialAttenuation(light, glm::length(toLight));
+            d = glm::length(toLight);
+            L = toLight / d;
+            f = radialAttenuation(light, d);
             if (light.type == LightType::Spot) f *= angularAttenuation(light, -toLight);
         }
         double NdotL = glm::dot(N, L);
         if (NdotL <= 0.0) continue;
+        // S: cast only where the light contributes.
+        if (light.shadows && f > 0.0 && visible && !visible(P, N, L, d)) continue;
         double specular;
         if (term == SpecularTerm::Phong) {
             glm::dvec3 R = 2.0 * NdotL * N - L;

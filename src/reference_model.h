@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <vector>
 
 #include "material_mapping.h"
@@ -23,9 +24,15 @@ struct LightSums {
 double radialAttenuation(const Light& light, double d);
 double angularAttenuation(const Light& light, const glm::dvec3& lightToPoint);
 
-// P the point, N its unit normal, V the unit vector to the eye.
+// The visibility S of a light from P (N its normal, L the unit vector to the
+// light, d its distance, < 0 for a directional light): whether a shadow ray
+// reaches it. Asked only for a light that casts shadows and contributes.
+using Visibility = std::function<bool(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& L, double d)>;
+
+// P the point, N its unit normal, V the unit vector to the eye; without
+// `visible`, every light is visible (S = 1).
 LightSums lightSums(const std::vector<Light>& lights, const glm::dvec3& P, const glm::dvec3& N,
-                    const glm::dvec3& V, double ns, SpecularTerm term);
+                    const glm::dvec3& V, double ns, SpecularTerm term, const Visibility& visible = {});
 
 // I = I_e + k_a I_a + k_d sum(diffuse) + k_s sum(specular), with a pixel's
 // coefficients (textures and glTF's materials give them per pixel:

@@ -38,6 +38,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_TILE_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_UNIFORM_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
     {ILLUM_BINDING_PARTIAL_SUMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_SHADOW_SCENE, VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR},  // with ray queries only
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -50,6 +51,11 @@ constexpr bool everyBindingOnce() {
     return true;
 }
 static_assert(everyBindingOnce(), "kBindings must list each ILLUM_BINDING_* once");
+
+// The acceleration structure's binding exists only where ray queries do.
+bool inSet(const BindingSlot& slot, bool rayQueries) {
+    return slot.type != VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR || rayQueries;
+}
 
 constexpr uint32_t bindingsOfType(VkDescriptorType type) {
     uint32_t count = 0;
@@ -75,11 +81,11 @@ RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInpu
 
 void RenderPipelines::createLayouts() {
     VkDevice device = context_.device;
-    std::array<VkDescriptorSetLayoutBinding, ILLUM_BINDING_COUNT> bindings{};
-    for (size_t i = 0; i < kBindings.size(); ++i)
-        bindings[i] = {kBindings[i].binding, kBindings[i].type, 1, kBindings[i].stages, nullptr};
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (const BindingSlot& slot : kBindings)
+        if (inSet(slot, context_.rayQueries)) bindings.push_back({slot.binding, slot.type, 1, slot.stages, nullptr});
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    layoutInfo.bindingCount = ILLUM_BINDING_COUNT;
+    layoutInfo.bindingCount = uint32_t(bindings.size());
     layoutInfo.pBindings = bindings.data();
     VkDescriptorSetLayout setLayout;
     VK_CHECK_CREATE(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, &setLayout));
@@ -89,10 +95,11 @@ void RenderPipelines::createLayouts() {
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)},
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)},
-        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)}};
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)},
+        {VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1}};  // the last: left out without ray queries
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 4;
+    poolInfo.poolSizeCount = context_.rayQueries ? 5 : 4;
     poolInfo.pPoolSizes = sizes;
     VkDescriptorPool pool;
     VK_CHECK_CREATE(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
@@ -209,10 +216,13 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
     return pipeline;
 }
 
-// One set per (shading, specular, view, culling), made from the same shaders
-// with different specialization constants, once, and kept.
-const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling) {
-    auto key = std::make_tuple(shading, specular, view, culling);
+// One set per (shading, specular, view, culling, shadows), made from the same
+// shaders with different specialization constants, once, and kept. With
+// shadows, the passes that evaluate lights are the *_shadows SPIR-V.
+const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
+                                                         bool shadows) {
+    if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
+    auto key = std::make_tuple(shading, specular, view, culling, shadows);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
     struct Constants {
@@ -221,23 +231,28 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
         VkBool32 materialInputs;
         int32_t view;
         VkBool32 culling;
+        VkBool32 shadows;
     } constants{int32_t(shading), int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE, int32_t(view),
-                culling == Culling::Tiled ? VK_TRUE : VK_FALSE};
+                culling == Culling::Tiled ? VK_TRUE : VK_FALSE, shadows ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
                                           {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
-                                          {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)}};
-    VkSpecializationInfo specialization{5, entries, sizeof(constants), &constants};
+                                          {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)},
+                                          {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)}};
+    // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
+    VkSpecializationInfo specialization{6, entries, sizeof(constants), &constants};
 
     Compute pipelines;
-    if (shading != Shading::Phong) pipelines.lightPoints = createComputePipeline("light_points.comp", specialization);
-    // Flat and Gouraud cull in their light pass only; their shading pass is
-    // the same culled or not, so both keys share one pipeline.
-    if (shading != Shading::Phong && culling == Culling::Tiled)
-        pipelines.shade = compute(shading, specular, view, Culling::None).shade;
+    if (shading != Shading::Phong)
+        pipelines.lightPoints =
+            createComputePipeline(shadows ? "light_points_shadows.comp" : "light_points.comp", specialization);
+    // Flat and Gouraud cull and cast shadows in their light pass only; their
+    // shading pass is the same either way, so those keys share one pipeline.
+    if (shading != Shading::Phong && (culling == Culling::Tiled || shadows))
+        pipelines.shade = compute(shading, specular, view, Culling::None, false).shade;
     else
-        pipelines.shade = createComputePipeline("shade.comp", specialization);
+        pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
         if (!cull_) cull_ = createComputePipeline("cull.comp", specialization);
         pipelines.cull = cull_;
@@ -255,19 +270,31 @@ void RenderPipelines::createAll(bool culling) {
 }
 
 void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {
-    std::array<VkWriteDescriptorSet, ILLUM_BINDING_COUNT> writes{};
-    for (size_t i = 0; i < kBindings.size(); ++i) {
-        uint32_t b = kBindings[i].binding;
-        bool image = kBindings[i].type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = descriptorSet_;
-        writes[i].dstBinding = b;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = kBindings[i].type;
-        writes[i].pBufferInfo = image ? nullptr : &contents.buffers[b];
-        writes[i].pImageInfo = image ? &contents.images[b] : nullptr;
+    std::vector<VkWriteDescriptorSet> writes;
+    VkWriteDescriptorSetAccelerationStructureKHR structure{
+        VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR};
+    structure.accelerationStructureCount = 1;
+    structure.pAccelerationStructures = &contents.shadowScene;
+    for (const BindingSlot& slot : kBindings) {
+        if (!inSet(slot, context_.rayQueries)) continue;
+        uint32_t b = slot.binding;
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = descriptorSet_;
+        write.dstBinding = b;
+        write.descriptorCount = 1;
+        write.descriptorType = slot.type;
+        if (slot.type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE) {
+            write.pImageInfo = &contents.images[b];
+        } else if (slot.type == VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR) {
+            // Only the shadow passes read it, and they run only once it is built.
+            if (!contents.shadowScene) continue;
+            write.pNext = &structure;
+        } else {
+            write.pBufferInfo = &contents.buffers[b];
+        }
+        writes.push_back(write);
     }
-    vkUpdateDescriptorSets(context_.device, ILLUM_BINDING_COUNT, writes.data(), 0, nullptr);
+    vkUpdateDescriptorSets(context_.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
 }  // namespace illum

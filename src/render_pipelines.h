@@ -32,6 +32,7 @@ struct DescriptorContents {
         buffers[binding] = {b.handle(), 0, range};
     }
     void image(uint32_t binding, const Image& i) { images[binding] = {VK_NULL_HANDLE, i.view(), VK_IMAGE_LAYOUT_GENERAL}; }
+    VkAccelerationStructureKHR shadowScene = VK_NULL_HANDLE;  // ILLUM_BINDING_SHADOW_SCENE, once built
 };
 
 class RenderPipelines {
@@ -45,7 +46,8 @@ public:
         VkPipeline cull = VK_NULL_HANDLE;         // Phong with tiled culling only
         VkPipeline shade = VK_NULL_HANDLE;
     };
-    const Compute& compute(Shading shading, Specular specular, View view, Culling culling);
+    // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
+    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, bool shadows = false);
     // Every method, term and view now (culled ones too with `culling`), so
     // that no later frame waits for a shader compile.
     void createAll(bool culling);
@@ -74,7 +76,7 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     OwnedPipeline gbuffer_;
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling>, Compute> byKey_;
+    std::map<std::tuple<Shading, Specular, View, Culling, bool>, Compute> byKey_;
     VkPipeline cull_ = VK_NULL_HANDLE;             // the same for every key
 };
 

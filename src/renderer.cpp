@@ -56,8 +56,12 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       backFaceSums_(anyDoubleSided(scene)),
       pipelines_(context, needsMaterialInputs(scene), faceRules(scene)),
       lights_(context) {
-    vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    // With ray queries, the shadow rays' acceleration structure is built from them (setLights).
+    const VkBufferUsageFlags structureInput = context.rayQueries ? kAccelerationStructureInput : 0;
+    vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | structureInput);
+    indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | structureInput);
+    opaqueOccluders_ = std::none_of(scene.materials.begin(), scene.materials.end(),
+                                    [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; });
     setLights(scene.lights);
     GpuTextures textures = gpuTextures(scene.textures, scene.materials);
     textureFirstLevels_ = textures.firstLevels;
@@ -82,8 +86,20 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device); }
 
 void Renderer::setLights(const std::vector<Light>& lights) {
+    bool shadows = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadows; });
+    if (shadows && !context_.rayQueries)
+        throw Error("shadows need ray queries, and " + context_.chosenDevice().name + " has " +
+                    context_.chosenDevice().shadowsLack +
+                    ": use a device with VK_KHR_ray_query (Mesa 25's lavapipe, most desktop GPUs), or --shadows off");
     vkDeviceWaitIdle(context_.device);  // the buffers may be in use by a frame in flight
     descriptorsStale_ |= lights_.set(lights);
+    shadows_ = shadows;
+    // Built once, the first time a light casts shadows; the geometry never changes after.
+    if (shadows && !shadowScene_ && indexCount_ > 0) {
+        shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, vertices_, vertexCount_, indices_,
+                                                                    indexCount_ / 3, opaqueOccluders_);
+        descriptorsStale_ = true;
+    }
 }
 
 void Renderer::setMaterials(const std::vector<Material>& materials) {
@@ -182,6 +198,7 @@ void Renderer::writeDescriptors() {
     contents.image(ILLUM_BINDING_VISIBILITY, target_.visibility);
     contents.image(ILLUM_BINDING_OUTPUT, target_.colour);
     lights_.describe(contents);
+    if (shadowScene_) contents.shadowScene = shadowScene_->topLevel();
     pipelines_.writeDescriptorSet(contents);
     descriptorsStale_ = false;
 }
@@ -239,6 +256,9 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     frame.counts = glm::uvec4(settings.width, settings.height, 0, indexCount_ / 3);
     frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
     frame.tiles = glm::uvec4(tilesX_, tilesY_, 0, 0);
+    // Shadow rays start this far off the surface, scaled to the scene (docs/design.md, "Shadows").
+    float diagonal = std::max(glm::length(bounds_.max - bounds_.min), 1e-6f);
+    frame.shadowRays = glm::vec4(float(ILLUM_SHADOW_RAY_OFFSET) * diagonal, 2.0f * diagonal, 0.0f, 0.0f);
     lights_.describe(frame);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
     viewProjection_ = frame.viewProjection;

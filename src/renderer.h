@@ -5,9 +5,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
+#include "acceleration_structure.h"
 #include "gpu_resources.h"
 #include "gpu_types.h"
 #include "light_buffers.h"
@@ -114,10 +116,13 @@ private:
     glm::mat4 viewProjection_{1.0f};
     uint32_t vertexCount_ = 0, indexCount_ = 0;
     bool backFaceSums_ = false;  // some material is double-sided: Gouraud sums the flipped normals too
+    bool opaqueOccluders_ = true;  // no material's alpha lets a shadow ray through
+    bool shadows_ = false;         // some light casts shadows
 
     RenderPipelines pipelines_;
     LightBuffers lights_;
     Buffer vertices_, indices_, materials_, pointLighting_, texels_, textureInfos_, frame_;
+    std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows
     std::vector<uint32_t> textureFirstLevels_;  // GpuTextures::firstLevels, for setMaterials
     Buffer tileLights_, tileCounts_;
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)

@@ -27,7 +27,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
     const RenderPipelines::Compute& pipelines =
-        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling);
+        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, shadows_);
     passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
     if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.

@@ -28,7 +28,21 @@ struct Light {
     glm::vec3 intensity{1.0f};               // I_l, RGB
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // a0, a1, a2 of 1 / (a0 + a1 d + a2 d^2)
     float range = 0.0f;                      // 0: no window, no cut-off
+    bool shadows = false;                    // visibility by a shadow ray (ray queries; docs/design.md, "Shadows")
 };
+
+// --shadows: every light casts shadows, none does, or each as its scene file
+// says (Light::shadows; glTF's lights and procedural ones then cast none).
+enum class ShadowChoice { On, Off, Scene };
+inline constexpr NameTable<ShadowChoice, 3> kShadowChoiceNames{
+    {{ShadowChoice::On, "on"}, {ShadowChoice::Off, "off"}, {ShadowChoice::Scene, "scene"}}};
+
+// `lights` with Light::shadows set as `choice` says.
+inline std::vector<Light> withShadows(std::vector<Light> lights, ShadowChoice choice) {
+    if (choice != ShadowChoice::Scene)
+        for (Light& l : lights) l.shadows = choice == ShadowChoice::On;
+    return lights;
+}
 
 // How a texture coordinate outside [0, 1] wraps (glTF's sampler wrapS, wrapT).
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };

@@ -147,12 +147,14 @@ Light readLight(const Reader& r) {
     if (!known) r.failAt("type", "unknown light type '" + type + "' (" + namesList(kLightTypeNames, ", ") + ")");
     l.type = *known;
     switch (l.type) {
-        case LightType::Directional: r.allowOnly({"type", "direction", "intensity"}); break;
-        case LightType::Point: r.allowOnly({"type", "position", "intensity", "attenuation", "range"}); break;
+        case LightType::Directional: r.allowOnly({"type", "direction", "intensity", "shadows"}); break;
+        case LightType::Point: r.allowOnly({"type", "position", "intensity", "attenuation", "range", "shadows"}); break;
         case LightType::Spot:
-            r.allowOnly({"type", "position", "direction", "cutoff_deg", "exponent", "intensity", "attenuation", "range"});
+            r.allowOnly({"type", "position", "direction", "cutoff_deg", "exponent", "intensity", "attenuation", "range",
+                         "shadows"});
             break;
     }
+    l.shadows = r.boolean("shadows").value_or(false);
     l.intensity = r.nonNegative3("intensity", l.intensity);
     if (l.type != LightType::Point) l.direction = r.direction("direction", l.direction);
     if (l.type != LightType::Directional) {
@@ -293,6 +295,7 @@ Scene loadScene(const std::string& argument, const SceneOptions& options) {
 
 Scene loadSceneForCommand(const std::string& argument, const SceneOptions& options) {
     Scene scene = loadScene(argument, options);
+    scene.lights = withShadows(std::move(scene.lights), options.shadows);
     for (const std::string& note : scene.notes) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
     return scene;
 }

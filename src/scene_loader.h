@@ -17,14 +17,16 @@ namespace illum {
 struct SceneOptions {
     std::string camera;             // --camera: "", "fit", or a glTF camera's index or name (chosenCamera)
     std::optional<uint32_t> scene;  // --scene: which scene of a glTF file
+    ShadowChoice shadows = ShadowChoice::Scene;  // --shadows (withShadows)
 };
 
 // A scene file, a glTF file or a built-in scene (SCENE of every command).
 // Throws Error "<argument>: <problem>".
 Scene loadScene(const std::string& argument, const SceneOptions& options = {});
 
-// loadScene for a command: also writes each of the scene's notes (what it
-// has that illum ignores) to stderr, one line each.
+// loadScene for a command: also applies --shadows to the scene's lights, and
+// writes each of the scene's notes (what it has that illum ignores) to
+// stderr, one line each.
 Scene loadSceneForCommand(const std::string& argument, const SceneOptions& options);
 
 // Parses scene-file text; `path` names it in errors and anchors relative

@@ -67,6 +67,14 @@ inline void destroyDebugMessenger(VkInstance instance, VkDebugUtilsMessengerEXT 
     if (destroy) destroy(instance, messenger, allocator);
 }
 
+// An extension function, found through the device (VK_KHR_acceleration_structure).
+inline void destroyAccelerationStructure(VkDevice device, VkAccelerationStructureKHR structure,
+                                         const VkAllocationCallbacks* allocator) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyAccelerationStructureKHR>(
+        vkGetDeviceProcAddr(device, "vkDestroyAccelerationStructureKHR"));
+    if (destroy) destroy(device, structure, allocator);
+}
+
 using OwnedInstance = Owned<VkInstance, vkDestroyInstance, std::nullptr_t>;
 using OwnedDevice = Owned<VkDevice, vkDestroyDevice, std::nullptr_t>;
 using OwnedSurface = Owned<VkSurfaceKHR, vkDestroySurfaceKHR, VkInstance>;
@@ -88,6 +96,7 @@ using OwnedSemaphore = Owned<VkSemaphore, vkDestroySemaphore>;
 using OwnedSwapchain = Owned<VkSwapchainKHR, vkDestroySwapchainKHR>;
 using OwnedRenderPass = Owned<VkRenderPass, vkDestroyRenderPass>;
 using OwnedFramebuffer = Owned<VkFramebuffer, vkDestroyFramebuffer>;
+using OwnedAccelerationStructure = Owned<VkAccelerationStructureKHR, destroyAccelerationStructure>;
 
 // A command buffer goes back to its pool: its "parent" is both.
 struct CommandPoolOf {

@@ -105,6 +105,28 @@ bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFla
     return (props.optimalTilingFeatures & features) == features;
 }
 
+// The extensions shadows need (shaders/shadows.glsl): ray queries, and the
+// acceleration structures they trace, which need deferred host operations.
+constexpr const char* kRayQueryExtensions[] = {VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                                               VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                                               VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+
+// What a device lacks for shadows, or "" (DeviceReport::shadowsLack).
+std::string shadowsLack(VkPhysicalDevice device) {
+    for (const char* extension : kRayQueryExtensions)
+        if (!hasDeviceExtension(device, extension)) return std::string("no ") + extension;
+    VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
+    VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &structures};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    if (!rayQuery.rayQuery) return "no rayQuery feature";
+    if (!structures.accelerationStructure) return "no accelerationStructure feature";
+    if (!f12.bufferDeviceAddress) return "no bufferDeviceAddress feature";
+    return "";
+}
+
 // Why a device can or cannot run illum; the first unmet need is the reason.
 DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
     VkPhysicalDeviceProperties props;
@@ -157,6 +179,7 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
         return refuse("D32_SFLOAT is not a depth attachment");
     report.usable = true;
     report.reason = "meets every need";
+    report.shadowsLack = shadowsLack(device);
     return report;
 }
 
@@ -295,15 +318,27 @@ void VulkanContext::createDevice() {
     f13.maintenance4 = VK_TRUE;  // glslang's Vulkan 1.3 SPIR-V sizes workgroups with LocalSizeId
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     features.features.geometryShader = VK_TRUE;
+    // Shadows where the device can cast them (shadowsLack).
+    std::vector<const char*> extensions;
+    if (surface) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    rayQueries = shadowsLack(physicalDevice).empty();
+    VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
+    VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &structures};
+    if (rayQueries) {
+        rayQuery.rayQuery = VK_TRUE;
+        structures.accelerationStructure = VK_TRUE;
+        f12.bufferDeviceAddress = VK_TRUE;
+        f13.pNext = &f12;
+        extensions.insert(extensions.end(), std::begin(kRayQueryExtensions), std::end(kRayQueryExtensions));
+    }
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-    if (surface) {
-        info.enabledExtensionCount = 1;
-        info.ppEnabledExtensionNames = &swapchain;
-    }
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     VkDevice created;
     VK_CHECK_CREATE(vkCreateDevice(physicalDevice, &info, nullptr, &created));
     device = OwnedDevice(created);

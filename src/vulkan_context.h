@@ -36,6 +36,9 @@ struct DeviceReport {
     std::string reason;      // why it is usable or not
     int preference = 0;      // higher is preferred among usable devices
     std::vector<std::string> quirks;  // what illum does differently on this driver (driver_quirks.h)
+    // Shadows (light visibility by ray queries): "" when the device can
+    // cast them, else what it lacks ("no VK_KHR_ray_query").
+    std::string shadowsLack;
 };
 
 // Messages the debug messenger has reported (warnings and errors) in this
@@ -70,6 +73,8 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
+    // VK_KHR_ray_query and VK_KHR_acceleration_structure are enabled: lights can cast shadows.
+    bool rayQueries = false;
     VkDriverId driverId = VkDriverId(0);
     DriverQuirks quirks;
 

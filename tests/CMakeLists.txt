@@ -10,6 +10,7 @@ add_executable(illum_tests
   model_test.cpp
   reference_render.cpp
   shading_test.cpp
+  shadows_test.cpp
   timing_test.cpp)
 target_link_libraries(illum_tests PRIVATE illum_core GTest::gtest_main)
 target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)

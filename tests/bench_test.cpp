@@ -62,6 +62,7 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
                                          "lights", "pass", "frames", "median_ms", "min_ms", "max_ms",
                                          "mean_lights_per_pixel", "max_lights_per_pixel"};
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(rows[0].at(i), expected[i]);
+    EXPECT_EQ(rows[0].back(), "shadows");
     // (gouraud, phong) x (none, tiled) x 2 counts x 4 passes
     ASSERT_EQ(rows.size(), 1u + 4 * 2 * 4);
     for (size_t r = 1; r < rows.size(); ++r) {
@@ -77,6 +78,7 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
         EXPECT_LE(most, lights);
         EXPECT_GE(double(most) + 1e-9, mean);
         EXPECT_EQ(rows[r][2], "64");
+        EXPECT_EQ(rows[r].back(), "off");  // no --shadows: the procedural lights cast none
         if (rows[r][8] == "cull" && (rows[r][6] == "none" || rows[r][5] == "gouraud")) {
             EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0 (Gouraud culls in its light pass)
         }

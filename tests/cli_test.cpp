@@ -65,6 +65,9 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"bench", "--scene", "1", "--lights", "1"}, 1, "builtin:city: --scene 1: only a glTF file has scenes to choose"},
         {{"render", "--encoding", "gamma"}, 2, "--encoding: unknown encoding"},
         {{"render", "--view", "depth"}, 2, "--view: unknown view 'depth'"},
+        {{"render", "--shadows", "maybe"}, 2, "--shadows: unknown shadow choice 'maybe'"},
+        {{"render", file("shadows.json", R"({"objects": [], "lights": [{"type": "point", "shadows": 1}]})")}, 1,
+         "shadows.json: lights[0].shadows: must be true or false"},
         {{"render", "--frobnicate"}, 2, "unknown option '--frobnicate'"},
         {{"render", "--shading"}, 2, "--shading: missing value"},
         {{"render", "a.json", "b.json"}, 2, "unexpected argument 'b.json'"},
@@ -244,11 +247,39 @@ TEST_F(Cli, DevicesListsLavapipeWithAReason) {
     }
 }
 
+// Shadows where the chosen device has ray queries; elsewhere one line that
+// names what is missing and what to use instead, exit status 1, no file.
+TEST_F(Cli, ShadowsRenderOrSayWhatTheDeviceLacks) {
+    Outcome devices = illum({"devices"});
+    ASSERT_EQ(devices.status, 0) << devices.err;
+    size_t chosen = devices.out.find("(chosen)");
+    ASSERT_NE(chosen, std::string::npos) << devices.out;
+    size_t shadows = devices.out.find("\n    shadows: ", chosen);
+    ASSERT_NE(shadows, std::string::npos) << devices.out;
+    const std::string yes = "\n    shadows: yes";
+    bool canCast = devices.out.compare(shadows, yes.size(), yes) == 0;
+
+    std::string output = dir_ + "/shadows.png";
+    Outcome run = illum({"render", "--shadows", "on", "--size", "32x24", "--output", output});
+    if (canCast) {
+        EXPECT_EQ(run.status, 0) << run.err;
+        EXPECT_TRUE(fs::exists(output));
+    } else {
+        EXPECT_EQ(run.status, 1);
+        EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+        EXPECT_NE(run.err.find("VK_KHR_ray_query"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("--shadows off"), std::string::npos) << run.err;
+        EXPECT_FALSE(fs::exists(output));
+    }
+    // Without shadows, every device renders the same scene.
+    EXPECT_EQ(illum({"render", "--shadows", "off", "--size", "32x24", "--output", output}).status, 0);
+}
+
 TEST_F(Cli, HelpTellsEveryFlag) {
     Outcome run = illum({"render", "--help"});
     EXPECT_EQ(run.status, 0);
     for (const char* flag : {"--shading", "--specular", "--view", "--size", "--lights", "--seed", "--output", "--encoding",
-                             "--device", "--validation", "builtin:default"})
+                             "--shadows", "--device", "--validation", "builtin:default"})
         EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
     EXPECT_EQ(illum({"--help"}).status, 0);
     EXPECT_EQ(illum({}).status, 2);

@@ -111,6 +111,26 @@ TEST_F(Demo, ResizeGivesACorrectFrameAfterIt) {
     EXPECT_LE(maxDifference(b, reference({"--size", "150x100"})), kTolerance);
 }
 
+// H cycles the shadows: scene (builtin:default marks none), on, off; each
+// frame is the headless render with the same --shadows. Only where the
+// device has ray queries.
+TEST_F(Demo, ShadowsKeyGivesTheHeadlessImages) {
+    Outcome devices = runIllum({"devices"}, testing::TempDir());
+    if (devices.out.find("    shadows: yes") == std::string::npos)
+        GTEST_SKIP() << "the device has no ray queries: no shadows to show";
+    std::string err;
+    ASSERT_EQ(run({"demo", "--no-ui", "--paused", "--size", "96x64", "--validation", "--at", "2:key:h", "--at",
+                   "2:screenshot:" + path("on.png"), "--at", "4:key:h", "--at", "4:screenshot:" + path("off.png"),
+                   "--frames", "5"},
+                  &err),
+              0)
+        << err;
+    Image on = load(path("on.png")), off = load(path("off.png"));
+    EXPECT_LE(maxDifference(on, reference({"--size", "96x64", "--shadows", "on"})), kTolerance);
+    EXPECT_LE(maxDifference(off, reference({"--size", "96x64"})), kTolerance);
+    EXPECT_GT(maxDifference(on, off), 20);  // the shadows show (in 1/255)
+}
+
 TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {
     struct Step {
         const char* key;

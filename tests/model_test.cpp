@@ -217,6 +217,21 @@ TEST(SceneFile, DoubleSidedIsPerObject) {
     EXPECT_FALSE(doubleSided(scene.vertices.size() - 1));
 }
 
+// A light casts shadows where its file says so; --shadows on or off decides for all.
+TEST(SceneFile, LightsCastShadowsAsTheFileOrTheFlagSays) {
+    Scene scene = parseSceneJson(R"({"objects": [{"mesh": "builtin:cube"}],
+                                     "lights": [{"type": "point", "position": [0,3,0], "shadows": true},
+                                                {"type": "directional"}]})",
+                                 "shadows.json");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    EXPECT_TRUE(scene.lights[0].shadows);
+    EXPECT_FALSE(scene.lights[1].shadows);
+    auto flags = [](const std::vector<Light>& lights) { return std::vector<bool>{lights[0].shadows, lights[1].shadows}; };
+    EXPECT_EQ(flags(withShadows(scene.lights, ShadowChoice::Scene)), (std::vector<bool>{true, false}));
+    EXPECT_EQ(flags(withShadows(scene.lights, ShadowChoice::On)), (std::vector<bool>{true, true}));
+    EXPECT_EQ(flags(withShadows(scene.lights, ShadowChoice::Off)), (std::vector<bool>{false, false}));
+}
+
 TEST(SceneFile, ErrorsNameTheFileAndTheKey) {
     struct Case {
         const char* text;

@@ -152,9 +152,78 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
     return p;
 }
 
-LightSums sumsAt(const Scene& scene, const RenderSettings& settings, glm::dvec3 P, glm::dvec3 N, double ns) {
+// Shadow rays in double precision, from the origin shaders/shadows.glsl
+// uses, over every triangle in a plain loop. `nearEdge` is set when a ray
+// that nothing surely stops passes within Comparison::kShadowEdge
+// (barycentric) of an occluder's edge, or that close to an alpha test's
+// threshold: there float and double may decide differently.
+struct ShadowTracer {
+    const Scene& scene;
+    const MipChains& chains;
+    bool nearEdge = false;
+    glm::dvec3 lift{0.0};  // added to each origin, as shaders/shadows.glsl's shadowLift
+
+    // Whether triangle t's material lets the ray through at barycentrics b
+    // (its alpha, at the texture's full resolution), and by how much it is sure.
+    double alphaStops(uint32_t t, const glm::dvec3& b) const {
+        const uint32_t* idx = &scene.indices[3 * size_t(t)];
+        const Material& m = scene.materials[scene.vertices[idx[0]].material];
+        if (m.alphaMode == AlphaMode::Opaque) return INFINITY;
+        Texcoords uv{};
+        double vertexAlpha = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const Vertex& v = scene.vertices[idx[k]];
+            uv.at[0] += b[k] * glm::dvec2(v.texcoord);
+            uv.at[1] += b[k] * glm::dvec2(v.texcoord1);
+            vertexAlpha += b[k] * v.colour.a;
+        }
+        double alpha = m.alpha * vertexAlpha * sampleSlot(chains, m.baseColorTexture, uv, true).a;
+        return alpha - (m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : 0.5);
+    }
+
+    bool visible(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& L, double d) {
+        double diagonal = std::max(glm::length(glm::dvec3(scene.bounds.max - scene.bounds.min)), 1e-6);
+        double offset = ILLUM_SHADOW_RAY_OFFSET * diagonal;
+        double end = d < 0.0 ? 2.0 * diagonal : d - offset;
+        if (end <= 0.0) return true;
+        glm::dvec3 origin = P + lift + N * offset;
+        // A hit inside a triangle (in double precision) stops the ray; one
+        // within the margins is a hit or a miss that float may see otherwise.
+        bool sureHit = false, hit = false, close = false;
+        for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
+            const uint32_t* idx = &scene.indices[3 * size_t(t)];
+            glm::dvec3 p0 = position(scene, idx[0]), e1 = position(scene, idx[1]) - p0, e2 = position(scene, idx[2]) - p0;
+            glm::dvec3 p = glm::cross(L, e2);
+            double det = glm::dot(e1, p);
+            if (std::abs(det) < 1e-300) continue;
+            glm::dvec3 s = origin - p0, q = glm::cross(s, e1);
+            double u = glm::dot(s, p) / det, v = glm::dot(L, q) / det, along = glm::dot(e2, q) / det;
+            if (!(along > 0.0 && along < end)) continue;
+            glm::dvec3 b(1.0 - u - v, u, v);
+            double inside = std::min({b.x, b.y, b.z});
+            if (inside < -Comparison::kShadowEdge) continue;
+            double stops = alphaStops(t, b);
+            bool sure = inside > Comparison::kShadowEdge && std::abs(stops) > Comparison::kAlphaSlack;
+            if (inside >= 0.0 && stops >= 0.0) {
+                hit = true;
+                sureHit |= sure;
+            } else if (!sure) {
+                close = true;
+            }
+            if (sureHit) return false;
+        }
+        nearEdge |= hit || close;
+        return !hit;
+    }
+};
+
+LightSums sumsAt(const Scene& scene, const RenderSettings& settings, glm::dvec3 P, glm::dvec3 N, double ns,
+                 ShadowTracer& shadows) {
     glm::dvec3 V = glm::normalize(glm::dvec3(scene.camera.eye) - P);
-    return reference::lightSums(scene.lights, P, N, V, ns, term(settings.specular));
+    return reference::lightSums(scene.lights, P, N, V, ns, term(settings.specular),
+                                [&](const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& l, double d) {
+                                    return shadows.visible(p, n, l, d);
+                                });
 }
 
 }  // namespace
@@ -264,9 +333,11 @@ double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSett
     return alpha - blendThreshold(x, y, triangle);
 }
 
+// `shadowEdge`, if given, is set when a shadow ray of the pixel passes near an occluder's edge (ShadowTracer).
 glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
-                          uint32_t y, uint32_t triangleId) {
+                          uint32_t y, uint32_t triangleId, bool* shadowEdge = nullptr) {
     if (triangleId == 0) return glm::dvec3(scene.background);
+    ShadowTracer shadows{scene, chains};
     uint32_t triangle = triangleId - 1;
     const uint32_t* idx = &scene.indices[3 * size_t(triangle)];
     const Material& m = scene.materials[scene.vertices[idx[0]].material];
@@ -296,22 +367,30 @@ glm::dvec3 referencePixel(const Scene& scene, const MipChains& chains, const Ren
     double side = m.doubleSided && seenFromBehind(scene, triangle) ? -1.0 : 1.0;
     N *= side;
     faceNormal *= side;
+    // Phong's shadow rays start on the smooth surface (shadows.glsl, liftToSmoothSurface).
+    if (settings.shading == Shading::Phong)
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec3 n = side * normal(scene, idx[k]);
+            shadows.lift -= b[k] * std::min(0.0, glm::dot(P - position(scene, idx[k]), n)) * n;
+        }
     if (settings.view == View::Normals) return (settings.shading == Shading::Flat ? faceNormal : N) * 0.5 + 0.5;
     if (settings.view == View::Positions)
         return (P - glm::dvec3(scene.bounds.min)) / glm::max(glm::dvec3(scene.bounds.max - scene.bounds.min), 1e-6);
 
     LightSums sums;
     if (settings.shading == Shading::Flat) {
-        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, c.ns);
+        sums = sumsAt(scene, settings, (p0 + p1 + p2) / 3.0, faceNormal, c.ns, shadows);
     } else if (settings.shading == Shading::Gouraud) {
         for (int k = 0; k < 3; ++k) {
-            LightSums vertex = sumsAt(scene, settings, position(scene, idx[k]), side * normal(scene, idx[k]), c.ns);
+            LightSums vertex =
+                sumsAt(scene, settings, position(scene, idx[k]), side * normal(scene, idx[k]), c.ns, shadows);
             sums.diffuse += b[k] * vertex.diffuse;
             sums.specular += b[k] * vertex.specular;
         }
     } else {
-        sums = sumsAt(scene, settings, P, N, c.ns);
+        sums = sumsAt(scene, settings, P, N, c.ns, shadows);
     }
+    if (shadowEdge) *shadowEdge = shadows.nearEdge;
     // The debug views keep one term of the sum.
     switch (settings.view) {
         case View::Ambient: return c.ka * glm::dvec3(scene.ambient);
@@ -351,11 +430,17 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
                 bool dropped = alphaMargin(scene, chains, settings, x, y, triangle) < -Comparison::kAlphaSlack;
                 if (pixelInsideTriangle(scene, settings, x, y, triangle) < -0.01 || culled || dropped) ++c.badIds;
             }
-            glm::dvec3 ref = referencePixel(scene, chains, settings, x, y, id);
+            bool shadowEdge = false;
+            glm::dvec3 ref = referencePixel(scene, chains, settings, x, y, id, &shadowEdge);
             glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
+            auto errorOf = [&](int k) { return std::abs(gpu[k] - ref[k]) / std::max(1.0, std::abs(ref[k])); };
+            if (shadowEdge && !(std::max({errorOf(0), errorOf(1), errorOf(2)}) <= Comparison::kPixelOff)) {
+                ++c.shadowEdges;  // excused, and counted
+                continue;
+            }
             bool off = false;
             for (int k = 0; k < 3; ++k) {
-                double error = std::abs(gpu[k] - ref[k]) / std::max(1.0, std::abs(ref[k]));
+                double error = errorOf(k);
                 off |= !(error <= Comparison::kPixelOff);
                 if (!(error <= c.maxError)) {  // also catches NaN
                     c.maxError = std::isnan(error) ? INFINITY : error;
@@ -375,7 +460,8 @@ std::string Comparison::describe() const {
     out << "max error " << maxError << " at (" << worstX << ", " << worstY << "): gpu (" << worstGpu.x << ", "
         << worstGpu.y << ", " << worstGpu.z << ") reference (" << worstReference.x << ", " << worstReference.y
         << ", " << worstReference.z << "); " << covered << " pixels covered, " << badIds << " with a doubtful id, "
-        << pixelsOff << " off by more than " << kPixelOff;
+        << pixelsOff << " off by more than " << kPixelOff << ", " << shadowEdges
+        << " with a shadow ray near an occluder's edge";
     return out.str();
 }
 

@@ -46,6 +46,12 @@ struct Comparison {
     size_t badIds = 0;
     static constexpr double kAlphaSlack = 0.02;
     size_t pixelsOff = 0;    // pixels with some channel's error over kPixelOff
+    // Pixels that differ by more than kPixelOff and are excused (left out of
+    // maxError): one of their shadow rays passes within kShadowEdge
+    // (barycentric) of an occluder's edge, or within kAlphaSlack of its alpha
+    // test, where float and double may decide differently.
+    size_t shadowEdges = 0;
+    static constexpr double kShadowEdge = 1e-4;
     static constexpr double kPixelOff = 2e-3;
     std::string describe() const;
 };

@@ -1,17 +1,26 @@
-# illum_add_shaders(TARGET <name> OUTPUT_DIR <dir> SOURCES <files...>)
+# illum_add_shaders(TARGET <name> OUTPUT_DIR <dir> [VARIANT <suffix> DEFINE <macro>] SOURCES <files...>)
 # Compiles each GLSL file to SPIR-V in the build tree with glslangValidator.
 # Each .spv depends on the files its shader includes (glslang's depfile), so
-# editing an included header rebuilds exactly the shaders that use it.
+# editing an included header rebuilds exactly the shaders that use it. With
+# VARIANT, each shader is compiled with -D<macro> into <name><suffix>.<stage>.spv
+# (shade.comp -> shade_shadows.comp.spv): a second binary from the same source.
 function(illum_add_shaders)
-  cmake_parse_arguments(ARG "" "TARGET;OUTPUT_DIR" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TARGET;OUTPUT_DIR;VARIANT;DEFINE" "SOURCES" ${ARGN})
   set(outputs)
   foreach(source IN LISTS ARG_SOURCES)
     get_filename_component(name ${source} NAME)
+    set(defines)
+    if(ARG_VARIANT)
+      get_filename_component(base ${source} NAME_WE)
+      get_filename_component(stage ${source} LAST_EXT)
+      set(name ${base}${ARG_VARIANT}${stage})
+      set(defines -D${ARG_DEFINE})
+    endif()
     set(spv ${ARG_OUTPUT_DIR}/${name}.spv)
     add_custom_command(
       OUTPUT ${spv}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}
-      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -g0
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -g0 ${defines}
               --depfile ${spv}.d -o ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
       MAIN_DEPENDENCY ${source}
       DEPFILE ${spv}.d

@@ -1,0 +1,77 @@
+// The visibility S of a light at a surface point: a shadow ray through the
+// scene's acceleration structure (VK_KHR_ray_query). Only the *_shadows
+// SPIR-V has it (compiled with ILLUM_RAY_QUERIES, which also enables
+// GL_EXT_ray_query at the top of the shader); elsewhere every light is
+// visible. Needs bindings.glsl and material.glsl before inclusion.
+//
+// The ray starts at P (lifted by shadowLift) moved off the surface along N
+// by frame.shadowRays.x (the scene-scaled offset, docs/design.md "Shadows")
+// and ends that far short of a point or spot light; a directional light's runs past the scene.
+// Every triangle stops it, except where an alpha-masked or blended one's
+// alpha lets it through.
+#ifndef ILLUM_SHADOWS_GLSL
+#define ILLUM_SHADOWS_GLSL
+
+// Added to every shadow ray's origin: shade.comp sets it per pixel (liftToSmoothSurface).
+vec3 shadowLift = vec3(0.0);
+
+#ifdef ILLUM_RAY_QUERIES
+layout(set = 0, binding = ILLUM_BINDING_SHADOW_SCENE) uniform accelerationStructureEXT shadowScene;
+
+// Whether the candidate triangle a ray met stops it: its material's alpha at
+// the hit, at the texture's full resolution (a ray has no footprint). MASK
+// stops where alpha >= the cutoff; BLEND where alpha >= 0.5 (one ray is one
+// sample: it cannot be half in shadow).
+bool candidateStops(uint triangle, vec2 hit) {
+    vec3 b = vec3(1.0 - hit.x - hit.y, hit.x, hit.y);
+    uint corner[3] = {indices[3 * triangle], indices[3 * triangle + 1], indices[3 * triangle + 2]};
+    Material m = materials[uint(vertices[corner[0]].normal.w)];
+    uint flags = uint(m.normalScale.w);
+    if ((flags & (ILLUM_ALPHA_MASK | ILLUM_ALPHA_BLEND)) == 0u) return true;
+    PixelTexcoords uv = PixelTexcoords(vec4(0.0), vec4(0.0), vec4(0.0));
+    float vertexAlpha = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        uv.at += b[k] * vertices[corner[k]].texcoord;
+        vertexAlpha += b[k] * vertices[corner[k]].colour.w;
+    }
+    float alpha = pixelAlpha(m, uv, vertexAlpha);
+    return (flags & ILLUM_ALPHA_MASK) != 0u ? alpha >= m.normalScale.z : alpha >= 0.5;
+}
+
+// d: the distance to the light, or < 0 for a directional light.
+bool lightVisible(vec3 P, vec3 N, vec3 L, float d) {
+    float offset = frame.shadowRays.x;
+    float end = d < 0.0 ? frame.shadowRays.y : d - offset;
+    if (end <= 0.0) return true;
+    rayQueryEXT query;
+    // Any hit will do: the first one ends the search. Opaque triangles
+    // (the acceleration structure marks them so) never come back as candidates.
+    rayQueryInitializeEXT(query, shadowScene, gl_RayFlagsTerminateOnFirstHitEXT, 0xffu, P + shadowLift + N * offset,
+                          0.0, L, end);
+    while (rayQueryProceedEXT(query)) {
+        if (candidateStops(rayQueryGetIntersectionPrimitiveIndexEXT(query, false),
+                           rayQueryGetIntersectionBarycentricsEXT(query, false)))
+            rayQueryConfirmIntersectionEXT(query);
+    }
+    return rayQueryGetIntersectionTypeEXT(query, true) == gl_RayQueryCommittedIntersectionNoneEXT;
+}
+#else
+bool lightVisible(vec3 P, vec3 N, vec3 L, float d) { return true; }
+#endif
+
+// How far a point P (barycentrics b) on a flat triangle lies below the
+// smooth surface its vertex normals describe, as a lift: P projected onto
+// each vertex's tangent plane that it is under, blended by b (Hanika, "Hacking
+// the shadow terminator", 2021). From the lifted point, a coarse mesh lit by
+// interpolated normals does not shadow itself near its terminator.
+// `side`: -1 on a double-sided face seen from behind (its normals flipped).
+vec3 liftToSmoothSurface(Triangle t, vec3 b, vec3 P, float side) {
+    vec3 lift = vec3(0.0);
+    for (int k = 0; k < 3; ++k) {
+        vec3 n = side * vertices[t.index[k]].normal.xyz;
+        lift -= b[k] * min(0.0, dot(P - t.position[k], n)) * n;
+    }
+    return lift;
+}
+
+#endif

@@ -1,0 +1,192 @@
+// Shadows by ray queries (docs/design.md, "Shadows"): each light's
+// visibility S, cast per pixel (Phong), per vertex (Gouraud) or at the face
+// centroid (flat), against the CPU reference's own shadow rays, and
+// hand-worked cases. They need a device with VK_KHR_ray_query (Mesa 25's
+// lavapipe: the Debian 13 run, or scripts/mesa25.sh on Debian 12) and skip
+// with the reason elsewhere.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <string>
+#include <vector>
+
+#include "gpu_test.h"
+#include "reference_render.h"
+#include "test_scenes.h"
+
+namespace illum::test {
+namespace {
+
+class ShadowsTest : public GpuTest {
+protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        if (!context_->rayQueries)
+            GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().shadowsLack
+                         << ": shadows are not tested here (Mesa 25's lavapipe has ray queries)";
+    }
+
+    // The reference comparison, with the pixels whose shadow rays pass near
+    // an occluder's edge excused only if they differ, and at most 0.5% of
+    // those covered. `renderer` (with the scene's lights set) keeps its
+    // pipelines from one case to the next: compiling them is most of the time.
+    static void expectMatchesReference(Renderer& renderer, const Scene& scene, const RenderSettings& settings,
+                                       size_t minCovered) {
+        RenderResult result = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+        Comparison c = compareWithReference(scene, settings, result);
+        EXPECT_GT(c.covered, minCovered);
+        EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
+        EXPECT_LE(c.maxError, 2e-3) << c.describe();
+        EXPECT_LE(double(c.shadowEdges), 0.005 * double(c.covered)) << c.describe();
+    }
+};
+
+constexpr Shading kMethods[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+
+std::vector<Light> casting(std::vector<Light> lights) {
+    for (Light& l : lights) l.shadows = true;
+    return lights;
+}
+
+// sphereOnFloor, finely divided: Gouraud decides a shadow per vertex, and a
+// vertex whose ray grazes an edge (where float and double may decide
+// differently) then colours only a few pixels, not a quarter of the floor.
+Scene sphereOnFineFloor(std::vector<Light> lights) {
+    Scene scene = sphereOnFloor(casting(std::move(lights)));
+    Scene fine = scene;
+    SceneBuilder builder;
+    builder.addModel(modelOf(makeSphere(40, 24)), glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f)),
+                     scene.materials[0]);
+    builder.addModel(modelOf(makePlane(32)), glm::scale(glm::mat4(1.0f), glm::vec3(3.0f)),
+                     scene.materials[scene.vertices.back().material]);
+    fine.vertices.clear();
+    fine.indices.clear();
+    fine.materials.clear();
+    builder.finish(fine);
+    return fine;
+}
+
+// A sphere over a floor, under each light type, every method, culling on
+// and off: the sphere's shadow on the floor, and its own dark side.
+TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
+    const std::vector<std::pair<const char*, Light>> lights = {
+        {"point", pointLight({0.8f, 3.0f, 0.6f}, {2.0f, 2.0f, 2.0f}, {1.0f, 0.0f, 0.1f}, 12.0f)},
+        {"spot", spotLight({-0.5f, 3.5f, 0.5f}, {0.2f, -1.0f, -0.1f}, 40.0f, 4.0f, {2.5f, 2.2f, 2.0f})},
+        {"directional", directionalLight({-0.4f, -1.0f, -0.3f}, {1.0f, 1.0f, 0.9f})}};
+    Scene scene = sphereOnFineFloor({lights[0].second});
+    Renderer renderer(*context_, scene);
+    for (const auto& [name, light] : lights) {
+        scene.lights = casting({light});
+        renderer.setLights(scene.lights);
+        for (Shading shading : kMethods)
+            for (Culling culling : {Culling::None, Culling::Tiled}) {
+                SCOPED_TRACE(std::string(name) + " " + nameOf(kShadingNames, shading) +
+                             (culling == Culling::Tiled ? " tiled" : " plain"));
+                RenderSettings settings{72, 48, shading, Specular::Blinn};
+                settings.culling = culling;
+                expectMatchesReference(renderer, scene, settings, 1000);
+            }
+    }
+}
+
+// The shadows change the picture: the same scene without them differs
+// (so the comparison above cannot pass with the rays ignored).
+TEST_F(ShadowsTest, ShadowsDarkenTheFloorUnderTheSphere) {
+    Scene lit = sphereOnFloor({directionalLight({0.0f, -1.0f, 0.0f}, glm::vec3(1.0f))});
+    Scene shadowed = lit;
+    shadowed.lights = casting(lit.lights);
+    RenderSettings settings{72, 48, Shading::Phong, Specular::Blinn};
+    RenderResult a = render(lit, settings), b = render(shadowed, settings);
+    size_t darker = 0;
+    for (size_t i = 0; i < a.triangleIds.size(); ++i) darker += b.rgba[4 * i] < a.rgba[4 * i] - 0.05f;
+    EXPECT_GT(darker, size_t(50));
+}
+
+// A light above a roof over the whole floor: every floor pixel is in shadow,
+// k_a I_a + I_e and nothing else, in every method.
+TEST_F(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
+    SceneBuilder builder;
+    Material floor = testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f, {0.3f, 0.2f, 0.1f}, {0.01f, 0.02f, 0.03f});
+    builder.addModel(modelOf(makePlane(4)), glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)), floor);
+    builder.addModel(modelOf(makePlane(1)),
+                     glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f)) * glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)),
+                     testMaterial(glm::vec3(0.5f), glm::vec3(0.0f), 1.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 0.8f, 3.0f};  // under the roof
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.ambient = {0.2f, 0.3f, 0.4f};
+    scene.lights = casting({pointLight({0.0f, 3.0f, 0.0f}, glm::vec3(3.0f)), directionalLight({0.1f, -1.0f, 0.0f}, glm::vec3(1.0f))});
+    const glm::vec3 expected = floor.ka * scene.ambient + floor.emission;
+    const uint32_t floorTriangles = 2 * 4 * 4;
+    for (Shading shading : kMethods) {
+        SCOPED_TRACE(nameOf(kShadingNames, shading));
+        RenderSettings settings{64, 48, shading, Specular::Blinn};
+        RenderResult result = render(scene, settings);
+        size_t floorPixels = 0;
+        for (size_t i = 0; i < result.triangleIds.size(); ++i) {
+            if (result.triangleIds[i] == 0 || result.triangleIds[i] > floorTriangles) continue;
+            ++floorPixels;
+            for (int k = 0; k < 3; ++k) ASSERT_NEAR(result.rgba[4 * i + k], expected[k], 1e-5) << "pixel " << i;
+        }
+        EXPECT_GT(floorPixels, size_t(500));
+    }
+}
+
+// An occluder beyond a point light (above it, the floor below): the ray ends
+// at the light, so the floor is lit exactly as without shadows. And a floor
+// lit from below faces away: no ray is cast, and nothing changes either.
+TEST_F(ShadowsTest, OccludersBeyondTheLightAndReceiversFacingAwayCastNothing) {
+    SceneBuilder builder;
+    builder.addModel(modelOf(makePlane(4)), glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)),
+                     testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f));
+    builder.addModel(modelOf(makePlane(1)),
+                     glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, 0.0f)) * glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)),
+                     testMaterial(glm::vec3(0.5f), glm::vec3(0.0f), 1.0f));
+    Scene base;
+    builder.finish(base);
+    base.camera.eye = {0.0f, 1.5f, 3.0f};
+    base.camera.target = {0.0f, 0.0f, 0.0f};
+    for (const Light& light : {pointLight({0.3f, 1.2f, 0.2f}, glm::vec3(2.0f)), directionalLight({0.0f, 1.0f, 0.0f}, glm::vec3(2.0f))}) {
+        Scene plain = base, shadowed = base;
+        plain.lights = {light};
+        shadowed.lights = casting({light});
+        for (Shading shading : kMethods) {
+            SCOPED_TRACE(nameOf(kShadingNames, shading));
+            RenderSettings settings{64, 48, shading, Specular::Blinn};
+            EXPECT_EQ(render(shadowed, settings).rgba, render(plain, settings).rgba);
+        }
+    }
+}
+
+// Alpha-masked occluders stop shadow rays where their alpha reaches the
+// cutoff only: a masked plane (alpha rising across it) between a
+// directional light and the floor, against the reference.
+TEST_F(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
+    Model roof = modelOf(makePlane(2));
+    roof.textures.push_back(Texture{2, 1, {0x00ffffffu, 0xffffffffu}});
+    Material mask = testMaterial(glm::vec3(0.5f), glm::vec3(0.0f), 1.0f);
+    mask.baseColorTexture = {0, 0, glm::mat3x2(1.0f), Wrap::ClampToEdge, Wrap::ClampToEdge};
+    mask.alphaMode = AlphaMode::Mask;
+    mask.doubleSided = true;
+    roof.materials = {mask};
+    roof.parts[0].material = 0;
+    SceneBuilder builder;
+    builder.addModel(modelOf(makePlane(4)), glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)),
+                     testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f));
+    builder.addModel(roof, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f)), std::nullopt);
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 3.0f, 3.5f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.lights = casting({directionalLight({0.05f, -1.0f, 0.02f}, glm::vec3(1.0f))});
+    Renderer renderer(*context_, scene);
+    for (Shading shading : kMethods) {
+        SCOPED_TRACE(nameOf(kShadingNames, shading));
+        expectMatchesReference(renderer, scene, RenderSettings{72, 48, shading, Specular::Blinn}, 1000);
+    }
+}
+
+}  // namespace
+}  // namespace illum::test
