@@ -192,37 +192,34 @@ std::pair<size_t, size_t> expectCoverageFollowsAlpha(const Scene& scene, const R
     return {kept, dropped};
 }
 
+// `scene` (an alpha plane) against the same plane opaque: coverage as the
+// reference's alpha says, at least `least` pixels kept and as many dropped,
+// and the kept ones shaded as the reference.
+void expectAlphaMatchesReference(const Scene& scene, const RenderSettings& settings, size_t least,
+                                 RenderResult (*render)(const Scene&, const RenderSettings&)) {
+    Scene opaque = scene;
+    opaque.materials[0].alphaMode = AlphaMode::Opaque;
+    RenderResult result = render(scene, settings);
+    auto [kept, dropped] = expectCoverageFollowsAlpha(scene, settings, render(opaque, settings), result);
+    EXPECT_GT(kept, least);
+    EXPECT_GT(dropped, least);
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
+    EXPECT_LE(c.maxError, 2e-3) << c.describe();
+}
+
 TEST_F(FacesTest, MaskKeepsThePixelsWhoseAlphaReachesTheCutoff) {
     for (float cutoff : {0.3f, 0.5f, 0.7f}) {
         SCOPED_TRACE(cutoff);
         Scene scene = alphaPlane(AlphaMode::Mask, cutoff, 0.95f);
-        Scene opaque = scene;
-        opaque.materials[0].alphaMode = AlphaMode::Opaque;
-        for (Shading shading : kMethods) {
-            RenderSettings settings{64, 48, shading, Specular::Blinn};
-            RenderResult result = render(scene, settings);
-            auto [kept, dropped] = expectCoverageFollowsAlpha(scene, settings, render(opaque, settings), result);
-            EXPECT_GT(kept, size_t(150));
-            EXPECT_GT(dropped, size_t(150));
-            Comparison c = compareWithReference(scene, settings, result);
-            EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
-            EXPECT_LE(c.maxError, 2e-3) << c.describe();
-        }
+        for (Shading shading : kMethods)
+            expectAlphaMatchesReference(scene, RenderSettings{64, 48, shading, Specular::Blinn}, 150, &render);
     }
 }
 
 TEST_F(FacesTest, BlendKeepsEachPixelAgainstItsThreshold) {
-    Scene scene = alphaPlane(AlphaMode::Blend, 0.5f, 0.9f);
-    Scene opaque = scene;
-    opaque.materials[0].alphaMode = AlphaMode::Opaque;
-    RenderSettings settings{64, 48, Shading::Phong, Specular::Blinn};
-    RenderResult result = render(scene, settings);
-    auto [kept, dropped] = expectCoverageFollowsAlpha(scene, settings, render(opaque, settings), result);
-    EXPECT_GT(kept, size_t(300));
-    EXPECT_GT(dropped, size_t(300));
-    Comparison c = compareWithReference(scene, settings, result);
-    EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
-    EXPECT_LE(c.maxError, 2e-3) << c.describe();
+    expectAlphaMatchesReference(alphaPlane(AlphaMode::Blend, 0.5f, 0.9f),
+                                RenderSettings{64, 48, Shading::Phong, Specular::Blinn}, 300, &render);
 }
 
 // Stochastic transparency composites in expectation: a blended unlit plane
