@@ -37,6 +37,8 @@ add_library(illum_core STATIC
   mipmaps.cpp
   orbit_camera.cpp
   reference_model.cpp
+  reference_pixel.cpp
+  reference_textures.cpp
   render_pipelines.cpp
   renderer.cpp
   renderer_passes.cpp

@@ -1,6 +1,6 @@
 // The CPU reference image: for each pixel, the triangle the GPU's visibility
 // buffer names is intersected with the pixel's ray in double precision, and
-// the model (src/reference_model.h) is evaluated as each shading method says.
+// the model is evaluated as each shading method says (src/reference_pixel.h).
 // Comparing with it tests everything after rasterisation: reconstruction,
 // interpolation, textures, the lights and the sums.
 #pragma once
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "reference_pixel.h"
 #include "renderer.h"
 #include "scene.h"
 
@@ -44,14 +45,14 @@ struct Comparison {
     // pixel outside their triangle, a single-sided triangle seen from behind,
     // or one whose alpha fails its test by more than kAlphaSlack.
     size_t badIds = 0;
-    static constexpr double kAlphaSlack = 0.02;
+    static constexpr double kAlphaSlack = reference::kAlphaMargin;
     size_t pixelsOff = 0;    // pixels with some channel's error over kPixelOff
     // Pixels that differ by more than kPixelOff and are excused (left out of
     // maxError): one of their shadow rays passes within kShadowEdge
     // (barycentric) of an occluder's edge, or within kAlphaSlack of its alpha
     // test, where float and double may decide differently.
     size_t shadowEdges = 0;
-    static constexpr double kShadowEdge = 1e-4;
+    static constexpr double kShadowEdge = reference::kEdgeMargin;
     static constexpr double kPixelOff = 2e-3;
     std::string describe() const;
 };

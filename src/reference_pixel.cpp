@@ -1,0 +1,274 @@
+#include "reference_pixel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "../shaders/shared_types.h"
+#include "camera.h"
+
+namespace illum::reference {
+namespace {
+
+glm::dvec3 position(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].position); }
+glm::dvec3 normal(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].normal); }
+const uint32_t* cornersOf(const Scene& scene, uint32_t triangle) { return &scene.indices[3 * size_t(triangle)]; }
+const Material& materialOf(const Scene& scene, uint32_t triangle) {
+    return scene.materials[scene.vertices[cornersOf(scene, triangle)[0]].material];
+}
+
+// What a pixel's ray finds on its triangle: the barycentrics (clamped), the
+// texture coordinates with their footprint, and the vertex colour.
+struct SurfaceAt {
+    glm::dvec3 b;
+    Texcoords texcoords{};
+    glm::dvec4 colour{0.0};
+};
+
+SurfaceAt surfaceAt(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t triangle) {
+    const uint32_t* idx = cornersOf(scene, triangle);
+    glm::dvec3 centre = rayBarycentrics(scene, settings, x, y, triangle);
+    SurfaceAt s;
+    s.b = glm::max(centre, glm::dvec3(0.0));
+    s.b /= s.b.x + s.b.y + s.b.z;
+    // The footprint: the unclamped barycentrics of the next pixels' rays, less this one's.
+    glm::dvec3 right = rayBarycentrics(scene, settings, x + 1, y, triangle) - centre;
+    glm::dvec3 below = rayBarycentrics(scene, settings, x, y + 1, triangle) - centre;
+    for (int k = 0; k < 3; ++k) {
+        const Vertex& v = scene.vertices[idx[k]];
+        glm::dvec2 uv[2] = {glm::dvec2(v.texcoord), glm::dvec2(v.texcoord1)};
+        for (int set = 0; set < 2; ++set) {
+            s.texcoords.at[set] += s.b[k] * uv[set];
+            s.texcoords.dx[set] += right[k] * uv[set];
+            s.texcoords.dy[set] += below[k] * uv[set];
+        }
+        s.colour += s.b[k] * glm::dvec4(v.colour);
+    }
+    return s;
+}
+
+// As shaders/material.glsl's blendThreshold.
+double blendThreshold(uint32_t x, uint32_t y, uint32_t triangle) {
+    uint32_t h = (x * 0x8da6b343u) ^ (y * 0xd8163841u) ^ (triangle * 0xcb1ab31fu);
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return double(h >> 8) / 16777216.0;
+}
+
+// Shadow rays in double precision, from the origin shaders/shadows.glsl
+// uses, over every triangle in a plain loop. `nearEdge` is set when a ray
+// that nothing surely stops passes within kEdgeMargin (barycentric) of an
+// occluder's edge, or within kAlphaMargin of an alpha test's threshold:
+// there float and double may decide differently.
+struct ShadowTracer {
+    const Scene& scene;
+    const MipChains& chains;
+    bool nearEdge = false;
+    glm::dvec3 lift{0.0};  // added to each origin, as shaders/shadows.glsl's shadowLift
+
+    // By how much triangle t's material stops the ray at barycentrics b (its
+    // alpha at the texture's full resolution, less the threshold); negative: it lets the ray through.
+    double alphaStops(uint32_t t, const glm::dvec3& b) const {
+        const uint32_t* idx = cornersOf(scene, t);
+        const Material& m = materialOf(scene, t);
+        if (m.alphaMode == AlphaMode::Opaque) return INFINITY;
+        Texcoords uv{};
+        double vertexAlpha = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const Vertex& v = scene.vertices[idx[k]];
+            uv.at[0] += b[k] * glm::dvec2(v.texcoord);
+            uv.at[1] += b[k] * glm::dvec2(v.texcoord1);
+            vertexAlpha += b[k] * v.colour.a;
+        }
+        double alpha = m.alpha * vertexAlpha * sampleSlot(chains, m.baseColorTexture, uv, true).a;
+        return alpha - (m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : 0.5);
+    }
+
+    bool visible(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& L, double d) {
+        double diagonal = std::max(glm::length(glm::dvec3(scene.bounds.max - scene.bounds.min)), 1e-6);
+        double offset = ILLUM_SHADOW_RAY_OFFSET * diagonal;
+        double end = d < 0.0 ? 2.0 * diagonal : d - offset;
+        if (end <= 0.0) return true;
+        glm::dvec3 origin = P + lift + N * offset;
+        // A hit inside a triangle (in double precision) stops the ray; one
+        // within the margins is a hit or a miss that float may see otherwise.
+        bool sureHit = false, hit = false, close = false;
+        for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
+            const uint32_t* idx = cornersOf(scene, t);
+            glm::dvec3 p0 = position(scene, idx[0]), e1 = position(scene, idx[1]) - p0, e2 = position(scene, idx[2]) - p0;
+            glm::dvec3 p = glm::cross(L, e2);
+            double det = glm::dot(e1, p);
+            if (std::abs(det) < 1e-300) continue;
+            glm::dvec3 s = origin - p0, q = glm::cross(s, e1);
+            double u = glm::dot(s, p) / det, v = glm::dot(L, q) / det, along = glm::dot(e2, q) / det;
+            if (!(along > 0.0 && along < end)) continue;
+            glm::dvec3 b(1.0 - u - v, u, v);
+            double inside = std::min({b.x, b.y, b.z});
+            if (inside < -kEdgeMargin) continue;
+            double stops = alphaStops(t, b);
+            bool sure = inside > kEdgeMargin && std::abs(stops) > kAlphaMargin;
+            if (inside >= 0.0 && stops >= 0.0) {
+                hit = true;
+                sureHit |= sure;
+            } else if (!sure) {
+                close = true;
+            }
+            if (sureHit) return false;
+        }
+        nearEdge |= hit || close;
+        return !hit;
+    }
+};
+
+// The model at P, with the pixel's material.
+Evaluation evaluate(const Scene& scene, const RenderSettings& settings, const PixelMaterial& material,
+                    Evaluation::At at, const glm::dvec3& P, const glm::dvec3& N, ShadowTracer& shadows,
+                    bool keepTerms) {
+    Evaluation e;
+    e.at = at;
+    e.P = P;
+    e.N = N;
+    e.V = glm::normalize(glm::dvec3(scene.camera.eye) - P);
+    e.sums = lightSums(scene.lights, P, N, e.V, material.c.ns, specularTerm(settings.specular),
+                       [&](const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& l, double d) {
+                           return shadows.visible(p, n, l, d);
+                       },
+                       keepTerms ? &e.terms : nullptr);
+    e.intensity = intensity(material.c, material.emission, glm::dvec3(scene.ambient), e.sums);
+    return e;
+}
+
+}  // namespace
+
+SpecularTerm specularTerm(Specular s) { return s == Specular::Phong ? SpecularTerm::Phong : SpecularTerm::Blinn; }
+
+glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle) {
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    glm::dvec3 origin, direction;
+    pixelRay(camera, settings.width, settings.height, x, y, origin, direction);
+    const uint32_t* idx = cornersOf(scene, triangle);
+    glm::dvec3 p0 = position(scene, idx[0]), e1 = position(scene, idx[1]) - p0, e2 = position(scene, idx[2]) - p0;
+    glm::dvec3 p = glm::cross(direction, e2);
+    double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-300) return glm::dvec3(1.0 / 3.0);
+    glm::dvec3 s = origin - p0;
+    double u = glm::dot(s, p) / det, v = glm::dot(direction, glm::cross(s, e1)) / det;
+    return {1.0 - u - v, u, v};
+}
+
+bool seenFromBehind(const Scene& scene, uint32_t triangle) {
+    const uint32_t* idx = cornersOf(scene, triangle);
+    glm::dvec3 p0 = position(scene, idx[0]);
+    glm::dvec3 n = glm::cross(position(scene, idx[1]) - p0, position(scene, idx[2]) - p0);
+    glm::dvec3 eye(scene.camera.eye);
+    glm::dvec3 toEye = scene.camera.orthoHeight > 0.0f ? eye - glm::dvec3(scene.camera.target) : eye - p0;
+    return glm::dot(n, toEye) < 0.0;
+}
+
+// The G-buffer pass takes the footprint from the fragment's derivatives,
+// this from ray differentials: the two agree closely, not exactly.
+double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
+                   uint32_t y, uint32_t triangle) {
+    const Material& m = materialOf(scene, triangle);
+    if (m.alphaMode == AlphaMode::Opaque) return INFINITY;
+    SurfaceAt s = surfaceAt(scene, settings, x, y, triangle);
+    double alpha = m.alpha * s.colour.a * sampleSlot(chains, m.baseColorTexture, s.texcoords, true).a;
+    if (m.alphaMode == AlphaMode::Mask) return alpha - m.alphaCutoff;
+    return alpha - blendThreshold(x, y, triangle);
+}
+
+PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
+                              uint32_t y, uint32_t triangleId, bool keepTerms) {
+    PixelExplanation px;
+    if (triangleId == 0) {
+        px.value = glm::dvec3(scene.background);
+        return px;
+    }
+    px.background = false;
+    ShadowTracer shadows{scene, chains};
+    const uint32_t triangle = px.triangle = triangleId - 1;
+    const uint32_t* idx = cornersOf(scene, triangle);
+    for (int k = 0; k < 3; ++k) px.vertices[k] = idx[k];
+    px.material = scene.vertices[idx[0]].material;
+    const Material& m = scene.materials[px.material];
+    SurfaceAt surface = surfaceAt(scene, settings, x, y, triangle);
+    const glm::dvec3& b = px.barycentrics = surface.b;
+    const bool phong = settings.shading == Shading::Phong;
+    px.coefficients = pixelMaterial(chains, m, surface.texcoords, glm::dvec3(surface.colour), phong,
+                                    keepTerms ? &px.textures : nullptr);
+
+    glm::dvec3 N(0.0);
+    for (int k = 0; k < 3; ++k) {
+        px.P += b[k] * position(scene, idx[k]);
+        N += b[k] * normal(scene, idx[k]);
+    }
+    N = glm::normalize(N);
+    if (phong) {
+        glm::dvec4 tangent(0.0);
+        for (int k = 0; k < 3; ++k) tangent += b[k] * glm::dvec4(scene.vertices[idx[k]].tangent);
+        N = mappedNormal(chains, m, surface.texcoords, N, tangent);
+    }
+    glm::dvec3 p0 = position(scene, idx[0]), p1 = position(scene, idx[1]), p2 = position(scene, idx[2]);
+    glm::dvec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+    if (glm::dot(faceNormal, normal(scene, idx[0]) + normal(scene, idx[1]) + normal(scene, idx[2])) < 0.0)
+        faceNormal = -faceNormal;
+    px.flipped = m.doubleSided && seenFromBehind(scene, triangle);
+    const double side = px.flipped ? -1.0 : 1.0;
+    px.N = side * N;
+    px.faceNormal = side * faceNormal;
+    for (int k = 0; k < 3; ++k) px.vertexNormals[k] = side * normal(scene, idx[k]);
+    px.V = glm::normalize(glm::dvec3(scene.camera.eye) - px.P);
+    // Phong's shadow rays start on the smooth surface (shadows.glsl, liftToSmoothSurface).
+    if (phong)
+        for (int k = 0; k < 3; ++k)
+            shadows.lift -= b[k] * std::min(0.0, glm::dot(px.P - position(scene, idx[k]), px.vertexNormals[k])) *
+                            px.vertexNormals[k];
+    const PhongCoefficients& c = px.coefficients.c;
+    px.ambient = c.ka * glm::dvec3(scene.ambient);
+    if (settings.view == View::Normals) {
+        px.value = (settings.shading == Shading::Flat ? px.faceNormal : px.N) * 0.5 + 0.5;
+        return px;
+    }
+    if (settings.view == View::Positions) {
+        px.value = (px.P - glm::dvec3(scene.bounds.min)) / glm::max(glm::dvec3(scene.bounds.max - scene.bounds.min), 1e-6);
+        return px;
+    }
+
+    switch (settings.shading) {
+        case Shading::Flat:
+            px.evaluations.push_back(evaluate(scene, settings, px.coefficients, Evaluation::At::Centroid,
+                                              (p0 + p1 + p2) / 3.0, px.faceNormal, shadows, keepTerms));
+            px.sums = px.evaluations[0].sums;
+            break;
+        case Shading::Gouraud:
+            for (int k = 0; k < 3; ++k) {
+                Evaluation e = evaluate(scene, settings, px.coefficients, Evaluation::At::Vertex,
+                                        position(scene, idx[k]), px.vertexNormals[k], shadows, keepTerms);
+                e.vertex = idx[k];
+                e.weight = b[k];
+                px.sums.diffuse += b[k] * e.sums.diffuse;
+                px.sums.specular += b[k] * e.sums.specular;
+                px.evaluations.push_back(std::move(e));
+            }
+            break;
+        case Shading::Phong:
+            px.evaluations.push_back(
+                evaluate(scene, settings, px.coefficients, Evaluation::At::Pixel, px.P, px.N, shadows, keepTerms));
+            px.sums = px.evaluations[0].sums;
+            break;
+    }
+    px.nearShadowEdge = shadows.nearEdge;
+    // The debug views keep one term of the sum.
+    switch (settings.view) {
+        case View::Ambient: px.value = px.ambient; break;
+        case View::Diffuse: px.value = c.kd * px.sums.diffuse; break;
+        case View::Specular: px.value = c.ks * px.sums.specular; break;
+        default: px.value = intensity(c, px.coefficients.emission, glm::dvec3(scene.ambient), px.sums);
+    }
+    return px;
+}
+
+}  // namespace illum::reference

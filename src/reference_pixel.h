@@ -1,0 +1,84 @@
+// The model at one pixel, in double precision, as each shading method
+// evaluates it: the triangle the GPU's visibility buffer names is
+// intersected with the pixel's ray, its surface and material recovered, the
+// lights summed where the method sums them (pixel, vertices, centroid), with
+// shadow rays cast over every triangle. The tests compare whole images with
+// it; `illum explain` prints every step of it (explain.h).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "reference_model.h"
+#include "reference_textures.h"
+#include "render_settings.h"
+#include "scene.h"
+
+namespace illum::reference {
+
+// Where float and double may decide differently: a shadow ray this close
+// (barycentric) to an occluder's edge, an alpha this close to its test.
+inline constexpr double kEdgeMargin = 1e-4;
+inline constexpr double kAlphaMargin = 0.02;
+
+SpecularTerm specularTerm(Specular s);
+
+// Unclamped barycentrics of the pixel's ray (through its centre) on the triangle.
+glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
+                           uint32_t triangle);
+
+// As shaders/surface.glsl's seenFromBehind: the camera is on the side of
+// the triangle's plane that its counter-clockwise normal points away from.
+bool seenFromBehind(const Scene& scene, uint32_t triangle);
+
+// By how much the alpha at pixel (x, y) on `triangle` passes its material's
+// test (glTF's MASK: alpha - cutoff; BLEND: alpha - the pixel's threshold,
+// as shaders/material.glsl); negative: the G-buffer pass drops the
+// fragment; +infinity for an opaque material.
+double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
+                   uint32_t y, uint32_t triangle);
+
+// One evaluation of the model: at the pixel (Phong), at a vertex (Gouraud),
+// at the face's centroid (flat).
+struct Evaluation {
+    enum class At { Pixel, Vertex, Centroid } at = At::Pixel;
+    uint32_t vertex = 0;  // At::Vertex: its index in Scene::vertices
+    double weight = 1.0;  // At::Vertex: its barycentric weight at the pixel
+    glm::dvec3 P{0.0}, N{0.0}, V{0.0};
+    std::vector<LightTerm> terms;  // one per scene light, in order (kept only when explaining)
+    LightSums sums;
+    glm::dvec3 intensity{0.0};  // I_e + k_a I_a + k_d diffuse + k_s specular, with the pixel's material
+};
+
+// Everything the pixel's value is made of.
+struct PixelExplanation {
+    bool background = true;  // no triangle: the value is the scene's background
+    uint32_t triangle = 0;
+    uint32_t vertices[3] = {0, 0, 0};
+    glm::dvec3 barycentrics{0.0};  // of the pixel centre's ray, clamped to the triangle
+    bool flipped = false;          // a double-sided face seen from behind: every normal flipped toward the viewer
+    uint32_t material = 0;         // into Scene::materials
+    PixelMaterial coefficients;    // k_a, k_d, k_s, n_s, I_e at the pixel (textures, vertex colours applied)
+    std::vector<TextureValue> textures;
+    glm::dvec3 P{0.0};             // on the triangle, under the pixel centre
+    glm::dvec3 vertexNormals[3];   // after the flip
+    glm::dvec3 N{0.0};             // interpolated and renormalised (Phong: after the normal map)
+    glm::dvec3 faceNormal{0.0};    // flat's normal
+    glm::dvec3 V{0.0};             // from P to the eye
+    std::vector<Evaluation> evaluations;  // Phong 1 (pixel), Gouraud 3 (vertices), flat 1 (centroid)
+    LightSums sums;                // as the method combines them (Gouraud: interpolated)
+    glm::dvec3 ambient{0.0};       // k_a I_a
+    glm::dvec3 value{0.0};         // what the view shows; with View::Shaded the model's sum I
+    bool nearShadowEdge = false;   // a shadow ray passed within the margins above
+};
+
+// The pixel (x, y) of a width x height render (settings) whose visibility
+// buffer holds `triangleId` there (0: background, else triangle + 1).
+// `keepTerms`: keep each light's terms (Evaluation::terms) and the texture
+// values; without, only the sums.
+PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
+                              uint32_t y, uint32_t triangleId, bool keepTerms);
+
+}  // namespace illum::reference

@@ -1,0 +1,143 @@
+#include "reference_textures.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mipmaps.h"
+
+namespace illum::reference {
+namespace {
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+int wrapTexel(int i, int n, Wrap mode) {
+    if (mode == Wrap::ClampToEdge) return std::clamp(i, 0, n - 1);
+    if (mode == Wrap::MirroredRepeat) {
+        int period = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return period < n ? period : 2 * n - 1 - period;
+    }
+    return ((i % n) + n) % n;
+}
+
+glm::dvec4 texel(const Texture& t, int x, int y, const TextureSlot& slot, bool srgb) {
+    x = wrapTexel(x, int(t.width), slot.wrapU);
+    y = wrapTexel(y, int(t.height), slot.wrapV);
+    uint32_t packed = t.texels[size_t(y) * t.width + size_t(x)];
+    glm::dvec4 c((packed & 0xff) / 255.0, ((packed >> 8) & 0xff) / 255.0, ((packed >> 16) & 0xff) / 255.0,
+                 (packed >> 24) / 255.0);
+    return srgb ? glm::dvec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), c.a) : c;
+}
+
+// One level, nearest or bilinear, sRGB decoded to linear before filtering.
+glm::dvec4 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const TextureSlot& slot, bool srgb) {
+    glm::dvec2 size(t.width, t.height);
+    if (nearest) {
+        glm::dvec2 at = glm::floor(uv * size);
+        return texel(t, int(at.x), int(at.y), slot, srgb);
+    }
+    glm::dvec2 coord = uv * size - 0.5;
+    glm::dvec2 base = glm::floor(coord), f = coord - base;
+    int x = int(base.x), y = int(base.y);
+    glm::dvec4 top = glm::mix(texel(t, x, y, slot, srgb), texel(t, x + 1, y, slot, srgb), f.x);
+    glm::dvec4 bottom = glm::mix(texel(t, x, y + 1, slot, srgb), texel(t, x + 1, y + 1, slot, srgb), f.x);
+    return glm::mix(top, bottom, f.y);
+}
+
+// As shaders/textures.glsl: the footprint's longer side in level-0 texels
+// gives the level of detail; magnified, minified within level 0, the
+// nearest level, or a blend of the two nearest.
+glm::dvec4 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::dvec2 uv, glm::dvec2 dx, glm::dvec2 dy,
+                         bool srgb) {
+    if (slot.index < 0) return glm::dvec4(1.0);
+    const std::vector<Texture>& chain = chains[size_t(slot.index)];
+    glm::dvec2 size(chain[0].width, chain[0].height);
+    glm::dvec2 a = dx * size, b = dy * size;
+    double lod = 0.5 * std::log2(std::max(std::max(glm::dot(a, a), glm::dot(b, b)), 1e-30));
+    if (!(lod > 0.0)) return sampleLevel(chain[0], uv, slot.magnifyNearest, slot, srgb);
+    double top = double(chain.size() - 1);
+    switch (slot.mipmaps) {
+        case MipFilter::None: return sampleLevel(chain[0], uv, slot.minifyNearest, slot, srgb);
+        case MipFilter::Nearest:
+            return sampleLevel(chain[size_t(std::min(std::floor(lod + 0.5), top))], uv, slot.minifyNearest, slot, srgb);
+        case MipFilter::Linear: break;
+    }
+    double level = std::min(lod, top);
+    size_t lower = size_t(std::floor(level)), upper = std::min(lower + 1, chain.size() - 1);
+    return glm::mix(sampleLevel(chain[lower], uv, slot.minifyNearest, slot, srgb),
+                    sampleLevel(chain[upper], uv, slot.minifyNearest, slot, srgb), level - double(lower));
+}
+
+}  // namespace
+
+MipChains mipChains(const Scene& scene) {
+    MipChains chains;
+    std::vector<bool> colour = texturesReadAsColour(scene.materials, scene.textures.size());
+    for (size_t i = 0; i < scene.textures.size(); ++i) chains.push_back(mipChain(scene.textures[i], colour[i]));
+    return chains;
+}
+
+glm::dvec4 sampleSlot(const MipChains& chains, const TextureSlot& slot, const Texcoords& uv, bool srgb) {
+    int set = slot.texCoord == 1 ? 1 : 0;
+    glm::dmat3x2 transform(slot.transform);
+    glm::dmat2 linear(transform[0], transform[1]);
+    return sampleTexture(chains, slot, transform * glm::dvec3(uv.at[set], 1.0), linear * uv.dx[set], linear * uv.dy[set],
+                         srgb);
+}
+
+namespace {
+
+// sampleSlot, noting the value in `read` where the slot has a texture.
+glm::dvec4 readSlot(const MipChains& chains, const TextureSlot& slot, const Texcoords& uv, bool srgb, const char* name,
+                    std::vector<TextureValue>* read) {
+    glm::dvec4 value = sampleSlot(chains, slot, uv, srgb);
+    if (read && slot.index >= 0) read->push_back({name, slot.index, value});
+    return value;
+}
+
+}  // namespace
+
+glm::dvec3 mappedNormal(const MipChains& chains, const Material& m, const Texcoords& texcoords, glm::dvec3 N,
+                        glm::dvec4 tangent) {
+    if (m.normalTexture.index < 0) return N;
+    glm::dvec3 t = glm::dvec3(sampleSlot(chains, m.normalTexture, texcoords, false)) * 2.0 - 1.0;
+    t.x *= m.normalScale;
+    t.y *= m.normalScale;
+    glm::dvec3 T = glm::dvec3(tangent) - N * glm::dot(N, glm::dvec3(tangent));
+    if (glm::dot(T, T) < 1e-12) return N;
+    T = glm::normalize(T);
+    glm::dvec3 B = glm::cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    glm::dvec3 n = T * t.x + B * t.y + N * t.z;
+    return glm::dot(n, n) > 0.0 ? glm::normalize(n) : N;
+}
+
+PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
+                            const glm::dvec3& vertexColour, bool phongShading, std::vector<TextureValue>* read) {
+    PixelMaterial p;
+    glm::dvec3 surface =
+        glm::dvec3(readSlot(chains, m.baseColorTexture, texcoords, true, "base colour", read)) * vertexColour;
+    glm::dvec3 glow(readSlot(chains, m.emissionTexture, texcoords, true, "emission", read));
+    switch (m.kind) {
+        case MaterialKind::Coefficients:
+            p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns)};
+            p.emission = glm::dvec3(m.emission) * glow;
+            break;
+        case MaterialKind::MetallicRoughness: {
+            glm::dvec3 metallicRoughness(
+                readSlot(chains, m.metallicRoughnessTexture, texcoords, false, "metallic-roughness", read));
+            double occlusion =
+                1.0 + m.occlusionStrength *
+                          (readSlot(chains, m.occlusionTexture, texcoords, false, "occlusion", read).r - 1.0);
+            double roughness = m.roughness * (phongShading ? metallicRoughness.g : 1.0);
+            p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
+                                                roughness, occlusion);
+            p.emission = glm::dvec3(m.emission) * glow;
+            break;
+        }
+        case MaterialKind::Unlit: p.emission = glm::dvec3(m.baseColor) * surface; break;
+    }
+    if (read && m.normalTexture.index >= 0 && phongShading)
+        read->push_back({"normal", m.normalTexture.index, sampleSlot(chains, m.normalTexture, texcoords, false)});
+    return p;
+}
+
+}  // namespace illum::reference
