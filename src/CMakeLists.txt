@@ -26,6 +26,9 @@ add_library(illum_core STATIC
   demo.cpp
   demo_ui.cpp
   driver_quirks.cpp
+  explain.cpp
+  explain_row.cpp
+  explain_text.cpp
   fault_injection.cpp
   gpu_barriers.cpp
   gpu_resources.cpp

@@ -34,11 +34,6 @@ Summary summarise(std::vector<double> values) {
     return s;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-    std::vector<uint8_t> bytes(text.begin(), text.end());
-    writeFileAtomically(path, bytes);
-}
-
 std::string format(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof(buffer), "%.4f", value);
@@ -168,9 +163,9 @@ int runBench(const BenchCommand& command) {
     std::printf("\n");
     for (const std::string& note : report.notes) std::printf("note: %s\n", note.c_str());
 
-    if (!command.csv.empty()) writeText(command.csv, benchCsv(report));
-    if (!command.json.empty()) writeText(command.json, benchJson(report, command));
-    if (!command.plot.empty()) writeText(command.plot, benchSvg(report));
+    if (!command.csv.empty()) writeTextFile(command.csv, benchCsv(report));
+    if (!command.json.empty()) writeTextFile(command.json, benchJson(report, command));
+    if (!command.plot.empty()) writeTextFile(command.plot, benchSvg(report));
     return 0;
 }
 

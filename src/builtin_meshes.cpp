@@ -143,6 +143,7 @@ Model builtinMesh(const std::string& spec) {
     };
     // Every parameter is checked before anything is built.
     Model model;
+    model.name = spec;
     if (name == "sphere") {
         int segments = take("segments", 32, 3), rings = take("rings", 16, 2);
         parsed.limitTriangles(2ull * segments * rings);

@@ -11,8 +11,9 @@
 namespace illum {
 namespace {
 
-Model single(MeshPart part) {
+Model single(MeshPart part, std::string name) {
     Model model;
+    model.name = std::move(name);
     model.parts.push_back(std::move(part));
     return model;
 }
@@ -32,12 +33,12 @@ Material material(glm::vec3 colour, float ks, float ns) {
 
 Scene defaultScene() {
     SceneBuilder builder;
-    builder.addModel(single(makeSphere(8, 6)), place({-1.3f, 1.0f, 0.0f}, 1.0f),
+    builder.addModel(single(makeSphere(8, 6), "coarse sphere (8x6)"), place({-1.3f, 1.0f, 0.0f}, 1.0f),
                      material({0.8f, 0.25f, 0.2f}, 0.6f, 40.0f));
-    builder.addModel(single(makeSphere(64, 32)), place({1.3f, 1.0f, 0.0f}, 1.0f),
+    builder.addModel(single(makeSphere(64, 32), "fine sphere (64x32)"), place({1.3f, 1.0f, 0.0f}, 1.0f),
                      material({0.2f, 0.45f, 0.85f}, 0.6f, 40.0f));
     // Two triangles, corners at +-4: the spot's highlight lands far from any vertex.
-    builder.addModel(single(makePlane(1)), place({0.0f, 0.0f, 0.0f}, 4.0f),
+    builder.addModel(single(makePlane(1), "floor"), place({0.0f, 0.0f, 0.0f}, 4.0f),
                      material({0.7f, 0.7f, 0.65f}, 0.8f, 24.0f));
     Scene scene;
     builder.finish(scene);
@@ -73,12 +74,12 @@ Scene defaultScene() {
 
 Scene shapesScene() {
     SceneBuilder builder;
-    builder.addModel(single(makeCube()), place({-2.2f, 0.7f, 0.0f}, 0.7f), material({0.85f, 0.6f, 0.2f}, 0.5f, 16.0f));
-    builder.addModel(single(makeTorus(48, 24)), place({0.0f, 0.5f, 0.0f}, 0.9f),
+    builder.addModel(single(makeCube(), "cube"), place({-2.2f, 0.7f, 0.0f}, 0.7f), material({0.85f, 0.6f, 0.2f}, 0.5f, 16.0f));
+    builder.addModel(single(makeTorus(48, 24), "torus"), place({0.0f, 0.5f, 0.0f}, 0.9f),
                      material({0.3f, 0.75f, 0.35f}, 0.7f, 64.0f));
-    builder.addModel(single(makeSphere(24, 12)), place({2.2f, 0.8f, 0.0f}, 0.8f),
+    builder.addModel(single(makeSphere(24, 12), "sphere"), place({2.2f, 0.8f, 0.0f}, 0.8f),
                      material({0.6f, 0.3f, 0.8f}, 0.9f, 96.0f));
-    builder.addModel(single(makePlane(16)), place({0.0f, 0.0f, 0.0f}, 5.0f), material({0.6f, 0.6f, 0.6f}, 0.3f, 8.0f));
+    builder.addModel(single(makePlane(16), "floor"), place({0.0f, 0.0f, 0.0f}, 5.0f), material({0.6f, 0.6f, 0.6f}, 0.3f, 8.0f));
     Scene scene;
     builder.finish(scene);
     scene.camera.eye = {0.0f, 3.5f, 7.0f};
@@ -110,7 +111,7 @@ Scene shapesScene() {
 Scene cityScene(int blocks, int detail) {
     SceneBuilder builder;
     const float spacing = 2.0f, half = blocks * spacing * 0.5f;
-    Model box = single(makeCube()), ball = single(makeSphere(detail, std::max(detail / 2, 2)));
+    Model box = single(makeCube(), "box"), ball = single(makeSphere(detail, std::max(detail / 2, 2)), "ball");
     uint64_t state = 0x1234567;
     auto random = [&]() {  // a small LCG: the same city everywhere
         state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -126,7 +127,7 @@ Scene cityScene(int blocks, int detail) {
             builder.addModel(box, boxAt, material(colour, 0.4f, 24.0f));
             builder.addModel(ball, place({x, height + 0.4f, z}, 0.4f), material(glm::vec3(colour.z, colour.y, colour.x), 0.8f, 64.0f));
         }
-    builder.addModel(single(makePlane(1)), place({0.0f, 0.0f, 0.0f}, half + spacing), material({0.55f, 0.55f, 0.55f}, 0.3f, 8.0f));
+    builder.addModel(single(makePlane(1), "floor"), place({0.0f, 0.0f, 0.0f}, half + spacing), material({0.55f, 0.55f, 0.55f}, 0.3f, 8.0f));
     Scene scene;
     builder.finish(scene);
     scene.camera.eye = {0.0f, half * 1.3f, half * 1.1f};

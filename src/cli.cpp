@@ -96,19 +96,13 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
                  wrap("enable the Khronos validation layer; any message it reports makes the command fail"));
 }
 
-// The flags `render` and `demo` share.
+// The flags `render`, `demo` and `explain` share.
 template <typename Command>
 void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) {
     value(app, "--specular", choices(kSpecularNames),
           "specular term: Blinn N.H or Phong V.R (default " + std::string(specularName(command.settings.specular)) + ")",
           [&](const std::string& flag, const std::string& v) {
               command.settings.specular = parseChoice(flag, v, kSpecularNames, "term");
-          });
-    value(app, "--view", choices(kViewNames),
-          "what to show: the model's sum (default), the normal or position (scaled to the scene's bounds) as a "
-          "colour, or one term of the sum",
-          [&](const std::string& flag, const std::string& v) {
-              command.settings.view = parseChoice(flag, v, kViewNames, "view");
           });
     value(app, "--size", "WxH", sizeHelp + " (default " + shownSize(command.settings.width, command.settings.height) + ")",
           [&](const std::string& flag, const std::string& v) {
@@ -121,6 +115,25 @@ void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) 
     addCommon(app, command, kSceneHelp);
 }
 
+// --view, which `render` and `demo` take.
+template <typename Command>
+void addView(CLI::App& app, Command& command) {
+    value(app, "--view", choices(kViewNames),
+          "what to show: the model's sum (default), the normal or position (scaled to the scene's bounds) as a "
+          "colour, or one term of the sum",
+          [&](const std::string& flag, const std::string& v) {
+              command.settings.view = parseChoice(flag, v, kViewNames, "view");
+          });
+}
+
+// --time, which `render` and `explain` take.
+template <typename Command>
+void addTime(CLI::App& app, Command& command) {
+    value(app, "--time", "T",
+          "the lights as 'illum demo' animates them, T seconds in (they turn 0.5 rad/s about the scene's centre)",
+          [&](const std::string& flag, const std::string& v) { command.time = parseNumber(flag, v, "a number of seconds"); });
+}
+
 void declareRender(CLI::App& app, RenderCommand& command) {
     app.footer(wrap("Exit status: 0 on success, 2 for a usage error, 1 for anything else. On failure no output file "
                     "is written.", kHelpWidth));
@@ -130,6 +143,7 @@ void declareRender(CLI::App& app, RenderCommand& command) {
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.shadings = parseChoices(flag, items, kShadingNames, "method");
          });
+    addView(app, command);
     addSceneView(app, command, "image size in pixels, of each panel");
     value(app, "-o,--output", "FILE",
           ".png (8-bit) or .pfm (32-bit float, linear, unclamped) (default " + command.output + ")",
@@ -142,9 +156,7 @@ void declareRender(CLI::App& app, RenderCommand& command) {
           [&](const std::string& flag, const std::string& v) {
               command.encoding = parseChoice(flag, v, kEncodingNames, "encoding");
           });
-    value(app, "--time", "T",
-          "the lights as 'illum demo' animates them, T seconds in (they turn 0.5 rad/s about the scene's centre)",
-          [&](const std::string& flag, const std::string& v) { command.time = parseNumber(flag, v, "a number of seconds"); });
+    addTime(app, command);
     value(app, "--samples", "N",
           "anti-aliasing: N samples per pixel on a regular sqrt(N) x sqrt(N) grid (the image rendered sqrt(N) "
           "times larger), averaged in linear light; N is 1, 4, 9, 16, 25, 36, 49 or 64 (default " +
@@ -178,6 +190,7 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
               command.settings.shading = parseChoice(flag, v, kShadingNames, "method");
           });
     app.add_flag("--split", command.split, "flat, Gouraud and Phong side by side");
+    addView(app, command);
     addSceneView(app, command, "the window's size in pixels");
     value(app, "--present", choices(kPresentModeNames),
           "presentation (default " + std::string(presentModeName(command.present)) +
@@ -202,6 +215,64 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
                 "on stdout)"))
         ->type_name("FRAME:ACTION")
         ->allow_extra_args(false);
+}
+
+void declareExplain(CLI::App& app, ExplainCommand& command) {
+    app.footer(wrap("The numbers are the model's, evaluated in double precision on the CPU exactly as the chosen "
+                    "method evaluates it on the GPU (the tests hold the two within 1e-3); the GPU's value is read "
+                    "back from a render of the same settings. Text lists at most 12 lights per evaluation, the "
+                    "largest first; --json lists every one. Exit status: 0 on success, 2 for a usage error (a pixel "
+                    "or row outside the image among them), 1 for anything else.",
+                    kHelpWidth));
+    value(app, "--pixel", "X,Y",
+          "explain this pixel: X, Y count from the image's top-left pixel, as in the PNG 'illum render' writes",
+          [&](const std::string& flag, const std::string& v) {
+              size_t comma = v.find(',');
+              if (comma == std::string::npos) throw UsageError(flag + ": '" + v + "' is not X,Y");
+              command.pixel = glm::uvec2(parseInteger<uint32_t>(flag, v.substr(0, comma), 0, 65535),
+                                         parseInteger<uint32_t>(flag, v.substr(comma + 1), 0, 65535));
+          });
+    value(app, "--row", "Y", "profile image row Y (0 at the top): each method's intensity along it, as CSV on "
+          "stdout, or in --plot and --csv",
+          [&](const std::string& flag, const std::string& v) { command.row = parseInteger<uint32_t>(flag, v, 0, 65535); });
+    list(app, "--shading", choices(kShadingNames),
+         "with --pixel: the method to explain (default " + std::string(shadingName(command.settings.shading)) +
+             "); with --row: the methods to profile, comma-separated (default " +
+             shownList(command.rowShadings, shadingName) + ")",
+         [&](const std::string& flag, const std::vector<std::string>& items) {
+             command.rowShadings = parseChoices(flag, items, kShadingNames, "method");
+             command.settings.shading = command.rowShadings.front();
+             if (command.rowShadings.size() > 1) command.shadingList = true;
+         });
+    addSceneView(app, command, "the render's size in pixels");
+    addTime(app, command);
+    app.add_flag("--json", command.json, wrap("with --pixel: the same explanation as JSON on stdout"));
+    value(app, "--plot", "FILE.svg", "with --row: the profiles as a line chart, triangle edges marked",
+          [&](const std::string& flag, const std::string& v) { command.plot = requireSuffix(flag, v, ".svg"); });
+    value(app, "--csv", "FILE", "with --row: the profiles as CSV (x, triangle, edge, then R, G, B, luminance per method)",
+          [&](const std::string&, const std::string& v) { command.csv = v; });
+    value(app, "--channel", choices(kChannelNames),
+          "with --plot: what the chart shows (default " + std::string(nameOf(kChannelNames, command.channel)) + ")",
+          [&](const std::string& flag, const std::string& v) {
+              command.channel = parseChoice(flag, v, kChannelNames, "channel");
+          });
+}
+
+// The checks across explain's flags, once they are all read.
+void checkExplain(const ExplainCommand& c) {
+    if (c.pixel.has_value() == c.row.has_value()) throw UsageError("explain: give --pixel X,Y or --row Y (one of them)");
+    const uint32_t w = c.settings.width, h = c.settings.height;
+    if (c.pixel && (c.pixel->x >= w || c.pixel->y >= h))
+        throw UsageError("--pixel: " + std::to_string(c.pixel->x) + "," + std::to_string(c.pixel->y) +
+                         " is outside the " + std::to_string(w) + "x" + std::to_string(h) + " image (0.." +
+                         std::to_string(w - 1) + ", 0.." + std::to_string(h - 1) + ")");
+    if (c.row && *c.row >= h)
+        throw UsageError("--row: " + std::to_string(*c.row) + " is outside the " + std::to_string(w) + "x" +
+                         std::to_string(h) + " image (rows 0.." + std::to_string(h - 1) + ")");
+    if (c.pixel && c.shadingList) throw UsageError("--shading: --pixel explains one method; give one");
+    if (c.pixel && (!c.plot.empty() || !c.csv.empty()))
+        throw UsageError(std::string(c.plot.empty() ? "--csv" : "--plot") + ": goes with --row, not --pixel");
+    if (c.row && c.json) throw UsageError("--json: goes with --pixel; --row gives --csv");
 }
 
 void declareBench(CLI::App& app, BenchCommand& command) {
@@ -252,7 +323,7 @@ CLI::App& subcommand(CLI::App& app, const char* name, const char* description) {
     return *sub;
 }
 
-// The whole command line, bound to the four commands.
+// The whole command line, bound to the five commands.
 struct CommandLine {
     CLI::App app{wrap("illum: the classic local illumination models (Phong, Blinn-Phong; flat, Gouraud and Phong "
                       "shading) over many lights, on any Vulkan 1.3 device.",
@@ -261,10 +332,12 @@ struct CommandLine {
     RenderCommand render;
     DemoCommand demo;
     BenchCommand bench;
+    ExplainCommand explain;
     DevicesCommand devices;
     CLI::App* renderApp;
     CLI::App* demoApp;
     CLI::App* benchApp;
+    CLI::App* explainApp;
     CLI::App* devicesApp;
 
     CommandLine() {
@@ -284,6 +357,8 @@ struct CommandLine {
                               "table to stdout.",
                               kHelpWidth));
         declareBench(*benchApp, bench);
+        explainApp = &subcommand(app, "explain", "the model's sum at one pixel, term by term; intensity along a row");
+        declareExplain(*explainApp, explain);
         devicesApp = &subcommand(app, "devices", "list the Vulkan devices and whether illum can use each");
         devicesApp->footer(
             wrap("Says whether illum can use each device and why, and which one 'illum render' would choose.", kHelpWidth));
@@ -301,13 +376,13 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     try {
         line.app.parse(reversed);
     } catch (const CLI::CallForHelp&) {
-        for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.devicesApp})
+        for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp})
             if (sub->parsed()) return HelpRequest{commandHelp(*sub)};
         return HelpRequest{line.app.help()};
     } catch (const CLI::ParseError& e) {
         throw translate(e);
     }
-    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.devicesApp})
+    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp})
         if (sub->parsed()) refuseLeftover(*sub, sub->remaining());
     if (line.renderApp->parsed()) return line.render;
     if (line.demoApp->parsed()) {
@@ -316,11 +391,15 @@ Command parseCommandLine(const std::vector<std::string>& args) {
         return line.demo;
     }
     if (line.benchApp->parsed()) return line.bench;
+    if (line.explainApp->parsed()) {
+        checkExplain(line.explain);
+        return line.explain;
+    }
     if (line.devicesApp->parsed()) return line.devices;
     std::vector<std::string> leftover = line.app.remaining();
     std::string command = leftover.empty() ? "" : leftover.front();
     std::string suggestion;
-    for (const char* known : {"render", "demo", "bench", "devices"})
+    for (const char* known : {"render", "demo", "bench", "explain", "devices"})
         if (editDistance(command, known) <= 2) suggestion = std::string("; did you mean ") + known + "?";
     throw UsageError("unknown command '" + command + "'" + suggestion + " (see 'illum --help')");
 }

@@ -1,5 +1,5 @@
-// The command line: `illum render`, `illum demo`, `illum bench` and `illum
-// devices`, declared once each with CLI11 (cli.cpp): each flag's parsing,
+// The command line: `illum render`, `illum demo`, `illum bench`, `illum
+// explain` and `illum devices`, declared once each with CLI11 (cli.cpp): each flag's parsing,
 // its checks and its --help line are one declaration.
 #pragma once
 
@@ -11,6 +11,7 @@
 
 #include "bench.h"
 #include "demo.h"
+#include "explain.h"
 #include "image_output.h"
 #include "renderer.h"
 #include "scene_loader.h"
@@ -41,7 +42,7 @@ struct HelpRequest {
     std::string text;
 };
 
-using Command = std::variant<HelpRequest, RenderCommand, DemoCommand, BenchCommand, DevicesCommand>;
+using Command = std::variant<HelpRequest, RenderCommand, DemoCommand, BenchCommand, ExplainCommand, DevicesCommand>;
 
 // The arguments after the program's name. Throws UsageError, one line that
 // names the flag, for anything it cannot take.

@@ -11,7 +11,6 @@
 #include "vulkan_context.h"
 
 namespace illum {
-namespace {
 
 int failOnValidationMessages(bool validation, uint32_t before) {
     uint32_t messages = validationMessageCount() - before;
@@ -22,15 +21,19 @@ int failOnValidationMessages(bool validation, uint32_t before) {
     return 0;
 }
 
-}  // namespace
+Scene sceneForView(const std::string& argument, const SceneOptions& options, uint32_t width, uint32_t height,
+                   std::optional<uint32_t> proceduralLights, uint64_t seed, double time) {
+    Scene scene = loadSceneForCommand(argument, options);
+    scene.camera = fittedToView(scene.camera, scene.bounds, width, height);
+    if (proceduralLights) addProceduralLights(scene, *proceduralLights, seed);
+    scene.lights = withShadows(animateLights(scene.lights, scene, kDefaultAnimationSpeed * time), options.shadows);
+    return scene;
+}
 
 int runRender(const RenderCommand& command) {
     // Input first: a bad scene fails before any GPU work.
-    Scene scene = loadSceneForCommand(command.scene, command.sceneOptions);
-    scene.camera = fittedToView(scene.camera, scene.bounds, command.settings.width, command.settings.height);
-    if (command.proceduralLights) addProceduralLights(scene, *command.proceduralLights, command.seed);
-    scene.lights = withShadows(animateLights(scene.lights, scene, kDefaultAnimationSpeed * command.time),
-                               command.sceneOptions.shadows);
+    Scene scene = sceneForView(command.scene, command.sceneOptions, command.settings.width, command.settings.height,
+                               command.proceduralLights, command.seed, command.time);
 
     const uint32_t panels = uint32_t(command.shadings.size());
     if (uint64_t(command.settings.width) * panels > 65536)

@@ -820,7 +820,9 @@ Model loadGltfFromMemory(const std::vector<unsigned char>& bytes, const std::str
         while (!err.empty() && (err.back() == ' ' || err.back() == ';')) err.pop_back();
         fail(path, err.empty() ? "could not be loaded" : err);
     }
-    return Reader(path, gltf, options).read();
+    Model model = Reader(path, gltf, options).read();
+    model.name = fs::path(path).filename().string();
+    return model;
 }
 
 }  // namespace illum

@@ -62,6 +62,10 @@ bool isSupportedImagePath(const std::string& path) {
     return ext == ".png" || ext == ".pfm";
 }
 
+void writeTextFile(const std::string& path, const std::string& text) {
+    writeFileAtomically(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
 uint8_t encodeChannel(float linear, Encoding encoding) {
     double c = std::clamp(double(linear), 0.0, 1.0);
     if (std::isnan(linear)) c = 0.0;

@@ -23,6 +23,7 @@ void writeImage(const std::string& path, uint32_t width, uint32_t height, const 
 
 // Writes `bytes` to `path` through a temporary file renamed over it.
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
+void writeTextFile(const std::string& path, const std::string& text);
 
 // Writes 8-bit RGBA (rows top to bottom) as a PNG, all or nothing.
 void writePng(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba8);

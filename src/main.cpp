@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
                 else if constexpr (std::is_same_v<T, RenderCommand>) return runRender(command);
                 else if constexpr (std::is_same_v<T, DemoCommand>) return runDemo(command);
                 else if constexpr (std::is_same_v<T, BenchCommand>) return runBench(command);
+                else if constexpr (std::is_same_v<T, ExplainCommand>) return runExplain(command);
                 else return runDevices(command);
             },
             parseCommandLine(args));

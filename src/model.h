@@ -31,6 +31,7 @@ struct ModelCamera {
 };
 
 struct Model {
+    std::string name;  // how explanations name it (SceneObject): a file name, a built-in mesh, a scene object
     std::vector<MeshPart> parts;
     std::vector<Material> materials;
     std::vector<Texture> textures;    // the materials' texture indices index these

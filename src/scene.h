@@ -148,6 +148,13 @@ struct Bounds {
     float radius() const { return glm::length(max - min) * 0.5f; }
 };
 
+// One placed model: a scene file's object, a glTF file, a built-in scene's
+// part. Its triangles run from firstTriangle to the next object's.
+struct SceneObject {
+    std::string name;
+    uint32_t firstTriangle = 0;
+};
+
 struct Scene {
     Camera camera;
     glm::vec3 ambient{0.1f};
@@ -158,9 +165,16 @@ struct Scene {
     std::vector<Vertex> vertices;   // world space
     std::vector<uint32_t> indices;  // triangle list
     Bounds bounds;                  // of the vertices
+    std::vector<SceneObject> objects;  // in triangle order
     std::vector<std::string> notes; // one line each: what a model has that illum ignores (Model::notes)
 
     size_t triangleCount() const { return indices.size() / 3; }
+    // The object a triangle belongs to (index into objects), or -1 where none is recorded.
+    int objectOf(uint32_t triangle) const {
+        int found = -1;
+        for (size_t i = 0; i < objects.size() && objects[i].firstTriangle <= triangle; ++i) found = int(i);
+        return found;
+    }
 };
 
 }  // namespace illum

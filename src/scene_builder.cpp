@@ -33,6 +33,8 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, cons
         geometry_.materials.push_back(Material{});  // for parts without a material
     }
     uint32_t defaultMaterial = uint32_t(geometry_.materials.size()) - 1;
+    geometry_.objects.push_back({model.name.empty() ? "object " + std::to_string(geometry_.objects.size()) : model.name,
+                                 uint32_t(geometry_.indices.size() / 3)});
     if (doubleSided)
         for (size_t m = materialBase; m < geometry_.materials.size(); ++m) geometry_.materials[m].doubleSided = *doubleSided;
 
@@ -71,6 +73,7 @@ void SceneBuilder::finish(Scene& scene) {
     scene.materials = std::move(geometry_.materials);
     scene.textures = std::move(geometry_.textures);
     scene.notes = std::move(geometry_.notes);
+    scene.objects = std::move(geometry_.objects);
     if (scene.materials.empty()) scene.materials.push_back(Material{});
     Bounds bounds;
     if (!scene.vertices.empty()) {

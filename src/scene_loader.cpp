@@ -70,16 +70,7 @@ public:
     }
     glm::vec3 vec3(const char* key, glm::vec3 fallback) const {
         if (!has(key)) return fallback;
-        const json& v = value_.at(key);
-        if (!v.is_array() || v.size() != 3) failAt(key, "must be an array of 3 numbers");
-        glm::vec3 out;
-        for (int i = 0; i < 3; ++i) {
-            if (!v[i].is_number()) failAt(key, "must be an array of 3 numbers");
-            double d = v[i].get<double>();
-            if (!std::isfinite(d) || std::abs(d) > 3.0e38) failAt(key, "must hold finite numbers within the 32-bit float range");
-            out[i] = float(d);
-        }
-        return out;
+        return toVec3(value_.at(key), path(key));
     }
     glm::vec3 nonNegative3(const char* key, glm::vec3 fallback) const {
         glm::vec3 v = vec3(key, fallback);
@@ -96,6 +87,14 @@ public:
         if (!value_.at(key).is_boolean()) failAt(key, "must be true or false");
         return value_.at(key).get<bool>();
     }
+    // An array of arrays of 3 numbers (positions, normals).
+    std::vector<glm::vec3> vec3List(const char* key) const {
+        const json& v = value_.at(key);
+        if (!v.is_array()) failAt(key, "must be an array of [x, y, z] arrays");
+        std::vector<glm::vec3> out;
+        for (size_t i = 0; i < v.size(); ++i) out.push_back(toVec3(v[i], path(key) + "[" + std::to_string(i) + "]"));
+        return out;
+    }
     std::string string(const char* key) const {
         if (!has(key)) fail("missing '" + std::string(key) + "'");
         if (!value_.at(key).is_string()) failAt(key, "must be a string");
@@ -103,6 +102,20 @@ public:
     }
 
 private:
+    // `where` names v in errors.
+    glm::vec3 toVec3(const json& v, const std::string& where) const {
+        auto bad = [&](const char* problem) { throw Error(file_ + ": " + where + ": " + problem); };
+        if (!v.is_array() || v.size() != 3) bad("must be an array of 3 numbers");
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) {
+            if (!v[i].is_number()) bad("must be an array of 3 numbers");
+            double d = v[i].get<double>();
+            if (!std::isfinite(d) || std::abs(d) > 3.0e38) bad("must hold finite numbers within the 32-bit float range");
+            out[i] = float(d);
+        }
+        return out;
+    }
+
     const json& value_;
     std::string file_;
     std::string where_;
@@ -183,6 +196,44 @@ glm::mat4 readTransform(const Reader& r) {
     return glm::scale(m, scale);
 }
 
+// "mesh": {"positions": [[x,y,z], ...], "normals": [...], "indices": [...]}:
+// triangles given in the file. Without indices, each three positions are a
+// triangle; without normals, the averaged face normals.
+Model readInlineMesh(const Reader& r) {
+    r.allowOnly({"positions", "normals", "indices"});
+    MeshPart part;
+    if (!r.has("positions")) r.fail("missing 'positions'");
+    part.positions = r.vec3List("positions");
+    if (part.positions.size() > kMaxSceneVertices) r.failAt("positions", "has more vertices than illum takes");
+    if (r.has("normals")) {
+        part.normals = r.vec3List("normals");
+        if (part.normals.size() != part.positions.size())
+            r.failAt("normals", "must have one normal per position (" + std::to_string(part.positions.size()) + ")");
+        for (size_t i = 0; i < part.normals.size(); ++i) {
+            if (!(glm::length(part.normals[i]) > 0.0f))
+                r.failAt("normals", "[" + std::to_string(i) + "] must not be a zero vector");
+            part.normals[i] = glm::normalize(part.normals[i]);
+        }
+    }
+    if (r.has("indices")) {
+        const json& indices = r.raw("indices");
+        if (!indices.is_array()) r.failAt("indices", "must be an array of vertex indices");
+        for (const json& index : indices) {
+            if (!index.is_number_unsigned() || index.get<uint64_t>() >= part.positions.size())
+                r.failAt("indices", "must hold whole numbers below the number of positions (" +
+                                        std::to_string(part.positions.size()) + ")");
+            part.indices.push_back(index.get<uint32_t>());
+        }
+    } else {
+        for (uint32_t i = 0; i < part.positions.size(); ++i) part.indices.push_back(i);
+    }
+    if (part.indices.empty() || part.indices.size() % 3 != 0)
+        r.failAt(r.has("indices") ? "indices" : "positions", "must give whole triangles (a multiple of 3, at least 3)");
+    Model model;
+    model.parts.push_back(std::move(part));
+    return model;
+}
+
 Model loadMesh(const std::string& mesh, const std::filesystem::path& sceneDir) {
     if (mesh.rfind("builtin:", 0) == 0) return builtinMesh(mesh);
     std::filesystem::path path(mesh);
@@ -216,17 +267,23 @@ Scene parseSceneJson(const std::string& text, const std::string& path, const std
     for (size_t i = 0; i < objects.size(); ++i) {
         Reader object(objects[i], path, "objects[" + std::to_string(i) + "]");
         object.allowOnly({"mesh", "translate", "rotate_deg", "scale", "material", "double_sided"});
-        std::string mesh = object.string("mesh");
+        bool inline_ = object.has("mesh") && object.raw("mesh").is_object();
+        std::string mesh = inline_ ? "triangles" : object.string("mesh");
         std::optional<Material> material;
         if (object.has("material")) material = readMaterial(object.child("material"));
         std::optional<bool> doubleSided = object.boolean("double_sided");
         glm::mat4 transform = readTransform(object);
         Model model;
-        try {
-            model = loadMesh(mesh, sceneDir);
-        } catch (const Error& e) {
-            throw Error(path + ": objects[" + std::to_string(i) + "].mesh: " + e.what());
+        if (inline_) {
+            model = readInlineMesh(object.child("mesh"));  // its errors name the file and the key
+        } else {
+            try {
+                model = loadMesh(mesh, sceneDir);
+            } catch (const Error& e) {
+                throw Error(path + ": objects[" + std::to_string(i) + "].mesh: " + e.what());
+            }
         }
+        model.name = "objects[" + std::to_string(i) + "] (" + mesh + ")";
         try {
             builder.addModel(model, transform, material, doubleSided);
         } catch (const Error& e) {

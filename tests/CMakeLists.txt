@@ -2,6 +2,7 @@ add_executable(illum_tests
   bench_test.cpp
   cli_test.cpp
   driver_quirks_test.cpp
+  explain_test.cpp
   faces_test.cpp
   fault_test.cpp
   gltf_test.cpp

@@ -1,0 +1,362 @@
+// The explanation of one pixel as text and as JSON: the same content, in
+// the order of shared/docs/illumination.md (surface, lights, the method's
+// own step, the total).
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+
+#include "explain.h"
+#include "image_output.h"
+
+namespace illum {
+namespace {
+
+using reference::Evaluation;
+using reference::LightTerm;
+using reference::PixelExplanation;
+using reference::Unreached;
+
+// Text shows at most this many lights per evaluation, the largest first; JSON shows them all.
+constexpr size_t kTextLights = 12;
+
+std::string printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string printf(const char* format, ...) {
+    char buffer[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof(buffer), format, args);
+    va_end(args);
+    return buffer;
+}
+
+std::string num(double v) { return printf("%.6g", v == 0.0 ? 0.0 : v); }  // no "-0"
+std::string vec(const glm::dvec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+std::string vec(const glm::dvec4& v) {
+    return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ", " + num(v.w) + ")";
+}
+nlohmann::json arr(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::json arr(const glm::dvec4& v) { return {v.x, v.y, v.z, v.w}; }
+
+const char* atName(Evaluation::At at) {
+    switch (at) {
+        case Evaluation::At::Pixel: return "pixel";
+        case Evaluation::At::Vertex: return "vertex";
+        case Evaluation::At::Centroid: return "centroid";
+    }
+    return "";
+}
+
+const char* unreachedKey(Unreached u) {
+    switch (u) {
+        case Unreached::Behind: return "behind";
+        case Unreached::OutOfRange: return "out_of_range";
+        case Unreached::OutsideCone: return "outside_cone";
+        case Unreached::InShadow: return "in_shadow";
+        case Unreached::No: break;
+    }
+    return "";
+}
+
+const char* unreachedText(Unreached u) {
+    switch (u) {
+        case Unreached::Behind: return "behind the surface (N.L <= 0)";
+        case Unreached::OutOfRange: return "out of range";
+        case Unreached::OutsideCone: return "outside the cone";
+        case Unreached::InShadow: return "in shadow";
+        case Unreached::No: break;
+    }
+    return "";
+}
+
+constexpr Unreached kReasons[] = {Unreached::Behind, Unreached::OutOfRange, Unreached::OutsideCone,
+                                  Unreached::InShadow};
+
+const char* materialKindName(MaterialKind kind) {
+    switch (kind) {
+        case MaterialKind::Coefficients: return "coefficients";
+        case MaterialKind::MetallicRoughness: return "glTF metallic-roughness";
+        case MaterialKind::Unlit: return "glTF unlit";
+    }
+    return "";
+}
+
+bool blinn(const ExplainedPixel& p) { return p.settings.specular == Specular::Blinn; }
+
+// One light's part: k_d I_l (N.L), k_s I_l base, and f_rad f_ang times their sum.
+struct LightPart {
+    size_t index;
+    const LightTerm* term;
+    glm::dvec3 diffuse, specular, contribution;
+};
+
+std::vector<LightPart> contributing(const Scene& scene, const PixelExplanation& px, const Evaluation& e) {
+    std::vector<LightPart> parts;
+    const PhongCoefficients& c = px.coefficients.c;
+    for (size_t i = 0; i < e.terms.size(); ++i) {
+        const LightTerm& t = e.terms[i];
+        if (t.unreached != Unreached::No) continue;
+        glm::dvec3 I(scene.lights[i].intensity);
+        LightPart part{i, &t, c.kd * I * t.nDotL, c.ks * I * t.specularBase, glm::dvec3(0.0)};
+        part.contribution = t.fRad * t.fAng * (part.diffuse + part.specular);
+        parts.push_back(part);
+    }
+    std::stable_sort(parts.begin(), parts.end(), [](const LightPart& a, const LightPart& b) {
+        return luminance(a.contribution) > luminance(b.contribution);
+    });
+    return parts;
+}
+
+size_t countUnreached(const Evaluation& e, Unreached why) {
+    return size_t(std::count_if(e.terms.begin(), e.terms.end(), [&](const LightTerm& t) { return t.unreached == why; }));
+}
+
+glm::dvec3 total(const ExplainedPixel& p) { return p.model.value; }
+
+glm::ivec3 srgb8(const glm::dvec3& linear) {
+    return {encodeChannel(float(linear.x), Encoding::Srgb), encodeChannel(float(linear.y), Encoding::Srgb),
+            encodeChannel(float(linear.z), Encoding::Srgb)};
+}
+
+std::string objectName(const Scene& scene, uint32_t triangle) {
+    int object = scene.objectOf(triangle);
+    return object < 0 ? "-" : scene.objects[size_t(object)].name + " (object " + std::to_string(object) + ")";
+}
+
+void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, const Evaluation& e,
+                const std::string& indent) {
+    std::vector<LightPart> parts = contributing(scene, p.model, e);
+    out += indent + printf("%zu of %zu light%s reach%s it", parts.size(), e.terms.size(), e.terms.size() == 1 ? "" : "s",
+                           e.terms.size() == 1 ? "es" : "");
+    std::string why;
+    for (Unreached u : kReasons)
+        if (size_t n = countUnreached(e, u)) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + unreachedText(u);
+    out += why.empty() ? "\n" : "; not: " + why + "\n";
+    for (size_t k = 0; k < parts.size() && k < kTextLights; ++k) {
+        const LightPart& part = parts[k];
+        const LightTerm& t = *part.term;
+        const Light& light = scene.lights[part.index];
+        std::string in = indent + "  ";
+        out += indent + printf("light %zu (%s), I_l %s: adds %s\n", part.index, nameOf(kLightTypeNames, light.type),
+                               vec(glm::dvec3(light.intensity)).c_str(), vec(part.contribution).c_str());
+        out += in + "L " + vec(t.L) + (t.d < 0.0 ? "  (directional: minus its direction)" : "  d " + num(t.d)) + "\n";
+        if (light.type == LightType::Directional) {
+            out += in + "f_rad 1 (directional)\n";
+        } else {
+            glm::dvec3 a(light.attenuation);
+            out += in + "f_rad = 1 / (" + num(a[0]) + " + " + num(a[1]) + " d + " + num(a[2]) + " d^2) = " +
+                   num(t.attenuationFactor);
+            if (light.range > 0.0f)
+                out += ", x window (1 - (d/" + num(light.range) + ")^4)^2 = " + num(t.rangeWindow) + ": " + num(t.fRad);
+            out += "\n";
+        }
+        if (light.type == LightType::Spot)
+            out += in + "f_ang = cos(alpha)^" + num(light.exponent) + " = " + num(t.cosAlpha) + "^" + num(light.exponent) +
+                   " = " + num(t.fAng) + "  (inside the " + num(light.cutoffDeg) + " deg cone)\n";
+        else
+            out += in + "f_ang 1 (not a spot)\n";
+        out += in + "N.L " + num(t.nDotL) + "\n";
+        if (blinn(p))
+            out += in + "H " + vec(t.reflected) + "  N.H " + num(t.specularDot) + "  max(0, N.H)^ns = " +
+                   num(t.specularBase) + "\n";
+        else
+            out += in + "R " + vec(t.reflected) + "  V.R " + num(t.specularDot) + "  (V.R)^ns = " +
+                   num(t.specularBase) + (t.specularDot > 0.0 ? "" : " (V.R <= 0)") + "\n";
+        out += in + "I_diff = k_d I_l (N.L) = " + vec(part.diffuse) + "\n";
+        out += in + "I_spec = k_s I_l " + (blinn(p) ? "(N.H)^ns" : "(V.R)^ns") + " = " + vec(part.specular) + "\n";
+        out += in + "f_rad f_ang (I_diff + I_spec) = " + vec(part.contribution) + "\n";
+    }
+    if (parts.size() > kTextLights) {
+        glm::dvec3 rest(0.0);
+        for (size_t k = kTextLights; k < parts.size(); ++k) rest += parts[k].contribution;
+        out += indent + printf("... and %zu more lights, adding %s (--json lists every light)\n",
+                               parts.size() - kTextLights, vec(rest).c_str());
+    }
+}
+
+}  // namespace
+
+int strongestLight(const Scene& scene, const PixelExplanation& px) {
+    std::vector<double> added(scene.lights.size(), 0.0);
+    for (const Evaluation& e : px.evaluations)
+        for (const LightPart& part : contributing(scene, px, e)) added[part.index] += e.weight * luminance(part.contribution);
+    auto most = std::max_element(added.begin(), added.end());
+    return most == added.end() || !(*most > 0.0) ? -1 : int(most - added.begin());
+}
+
+double luminance(const glm::dvec3& rgb) { return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b; }
+
+std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
+    const PixelExplanation& px = p.model;
+    const RenderSettings& s = p.settings;
+    std::string out = printf("pixel (%u, %u) of %ux%u, %s shading, %s specular, %zu light%s\n", p.x, p.y, s.width,
+                             s.height, shadingName(s.shading), specularName(s.specular), scene.lights.size(),
+                             scene.lights.size() == 1 ? "" : "s");
+    glm::dvec3 I = total(p);
+    auto totals = [&](std::string& text) {
+        glm::ivec3 eight = srgb8(I);
+        text += "  I         " + vec(I) + " linear; sRGB 8-bit " + printf("(%d, %d, %d)\n", eight.x, eight.y, eight.z);
+        if (!p.gpu) return;
+        glm::dvec3 difference = *p.gpu - I;
+        double worst = std::max({std::abs(difference.x), std::abs(difference.y), std::abs(difference.z)});
+        text += "  GPU       " + vec(*p.gpu) + " (read back from the render); difference " + vec(difference) +
+                ", at most " + num(worst) + "\n";
+    };
+    if (px.background) {
+        out += "background: no triangle covers the pixel's centre, so it shows the scene's background\n";
+        totals(out);
+        return out;
+    }
+    const Material& m = scene.materials[px.material];
+    const PhongCoefficients& c = px.coefficients.c;
+    out += "surface\n";
+    out += "  object    " + objectName(scene, px.triangle) + "\n";
+    out += printf("  triangle  %u, vertices %u %u %u, barycentrics ", px.triangle, px.vertices[0], px.vertices[1],
+                  px.vertices[2]) + vec(px.barycentrics) + "\n";
+    if (px.flipped) out += "            double-sided, seen from behind: every normal flipped toward the viewer\n";
+    out += printf("  material  %u (%s): ", px.material, materialKindName(m.kind)) + "k_a " + vec(c.ka) + ", k_d " +
+           vec(c.kd) + ", k_s " + vec(c.ks) + ", n_s " + num(c.ns) + ", I_e " + vec(px.coefficients.emission) + "\n";
+    for (const reference::TextureValue& t : px.textures)
+        out += printf("  texture   %s: texture %d reads ", t.slot, t.texture) + vec(t.value) + "\n";
+    out += "  P         " + vec(px.P) + "\n";
+    for (int k = 0; k < 3; ++k)
+        out += printf("  N%d        ", k + 1) + vec(px.vertexNormals[k]) + printf("  (vertex %u)\n", px.vertices[k]);
+    if (s.shading == Shading::Flat) out += "  face N    " + vec(px.faceNormal) + "  (flat's normal)\n";
+    else out += "  N         " + vec(px.N) + "  (interpolated, renormalised" +
+               (s.shading == Shading::Phong && m.normalTexture.index >= 0 ? ", normal-mapped)\n" : ")\n");
+    out += "  V         " + vec(px.V) + "\n";
+
+    switch (s.shading) {
+        case Shading::Phong:
+            out += "Phong shading: the model evaluated at the pixel\n";
+            textLights(out, scene, p, px.evaluations[0], "  ");
+            break;
+        case Shading::Flat: {
+            const Evaluation& e = px.evaluations[0];
+            out += "flat shading: the model evaluated once, at the face's centroid " + vec(e.P) +
+                   " with the face normal; the whole face gets " + vec(e.intensity) + "\n";
+            out += "  V         " + vec(e.V) + "  (from the centroid)\n";
+            textLights(out, scene, p, e, "  ");
+            break;
+        }
+        case Shading::Gouraud: {
+            out += "Gouraud shading: the model evaluated at each vertex, the intensities interpolated\n";
+            for (size_t k = 0; k < px.evaluations.size(); ++k) {
+                const Evaluation& e = px.evaluations[k];
+                out += printf("  V%zu: vertex %u at ", k + 1, e.vertex) + vec(e.P) + ", N " + vec(e.N) + ", V " +
+                       vec(e.V) + "\n";
+                textLights(out, scene, p, e, "    ");
+                out += printf("    I%zu = ", k + 1) + vec(e.intensity) + "\n";
+            }
+            const glm::dvec3& b = px.barycentrics;
+            out += "  I = " + num(b.x) + " I1 + " + num(b.y) + " I2 + " + num(b.z) + " I3 = " +
+                   vec(b.x * px.evaluations[0].intensity + b.y * px.evaluations[1].intensity +
+                       b.z * px.evaluations[2].intensity) +
+                   "  (the barycentrics; for a triangle the same as the notes' scanline interpolation)\n";
+            break;
+        }
+    }
+    out += "total\n";
+    out += "  ambient   k_a I_a = " + vec(px.ambient) + "\n";
+    out += "  emission  I_e = " + vec(px.coefficients.emission) + "\n";
+    out += "  diffuse   k_d sum = " + vec(c.kd * px.sums.diffuse) + "\n";
+    out += "  specular  k_s sum = " + vec(c.ks * px.sums.specular) + "\n";
+    totals(out);
+    return out;
+}
+
+nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
+    const PixelExplanation& px = p.model;
+    const RenderSettings& s = p.settings;
+    nlohmann::json doc = {{"pixel", {p.x, p.y}},
+                          {"size", {s.width, s.height}},
+                          {"shading", shadingName(s.shading)},
+                          {"specular", specularName(s.specular)},
+                          {"lights", scene.lights.size()},
+                          {"background", px.background}};
+    glm::dvec3 I = total(p);
+    glm::ivec3 eight = srgb8(I);
+    nlohmann::json totalJson = {{"linear", arr(I)}, {"srgb8", {eight.x, eight.y, eight.z}}};
+    if (p.gpu) {
+        totalJson["gpu"] = arr(*p.gpu);
+        totalJson["difference"] = arr(*p.gpu - I);
+    }
+    if (px.background) {
+        doc["why"] = "no triangle covers the pixel's centre";
+        doc["total"] = totalJson;
+        return doc;
+    }
+    const PhongCoefficients& c = px.coefficients.c;
+    int object = scene.objectOf(px.triangle);
+    nlohmann::json textures = nlohmann::json::array();
+    for (const reference::TextureValue& t : px.textures)
+        textures.push_back({{"slot", t.slot}, {"texture", t.texture}, {"value", arr(t.value)}});
+    doc["surface"] = {
+        {"object", {{"index", object}, {"name", object < 0 ? "" : scene.objects[size_t(object)].name}}},
+        {"triangle", px.triangle},
+        {"vertices", {px.vertices[0], px.vertices[1], px.vertices[2]}},
+        {"barycentrics", arr(px.barycentrics)},
+        {"flipped", px.flipped},
+        {"material",
+         {{"index", px.material},
+          {"kind", materialKindName(scene.materials[px.material].kind)},
+          {"ka", arr(c.ka)},
+          {"kd", arr(c.kd)},
+          {"ks", arr(c.ks)},
+          {"ns", c.ns},
+          {"emission", arr(px.coefficients.emission)}}},
+        {"textures", textures},
+        {"P", arr(px.P)},
+        {"vertex_normals", {arr(px.vertexNormals[0]), arr(px.vertexNormals[1]), arr(px.vertexNormals[2])}},
+        {"N", arr(px.N)},
+        {"face_normal", arr(px.faceNormal)},
+        {"V", arr(px.V)}};
+    nlohmann::json evaluations = nlohmann::json::array();
+    for (const Evaluation& e : px.evaluations) {
+        nlohmann::json lights = nlohmann::json::array();
+        for (const LightPart& part : contributing(scene, px, e)) {
+            const LightTerm& t = *part.term;
+            lights.push_back({{"index", part.index},
+                              {"type", nameOf(kLightTypeNames, scene.lights[part.index].type)},
+                              {"L", arr(t.L)},
+                              {"d", t.d < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(t.d)},
+                              {"attenuation_factor", t.attenuationFactor},
+                              {"range_window", t.rangeWindow},
+                              {"f_rad", t.fRad},
+                              {"cos_alpha", t.cosAlpha},
+                              {"f_ang", t.fAng},
+                              {"n_dot_l", t.nDotL},
+                              {blinn(p) ? "H" : "R", arr(t.reflected)},
+                              {blinn(p) ? "n_dot_h" : "v_dot_r", t.specularDot},
+                              {"specular_base", t.specularBase},
+                              {"I_diff", arr(part.diffuse)},
+                              {"I_spec", arr(part.specular)},
+                              {"contribution", arr(part.contribution)}});
+        }
+        nlohmann::json unreached = nlohmann::json::object();
+        for (Unreached u : kReasons) {
+            nlohmann::json indices = nlohmann::json::array();
+            for (size_t i = 0; i < e.terms.size(); ++i)
+                if (e.terms[i].unreached == u) indices.push_back(i);
+            unreached[unreachedKey(u)] = indices;
+        }
+        nlohmann::json evaluation = {{"at", atName(e.at)},       {"P", arr(e.P)},
+                                     {"N", arr(e.N)},            {"V", arr(e.V)},
+                                     {"lights", lights},         {"unreached", unreached},
+                                     {"diffuse_sum", arr(e.sums.diffuse)}, {"specular_sum", arr(e.sums.specular)},
+                                     {"intensity", arr(e.intensity)}};
+        if (e.at == Evaluation::At::Vertex) {
+            evaluation["vertex"] = e.vertex;
+            evaluation["weight"] = e.weight;
+        }
+        evaluations.push_back(evaluation);
+    }
+    doc["evaluations"] = evaluations;
+    totalJson["ambient"] = arr(px.ambient);
+    totalJson["emission"] = arr(px.coefficients.emission);
+    totalJson["diffuse"] = arr(c.kd * px.sums.diffuse);
+    totalJson["specular"] = arr(c.ks * px.sums.specular);
+    doc["total"] = totalJson;
+    return doc;
+}
+
+}  // namespace illum
