@@ -173,7 +173,9 @@ void declareRender(CLI::App& app, RenderCommand& command) {
 void declareDemo(CLI::App& app, DemoCommand& command) {
     app.footer(R"(controls:
   mouse     left drag orbits, right or middle drag pans, the wheel zooms;
-            a left click on an object shows its material in the panel
+            a left click on an object shows its material in the panel;
+            Ctrl+click explains the pixel: the model's sum, term by term,
+            in the panel, the light that adds most marked in the view
   1 2 3     flat, Gouraud, Phong          B     Blinn-Phong / Phong specular
   + -       double / halve the procedural lights
   space     pause the lights' animation   R     reset the camera
@@ -211,8 +213,8 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
                for (const std::string& a : actions) command.actions.push_back(parseDemoAction(a));
            },
            wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 b plus minus space r "
-                "p f12 s h v u escape), resize:WxH, screenshot:FILE.png, or memory:LABEL (prints the resident memory "
-                "on stdout)"))
+                "p f12 s h v u escape), resize:WxH, screenshot:FILE.png, memory:LABEL (prints the resident memory "
+                "on stdout), or explain:X,Y (a Ctrl+click at that pixel; the explanation also goes to stdout)"))
         ->type_name("FRAME:ACTION")
         ->allow_extra_args(false);
 }

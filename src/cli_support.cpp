@@ -64,8 +64,14 @@ DemoAction parseDemoAction(const std::string& text) {
     } else if (kind == "memory") {
         action.kind = DemoAction::Kind::Memory;
         action.label = value;
+    } else if (kind == "explain") {
+        action.kind = DemoAction::Kind::Explain;
+        size_t comma = value.find(',');
+        if (comma == std::string::npos) throw UsageError("--at: explain needs X,Y, not '" + value + "'");
+        action.width = parseInteger<uint32_t>("--at", value.substr(0, comma), 0, 65535);
+        action.height = parseInteger<uint32_t>("--at", value.substr(comma + 1), 0, 65535);
     } else {
-        throw UsageError("--at: unknown action '" + kind + "' (key, resize, screenshot, memory)");
+        throw UsageError("--at: unknown action '" + kind + "' (key, resize, screenshot, memory, explain)");
     }
     return action;
 }

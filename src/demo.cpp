@@ -13,7 +13,9 @@
 
 #include "demo_state.h"
 #include "demo_ui.h"
+#include "camera.h"
 #include "errors.h"
+#include "explain.h"
 #include "gpu_barriers.h"
 #include "image_output.h"
 #include "light_animation.h"
@@ -154,8 +156,10 @@ public:
         window_.onScroll = [this](double steps) {
             if (!(ui_ && state_.showUi && ui_->wantsMouse())) camera_.zoom(steps);
         };
-        window_.onClick = [this](uint32_t x, uint32_t y) {
-            if (!(ui_ && state_.showUi && ui_->wantsMouse())) pick(x, y);
+        window_.onClick = [this](uint32_t x, uint32_t y, bool control) {
+            if (ui_ && state_.showUi && ui_->wantsMouse()) return;
+            if (control) explain(x, y);
+            else pick(x, y);
         };
         renderer_.createAllPipelines(false);  // switching later never waits for a compile; the demo does not cull
     }
@@ -174,6 +178,10 @@ public:
                 if (a.frame != frame) continue;
                 if (a.kind == DemoAction::Kind::Key) press(keyCode(a.key));
                 if (a.kind == DemoAction::Kind::Resize) resizeNow(a.width, a.height);
+                if (a.kind == DemoAction::Kind::Explain) {
+                    explain(a.width, a.height);
+                    if (state_.explained) std::fputs(state_.explained->text.c_str(), stdout);
+                }
                 if (a.kind == DemoAction::Kind::Memory)
                     std::printf("illum: frame %u (%s): resident memory %llu KiB\n", frame, a.label.c_str(),
                                 static_cast<unsigned long long>(residentMemoryKiB()));
@@ -245,15 +253,59 @@ private:
         }
     }
 
+    uint32_t panelWidth() const { return std::max(swapchain_.extent().width / (state_.split ? 3 : 1), 1u); }
+
     // Selects the material of the object under the cursor in the panel
     // (the last frame's visibility buffer says which triangle is there).
     void pick(uint32_t x, uint32_t y) {
-        uint32_t panels = state_.split ? 3 : 1;
-        uint32_t panelWidth = std::max(swapchain_.extent().width / panels, 1u);
-        uint32_t id = renderer_.triangleAt(std::min(x % panelWidth, panelWidth - 1), y);
+        uint32_t width = panelWidth();
+        uint32_t id = renderer_.triangleAt(std::min(x % width, width - 1), y);
         if (id == 0) return;
         state_.selectedMaterial = int(scene_.vertices[scene_.indices[3 * size_t(id - 1)]].material);
         state_.materialPicked = true;
+    }
+
+    // Ctrl+click: the model's sum at the pixel, as the last frame showed it
+    // (its camera, lights, materials and method), for the panel.
+    void explain(uint32_t x, uint32_t y) {
+        const uint32_t width = panelWidth(), height = swapchain_.extent().height;
+        const uint32_t panel = std::min(x / width, state_.split ? 2u : 0u);
+        const uint32_t px = std::min(x - panel * width, width - 1), py = std::min(y, height - 1);
+        const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+        RenderSettings settings{width, height, state_.split ? splitMethods[panel] : state_.shading, state_.specular};
+        Scene shown = scene_;
+        shown.camera = camera_.camera();
+        shown.lights = shownLights_;
+        shown.materials = state_.materials;
+        shown.ambient = state_.ambient;
+        if (!textureChains_) textureChains_ = reference::mipChains(scene_);
+        ExplainedPixel pixel;
+        pixel.x = px;
+        pixel.y = py;
+        pixel.settings = settings;
+        pixel.model = reference::explainPixel(shown, *textureChains_, settings, px, py, renderer_.triangleAt(px, py), true);
+        DemoState::Explained explained;
+        explained.text = explanationText(shown, pixel);
+        explained.pixel = glm::vec2(x, y);
+        explained.panel = panel;
+        explained.light = strongestLight(shown, pixel.model);
+        state_.explained = std::move(explained);
+    }
+
+    // Where the explained pixel's strongest light is in the view now.
+    void placeExplainedLight() {
+        if (!state_.explained) return;
+        DemoState::Explained& e = *state_.explained;
+        e.lightOnScreen.reset();
+        if (e.light < 0 || size_t(e.light) >= shownLights_.size()) return;
+        const Light& light = shownLights_[size_t(e.light)];
+        if (light.type == LightType::Directional) return;
+        const uint32_t width = panelWidth(), height = swapchain_.extent().height;
+        glm::dvec4 clip = cameraRays(camera_.camera(), width, height).viewProjection * glm::dvec4(glm::dvec3(light.position), 1.0);
+        if (clip.w <= 0.0) return;
+        glm::dvec2 at((clip.x / clip.w * 0.5 + 0.5) * width, (clip.y / clip.w * 0.5 + 0.5) * height);
+        if (at.x < 0.0 || at.y < 0.0 || at.x > width || at.y > height) return;  // outside the panel's view
+        e.lightOnScreen = glm::vec2(float(at.x + e.panel * width), float(at.y));
     }
 
     void resizeNow(uint32_t width, uint32_t height) {
@@ -291,7 +343,8 @@ private:
             std::vector<Light> all = state_.lights;
             all.insert(all.end(), procedural_.begin(), procedural_.end());
             lastAngle_ = angle;
-            renderer_.setLights(withShadows(animateLights(all, scene_, angle), state_.shadows));
+            shownLights_ = withShadows(animateLights(all, scene_, angle), state_.shadows);
+            renderer_.setLights(shownLights_);
             state_.lightsChanged = false;
         }
         if (state_.materialsChanged) {
@@ -304,6 +357,7 @@ private:
                                      swapchain_.extent().height));
         renderer_.setCamera(camera_.camera());
         renderer_.setAmbient(state_.ambient);
+        placeExplainedLight();
     }
 
     bool drawFrame(const std::string& screenshot) {
@@ -455,6 +509,8 @@ private:
     std::unique_ptr<Buffer> readback_;
     DemoState state_;
     std::vector<Light> procedural_;
+    std::vector<Light> shownLights_;  // as the renderer has them: animated, shadows chosen
+    std::optional<reference::MipChains> textureChains_;  // for explain(), made at the first Ctrl+click
     uint32_t proceduralFor_ = 0;
     double lastAngle_ = 0.0;
 };

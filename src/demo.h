@@ -14,13 +14,14 @@
 namespace illum {
 
 // A scripted action, for tests and recorded demos: at frame F (0-based),
-// press a key, resize the window, save a screenshot, or print the process's
-// resident memory on stdout ("illum: frame F (LABEL): resident memory N KiB").
+// press a key, resize the window, save a screenshot, print the process's
+// resident memory on stdout ("illum: frame F (LABEL): resident memory N KiB"),
+// or Ctrl+click a pixel (the panel explains it, and stdout gets the text).
 struct DemoAction {
-    enum class Kind { Key, Resize, Screenshot, Memory } kind = Kind::Key;
+    enum class Kind { Key, Resize, Screenshot, Memory, Explain } kind = Kind::Key;
     uint32_t frame = 0;
     std::string key;  // Kind::Key: a key name, see kDemoKeys
-    uint32_t width = 0, height = 0;
+    uint32_t width = 0, height = 0;  // Kind::Resize; Kind::Explain: the pixel's x and y
     std::string file;   // Kind::Screenshot
     std::string label;  // Kind::Memory
 };

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "renderer.h"
@@ -31,6 +33,17 @@ struct DemoState {
     int selectedMaterial = 0;    // the first object's, until one is clicked
     bool materialPicked = false;  // a click chose it: the panel opens its section
     glm::vec3 ambient{0.1f};
+
+    // Ctrl+click: the model's sum at one pixel, as 'illum explain' prints it.
+    struct Explained {
+        std::string text;
+        bool fresh = true;  // the panel opens its section
+        glm::vec2 pixel{0.0f};  // the clicked pixel, in framebuffer pixels
+        uint32_t panel = 0;     // which split panel it is in
+        int light = -1;         // the light that adds most there (index into the shown lights), or -1
+        std::optional<glm::vec2> lightOnScreen;  // where that light is in the view now, if it has a position there
+    };
+    std::optional<Explained> explained;
 
     bool lightsChanged = true;  // lights or procedural count edited: upload again
     bool materialsChanged = false;

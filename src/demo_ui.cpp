@@ -220,6 +220,24 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         s.materialsChanged |= changed;
     }
 
+    if (s.explained && s.explained->fresh) {
+        ImGui::SetNextItemOpen(true);
+        s.explained->fresh = false;
+    }
+    if (ImGui::CollapsingHeader("Pixel (Ctrl+click)")) {
+        if (!s.explained) {
+            ImGui::TextWrapped("Ctrl+click a pixel: the model's sum there, term by term, the lights by what they add.");
+        } else {
+            if (s.explained->light >= 0)
+                ImGui::Text("light %d adds most (%s)", s.explained->light,
+                            s.explained->lightOnScreen ? "ringed in the view" : "not in the view");
+            ImGui::BeginChild("explanation", ImVec2(0, 260), true, ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::TextUnformatted(s.explained->text.c_str());
+            ImGui::EndChild();
+            if (ImGui::Button("clear")) s.explained.reset();
+        }
+    }
+
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::ColorEdit3("ambient", &s.ambient.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
         int removed = -1;
@@ -287,6 +305,21 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         plot("GPU", s.gpuMs);
     }
     ImGui::End();
+    // The explained pixel and its strongest light, marked over the view.
+    if (s.explained) {
+        ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+        auto toScreen = [&](glm::vec2 p) { return ImVec2(p.x / scale.x, p.y / scale.y); };
+        ImDrawList* marks = ImGui::GetForegroundDrawList();
+        ImVec2 at = toScreen(s.explained->pixel + glm::vec2(0.5f));
+        marks->AddLine(ImVec2(at.x - 8, at.y), ImVec2(at.x + 8, at.y), IM_COL32(255, 255, 0, 255), 1.5f);
+        marks->AddLine(ImVec2(at.x, at.y - 8), ImVec2(at.x, at.y + 8), IM_COL32(255, 255, 0, 255), 1.5f);
+        if (s.explained->lightOnScreen) {
+            ImVec2 light = toScreen(*s.explained->lightOnScreen);
+            marks->AddCircle(light, 12.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
+            std::string label = "light " + std::to_string(s.explained->light);
+            marks->AddText(ImVec2(light.x + 14, light.y - 7), IM_COL32(255, 255, 0, 255), label.c_str());
+        }
+    }
     ImGui::Render();
 }
 

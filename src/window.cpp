@@ -112,7 +112,7 @@ void Window::cursorCallback(GLFWwindow* window, double x, double y) {
         if (glfwGetMouseButton(window, button) == GLFW_PRESS) self->onDrag(button, dx, dy);
 }
 
-void Window::buttonCallback(GLFWwindow* window, int button, int action, int) {
+void Window::buttonCallback(GLFWwindow* window, int button, int action, int mods) {
     Window* self = owner(window);
     if (!self || button != GLFW_MOUSE_BUTTON_LEFT) return;
     double x, y;
@@ -127,7 +127,7 @@ void Window::buttonCallback(GLFWwindow* window, int button, int action, int) {
         glfwGetFramebufferSize(window, &fw, &fh);
         glfwGetWindowSize(window, &ww, &wh);
         if (ww > 0 && wh > 0 && x >= 0 && y >= 0)
-            self->onClick(uint32_t(x * fw / ww), uint32_t(y * fh / wh));
+            self->onClick(uint32_t(x * fw / ww), uint32_t(y * fh / wh), (mods & GLFW_MOD_CONTROL) != 0);
     }
 }
 

@@ -37,7 +37,8 @@ public:
     std::function<void(int key)> onKey;
     std::function<void(int button, double dx, double dy)> onDrag;  // a button held, the cursor moved
     std::function<void(double steps)> onScroll;
-    std::function<void(uint32_t x, uint32_t y)> onClick;  // left press and release in place; framebuffer pixels
+    // Left press and release in place; framebuffer pixels; `control`: Ctrl was held.
+    std::function<void(uint32_t x, uint32_t y, bool control)> onClick;
 
 private:
     static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);

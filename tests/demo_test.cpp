@@ -166,6 +166,35 @@ TEST_F(Demo, SplitViewShowsTheThreeMethodsSideBySide) {
     EXPECT_LE(maxDifference(load(shot), reference({"--shading", "flat,gouraud,phong", "--size", "64x64"})), kTolerance);
 }
 
+// Ctrl+click (scripted: --at F:explain:X,Y) explains the pixel in the
+// panel: the same text as 'illum explain' of that pixel, less the GPU's
+// line; in the split view, as the clicked panel's method. The panel and the
+// marks over the view change the frame.
+TEST_F(Demo, CtrlClickExplainsThePixelAsIllumExplainDoes) {
+    auto explained = [](const std::vector<std::string>& args) {
+        Outcome run = runIllum(args, testing::TempDir());
+        EXPECT_EQ(run.status, 0) << run.err;
+        return run.out.substr(0, run.out.find("  GPU "));
+    };
+    std::string marked = path("marked.png"), plain = path("plain.png"), err;
+    Outcome demo = runIllum({"demo", "--paused", "--size", "320x180", "--validation", "--frames", "4", "--at",
+                             "1:explain:170,150", "--screenshot", marked},
+                            testing::TempDir());
+    ASSERT_EQ(demo.status, 0) << demo.err;
+    std::string expected = explained({"explain", "--size", "320x180", "--pixel", "170,150"});
+    ASSERT_NE(expected.find("Phong shading"), std::string::npos) << expected;
+    EXPECT_NE(demo.out.find(expected), std::string::npos) << demo.out << "\n--- expected:\n" << expected;
+    ASSERT_EQ(run({"demo", "--paused", "--size", "320x180", "--frames", "4", "--screenshot", plain}, &err), 0) << err;
+    EXPECT_GT(maxDifference(load(marked), load(plain)), 20);
+
+    Outcome split = runIllum({"demo", "--split", "--paused", "--size", "192x64", "--frames", "3", "--no-ui", "--at",
+                              "1:explain:84,40", "--validation"},
+                             testing::TempDir());
+    ASSERT_EQ(split.status, 0) << split.err;
+    std::string gouraud = explained({"explain", "--size", "64x64", "--pixel", "20,40", "--shading", "gouraud"});
+    EXPECT_NE(split.out.find(gouraud), std::string::npos) << split.out << "\n--- expected:\n" << gouraud;
+}
+
 TEST_F(Demo, DebugViewsAndThePanelRunWithoutValidationMessages) {
     std::string shot = path("ui.png"), err;
     std::vector<std::string> args = {"demo", "builtin:shapes", "--frames", "16", "--screenshot", shot,
@@ -272,6 +301,8 @@ TEST_F(Demo, BadFlagsAreUsageErrors) {
     EXPECT_EQ(run({"demo", "--present", "sometimes"}, &err), 2);
     EXPECT_EQ(run({"demo", "--at", "3:key:f13"}, &err), 2);
     EXPECT_NE(err.find("unknown key 'f13'"), std::string::npos) << err;
+    EXPECT_EQ(run({"demo", "--at", "3:explain:12"}, &err), 2);
+    EXPECT_NE(err.find("explain needs X,Y"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--shading", "flat,phong"}, &err), 2);
     EXPECT_EQ(run({"demo", "missing.json", "--frames", "1"}, &err), 1);
     EXPECT_NE(err.find("missing.json: no such file"), std::string::npos) << err;
