@@ -13,3 +13,8 @@ rays=()
 grep -q bookworm /etc/os-release && rays=(scripts/mesa25.sh)
 "${rays[@]}" ./build/illum render builtin:default --size 420x300 --output docs/images/shadows-off.png
 "${rays[@]}" ./build/illum render builtin:default --size 420x300 --shadows on --output docs/images/shadows-on.png
+# A row's intensity under each method (illum explain): flat's steps, Gouraud's lost highlights.
+./build/illum explain builtin:default --size 640x360 --row 150 --plot docs/images/row-profile.svg
+# The demo explaining a pixel (Ctrl+click).
+xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:default --paused --size 1280x720 \
+  --frames 4 --at 1:explain:700,560 --screenshot docs/images/demo-explain.png > /dev/null

@@ -102,8 +102,8 @@ std::string rowProfileSvg(const RowProfile& p, Channel channel, const std::strin
             }
     if (!(high > low)) high = low + 1.0;
     double yStep = niceStep(high - low, 5);
-    double y0 = std::floor(low / yStep) * yStep, y1 = std::ceil(high / yStep) * yStep;
-    if (y1 <= high) y1 += yStep;  // headroom: no line on the frame
+    // Headroom of 3% at least, so that no line runs along the frame.
+    double y0 = std::floor(low / yStep) * yStep, y1 = std::ceil((high + 0.03 * (high - low)) / yStep) * yStep;
     auto px = [&](double x) { return left + (x + 0.5) / width * (W - left - right); };
     auto py = [&](double y) { return H - bottom - (y - y0) / (y1 - y0) * (H - top - bottom); };
 

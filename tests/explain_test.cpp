@@ -114,6 +114,32 @@ TEST_F(ExplainTest, EveryPartAddsUpToTheGpuPixel) {
     EXPECT_EQ(reasons, (std::set<std::string>{"behind", "out_of_range", "outside_cone"}));
 }
 
+// A light that casts shadows: under the sphere the floor's explanation says
+// "in shadow", and the total is still the GPU's. Only with ray queries.
+TEST_F(ExplainTest, AShadowedLightSaysSo) {
+    if (!context_->rayQueries)
+        GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().shadowsLack
+                     << ": no shadows to explain (Mesa 25's lavapipe has ray queries)";
+    Light above = pointLight({0.2f, 4.0f, 0.3f}, {1, 1, 1});
+    above.shadows = true;
+    Scene scene = sphereOnFloor({above});
+    size_t shadowed = 0;
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        RenderSettings settings{96, 72, shading};
+        RenderResult result = render(scene, settings);
+        for (uint32_t y = 0; y < settings.height; y += 3)
+            for (uint32_t x = 0; x < settings.width; x += 3) {
+                ExplainedPixel p = explain(scene, settings, result, x, y);
+                if (p.model.nearShadowEdge) continue;  // float and double may decide differently there
+                EXPECT_LE(worst(*p.gpu, p.model.value), kGpuTolerance) << shadingName(shading) << " " << x << "," << y;
+                json j = explanationJson(scene, p);
+                for (const json& e : j.value("evaluations", json::array()))
+                    shadowed += !e["unreached"]["in_shadow"].empty();
+            }
+    }
+    EXPECT_GT(shadowed, 20u);
+}
+
 // One triangle in y = 0 seen straight down, the middle pixel at P = origin
 // (N = V = +y), and lights whose factors are worked by hand.
 TEST_F(ExplainTest, HandWorkedFactorsAndReasons) {
