@@ -181,6 +181,8 @@ void declareDemo(CLI::App& app, DemoCommand& command) {
   space     pause the lights' animation   R     reset the camera
   S         split view                    V     next debug view
   H         shadows: as the scene says, on, off (a device with ray queries)
+  C         tiled light culling on / off (the same pixels; faster with many
+            lights that have a range, such as the procedural ones)
   U         show / hide the panel         P, F12  screenshot (illum-DATE-TIME.png)
   Esc       quit
 
@@ -200,6 +202,17 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
           [&](const std::string& flag, const std::string& v) {
               command.present = parseChoice(flag, v, kPresentModeNames, "mode");
           });
+    value(app, "--scale", "F",
+          "shade each view at F times its size on screen (each side, 0.1 to 1), upscaled when presenting: fewer "
+          "pixels for a slow device (default 1)",
+          [&](const std::string& flag, const std::string& v) {
+              double f = parseNumber(flag, v, "a number");
+              if (!(f >= 0.1 && f <= 1.0)) throw UsageError(flag + ": " + v + " is not in [0.1, 1]");
+              command.scale = f;
+          });
+    value(app, "--target-ms", "T",
+          "adjust the scale, twice a second, to hold a frame time of T ms (between 0.1 and --scale)",
+          [&](const std::string& flag, const std::string& v) { command.targetMs = parsePositive(flag, v); });
     app.add_flag_callback("--no-ui", [&] { command.ui = false; }, "hide the panel (U shows it)");
     app.add_flag("--paused", command.paused, "start with the lights' animation paused");
     value(app, "--frames", "N", "render N frames, then exit", [&](const std::string& flag, const std::string& v) {
@@ -213,7 +226,7 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
                for (const std::string& a : actions) command.actions.push_back(parseDemoAction(a));
            },
            wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 b plus minus space r "
-                "p f12 s h v u escape), resize:WxH, screenshot:FILE.png, memory:LABEL (prints the resident memory "
+                "p f12 s h v u c escape), resize:WxH, screenshot:FILE.png, memory:LABEL (prints the resident memory "
                 "on stdout), or explain:X,Y (a Ctrl+click at that pixel; the explanation also goes to stdout)"))
         ->type_name("FRAME:ACTION")
         ->allow_extra_args(false);

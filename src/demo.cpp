@@ -30,7 +30,8 @@
 
 namespace illum {
 
-const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "escape", nullptr};
+const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "c",
+                                 "escape", nullptr};
 
 namespace {
 
@@ -38,7 +39,8 @@ int keyCode(const std::string& name) {
     static const std::map<std::string, int> codes = {
         {"1", GLFW_KEY_1}, {"2", GLFW_KEY_2}, {"3", GLFW_KEY_3}, {"b", GLFW_KEY_B}, {"plus", GLFW_KEY_KP_ADD},
         {"minus", GLFW_KEY_KP_SUBTRACT}, {"space", GLFW_KEY_SPACE}, {"r", GLFW_KEY_R}, {"p", GLFW_KEY_P},
-        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"h", GLFW_KEY_H}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"escape", GLFW_KEY_ESCAPE}};
+        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"h", GLFW_KEY_H}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"c", GLFW_KEY_C},
+        {"escape", GLFW_KEY_ESCAPE}};
     auto it = codes.find(name);
     return it == codes.end() ? GLFW_KEY_UNKNOWN : it->second;
 }
@@ -138,6 +140,11 @@ public:
         state_.canCastShadows = context_.rayQueries;
         state_.showUi = command.ui;
         state_.paused = command.paused;
+        state_.scale = state_.maxScale = float(command.scale);
+        state_.targetMs = float(command.targetMs.value_or(0.0));
+        VkFormatProperties colour;
+        vkGetPhysicalDeviceFormatProperties(context_.physicalDevice, Renderer::kColourFormat, &colour);
+        linearUpscale_ = (colour.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) != 0;
         state_.speed = kDefaultAnimationSpeed;
         state_.lights = std::move(filedLights);
         state_.proceduralCount = command.proceduralLights.value_or(0);
@@ -161,7 +168,7 @@ public:
             if (control) explain(x, y);
             else pick(x, y);
         };
-        renderer_.createAllPipelines(false);  // switching later never waits for a compile; the demo does not cull
+        renderer_.createAllPipelines(false);  // switching later never waits for a compile (culling's, made on first use)
     }
 
     int run() {
@@ -203,6 +210,9 @@ public:
             ++frame;
         }
         vkDeviceWaitIdle(context_.device);
+        if (command_.frames)
+            std::fprintf(stderr, "illum: %u frames; the last shaded each view at %ux%u (scale %.3g)\n", frame,
+                         state_.shadedWidth, state_.shadedHeight, state_.scale);
         return 0;
     }
 
@@ -248,18 +258,50 @@ private:
                 break;
             case GLFW_KEY_V: state_.view = View((int(state_.view) + 1) % 6); break;
             case GLFW_KEY_U: state_.showUi = !state_.showUi; break;
+            case GLFW_KEY_C: state_.culling = state_.culling == Culling::None ? Culling::Tiled : Culling::None; break;
             case GLFW_KEY_ESCAPE: window_.requestClose(); break;
             default: break;
         }
     }
 
-    uint32_t panelWidth() const { return std::max(swapchain_.extent().width / (state_.split ? 3 : 1), 1u); }
+    uint32_t panels() const { return state_.split ? 3 : 1; }
+    // The panel docks at the window's right where the window has room for it
+    // beside views at least as wide; a narrower window floats it over them.
+    uint32_t dockedPanelPixels() const {
+        if (!ui_ || !state_.showUi) return 0;
+        uint32_t panel = ui_->panelPixels();
+        return swapchain_.extent().width >= 2 * panel ? panel : 0;
+    }
+    // Where the views go: the window less the docked panel.
+    uint32_t viewsWidth() const { return std::max(swapchain_.extent().width - dockedPanelPixels(), 1u); }
+    // A view's size on screen: the views' width shared by the panels.
+    VkExtent2D viewSize() const {
+        return {std::max(viewsWidth() / panels(), 1u), std::max(swapchain_.extent().height, 1u)};
+    }
+    // What each view is shaded at: its size on screen at the scale.
+    VkExtent2D shadedSize() const {
+        VkExtent2D view = viewSize();
+        return {std::max(uint32_t(std::lround(view.width * double(state_.scale))), 1u),
+                std::max(uint32_t(std::lround(view.height * double(state_.scale))), 1u)};
+    }
+    // A window pixel as its panel and the pixel of the shaded image under it.
+    struct ShadedPixel {
+        uint32_t panel, x, y;
+    };
+    // (A click on the docked panel does not come here: the panel takes it.)
+    ShadedPixel shadedPixel(uint32_t x, uint32_t y) const {
+        VkExtent2D view = viewSize(), shaded = shadedSize();
+        uint32_t panel = std::min(x / view.width, panels() - 1);
+        uint32_t inView = std::min(x - panel * view.width, view.width - 1), row = std::min(y, view.height - 1);
+        return {panel, uint32_t(uint64_t(inView) * shaded.width / view.width),
+                uint32_t(uint64_t(row) * shaded.height / view.height)};
+    }
 
     // Selects the material of the object under the cursor in the panel
     // (the last frame's visibility buffer says which triangle is there).
     void pick(uint32_t x, uint32_t y) {
-        uint32_t width = panelWidth();
-        uint32_t id = renderer_.triangleAt(std::min(x % width, width - 1), y);
+        ShadedPixel at = shadedPixel(x, y);
+        uint32_t id = renderer_.triangleAt(at.x, at.y);
         if (id == 0) return;
         state_.selectedMaterial = int(scene_.vertices[scene_.indices[3 * size_t(id - 1)]].material);
         state_.materialPicked = true;
@@ -268,11 +310,12 @@ private:
     // Ctrl+click: the model's sum at the pixel, as the last frame showed it
     // (its camera, lights, materials and method), for the panel.
     void explain(uint32_t x, uint32_t y) {
-        const uint32_t width = panelWidth(), height = swapchain_.extent().height;
-        const uint32_t panel = std::min(x / width, state_.split ? 2u : 0u);
-        const uint32_t px = std::min(x - panel * width, width - 1), py = std::min(y, height - 1);
+        const ShadedPixel at = shadedPixel(x, y);
+        const uint32_t panel = at.panel, px = at.x, py = at.y;
+        const VkExtent2D shaded = shadedSize();
         const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
-        RenderSettings settings{width, height, state_.split ? splitMethods[panel] : state_.shading, state_.specular};
+        RenderSettings settings{shaded.width, shaded.height, state_.split ? splitMethods[panel] : state_.shading,
+                                state_.specular};
         Scene shown = scene_;
         shown.camera = camera_.camera();
         shown.lights = shownLights_;
@@ -300,12 +343,13 @@ private:
         if (e.light < 0 || size_t(e.light) >= shownLights_.size()) return;
         const Light& light = shownLights_[size_t(e.light)];
         if (light.type == LightType::Directional) return;
-        const uint32_t width = panelWidth(), height = swapchain_.extent().height;
-        glm::dvec4 clip = cameraRays(camera_.camera(), width, height).viewProjection * glm::dvec4(glm::dvec3(light.position), 1.0);
+        const VkExtent2D view = viewSize(), shaded = shadedSize();
+        glm::dvec4 clip = cameraRays(camera_.camera(), shaded.width, shaded.height).viewProjection *
+                          glm::dvec4(glm::dvec3(light.position), 1.0);
         if (clip.w <= 0.0) return;
-        glm::dvec2 at((clip.x / clip.w * 0.5 + 0.5) * width, (clip.y / clip.w * 0.5 + 0.5) * height);
-        if (at.x < 0.0 || at.y < 0.0 || at.x > width || at.y > height) return;  // outside the panel's view
-        e.lightOnScreen = glm::vec2(float(at.x + e.panel * width), float(at.y));
+        glm::dvec2 at((clip.x / clip.w * 0.5 + 0.5) * view.width, (clip.y / clip.w * 0.5 + 0.5) * view.height);
+        if (at.x < 0.0 || at.y < 0.0 || at.x > view.width || at.y > view.height) return;  // outside the panel's view
+        e.lightOnScreen = glm::vec2(float(at.x + e.panel * view.width), float(at.y));
     }
 
     void resizeNow(uint32_t width, uint32_t height) {
@@ -352,9 +396,8 @@ private:
             state_.materialsChanged = false;
         }
         // A fitted camera frames the bounds in each panel's shape.
-        const uint32_t panels = state_.split ? 3 : 1;
-        camera_.restart(fittedToView(scene_.camera, scene_.bounds, std::max(swapchain_.extent().width / panels, 1u),
-                                     swapchain_.extent().height));
+        const VkExtent2D shaded = shadedSize();
+        camera_.restart(fittedToView(scene_.camera, scene_.bounds, shaded.width, shaded.height));
         renderer_.setCamera(camera_.camera());
         renderer_.setAmbient(state_.ambient);
         placeExplainedLight();
@@ -363,7 +406,8 @@ private:
     bool drawFrame(const std::string& screenshot) {
         auto started = std::chrono::steady_clock::now();
         update();
-        if (ui_ && state_.showUi) ui_->build(state_, context_.chosenDevice().name.c_str());
+        const uint32_t docked = dockedPanelPixels();
+        if (ui_ && state_.showUi) ui_->build(state_, context_.chosenDevice().name.c_str(), docked > 0);
 
         uint32_t image = 0;
         VkResult acquired = vkAcquireNextImageKHR(context_.device, swapchain_.handle(), UINT64_MAX, sync_.acquired,
@@ -375,10 +419,11 @@ private:
         }
         if (acquired != VK_SUBOPTIMAL_KHR) VK_CHECK(acquired);
 
-        VkExtent2D extent = swapchain_.extent();
-        const uint32_t panels = state_.split ? 3 : 1;
-        RenderSettings settings{std::max(extent.width / panels, 1u), extent.height, state_.shading, state_.specular,
-                                state_.view};
+        VkExtent2D extent = swapchain_.extent(), shaded = shadedSize();
+        const uint32_t panels = this->panels();
+        RenderSettings settings{shaded.width, shaded.height, state_.shading, state_.specular, state_.view, state_.culling};
+        state_.shadedWidth = shaded.width;
+        state_.shadedHeight = shaded.height;
         renderer_.prepareFrame(settings);
 
         VkCommandBuffer cmd = sync_.cmd;
@@ -387,21 +432,34 @@ private:
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
         VkImage target = swapchain_.images()[image];
-        barrier(cmd, target, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        barrier(cmd, target, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        if (docked) {  // the docked panel's strip: no view is blitted there, the panel draws over it
+            VkClearColorValue black{};
+            VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+            vkCmdClearColorImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
+            barrier(cmd, target, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        }
         const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
         for (uint32_t p = 0; p < panels; ++p) {
             if (state_.split) settings.shading = splitMethods[p];
             renderer_.recordFrame(cmd, settings, p);
-            // Panels tile the width exactly; NEAREST, so a full-size panel is copied as is.
+            // Panels tile the width exactly; a full-size panel is copied as is (NEAREST), a
+            // scaled one filtered (LINEAR, in linear light, where the device can).
             VkImageBlit region{};
             region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.srcOffsets[1] = {int32_t(settings.width), int32_t(settings.height), 1};
             region.dstSubresource = region.srcSubresource;
-            region.dstOffsets[0] = {int32_t(extent.width * p / panels), 0, 0};
-            region.dstOffsets[1] = {int32_t(extent.width * (p + 1) / panels), int32_t(extent.height), 1};
+            const uint32_t views = viewsWidth();
+            region.dstOffsets[0] = {int32_t(views * p / panels), 0, 0};
+            region.dstOffsets[1] = {int32_t(views * (p + 1) / panels), int32_t(extent.height), 1};
+            bool filtered = linearUpscale_ && (shaded.width != viewSize().width || shaded.height != viewSize().height);
             vkCmdBlitImage(cmd, renderer_.colourImage(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region,
+                           filtered ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
         }
         VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
         VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
@@ -468,7 +526,24 @@ private:
 
         if (capture) saveScreenshot(screenshot, extent);
         recordStatistics(panels, started);
+        adjustScale();
         return true;
+    }
+
+    // --target-ms: every 30 frames, the scale moves toward the one that
+    // would give the target if the time went with the pixels shaded, by at
+    // most a quarter, in steps of 1/32, so that the targets are not remade
+    // every frame.
+    void adjustScale() {
+        if (state_.targetMs <= 0.0f || ++framesSinceAdjusting_ < 30) return;
+        framesSinceAdjusting_ = 0;
+        std::vector<float> recent(state_.frameMs.end() - std::min<ptrdiff_t>(30, ptrdiff_t(state_.frameMs.size())),
+                                  state_.frameMs.end());
+        std::nth_element(recent.begin(), recent.begin() + ptrdiff_t(recent.size() / 2), recent.end());
+        double median = recent[recent.size() / 2];
+        if (!(median > 0.0)) return;
+        double wanted = state_.scale * std::clamp(std::sqrt(state_.targetMs / median), 0.75, 1.25);
+        state_.scale = float(std::clamp(std::round(wanted * 32.0) / 32.0, 0.1, double(state_.maxScale)));
     }
 
     void saveScreenshot(const std::string& path, VkExtent2D extent) {
@@ -509,6 +584,8 @@ private:
     std::unique_ptr<Buffer> readback_;
     DemoState state_;
     std::vector<Light> procedural_;
+    bool linearUpscale_ = false;  // the colour format filters linearly: a scaled view is upscaled smoothly
+    uint32_t framesSinceAdjusting_ = 0;
     std::vector<Light> shownLights_;  // as the renderer has them: animated, shadows chosen
     std::optional<reference::MipChains> textureChains_;  // for explain(), made at the first Ctrl+click
     uint32_t proceduralFor_ = 0;

@@ -40,11 +40,16 @@ struct DemoCommand {
     std::string screenshot;  // the last frame, as shown
     bool ui = true;
     bool paused = false;
+    // Shade each panel at this fraction of its size on screen (each side),
+    // upscaled when presenting; with targetMs, the largest scale the
+    // adjustment may choose.
+    double scale = 1.0;
+    std::optional<double> targetMs;  // --target-ms: adjust the scale to hold this frame time
     std::vector<DemoAction> actions;
 };
 
 // The key names DemoAction and the help know: "1", "2", "3", "b", "plus",
-// "minus", "space", "r", "p", "f12", "s", "v", "u", "escape".
+// "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "c", "escape".
 extern const char* const kDemoKeys[];
 
 int runDemo(const DemoCommand& command);

@@ -17,10 +17,15 @@ struct DemoState {
     Shading shading = Shading::Phong;
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
+    Culling culling = Culling::None;  // C, or the panel: tiled culling (changes no pixel; docs/benchmarks.md)
     bool split = false;  // flat, Gouraud and Phong side by side
     ShadowChoice shadows = ShadowChoice::Scene;  // H, or the panel: which lights cast shadows
     bool canCastShadows = false;                 // the device has ray queries
     bool showUi = true;
+    float scale = 1.0f;     // each panel shaded at this fraction of its size on screen, then upscaled
+    float maxScale = 1.0f;  // --scale: the adjustment's ceiling
+    float targetMs = 0.0f;  // > 0 (--target-ms): the scale is adjusted to hold this frame time
+    uint32_t shadedWidth = 0, shadedHeight = 0;  // what the last frame shaded, per panel
 
     bool paused = false;
     double speed = 0.5;  // radians a second

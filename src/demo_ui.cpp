@@ -43,6 +43,38 @@ void plot(const char* label, const std::deque<float>& values) {
     ImGui::PlotLines(label, v.data(), int(v.size()), 0, overlay, 0.0f, top * 1.1f, ImVec2(0, 50));
 }
 
+// Frame time, the scale and each view's passes: first in the panel, so
+// that opening a section never pushes them out of sight.
+void statistics(DemoState& s) {
+    ImGui::Text("frame %.2f ms (%.1f fps)", s.lastFrameMs, s.lastFrameMs > 0 ? 1000.0 / s.lastFrameMs : 0.0);
+    ImGui::Text("shaded at %ux%u a view (scale %.2f)", s.shadedWidth, s.shadedHeight, s.scale);
+    if (s.targetMs > 0.0f) {
+        ImGui::Text("the scale holds %.1f ms a frame", s.targetMs);
+        ImGui::SliderFloat("largest scale", &s.maxScale, 0.1f, 1.0f, "%.2f");
+    } else {
+        ImGui::SliderFloat("scale", &s.scale, 0.1f, 1.0f, "%.2f");
+    }
+    // GPU time per pass, a row per view, named by its method.
+    if (!s.lastPasses.empty() && ImGui::BeginTable("passes", 4, ImGuiTableFlags_SizingFixedFit)) {
+        for (const char* heading : {"GPU ms", "G-buffer", "lights", "shade"}) ImGui::TableSetupColumn(heading);
+        ImGui::TableHeadersRow();
+        const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+        for (size_t i = 0; i < s.lastPasses.size(); ++i) {
+            const PassTimes& t = s.lastPasses[i];
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(shadingName(s.split && i < 3 ? splitMethods[i] : s.shading));
+            for (double ms : {t.gbuffer, t.lightPoints, t.shade}) {
+                ImGui::TableNextColumn();
+                ImGui::Text("%.2f", ms);
+            }
+        }
+        ImGui::EndTable();
+    }
+    plot("frame", s.frameMs);
+    plot("GPU", s.gpuMs);
+}
+
 }  // namespace
 
 DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& swapchain) : context_(context) {
@@ -92,6 +124,13 @@ DemoUi::DemoUi(const VulkanContext& context, Window& window, const Swapchain& sw
     glfw_.emplace(window);
     vulkan_.emplace(context, swapchain, pool_, renderPass_);
     uploadImguiFonts(context);
+    // The style's colours are sRGB values; an sRGB swapchain would encode
+    // them a second time, so it gets them in linear light.
+    VkFormat format = swapchain.format();
+    if (format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB || format == VK_FORMAT_A8B8G8R8_SRGB_PACK32)
+        for (ImVec4& colour : ImGui::GetStyle().Colors)
+            for (float* c : {&colour.x, &colour.y, &colour.z})
+                *c = *c <= 0.04045f ? *c / 12.92f : std::pow((*c + 0.055f) / 1.055f, 2.4f);
 }
 
 // The members go after this, and the last frame may still use them.
@@ -102,6 +141,10 @@ DemoUi::ImguiContext::ImguiContext() {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
     ImGui::StyleColorsDark();
+}
+
+uint32_t DemoUi::panelPixels() const {
+    return uint32_t(std::lround(kPanelWidth * ImGui::GetIO().DisplayFramebufferScale.x));
 }
 DemoUi::ImguiContext::~ImguiContext() { ImGui::DestroyContext(); }
 
@@ -152,16 +195,25 @@ void DemoUi::swapchainRecreated(const Swapchain& swapchain) {
 bool DemoUi::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool DemoUi::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
 
-void DemoUi::build(DemoState& s, const char* deviceName) {
+void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    // On the right, where builtin:default's scene leaves room; the user can move it.
     ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(std::max(display.x - 350.0f, 0.0f), 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, std::min(display.y - 20.0f, 640.0f)), ImGuiCond_FirstUseEver);
-    ImGui::Begin("illum");
+    ImGuiWindowFlags flags = 0;
+    if (docked) {
+        ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidth, 0), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y), ImGuiCond_Always);
+        ImGui::SetNextWindowBgAlpha(1.0f);
+        flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+    } else {
+        ImGui::SetNextWindowPos(ImVec2(std::max(display.x - kPanelWidth - 10, 0.0f), 10), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(kPanelWidth, std::min(display.y - 20.0f, 640.0f)), ImGuiCond_FirstUseEver);
+    }
+    ImGui::Begin("illum", nullptr, flags);
+    ImGui::PushItemWidth(-170.0f);  // the rest of the line for the labels, which then fit
     ImGui::TextUnformatted(deviceName);
+    statistics(s);
 
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
         // The keys 1 2 3 pick the methods in the table's order; B toggles the term.
@@ -180,16 +232,20 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         ImGui::TextUnformatted("(B)");
         comboOf("view (V)", s.view, kViewNames);
         ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
-        ImGui::BeginDisabled(!s.canCastShadows);
-        ImGui::TextUnformatted(s.canCastShadows ? "shadows (H):" : "shadows: the device has no ray queries");
-        for (const auto& choice : kShadowChoiceNames) {
-            ImGui::SameLine();
-            if (ImGui::RadioButton(choice.name, s.shadows == choice.value) && s.shadows != choice.value) {
-                s.shadows = choice.value;
-                s.lightsChanged = true;
+        bool tiled = s.culling == Culling::Tiled;
+        if (ImGui::Checkbox("tiled light culling (C)", &tiled)) s.culling = tiled ? Culling::Tiled : Culling::None;
+        if (s.canCastShadows) {
+            ImGui::TextUnformatted("shadows (H):");
+            for (const auto& choice : kShadowChoiceNames) {
+                ImGui::SameLine();
+                if (ImGui::RadioButton(choice.name, s.shadows == choice.value) && s.shadows != choice.value) {
+                    s.shadows = choice.value;
+                    s.lightsChanged = true;
+                }
             }
+        } else {
+            ImGui::TextDisabled("shadows: none (the device has no ray queries)");
         }
-        ImGui::EndDisabled();
     }
 
     if (s.materialPicked) {
@@ -216,6 +272,16 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         }
         if (m.kind != MaterialKind::Unlit)
             changed |= ImGui::ColorEdit3("emission", &m.emission.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        // Which textures the material reads (they scale what the sliders set).
+        const char* slotNames[] = {"base colour", "emission", "metallic-roughness", "occlusion", "normal"};
+        auto slots = textureSlots(m);
+        bool any = false;
+        for (size_t i = 0; i < slots.size(); ++i)
+            if (slots[i]->index >= 0) {
+                ImGui::Text("%s texture: %d (TEXCOORD_%d)", slotNames[i], slots[i]->index, slots[i]->texCoord);
+                any = true;
+            }
+        if (!any) ImGui::TextUnformatted("no textures");
         m.ns = std::max(m.ns, 0.0f);
         s.materialsChanged |= changed;
     }
@@ -295,15 +361,7 @@ void DemoUi::build(DemoState& s, const char* deviceName) {
         if (ImGui::SliderFloat("speed rad/s", &speed, -3.0f, 3.0f)) s.speed = speed;
     }
 
-    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::Text("frame %.2f ms (%.1f fps)", s.lastFrameMs, s.lastFrameMs > 0 ? 1000.0 / s.lastFrameMs : 0.0);
-        for (size_t i = 0; i < s.lastPasses.size(); ++i) {
-            const PassTimes& t = s.lastPasses[i];
-            ImGui::Text("GPU %zu: G-buffer %.2f, light points %.2f, shade %.2f ms", i, t.gbuffer, t.lightPoints, t.shade);
-        }
-        plot("frame", s.frameMs);
-        plot("GPU", s.gpuMs);
-    }
+    ImGui::PopItemWidth();
     ImGui::End();
     // The explained pixel and its strongest light, marked over the view.
     if (s.explained) {

@@ -28,8 +28,15 @@ public:
     bool wantsMouse() const;
     bool wantsKeyboard() const;
 
+    // The panel's width in screen units; docked, it takes that much of the
+    // window's right side, and panelPixels() of the framebuffer (HiDPI).
+    static constexpr float kPanelWidth = 380.0f;
+    uint32_t panelPixels() const;
+
     // Lays out the panel for this frame (CPU only); edits go into `state`.
-    void build(DemoState& state, const char* deviceName);
+    // `docked`: fixed at the window's right, full height, beside the views;
+    // else it floats over them (a window too narrow for both).
+    void build(DemoState& state, const char* deviceName, bool docked);
     // Draws it onto swapchain image `image`, which must be in
     // TRANSFER_DST_OPTIMAL after transfer writes; leaves it in COLOR_ATTACHMENT_OPTIMAL.
     void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);

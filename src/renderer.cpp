@@ -12,7 +12,6 @@
 namespace illum {
 namespace {
 
-constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint64_t kMaxPixels = 1ull << 26;  // 8192 x 8192: ~3 GiB of targets and readback
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
@@ -163,7 +162,7 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height) {
                                VK_IMAGE_ASPECT_COLOR_BIT);
     target_.depth = Image(context_, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                           VK_IMAGE_ASPECT_DEPTH_BIT);
-    target_.colour = Image(context_, width, height, kColourFormat,
+    target_.colour = Image(context_, width, height, Renderer::kColourFormat,
                            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
     uint64_t pixels = uint64_t(width) * height;
     target_.colourReadback = Buffer(context_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);

@@ -31,6 +31,9 @@ struct RenderResult {
 
 class Renderer {
 public:
+    // The shaded image's format: linear light, unclamped.
+    static constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
     // Checks the scene against the device's limits and uploads it; the
     // renderer keeps no reference to `scene`.
     Renderer(const VulkanContext& context, const Scene& scene);

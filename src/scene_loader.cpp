@@ -267,14 +267,14 @@ Scene parseSceneJson(const std::string& text, const std::string& path, const std
     for (size_t i = 0; i < objects.size(); ++i) {
         Reader object(objects[i], path, "objects[" + std::to_string(i) + "]");
         object.allowOnly({"mesh", "translate", "rotate_deg", "scale", "material", "double_sided"});
-        bool inline_ = object.has("mesh") && object.raw("mesh").is_object();
-        std::string mesh = inline_ ? "triangles" : object.string("mesh");
+        bool inlineMesh = object.has("mesh") && object.raw("mesh").is_object();
+        std::string mesh = inlineMesh ? "triangles" : object.string("mesh");
         std::optional<Material> material;
         if (object.has("material")) material = readMaterial(object.child("material"));
         std::optional<bool> doubleSided = object.boolean("double_sided");
         glm::mat4 transform = readTransform(object);
         Model model;
-        if (inline_) {
+        if (inlineMesh) {
             model = readInlineMesh(object.child("mesh"));  // its errors name the file and the key
         } else {
             try {

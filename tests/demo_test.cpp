@@ -5,6 +5,8 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <unistd.h>
 
 #include "fault_sweep.h"
+#include "image_output.h"
 #include "light_animation.h"
 #include "orbit_camera.h"
 #include "run_illum.h"
@@ -195,6 +198,90 @@ TEST_F(Demo, CtrlClickExplainsThePixelAsIllumExplainDoes) {
     EXPECT_NE(split.out.find(gouraud), std::string::npos) << split.out << "\n--- expected:\n" << gouraud;
 }
 
+// --scale 0.5 shades each view at half its size on screen and upscales it:
+// the frame is the headless render at half the size, upscaled bilinearly in
+// linear light (as the blit filters on lavapipe), and a Ctrl+click explains
+// the shaded pixel under the cursor.
+TEST_F(Demo, ScaleShadesAFractionOfTheViewAndUpscalesIt) {
+    std::string shot = path("scaled.png"), pfm = path("half.pfm"), err;
+    Outcome demo = runIllum({"demo", "--scale", "0.5", "--size", "320x180", "--no-ui", "--paused", "--frames", "3",
+                             "--screenshot", shot, "--validation", "--at", "1:explain:171,151"},
+                            testing::TempDir());
+    ASSERT_EQ(demo.status, 0) << demo.err;
+    EXPECT_NE(demo.err.find("shaded each view at 160x90 (scale 0.5)"), std::string::npos) << demo.err;
+    ASSERT_EQ(run({"render", "--size", "160x90", "--output", pfm}, &err), 0) << err;
+    uint32_t w = 0, h = 0;
+    std::vector<float> half;
+    ASSERT_TRUE(readPfm(pfm, w, h, half));
+    Image expected{320, 180, std::vector<unsigned char>(320 * 180 * 3)};
+    auto at = [&](int x, int y, int c) {
+        return half[(size_t(std::clamp(y, 0, int(h) - 1)) * w + size_t(std::clamp(x, 0, int(w) - 1))) * 3 + c];
+    };
+    for (int y = 0; y < 180; ++y)
+        for (int x = 0; x < 320; ++x) {
+            // The blit samples the half-size image at the centre of each window pixel.
+            double u = (x + 0.5) * 0.5 - 0.5, v = (y + 0.5) * 0.5 - 0.5;
+            int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+            double fx = u - x0, fy = v - y0;
+            for (int c = 0; c < 3; ++c) {
+                double top = (1 - fx) * at(x0, y0, c) + fx * at(x0 + 1, y0, c);
+                double bottom = (1 - fx) * at(x0, y0 + 1, c) + fx * at(x0 + 1, y0 + 1, c);
+                expected.rgb[(size_t(y) * 320 + x) * 3 + c] = encodeChannel(float((1 - fy) * top + fy * bottom), Encoding::Srgb);
+            }
+        }
+    EXPECT_LE(maxDifference(load(shot), expected), kTolerance + 1);
+    Outcome explain = runIllum({"explain", "--size", "160x90", "--pixel", "85,75"}, testing::TempDir());
+    ASSERT_EQ(explain.status, 0) << explain.err;
+    std::string text = explain.out.substr(0, explain.out.find("  GPU "));
+    EXPECT_NE(demo.out.find(text), std::string::npos) << demo.out << "\n--- expected:\n" << text;
+}
+
+// The panel docks at the right: the view is the space left beside it, the
+// headless render of that size, uncovered, at two window sizes; a window
+// too narrow for both floats the panel over a full-size view.
+TEST_F(Demo, DockedPanelLeavesTheViewUncovered) {
+    const int panel = 380;  // DemoUi::kPanelWidth, without HiDPI scaling (Xvfb)
+    for (auto [w, h] : {std::pair{960, 540}, std::pair{1280, 720}}) {
+        std::string shot = path("docked_" + std::to_string(w) + ".png"), err;
+        std::string size = std::to_string(w) + "x" + std::to_string(h);
+        ASSERT_EQ(run({"demo", "--paused", "--size", size, "--frames", "3", "--screenshot", shot, "--validation"}, &err),
+                  0) << err;
+        Image docked = load(shot);
+        ASSERT_EQ(docked.width, w);
+        Image view{w - panel, h, {}};
+        for (int y = 0; y < h; ++y)
+            view.rgb.insert(view.rgb.end(), docked.rgb.begin() + ptrdiff_t(y) * w * 3,
+                            docked.rgb.begin() + (ptrdiff_t(y) * w + view.width) * 3);
+        EXPECT_LE(maxDifference(view, reference({"--size", std::to_string(w - panel) + "x" + std::to_string(h)})),
+                  kTolerance) << size;
+    }
+}
+
+// C turns tiled culling on: the same pixels (the procedural lights have a range).
+TEST_F(Demo, CullingKeyChangesNoPixel) {
+    std::string shot = path("culled.png"), err;
+    ASSERT_EQ(run({"demo", "--lights", "32", "--no-ui", "--paused", "--size", "160x90", "--frames", "3", "--at",
+                   "1:key:c", "--screenshot", shot, "--validation"}, &err), 0) << err;
+    EXPECT_LE(maxDifference(load(shot), reference({"--lights", "32", "--size", "160x90"})), kTolerance);
+}
+
+// --target-ms moves the scale toward the frame time: down for one that no
+// frame meets, and no higher than --scale for one that every frame meets.
+TEST_F(Demo, TargetMsAdjustsTheScale) {
+    auto lastScale = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"demo", "--size", "160x90", "--no-ui", "--paused", "--frames", "95"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        std::string err;
+        EXPECT_EQ(run(args, &err), 0) << err;
+        size_t at = err.find("(scale ");
+        return at == std::string::npos ? -1.0 : std::strtod(err.c_str() + at + 7, nullptr);
+    };
+    double unreachable = lastScale({"--target-ms", "0.001"});
+    EXPECT_GT(unreachable, 0.0);
+    EXPECT_LE(unreachable, 0.5);  // three adjustments of at most a quarter each
+    EXPECT_EQ(lastScale({"--target-ms", "100000", "--scale", "0.75"}), 0.75);
+}
+
 TEST_F(Demo, DebugViewsAndThePanelRunWithoutValidationMessages) {
     std::string shot = path("ui.png"), err;
     std::vector<std::string> args = {"demo", "builtin:shapes", "--frames", "16", "--screenshot", shot,
@@ -303,6 +390,11 @@ TEST_F(Demo, BadFlagsAreUsageErrors) {
     EXPECT_NE(err.find("unknown key 'f13'"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--at", "3:explain:12"}, &err), 2);
     EXPECT_NE(err.find("explain needs X,Y"), std::string::npos) << err;
+    for (const char* bad : {"0", "1.5", "half"}) {
+        EXPECT_EQ(run({"demo", "--scale", bad}, &err), 2) << bad;
+        EXPECT_NE(err.find("--scale: "), std::string::npos) << err;
+    }
+    EXPECT_EQ(run({"demo", "--target-ms", "-5"}, &err), 2);
     EXPECT_EQ(run({"demo", "--shading", "flat,phong"}, &err), 2);
     EXPECT_EQ(run({"demo", "missing.json", "--frames", "1"}, &err), 1);
     EXPECT_NE(err.find("missing.json: no such file"), std::string::npos) << err;
