@@ -1,7 +1,7 @@
 // The loops over the lights, each summing addLightOfType() (illumination.glsl)
 // over the lights one pass reads: all of them from the uniform or the storage
 // buffer, a tile's list, or a light-grid cell. Needs bindings.glsl and
-// illumination.glsl before inclusion.
+// illumination.glsl before inclusion, and the constant LIGHT_SOURCE declared.
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
@@ -64,11 +64,10 @@ LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float n
 }
 
 // Every light: from the uniform buffer when they fit one block, else from
-// the storage buffer.
+// the storage buffer (LIGHT_SOURCE says which, shared_types.h).
 LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    uint count = frame.counts.z;
-    if (count > ILLUM_UNIFORM_LIGHTS) return storageLightSums(P, N, V, ns);
-    return uniformLightSums(0u, count, P, N, V, ns);
+    if (LIGHT_SOURCE == ILLUM_LIGHTS_STORAGE) return storageLightSums(P, N, V, ns);
+    return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
 }
 
 // The same sum over the lights tile `tile`'s list names (cull.comp): the

@@ -18,6 +18,8 @@ layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_GOUR
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
 // True: the lights that cast shadows are tested for visibility (shadows.glsl; the *_shadows SPIR-V only).
 layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
+// ILLUM_LIGHTS_*: where the plain loop reads the lights (shared_types.h).
+layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LIGHTS_UNIFORM;
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only the lights the world-space grid lists at the point
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 

@@ -11,6 +11,8 @@ layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHON
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
 // True: the lights that cast shadows are tested for visibility (shadows.glsl; the *_shadows SPIR-V only).
 layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
+// ILLUM_LIGHTS_*: where the plain loop reads the lights (shared_types.h).
+layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LIGHTS_UNIFORM;
 // False when no material varies per pixel (no textures, no vertex colours):
 // lavapipe runs both sides of a branch, so the sampling code would cost every
 // pixel even where no material is textured.
@@ -93,7 +95,7 @@ void main() {
     } else if (CULLING) {
         uvec2 tile = pixel / ILLUM_TILE_SIZE;
         sums = lightSumsInTile(P, N, viewVector(P), c.ns, tile.y * frame.tiles.x + tile.x);
-    } else if ((lightPass.z & ILLUM_PASS_IN_BLOCKS) != 0u) {
+    } else if (LIGHT_SOURCE == ILLUM_LIGHTS_BLOCKS) {
         // One block of lights a dispatch (shared_types.h): add to the sums so far, and
         // leave them for the next pass unless this is the last.
         sums = uniformLightSums(lightPass.x, lightPass.y, P, N, viewVector(P), c.ns);

@@ -62,6 +62,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_CULLING 4
 #define ILLUM_CONST_FACE_TESTS 5  // gbuffer.frag
 #define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
+#define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
 
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1
@@ -127,9 +128,17 @@ using mat4 = glm::mat4;
 // buffer (a dynamic offset) and adding to the sums the pass before it left.
 // The push constant LightPass (bindings.glsl) says which: x the first light,
 // y the end, z these flags.
-#define ILLUM_PASS_IN_BLOCKS 1u
 #define ILLUM_PASS_FIRST 2u
 #define ILLUM_PASS_LAST 4u
+// Where a pass's plain loop reads its lights, a specialization constant
+// (ILLUM_CONST_LIGHT_SOURCE) that the renderer sets by the light count: all
+// of them from one uniform block; Phong's blocks, one a dispatch; or the
+// storage buffer. One loop in the compiled shader, not three beside each
+// other: lavapipe runs every side of a branch it cannot prove uniform, and
+// unused loops cost Phong much of its fixed cost (docs/benchmarks.md).
+#define ILLUM_LIGHTS_UNIFORM 0
+#define ILLUM_LIGHTS_BLOCKS 1
+#define ILLUM_LIGHTS_STORAGE 2
 // light_points.comp: the second Gouraud dispatch, which sums each
 // double-sided vertex's lights for its flipped normal (the faces seen from
 // behind), into the second half of pointLighting.

@@ -220,9 +220,9 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
 // shaders with different specialization constants, once, and kept. With
 // shadows, the passes that evaluate lights are the *_shadows SPIR-V.
 const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
-                                                         bool shadows) {
+                                                         bool shadows, LightSource source) {
     if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
-    auto key = std::make_tuple(shading, specular, view, culling, shadows);
+    auto key = std::make_tuple(shading, specular, view, culling, shadows, source);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
     struct Constants {
@@ -232,16 +232,18 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
         int32_t view;
         VkBool32 culling;
         VkBool32 shadows;
+        int32_t source;
     } constants{int32_t(shading), int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE, int32_t(view),
-                culling == Culling::Tiled ? VK_TRUE : VK_FALSE, shadows ? VK_TRUE : VK_FALSE};
+                culling == Culling::Tiled ? VK_TRUE : VK_FALSE, shadows ? VK_TRUE : VK_FALSE, int32_t(source)};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
                                           {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
                                           {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)},
-                                          {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)}};
+                                          {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)},
+                                          {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
-    VkSpecializationInfo specialization{6, entries, sizeof(constants), &constants};
+    VkSpecializationInfo specialization{7, entries, sizeof(constants), &constants};
 
     Compute pipelines;
     if (shading != Shading::Phong)
@@ -249,7 +251,7 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
             createComputePipeline(shadows ? "light_points_shadows.comp" : "light_points.comp", specialization);
     // Flat and Gouraud cull and cast shadows in their light pass only; their
     // shading pass is the same either way, so those keys share one pipeline.
-    if (shading != Shading::Phong && (culling == Culling::Tiled || shadows))
+    if (shading != Shading::Phong && (culling == Culling::Tiled || shadows || source != LightSource::Uniform))
         pipelines.shade = compute(shading, specular, view, Culling::None, false).shade;
     else
         pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
@@ -264,6 +266,8 @@ void RenderPipelines::createAll(bool culling) {
     for (const auto& shading : kShadingNames)
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
+                // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
+                // the first frame compiles the others (made here, they would slow every start).
                 compute(shading.value, specular.value, view.value, Culling::None);
                 if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled);
             }

@@ -47,9 +47,12 @@ public:
         VkPipeline shade = VK_NULL_HANDLE;
     };
     // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
-    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, bool shadows = false);
+    // `source`: where the plain loops read the lights (the renderer chooses by the count).
+    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, bool shadows = false,
+                           LightSource source = LightSource::Uniform);
     // Every method, term and view now (culled ones too with `culling`), so
-    // that no later frame waits for a shader compile.
+    // that no later frame waits for a shader compile, for up to
+    // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
     void createAll(bool culling);
 
     // Writes every binding: the shaders use them all statically, which Vulkan
@@ -76,7 +79,7 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     OwnedPipeline gbuffer_;
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling, bool>, Compute> byKey_;
+    std::map<std::tuple<Shading, Specular, View, Culling, bool, LightSource>, Compute> byKey_;
     VkPipeline cull_ = VK_NULL_HANDLE;             // the same for every key
 };
 

@@ -19,6 +19,9 @@ enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse =
 // vertex's lights from its cell of the world-space light grid, with no cull
 // pass. Culling needs lights with a range to gain anything.
 enum class Culling { None = 0, Tiled = 1 };
+// Where a pass's plain loop over the lights reads them (shaders/shared_types.h,
+// ILLUM_LIGHTS_*): the renderer chooses by the light count, a pipeline each.
+enum class LightSource { Uniform = 0, Blocks = 1, Storage = 2 };
 
 inline constexpr NameTable<Shading, 3> kShadingNames{
     {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};

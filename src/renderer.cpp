@@ -211,6 +211,13 @@ uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
     return (lights_.count() + ILLUM_UNIFORM_LIGHTS - 1) / ILLUM_UNIFORM_LIGHTS;
 }
 
+LightSource Renderer::lightSource(const RenderSettings& settings) const {
+    if (shadePasses(settings) > 1) return LightSource::Blocks;
+    // Tiled Phong reads its tiles' lists from the storage buffer whatever this says: it shares the default's key.
+    if (settings.shading == Shading::Phong && settings.culling == Culling::Tiled) return LightSource::Uniform;
+    return lights_.count() > ILLUM_UNIFORM_LIGHTS ? LightSource::Storage : LightSource::Uniform;
+}
+
 void Renderer::prepareFrame(const RenderSettings& settings) {
     checkImageSize(context_, settings.width, settings.height);
     const bool newTarget = settings.width != target_.width || settings.height != target_.height;

@@ -102,6 +102,8 @@ private:
     void prepareTarget(uint32_t width, uint32_t height);
     // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
     uint32_t shadePasses(const RenderSettings& settings) const;
+    // Where the frame's plain loops read the lights: the pipelines' constant.
+    LightSource lightSource(const RenderSettings& settings) const;
     void writeDescriptors();
 
     // The passes of recordFrame, in order.

@@ -14,8 +14,7 @@ namespace {
 // Which lights a dispatch visits (bindings.glsl's push constant).
 void pushLightPass(VkCommandBuffer cmd, VkPipelineLayout layout, uint32_t lights, uint32_t pass, uint32_t passes) {
     uint32_t first = pass * ILLUM_UNIFORM_LIGHTS;
-    uint32_t flags = (passes > 1 ? ILLUM_PASS_IN_BLOCKS : 0u) | (pass == 0 ? ILLUM_PASS_FIRST : 0u) |
-                     (pass + 1 == passes ? ILLUM_PASS_LAST : 0u);
+    uint32_t flags = (pass == 0 ? ILLUM_PASS_FIRST : 0u) | (pass + 1 == passes ? ILLUM_PASS_LAST : 0u);
     glm::uvec4 lightPass(first, std::min(lights, first + ILLUM_UNIFORM_LIGHTS), flags, 0u);
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(lightPass), &lightPass);
 }
@@ -27,7 +26,8 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
     const RenderPipelines::Compute& pipelines =
-        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, shadows_);
+        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, shadows_,
+                           lightSource(settings));
     passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
     if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.
