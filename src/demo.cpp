@@ -11,9 +11,9 @@
 #include <map>
 #include <memory>
 
+#include "camera.h"
 #include "demo_state.h"
 #include "demo_ui.h"
-#include "camera.h"
 #include "errors.h"
 #include "explain.h"
 #include "gpu_barriers.h"
