@@ -46,30 +46,16 @@ const char* atName(Evaluation::At at) {
     return "";
 }
 
-const char* unreachedKey(Unreached u) {
-    switch (u) {
-        case Unreached::Behind: return "behind";
-        case Unreached::OutOfRange: return "out_of_range";
-        case Unreached::OutsideCone: return "outside_cone";
-        case Unreached::InShadow: return "in_shadow";
-        case Unreached::No: break;
-    }
-    return "";
-}
-
-const char* unreachedText(Unreached u) {
-    switch (u) {
-        case Unreached::Behind: return "behind the surface (N.L <= 0)";
-        case Unreached::OutOfRange: return "out of range";
-        case Unreached::OutsideCone: return "outside the cone";
-        case Unreached::InShadow: return "in shadow";
-        case Unreached::No: break;
-    }
-    return "";
-}
-
-constexpr Unreached kReasons[] = {Unreached::Behind, Unreached::OutOfRange, Unreached::OutsideCone,
-                                  Unreached::InShadow};
+// Why a light adds nothing: its JSON key and its words, in the order they are listed.
+struct Reason {
+    Unreached why;
+    const char* key;
+    const char* text;
+};
+constexpr Reason kReasons[] = {{Unreached::Behind, "behind", "behind the surface (N.L <= 0)"},
+                               {Unreached::OutOfRange, "out_of_range", "out of range"},
+                               {Unreached::OutsideCone, "outside_cone", "outside the cone"},
+                               {Unreached::InShadow, "in_shadow", "in shadow"}};
 
 const char* materialKindName(MaterialKind kind) {
     switch (kind) {
@@ -110,8 +96,6 @@ size_t countUnreached(const Evaluation& e, Unreached why) {
     return size_t(std::count_if(e.terms.begin(), e.terms.end(), [&](const LightTerm& t) { return t.unreached == why; }));
 }
 
-glm::dvec3 total(const ExplainedPixel& p) { return p.model.value; }
-
 glm::ivec3 srgb8(const glm::dvec3& linear) {
     return {encodeChannel(float(linear.x), Encoding::Srgb), encodeChannel(float(linear.y), Encoding::Srgb),
             encodeChannel(float(linear.z), Encoding::Srgb)};
@@ -128,8 +112,8 @@ void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, c
     out += indent + printf("%zu of %zu light%s reach%s it", parts.size(), e.terms.size(), e.terms.size() == 1 ? "" : "s",
                            e.terms.size() == 1 ? "es" : "");
     std::string why;
-    for (Unreached u : kReasons)
-        if (size_t n = countUnreached(e, u)) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + unreachedText(u);
+    for (const Reason& r : kReasons)
+        if (size_t n = countUnreached(e, r.why)) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + r.text;
     out += why.empty() ? "\n" : "; not: " + why + "\n";
     for (size_t k = 0; k < parts.size() && k < kTextLights; ++k) {
         const LightPart& part = parts[k];
@@ -191,7 +175,7 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
     std::string out = printf("pixel (%u, %u) of %ux%u, %s shading, %s specular, %zu light%s\n", p.x, p.y, s.width,
                              s.height, shadingName(s.shading), specularName(s.specular), scene.lights.size(),
                              scene.lights.size() == 1 ? "" : "s");
-    glm::dvec3 I = total(p);
+    const glm::dvec3& I = p.model.value;  // the model's sum I (View::Shaded)
     auto totals = [&](std::string& text) {
         glm::ivec3 eight = srgb8(I);
         text += "  I         " + vec(I) + " linear; sRGB 8-bit " + printf("(%d, %d, %d)\n", eight.x, eight.y, eight.z);
@@ -273,7 +257,7 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
                           {"specular", specularName(s.specular)},
                           {"lights", scene.lights.size()},
                           {"background", px.background}};
-    glm::dvec3 I = total(p);
+    const glm::dvec3& I = p.model.value;  // the model's sum I (View::Shaded)
     glm::ivec3 eight = srgb8(I);
     nlohmann::json totalJson = {{"linear", arr(I)}, {"srgb8", {eight.x, eight.y, eight.z}}};
     if (p.gpu) {
@@ -333,11 +317,11 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
                               {"contribution", arr(part.contribution)}});
         }
         nlohmann::json unreached = nlohmann::json::object();
-        for (Unreached u : kReasons) {
+        for (const Reason& r : kReasons) {
             nlohmann::json indices = nlohmann::json::array();
             for (size_t i = 0; i < e.terms.size(); ++i)
-                if (e.terms[i].unreached == u) indices.push_back(i);
-            unreached[unreachedKey(u)] = indices;
+                if (e.terms[i].unreached == r.why) indices.push_back(i);
+            unreached[r.key] = indices;
         }
         nlohmann::json evaluation = {{"at", atName(e.at)},       {"P", arr(e.P)},
                                      {"N", arr(e.N)},            {"V", arr(e.V)},
