@@ -10,3 +10,10 @@ illum_add_shaders(
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
   VARIANT _shadows DEFINE ILLUM_RAY_QUERIES
   SOURCES light_points.comp shade.comp)
+# The raster pass again for the attributes G-buffer (ILLUM_WRITE_ATTRIBUTES):
+# it also interpolates and writes the position and the normal.
+illum_add_shaders(
+  TARGET illum_attribute_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _attributes DEFINE ILLUM_WRITE_ATTRIBUTES
+  SOURCES gbuffer.vert gbuffer.frag)

@@ -68,8 +68,7 @@ void main() {
         if (any(greaterThanEqual(pixel, frame.counts.xy))) continue;
         uint id = imageLoad(visibility, ivec2(pixel)).r;
         if (id == 0u) continue;
-        vec3 b;
-        vec3 P = surfacePoint(loadTriangle(id - 1u), pixel, b);  // the point shade.comp shades
+        vec3 P = recoverSurface(pixel, id, false).P;  // the point shade.comp shades
         low = min(low, P);
         high = max(high, P);
         ++mine;

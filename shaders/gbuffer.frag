@@ -1,7 +1,12 @@
 #version 460
-// The G-buffer is a visibility buffer: the triangle id (+1, 0 is background)
-// of the nearest surface. shade.comp recovers position, normal, texture
-// coordinates and barycentrics from it, for all three shading methods.
+// The G-buffer. The visibility layout is the triangle id (+1, 0 is
+// background) of the nearest surface alone: shade.comp recovers position,
+// normal, texture coordinates and barycentrics from it, for all three
+// shading methods. Built with ILLUM_WRITE_ATTRIBUTES, this pass also
+// writes the position and the normal as the rasteriser interpolated them
+// (perspective-correct, at the pixel centre), with the material and the
+// facing, which Phong then shades from without the triangle
+// (ILLUM_GBUFFER_*, surface.glsl).
 //
 // With FACE_TESTS (gpu_types.h, faceRules) each fragment looks at its
 // material first: a single-sided face seen from behind is dropped (where the
@@ -14,6 +19,12 @@ layout(location = 0) flat in uint material;
 layout(location = 1) in vec4 texcoord;
 layout(location = 2) in float vertexAlpha;
 layout(location = 0) out uint triangleId;
+#ifdef ILLUM_WRITE_ATTRIBUTES
+layout(location = 3) in vec3 position;
+layout(location = 4) in vec3 normal;
+layout(location = 1) out vec4 positionMaterial;
+layout(location = 2) out vec4 normalFacing;
+#endif
 
 #include "material_bindings.glsl"
 #include "material.glsl"
@@ -28,4 +39,8 @@ void main() {
             discard;
     }
     triangleId = uint(gl_PrimitiveID) + 1u;
+#ifdef ILLUM_WRITE_ATTRIBUTES
+    positionMaterial = vec4(position, float(material));
+    normalFacing = vec4(normal, gl_FrontFacing ? 1.0 : -1.0);
+#endif
 }

@@ -21,6 +21,7 @@ layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = t
 layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;
+// (GBUFFER, the G-buffer's layout, is surface.glsl's.)
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
 #include "bindings.glsl"
@@ -38,14 +39,16 @@ void main() {
         imageStore(outputImage, ivec2(pixel), vec4(frame.background.rgb, 1.0));
         return;
     }
-    uint triangle = id - 1u;
-    Triangle t = loadTriangle(triangle);
-    vec3 b;
-    vec3 P = surfacePoint(t, pixel, b);
+    // Phong without textures or shadows shades from the attributes alone.
+    const bool withTriangle = SHADING != ILLUM_SHADING_PHONG || MATERIAL_INPUTS || SHADOWS;
+    Surface s = recoverSurface(pixel, id, withTriangle);
+    uint triangle = s.triangle;
+    Triangle t = s.t;
+    vec3 b = s.b;
+    vec3 P = s.P;
 
-    Material m = materials[triangleMaterial(t)];
-    vec3 N = normalize(b.x * vertices[t.index[0]].normal.xyz + b.y * vertices[t.index[1]].normal.xyz +
-                       b.z * vertices[t.index[2]].normal.xyz);
+    Material m = materials[s.material];
+    vec3 N = s.N;
     if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
     Coefficients c = materialCoefficients(m);
     if (MATERIAL_INPUTS) {
@@ -67,7 +70,7 @@ void main() {
     }
     // A face seen from behind is double-sided (the G-buffer pass culled the
     // others): it is lit with its normal flipped toward the viewer.
-    bool back = doubleSided(m) && seenFromBehind(t);
+    bool back = doubleSided(m) && s.fromBehind;
     if (back) N = -N;
     if (SHADOWS && SHADING == ILLUM_SHADING_PHONG) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
     if (VIEW == ILLUM_VIEW_NORMALS) {

@@ -28,6 +28,13 @@ using mat4 = glm::mat4;
 #define ILLUM_VIEW_DIFFUSE 4
 #define ILLUM_VIEW_SPECULAR 5
 
+// What the raster pass leaves for the compute passes (ILLUM_CONST_GBUFFER;
+// docs/design.md, "Two G-buffers"): the visibility buffer's triangle id
+// alone, or also the surface's attributes as the rasteriser interpolated
+// them (position and material, normal and facing).
+#define ILLUM_GBUFFER_VISIBILITY 0
+#define ILLUM_GBUFFER_ATTRIBUTES 1
+
 // The one descriptor set of the compute passes: each binding's number, here
 // only (bindings.glsl declares them; render_pipelines.cpp makes the layout
 // and the writes from the same numbers). ILLUM_BINDING_COUNT is one past the
@@ -52,7 +59,12 @@ using mat4 = glm::mat4;
 // The scene's top-level acceleration structure (shadows.glsl): in the set
 // only on a device with ray queries.
 #define ILLUM_BINDING_SHADOW_SCENE 17
-#define ILLUM_BINDING_COUNT 18
+// The attributes G-buffer (surface.glsl): xyz the position, w the material;
+// xyz the interpolated vertex normal, w +1 front-facing, -1 seen from behind.
+// 1x1 and never read under the visibility layout.
+#define ILLUM_BINDING_POSITIONS 18
+#define ILLUM_BINDING_NORMALS 19
+#define ILLUM_BINDING_COUNT 20
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -63,6 +75,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_FACE_TESTS 5  // gbuffer.frag
 #define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
 #define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
+#define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
 
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1

@@ -1,9 +1,15 @@
-// Recovers the surface under a pixel from the visibility buffer's triangle id:
-// the camera ray through the pixel centre is intersected with that triangle,
-// which gives perspective-correct barycentrics (also under an orthographic
-// camera) without VK_KHR_fragment_shader_barycentric.
+// Recovers the surface under a pixel from the G-buffer (recoverSurface, at
+// the end). From the visibility buffer's triangle id: the camera ray through
+// the pixel centre is intersected with that triangle, which gives
+// perspective-correct barycentrics (also under an orthographic camera)
+// without VK_KHR_fragment_shader_barycentric. From the attributes layout:
+// the position and normal the rasteriser interpolated, and the triangle only
+// where a pass needs more.
 #ifndef ILLUM_SURFACE_GLSL
 #define ILLUM_SURFACE_GLSL
+
+// ILLUM_GBUFFER_*: which layout the raster pass wrote.
+layout(constant_id = ILLUM_CONST_GBUFFER) const int GBUFFER = ILLUM_GBUFFER_VISIBILITY;
 
 struct Triangle {
     uint index[3];
@@ -103,5 +109,46 @@ vec3 surfacePoint(Triangle t, uvec2 pixel, out vec3 b) {
 
 // V points from the surface to the eye, under either camera.
 vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
+
+struct Surface {
+    uint triangle;
+    Triangle t;  // with the triangle (recoverSurface's withTriangle), else undefined
+    vec3 b;      // P's barycentrics in t, likewise
+    vec3 P;
+    vec3 N;      // the vertex normals interpolated at P, unit
+    uint material;
+    bool fromBehind;  // the camera sees the face's back
+};
+
+// The surface under `pixel`, whose G-buffer id is `id` (not 0). Under the
+// attributes layout, only a pass that reads t or b (flat's face, Gouraud's
+// vertices, the textures, the shadow rays' lift) pays for the triangle:
+// withTriangle is a constant in each pass, so the unused path compiles away.
+Surface recoverSurface(uvec2 pixel, uint id, bool withTriangle) {
+    Surface s;
+    s.triangle = id - 1u;
+    if (GBUFFER == ILLUM_GBUFFER_ATTRIBUTES) {
+        vec4 positionMaterial = imageLoad(positions, ivec2(pixel));
+        vec4 normalFacing = imageLoad(normals, ivec2(pixel));
+        s.P = positionMaterial.xyz;
+        s.material = uint(positionMaterial.w);
+        s.N = normalize(normalFacing.xyz);
+        s.fromBehind = normalFacing.w < 0.0;
+        if (withTriangle) {
+            s.t = loadTriangle(s.triangle);
+            vec3 origin, direction;
+            cameraRay(pixel, origin, direction);
+            s.b = rayBarycentrics(s.t, origin, direction);
+        }
+    } else {
+        s.t = loadTriangle(s.triangle);
+        s.P = surfacePoint(s.t, pixel, s.b);
+        s.material = triangleMaterial(s.t);
+        s.N = normalize(s.b.x * vertices[s.t.index[0]].normal.xyz + s.b.y * vertices[s.t.index[1]].normal.xyz +
+                        s.b.z * vertices[s.t.index[2]].normal.xyz);
+        s.fromBehind = seenFromBehind(s.t);
+    }
+    return s;
+}
 
 #endif

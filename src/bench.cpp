@@ -52,6 +52,7 @@ int runBench(const BenchCommand& command) {
     report.width = command.width;
     report.height = command.height;
     report.triangles = base.triangleCount();
+    report.gbuffers = command.gbuffers.size();
     // The benchmark's lights are procedural: --shadows scene gives them none.
     report.shadows = command.sceneOptions.shadows == ShadowChoice::On;
     for (Shading s : command.shadings)
@@ -67,8 +68,12 @@ int runBench(const BenchCommand& command) {
         Renderer::checkImageSize(context, command.width, command.height);
         Renderer renderer(context, base);
         // No compile inside a timed frame.
-        renderer.createAllPipelines(std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled) > 0);
-        size_t combinations = command.shadings.size() * command.cullings.size() * command.lights.size(), done = 0;
+        for (GBuffer gbuffer : command.gbuffers)
+            renderer.createAllPipelines(std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled) > 0,
+                                        gbuffer);
+        size_t combinations =
+            command.shadings.size() * command.cullings.size() * command.gbuffers.size() * command.lights.size();
+        size_t done = 0;
         std::vector<float> ranges;
 
         for (uint32_t count : command.lights) {
@@ -106,15 +111,17 @@ int runBench(const BenchCommand& command) {
             ranges.push_back(range);
 
             for (Shading shading : command.shadings)
-                for (Culling culling : command.cullings) {
+                for (Culling culling : command.cullings)
+                for (GBuffer gbuffer : command.gbuffers) {
                     ++done;
-                    RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling};
+                    RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling,
+                                            gbuffer};
                     std::map<std::string, std::vector<double>> times;
                     std::vector<double> cpu;
                     for (uint32_t f = 0; f < command.warmup + command.frames; ++f) {
-                        std::fprintf(stderr, "\rbench %zu/%zu: %s, %s culling, %u lights, frame %u/%u   ", done,
-                                     combinations, shadingName(shading), cullingName(culling), count, f + 1,
-                                     command.warmup + command.frames);
+                        std::fprintf(stderr, "\rbench %zu/%zu: %s, %s culling, %s, %u lights, frame %u/%u   ",
+                                     done, combinations, shadingName(shading), cullingName(culling),
+                                     gbufferName(gbuffer), count, f + 1, command.warmup + command.frames);
                         auto start = std::chrono::steady_clock::now();
                         renderer.prepareFrame(settings);
                         context.submitAndWait([&](VkCommandBuffer cmd) { renderer.recordFrame(cmd, settings, 0); });
@@ -130,7 +137,7 @@ int runBench(const BenchCommand& command) {
                     double cpuMedian = summarise(cpu).median;
                     for (const char* pass : {"gbuffer", "cull", "shade", "total"}) {
                         Summary sm = summarise(times[pass]);
-                        report.rows.push_back({shading, culling, count, pass, command.frames, sm.median, sm.min, sm.max,
+                        report.rows.push_back({shading, culling, gbuffer, count, pass, command.frames, sm.median, sm.min, sm.max,
                                                stats.meanLightsPerPixel, stats.maxLightsPerTile, cpuMedian});
                     }
                 }
@@ -147,12 +154,14 @@ int runBench(const BenchCommand& command) {
     // The table: one line per combination.
     std::printf("%s, %s, %ux%u, %zu triangles\n", report.device.c_str(), report.scene.c_str(), report.width,
                 report.height, report.triangles);
-    std::printf("%-8s %-6s %8s %7s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "lights", "shadows", "gbuffer",
-                "cull", "shade", "total", "cpu", "lights/px", "max");
+    // "raster" is the G-buffer pass's time; "gbuffer" the layout it wrote.
+    std::printf("%-8s %-6s %-10s %8s %7s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "gbuffer", "lights",
+                "shadows", "raster", "cull", "shade", "total", "cpu", "lights/px", "max");
     for (size_t i = 0; i + 3 < report.rows.size(); i += 4) {
         const BenchRow& r = report.rows[i];
-        std::printf("%-8s %-6s %8u %7s %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
-                    cullingName(r.culling), r.lights, report.shadows ? "on" : "off", report.rows[i].medianMs, report.rows[i + 1].medianMs,
+        std::printf("%-8s %-6s %-10s %8u %7s %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
+                    cullingName(r.culling), gbufferName(r.gbuffer), r.lights, report.shadows ? "on" : "off",
+                    report.rows[i].medianMs, report.rows[i + 1].medianMs,
                     report.rows[i + 2].medianMs, report.rows[i + 3].medianMs, r.cpuMedianMs, r.meanLightsPerPixel,
                     r.maxLightsPerPixel);
     }
@@ -177,13 +186,13 @@ std::string benchCsv(const BenchReport& report) {
     };
     std::ostringstream out;
     out << "device,scene,width,height,triangles,shading,culling,lights,pass,frames,median_ms,min_ms,max_ms,"
-           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms,shadows\n";
+           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms,shadows,gbuffer\n";
     for (const BenchRow& r : report.rows)
         out << quoted(report.device) << ',' << quoted(report.scene) << ',' << report.width << ',' << report.height << ','
             << report.triangles << ',' << shadingName(r.shading) << ',' << cullingName(r.culling) << ',' << r.lights
             << ',' << r.pass << ',' << r.frames << ',' << format(r.medianMs) << ',' << format(r.minMs) << ','
             << format(r.maxMs) << ',' << format(r.meanLightsPerPixel) << ',' << r.maxLightsPerPixel << ','
-            << format(r.cpuMedianMs) << ',' << (report.shadows ? "on" : "off") << '\n';
+            << format(r.cpuMedianMs) << ',' << (report.shadows ? "on" : "off") << ',' << gbufferName(r.gbuffer) << '\n';
     return out.str();
 }
 
@@ -196,7 +205,8 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
     settings["ranges"] = report.ranges;
     nlohmann::json rows = nlohmann::json::array();
     for (const BenchRow& r : report.rows)
-        rows.push_back({{"shading", shadingName(r.shading)}, {"culling", cullingName(r.culling)}, {"lights", r.lights},
+        rows.push_back({{"shading", shadingName(r.shading)}, {"culling", cullingName(r.culling)},
+                        {"gbuffer", gbufferName(r.gbuffer)}, {"lights", r.lights},
                         {"shadows", report.shadows}, {"pass", r.pass}, {"frames", r.frames}, {"median_ms", r.medianMs}, {"min_ms", r.minMs},
                         {"max_ms", r.maxMs}, {"mean_lights_per_pixel", r.meanLightsPerPixel},
                         {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs}});
@@ -207,11 +217,13 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
 }
 
 std::string benchSvg(const BenchReport& report) {
-    // Log-log: total GPU time against the light count, one line per (method, culling).
+    // Log-log: total GPU time against the light count, one line per (method, culling, and layout if several).
     std::map<std::string, std::vector<std::pair<double, double>>> series;
     for (const BenchRow& r : report.rows)
         if (r.pass == "total" && r.medianMs > 0.0)
-            series[std::string(shadingName(r.shading)) + ", " + cullingName(r.culling)].push_back({r.lights, r.medianMs});
+            series[std::string(shadingName(r.shading)) + ", " + cullingName(r.culling) +
+                   (report.gbuffers > 1 ? std::string(", ") + gbufferName(r.gbuffer) : "")]
+                .push_back({r.lights, r.medianMs});
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const auto& [_, points] : series)
         for (auto [x, y] : points) {

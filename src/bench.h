@@ -1,5 +1,5 @@
 // `illum bench`: how shading cost grows with the number of lights, per
-// method and culling mode, from GPU timestamps (warm-up, then the median of
+// method, culling mode and G-buffer layout, from GPU timestamps (warm-up, then the median of
 // several frames). docs/benchmarks.md has results.
 #pragma once
 
@@ -19,6 +19,7 @@ struct BenchCommand {
     std::vector<uint32_t> lights = {1, 16, 256, 1024, 4096, 16384, 65536};
     std::vector<Shading> shadings = {Shading::Phong};
     std::vector<Culling> cullings = {Culling::None, Culling::Tiled};
+    std::vector<GBuffer> gbuffers = {RenderSettings{}.gbuffer};
     uint32_t width = 1280, height = 720;
     std::optional<float> lightRange;  // else chosen per count so that a pixel sees lightsPerPixel
     double lightsPerPixel = 30.0;
@@ -33,6 +34,7 @@ struct BenchCommand {
 struct BenchRow {
     Shading shading;
     Culling culling;
+    GBuffer gbuffer;
     uint32_t lights;
     std::string pass;  // gbuffer, cull, shade (light points included), total
     uint32_t frames;
@@ -47,6 +49,7 @@ struct BenchReport {
     uint32_t width = 0, height = 0;
     size_t triangles = 0;
     bool shadows = false;  // --shadows on: every light casts shadows (a column of every row)
+    size_t gbuffers = 1;   // how many layouts were measured (the plot names them only if several)
     std::vector<BenchRow> rows;
     std::vector<float> ranges;  // the lights' range, per light count
     std::vector<std::string> notes;

@@ -64,6 +64,11 @@ const char* const kSceneHelp =
     "default light), or builtin:NAME: builtin:default, builtin:shapes, or builtin:city?blocks=N&detail=D (many boxes "
     "and spheres, for benchmarks)";
 
+const char* const kGBufferHelp =
+    "what the raster pass leaves for shading: the visibility buffer's triangle ids, from which the surface is "
+    "recovered, or also the position and normal as the rasteriser interpolated them (the same pixels within "
+    "rounding; docs/design.md compares their speed)";
+
 // SCENE, --seed, --camera, --scene, --device and --validation, which every command that renders takes.
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
@@ -111,6 +116,11 @@ void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) 
     value(app, "--lights", "N", "add N seeded point lights spread over the scene",
           [&](const std::string& flag, const std::string& v) {
               command.proceduralLights = parseInteger<uint32_t>(flag, v, 0, 1u << 24);
+          });
+    value(app, "--gbuffer", choices(kGBufferNames), std::string(kGBufferHelp) + " (default " +
+                                                        gbufferName(command.settings.gbuffer) + ")",
+          [&](const std::string& flag, const std::string& v) {
+              command.settings.gbuffer = parseChoice(flag, v, kGBufferNames, "layout");
           });
     addCommon(app, command, kSceneHelp);
 }
@@ -307,6 +317,11 @@ void declareBench(CLI::App& app, BenchCommand& command) {
          "the light-grid cell of each face or vertex (default " + shownList(command.cullings, cullingName) + ")",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.cullings = parseChoices(flag, items, kCullingNames, "mode");
+         });
+    list(app, "--gbuffer", choices(kGBufferNames),
+         std::string(kGBufferHelp) + "; comma-separated (default " + shownList(command.gbuffers, gbufferName) + ")",
+         [&](const std::string& flag, const std::vector<std::string>& items) {
+             command.gbuffers = parseChoices(flag, items, kGBufferNames, "layout");
          });
     value(app, "--size", "WxH", "(default " + shownSize(command.width, command.height) + ")",
           [&](const std::string& flag, const std::string& v) { parseSize(flag, v, command.width, command.height); });

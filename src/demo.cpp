@@ -168,7 +168,7 @@ public:
             if (control) explain(x, y);
             else pick(x, y);
         };
-        renderer_.createAllPipelines(false);  // switching later never waits for a compile (culling's, made on first use)
+        renderer_.createAllPipelines(false, command_.settings.gbuffer);  // switching later never waits for a compile (culling's, made on first use)
     }
 
     int run() {
@@ -421,7 +421,8 @@ private:
 
         VkExtent2D extent = swapchain_.extent(), shaded = shadedSize();
         const uint32_t panels = this->panels();
-        RenderSettings settings{shaded.width, shaded.height, state_.shading, state_.specular, state_.view, state_.culling};
+        RenderSettings settings{shaded.width,  shaded.height,  state_.shading,
+                                state_.specular, state_.view, state_.culling, command_.settings.gbuffer};
         state_.shadedWidth = shaded.width;
         state_.shadedHeight = shaded.height;
         renderer_.prepareFrame(settings);

@@ -39,6 +39,8 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_UNIFORM_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
     {ILLUM_BINDING_PARTIAL_SUMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_SHADOW_SCENE, VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR},  // with ray queries only
+    {ILLUM_BINDING_POSITIONS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_NORMALS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -70,13 +72,19 @@ static_assert(int(Specular::Blinn) == ILLUM_SPECULAR_BLINN && int(Specular::Phon
 static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == ILLUM_VIEW_NORMALS &&
               int(View::Positions) == ILLUM_VIEW_POSITIONS && int(View::Ambient) == ILLUM_VIEW_AMBIENT &&
               int(View::Diffuse) == ILLUM_VIEW_DIFFUSE && int(View::Specular) == ILLUM_VIEW_SPECULAR);
+static_assert(int(GBuffer::Visibility) == ILLUM_GBUFFER_VISIBILITY && int(GBuffer::Attributes) == ILLUM_GBUFFER_ATTRIBUTES);
 
 }  // namespace
 
 RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces)
     : context_(context), materialInputs_(materialInputs), faces_(faces) {
     createLayouts();
-    createGbufferPipeline();
+}
+
+VkPipeline RenderPipelines::gbuffer(GBuffer layout) {
+    OwnedPipeline& pipeline = gbuffer_[size_t(layout)];
+    if (!pipeline) pipeline = createGbufferPipeline(layout);
+    return pipeline;
 }
 
 void RenderPipelines::createLayouts() {
@@ -130,9 +138,10 @@ void RenderPipelines::createLayouts() {
     gbufferLayout_ = OwnedPipelineLayout(device, layout);
 }
 
-void RenderPipelines::createGbufferPipeline() {
-    OwnedShaderModule vert = loadShaderModule(context_.device, "gbuffer.vert");
-    OwnedShaderModule frag = loadShaderModule(context_.device, "gbuffer.frag");
+OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout) const {
+    const bool attributes = layout == GBuffer::Attributes;
+    OwnedShaderModule vert = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.vert" : "gbuffer.vert");
+    OwnedShaderModule frag = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.frag" : "gbuffer.frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
     VkBool32 faceTests = faces_.fragmentTests;
@@ -142,17 +151,18 @@ void RenderPipelines::createGbufferPipeline() {
                  &fragmentConstants};
 
     VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attributes[] = {
+    const VkVertexInputAttributeDescription vertexAttributes[] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)},
         {1, 0, VK_FORMAT_R32_SFLOAT, offsetof(gpu::Vertex, normal) + 3 * sizeof(float)},  // the material
         {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, texcoord)},
         {3, 0, VK_FORMAT_R32_SFLOAT, offsetof(gpu::Vertex, colour) + 3 * sizeof(float)},  // the alpha
+        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)},                // attributes only
     };
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = uint32_t(std::size(attributes));
-    vertexInput.pVertexAttributeDescriptions = attributes;
+    vertexInput.vertexAttributeDescriptionCount = uint32_t(std::size(vertexAttributes)) - (attributes ? 0 : 1);
+    vertexInput.pVertexAttributeDescriptions = vertexAttributes;
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -173,18 +183,24 @@ void RenderPipelines::createGbufferPipeline() {
     depth.depthTestEnable = VK_TRUE;
     depth.depthWriteEnable = VK_TRUE;
     depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth (camera.cpp): nearer is larger
-    VkPipelineColorBlendAttachmentState attachment{};
-    attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
+    const VkColorComponentFlags rgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    // The triangle id; position and material; normal and facing. All alike
+    // (without independentBlend they must be): an R32 target ignores G, B, A.
+    VkPipelineColorBlendAttachmentState targets[3]{};
+    for (VkPipelineColorBlendAttachmentState& target : targets) target.colorWriteMask = rgba;
+    const VkFormat formats[3] = {kVisibilityFormat, kAttributeFormat, kAttributeFormat};
+    const uint32_t targetCount = attributes ? 3 : 1;
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &attachment;
+    blend.attachmentCount = targetCount;
+    blend.pAttachments = targets;
     VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamic.dynamicStateCount = 2;
     dynamic.pDynamicStates = dynamicStates;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &kVisibilityFormat;
+    rendering.colorAttachmentCount = targetCount;
+    rendering.pColorAttachmentFormats = formats;
     rendering.depthAttachmentFormat = kDepthFormat;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
@@ -201,7 +217,7 @@ void RenderPipelines::createGbufferPipeline() {
     info.layout = gbufferLayout_;
     VkPipeline pipeline;
     VK_CHECK_CREATE(vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-    gbuffer_ = OwnedPipeline(context_.device, pipeline);
+    return OwnedPipeline(context_.device, pipeline);
 }
 
 VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSpecializationInfo& specialization) {
@@ -216,13 +232,14 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
     return pipeline;
 }
 
-// One set per (shading, specular, view, culling, shadows), made from the same
-// shaders with different specialization constants, once, and kept. With
-// shadows, the passes that evaluate lights are the *_shadows SPIR-V.
+// One set per (shading, specular, view, culling, G-buffer, shadows, light
+// source), made from the same shaders with different specialization
+// constants, once, and kept. With shadows, the passes that evaluate lights
+// are the *_shadows SPIR-V.
 const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
-                                                         bool shadows, LightSource source) {
+                                                         GBuffer gbuffer, bool shadows, LightSource source) {
     if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
-    auto key = std::make_tuple(shading, specular, view, culling, shadows, source);
+    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
     struct Constants {
@@ -233,17 +250,20 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
         VkBool32 culling;
         VkBool32 shadows;
         int32_t source;
-    } constants{int32_t(shading), int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE, int32_t(view),
-                culling == Culling::Tiled ? VK_TRUE : VK_FALSE, shadows ? VK_TRUE : VK_FALSE, int32_t(source)};
+        int32_t gbuffer;
+    } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
+                int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
+                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer)};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
                                           {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
                                           {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)},
                                           {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)},
-                                          {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)}};
+                                          {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)},
+                                          {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
-    VkSpecializationInfo specialization{7, entries, sizeof(constants), &constants};
+    VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
     Compute pipelines;
     if (shading != Shading::Phong)
@@ -252,24 +272,26 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     // Flat and Gouraud cull and cast shadows in their light pass only; their
     // shading pass is the same either way, so those keys share one pipeline.
     if (shading != Shading::Phong && (culling == Culling::Tiled || shadows || source != LightSource::Uniform))
-        pipelines.shade = compute(shading, specular, view, Culling::None, false).shade;
+        pipelines.shade = compute(shading, specular, view, Culling::None, gbuffer, false).shade;
     else
         pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
-        if (!cull_) cull_ = createComputePipeline("cull.comp", specialization);
-        pipelines.cull = cull_;
+        VkPipeline& cull = cull_[size_t(gbuffer)];
+        if (!cull) cull = createComputePipeline("cull.comp", specialization);
+        pipelines.cull = cull;
     }
     return byKey_[key] = pipelines;
 }
 
-void RenderPipelines::createAll(bool culling) {
+void RenderPipelines::createAll(bool culling, GBuffer gbuffer) {
+    this->gbuffer(gbuffer);
     for (const auto& shading : kShadingNames)
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
-                compute(shading.value, specular.value, view.value, Culling::None);
-                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled);
+                compute(shading.value, specular.value, view.value, Culling::None, gbuffer);
+                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled, gbuffer);
             }
 }
 

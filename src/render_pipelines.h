@@ -1,7 +1,7 @@
 // What the renderer's passes run with: the descriptor set (its layout made
 // from one {binding, type} table), the two pipeline layouts, the G-buffer
-// pipeline, and the compute pipelines, one per (method, term, view, culling),
-// made on first use and kept.
+// pipeline of each layout, and the compute pipelines, one per (method, term,
+// view, culling, G-buffer, ...), each made on first use and kept.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -22,6 +22,8 @@ class VulkanContext;
 
 inline constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_UINT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+// The attributes layout's two more targets (ILLUM_BINDING_POSITIONS, _NORMALS).
+inline constexpr VkFormat kAttributeFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 // What each binding of the set holds, by its number (ILLUM_BINDING_*).
 struct DescriptorContents {
@@ -48,26 +50,27 @@ public:
     };
     // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
     // `source`: where the plain loops read the lights (the renderer chooses by the count).
-    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, bool shadows = false,
-                           LightSource source = LightSource::Uniform);
-    // Every method, term and view now (culled ones too with `culling`), so
-    // that no later frame waits for a shader compile, for up to
+    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, GBuffer gbuffer,
+                           bool shadows = false, LightSource source = LightSource::Uniform);
+    // Every method, term and view now (culled ones too with `culling`), for
+    // `gbuffer`, so that no later frame waits for a shader compile, for up to
     // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
-    void createAll(bool culling);
+    void createAll(bool culling, GBuffer gbuffer);
 
     // Writes every binding: the shaders use them all statically, which Vulkan
     // requires to be valid on every driver (docs/design.md, "Driver quirks").
     // The set must not be in use by the device.
     void writeDescriptorSet(const DescriptorContents& contents);
 
-    VkPipeline gbuffer() const { return gbuffer_; }
+    // The raster pass that writes `layout` (made on first use).
+    VkPipeline gbuffer(GBuffer layout);
     VkPipelineLayout gbufferLayout() const { return gbufferLayout_; }
     VkPipelineLayout computeLayout() const { return computeLayout_; }
     VkDescriptorSet descriptorSet() const { return descriptorSet_; }
 
 private:
     void createLayouts();
-    void createGbufferPipeline();
+    OwnedPipeline createGbufferPipeline(GBuffer layout) const;
     VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
 
     const VulkanContext& context_;
@@ -77,10 +80,10 @@ private:
     OwnedDescriptorPool descriptorPool_;
     VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
-    OwnedPipeline gbuffer_;
+    std::array<OwnedPipeline, 2> gbuffer_;  // by GBuffer
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling, bool, LightSource>, Compute> byKey_;
-    VkPipeline cull_ = VK_NULL_HANDLE;             // the same for every key
+    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource>, Compute> byKey_;
+    std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key
 };
 
 }  // namespace illum

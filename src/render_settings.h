@@ -1,5 +1,6 @@
 // What one frame is asked for: the size, the shading method, the specular
-// term, the debug view and the light culling, with each enum's names; and
+// term, the debug view, the light culling and the G-buffer's layout, with
+// each enum's names; and
 // what the frame's passes cost.
 #pragma once
 
@@ -22,6 +23,11 @@ enum class Culling { None = 0, Tiled = 1 };
 // Where a pass's plain loop over the lights reads them (shaders/shared_types.h,
 // ILLUM_LIGHTS_*): the renderer chooses by the light count, a pipeline each.
 enum class LightSource { Uniform = 0, Blocks = 1, Storage = 2 };
+// What the raster pass leaves the compute passes (docs/design.md, "Two
+// G-buffers"): the visibility buffer's triangle ids, from which they recover
+// the surface; or also the position and normal as the rasteriser
+// interpolated them, from which Phong shades without the triangle.
+enum class GBuffer { Visibility = 0, Attributes = 1 };
 
 inline constexpr NameTable<Shading, 3> kShadingNames{
     {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
@@ -33,11 +39,14 @@ inline constexpr NameTable<View, 6> kViewNames{{{View::Shaded, "shaded"},
                                                 {View::Diffuse, "diffuse"},
                                                 {View::Specular, "specular"}}};
 inline constexpr NameTable<Culling, 2> kCullingNames{{{Culling::None, "none"}, {Culling::Tiled, "tiled"}}};
+inline constexpr NameTable<GBuffer, 2> kGBufferNames{
+    {{GBuffer::Visibility, "visibility"}, {GBuffer::Attributes, "attributes"}}};
 
 inline const char* shadingName(Shading shading) { return nameOf(kShadingNames, shading); }
 inline const char* specularName(Specular specular) { return nameOf(kSpecularNames, specular); }
 inline const char* viewName(View view) { return nameOf(kViewNames, view); }
 inline const char* cullingName(Culling culling) { return nameOf(kCullingNames, culling); }
+inline const char* gbufferName(GBuffer gbuffer) { return nameOf(kGBufferNames, gbuffer); }
 
 struct RenderSettings {
     uint32_t width = 1280;
@@ -46,6 +55,7 @@ struct RenderSettings {
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
     Culling culling = Culling::None;
+    GBuffer gbuffer = GBuffer::Visibility;
 };
 
 // GPU time of each pass from timestamp queries, in milliseconds (0 where a

@@ -155,11 +155,17 @@ void Renderer::checkImageSize(const VulkanContext& context, uint32_t width, uint
 }
 
 // The device is idle.
-void Renderer::prepareTarget(uint32_t width, uint32_t height) {
+void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes) {
     target_ = Target{};
     target_.visibility = Image(context_, width, height, kVisibilityFormat,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
+    // 32 bytes a pixel more: only for a frame that asks for them.
+    const uint32_t attributeWidth = attributes ? width : 1, attributeHeight = attributes ? height : 1;
+    for (Image* image : {&target_.positions, &target_.normals})
+        *image = Image(context_, attributeWidth, attributeHeight, kAttributeFormat,
+                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    target_.attributes = attributes;
     target_.depth = Image(context_, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                           VK_IMAGE_ASPECT_DEPTH_BIT);
     target_.colour = Image(context_, width, height, Renderer::kColourFormat,
@@ -196,6 +202,8 @@ void Renderer::writeDescriptors() {
     contents.buffer(ILLUM_BINDING_PARTIAL_SUMS, partialSums_);
     contents.image(ILLUM_BINDING_VISIBILITY, target_.visibility);
     contents.image(ILLUM_BINDING_OUTPUT, target_.colour);
+    contents.image(ILLUM_BINDING_POSITIONS, target_.positions);
+    contents.image(ILLUM_BINDING_NORMALS, target_.normals);
     lights_.describe(contents);
     if (shadowScene_) contents.shadowScene = shadowScene_->topLevel();
     pipelines_.writeDescriptorSet(contents);
@@ -220,7 +228,10 @@ LightSource Renderer::lightSource(const RenderSettings& settings) const {
 
 void Renderer::prepareFrame(const RenderSettings& settings) {
     checkImageSize(context_, settings.width, settings.height);
-    const bool newTarget = settings.width != target_.width || settings.height != target_.height;
+    const bool attributes = settings.gbuffer == GBuffer::Attributes;
+    // A target keeps its attribute images once made: a frame of either layout can follow.
+    const bool newTarget = settings.width != target_.width || settings.height != target_.height ||
+                           (attributes && !target_.attributes);
     // Every method culls with the light grid; Phong's tiles also need their lists.
     const bool grid = settings.culling == Culling::Tiled;
     const bool tileLists = grid && settings.shading == Shading::Phong;
@@ -235,7 +246,7 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     if (newTarget || lights_.stale(grid, blocks) || tileLights_.size() < listBytes || partialSums_.size() < sumBytes ||
         descriptorsStale_) {
         vkDeviceWaitIdle(context_.device);
-        if (newTarget) prepareTarget(settings.width, settings.height);
+        if (newTarget) prepareTarget(settings.width, settings.height, attributes || target_.attributes);
         descriptorsStale_ |= lights_.update(grid, blocks);
         if (tileLights_.size() < listBytes) {
             tileLights_ = Buffer(context_, listBytes, kStorage, MemoryUse::DeviceLocal);

@@ -1,4 +1,5 @@
-// The headless renderer: a G-buffer (visibility buffer) raster pass, then
+// The headless renderer: a G-buffer raster pass (a visibility buffer, or
+// also the interpolated attributes: RenderSettings::gbuffer), then
 // compute: for flat and Gouraud a pass that evaluates the lights per face or
 // per vertex; for Phong with tiled culling a pass that lists each screen
 // tile's lights; and the shading pass per pixel. docs/design.md draws it.
@@ -66,8 +67,9 @@ public:
     // submission has finished.
     static constexpr uint32_t kMaxPanels = 3;
     // Makes the pipelines of every method, term and view now (culled ones
-    // too with `culling`), so that no later frame waits for a shader compile.
-    void createAllPipelines(bool culling) { pipelines_.createAll(culling); }
+    // too with `culling`) for `gbuffer`, so that no later frame waits for a
+    // shader compile.
+    void createAllPipelines(bool culling, GBuffer gbuffer) { pipelines_.createAll(culling, gbuffer); }
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);
@@ -94,12 +96,16 @@ private:
     struct Target {
         uint32_t width = 0, height = 0;
         Image visibility, depth, colour;
+        // The attributes layout's (ILLUM_BINDING_POSITIONS, _NORMALS): the
+        // target's size once a frame has used that layout, else 1x1 and unused.
+        Image positions, normals;
+        bool attributes = false;
         Buffer colourReadback;
         Buffer idReadback;  // made by the first render() that reads the ids
     };
     enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull, kAfterShade, kTimestampCount };
 
-    void prepareTarget(uint32_t width, uint32_t height);
+    void prepareTarget(uint32_t width, uint32_t height, bool attributes);
     // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
     uint32_t shadePasses(const RenderSettings& settings) const;
     // Where the frame's plain loops read the lights: the pipelines' constant.
@@ -108,7 +114,7 @@ private:
 
     // The passes of recordFrame, in order.
     void timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const;
-    void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings) const;
+    void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
     void recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
     void recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const;
     void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;

@@ -26,8 +26,9 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
     const RenderPipelines::Compute& pipelines =
-        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, shadows_,
-                           lightSource(settings));
+        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, settings.gbuffer,
+                           shadows_, lightSource(settings));
+    VkPipeline gbuffer = pipelines_.gbuffer(settings.gbuffer);
     passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
     if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.
@@ -35,13 +36,19 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     timestamp(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, panel, kStart);
 
-    recordGbufferPass(cmd, settings);
+    recordGbufferPass(cmd, settings, gbuffer);
     timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
 
-    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    const bool attributes = settings.gbuffer == GBuffer::Attributes;
+    for (const Image* image : {&target_.visibility, &target_.positions, &target_.normals}) {
+        // Under the visibility layout the attribute images are bound but neither written nor read.
+        const bool written = image == &target_.visibility || attributes;
+        imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                     written ? VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                     written ? VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT : 0,
+                     written ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    }
     imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
@@ -72,23 +79,29 @@ void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint3
     if (context_.quirks.barrierAfterTimestamp) memoryBarrier(cmd, stage, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0);
 }
 
-// The nearest triangle's id per pixel.
-void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings) const {
+// The nearest triangle's id per pixel; under the attributes layout, also its
+// position and normal.
+void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
     const uint32_t width = settings.width, height = settings.height;
-    imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    const uint32_t targets = settings.gbuffer == GBuffer::Attributes ? 3 : 1;
+    const Image* images[3] = {&target_.visibility, &target_.positions, &target_.normals};
+    std::array<VkRenderingAttachmentInfo, 3> colour{};
+    for (uint32_t i = 0; i < targets; ++i) {
+        imageBarrier(cmd, images[i]->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        colour[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        colour[i].imageView = images[i]->view();
+        colour[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        // Only the id's 0 (background) is read where nothing was drawn; the attributes need no clear.
+        colour[i].loadOp = i == 0 ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        colour[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
     imageBarrier(cmd, target_.depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                  VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    colour.imageView = target_.visibility.view();
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    colour.clearValue.color.uint32[0] = 0;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target_.depth.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -98,8 +111,8 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, {width, height}};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &colour;
+    rendering.colorAttachmentCount = targets;
+    rendering.pColorAttachments = colour.data();
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
     if (indexCount_ > 0) {
@@ -107,7 +120,7 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
         VkRect2D scissor{{0, 0}, {width, height}};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.gbuffer());
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         // The material bindings, for the fragments' alpha and side tests; the
         // dynamic offset of the uniform lights, which this pass does not read, is 0.
         VkDescriptorSet set = pipelines_.descriptorSet();

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -62,7 +63,8 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
                                          "lights", "pass", "frames", "median_ms", "min_ms", "max_ms",
                                          "mean_lights_per_pixel", "max_lights_per_pixel"};
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(rows[0].at(i), expected[i]);
-    EXPECT_EQ(rows[0].back(), "shadows");
+    EXPECT_EQ(rows[0][rows[0].size() - 2], "shadows");
+    EXPECT_EQ(rows[0].back(), "gbuffer");
     // (gouraud, phong) x (none, tiled) x 2 counts x 4 passes
     ASSERT_EQ(rows.size(), 1u + 4 * 2 * 4);
     for (size_t r = 1; r < rows.size(); ++r) {
@@ -78,7 +80,8 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
         EXPECT_LE(most, lights);
         EXPECT_GE(double(most) + 1e-9, mean);
         EXPECT_EQ(rows[r][2], "64");
-        EXPECT_EQ(rows[r].back(), "off");  // no --shadows: the procedural lights cast none
+        EXPECT_EQ(rows[r][rows[r].size() - 2], "off");  // no --shadows: the procedural lights cast none
+        EXPECT_EQ(rows[r].back(), gbufferName(RenderSettings{}.gbuffer));  // the default layout only
         if (rows[r][8] == "cull" && (rows[r][6] == "none" || rows[r][5] == "gouraud")) {
             EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0 (Gouraud culls in its light pass)
         }
@@ -102,6 +105,25 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
     std::string table = slurp(dir + "/out.txt");
     EXPECT_NE(table.find("lights/px"), std::string::npos);
     EXPECT_NE(table.find("note: gouraud"), std::string::npos);
+}
+
+// --gbuffer measures each layout: a row per layout, named in the gbuffer column and the table.
+TEST(Bench, MeasuresEachGBufferLayout) {
+    std::string dir = testing::TempDir() + "/bench_layouts_" + std::to_string(::getpid());
+    fs::create_directories(dir);
+    std::string command = std::string("'") + ILLUM_EXECUTABLE + "' bench builtin:city?blocks=2\\&detail=6 --lights 4 " +
+                          "--shading phong --culling none --gbuffer visibility,attributes --size 48x32 --frames 2 " +
+                          "--warmup 1 --validation --csv " + dir + "/b.csv >" + dir + "/out.txt 2>" + dir + "/err.txt";
+    ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir + "/err.txt");
+    auto rows = parseCsv(slurp(dir + "/b.csv"));
+    ASSERT_EQ(rows.size(), 1u + 2 * 4);  // two layouts x 4 passes
+    std::map<std::string, size_t> byLayout;
+    for (size_t r = 1; r < rows.size(); ++r) ++byLayout[rows[r].back()];
+    EXPECT_EQ(byLayout["visibility"], 4u);
+    EXPECT_EQ(byLayout["attributes"], 4u);
+    std::string table = slurp(dir + "/out.txt");
+    EXPECT_NE(table.find("attributes"), std::string::npos);
+    EXPECT_NE(table.find("visibility"), std::string::npos);
 }
 
 TEST(Bench, BadFlagsAreUsageErrors) {

@@ -54,6 +54,8 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "builtin:nothing"}, 1, "builtin:nothing: unknown built-in scene"},
         {{"render", "--shading", "toon"}, 2, "--shading: unknown method 'toon'"},
         {{"render", "--specular", "cook-torrance"}, 2, "--specular: unknown term"},
+        {{"render", "--gbuffer", "deferred"}, 2, "--gbuffer: unknown layout 'deferred'"},
+        {{"bench", "--gbuffer", "visibility,normals"}, 2, "--gbuffer: unknown layout 'normals'"},
         {{"render", "--size", "0x0"}, 2, "--size: 0 is out of range"},
         {{"render", "--size", "640"}, 2, "--size: '640' is not WxH"},
         {{"render", "--lights", "-1"}, 2, "--lights: -1 is out of range"},

@@ -87,10 +87,11 @@ TEST_F(FacesTest, DoubleSidedBackFacesMatchTheReference) {
         Scene scene = planeSeenFrom(below, sided(true, {0.6f, 0.6f, 0.6f}));
         scene.lights.push_back(pointLight({0.4f, below ? -1.0f : 1.0f, 0.2f}, {1.5f, 1.2f, 1.0f}, {1.0f, 0.0f, 0.5f}));
         for (Shading shading : kMethods)
-            for (Specular specular : {Specular::Blinn, Specular::Phong}) {
+            for (Specular specular : {Specular::Blinn, Specular::Phong})
+            for (GBuffer gbuffer : kGBufferLayouts) {
                 SCOPED_TRACE(std::string(below ? "below " : "above ") + nameOf(kShadingNames, shading) + " " +
-                             nameOf(kSpecularNames, specular));
-                RenderSettings settings{64, 48, shading, specular};
+                             nameOf(kSpecularNames, specular) + " " + gbufferName(gbuffer));
+                RenderSettings settings{64, 48, shading, specular, View::Shaded, Culling::None, gbuffer};
                 RenderResult result = render(scene, settings);
                 Comparison c = compareWithReference(scene, settings, result);
                 EXPECT_GT(c.covered, size_t(900));
@@ -113,8 +114,10 @@ TEST_F(FacesTest, MixedSidesAreCulledPerMaterial) {
     builder.finish(scene);
     scene.camera.eye = {0.0f, -5.0f, 0.3f};
     const uint32_t firstDoubleSided = uint32_t(scene.triangleCount() / 2);
-    for (Shading shading : kMethods) {
-        RenderSettings settings{96, 48, shading, Specular::Blinn};
+    for (Shading shading : kMethods)
+    for (GBuffer gbuffer : kGBufferLayouts) {
+        SCOPED_TRACE(std::string(shadingName(shading)) + " " + gbufferName(gbuffer));
+        RenderSettings settings{96, 48, shading, Specular::Blinn, View::Shaded, Culling::None, gbuffer};
         RenderResult result = render(scene, settings);
         size_t doubleSided = 0;
         for (uint32_t id : result.triangleIds) {
@@ -213,7 +216,10 @@ TEST_F(FacesTest, MaskKeepsThePixelsWhoseAlphaReachesTheCutoff) {
         SCOPED_TRACE(cutoff);
         Scene scene = alphaPlane(AlphaMode::Mask, cutoff, 0.95f);
         for (Shading shading : kMethods)
-            expectAlphaMatchesReference(scene, RenderSettings{64, 48, shading, Specular::Blinn}, 150, &render);
+            for (GBuffer gbuffer : kGBufferLayouts)
+                expectAlphaMatchesReference(
+                    scene, RenderSettings{64, 48, shading, Specular::Blinn, View::Shaded, Culling::None, gbuffer}, 150,
+                    &render);
     }
 }
 

@@ -13,6 +13,9 @@
 
 namespace illum::test {
 
+// Both G-buffer layouts: the reference tests run each method under each.
+inline constexpr GBuffer kGBufferLayouts[] = {GBuffer::Visibility, GBuffer::Attributes};
+
 class GpuTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() { context_ = std::make_unique<VulkanContext>(ContextOptions{true, ""}); }

@@ -300,11 +300,12 @@ TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethod) {
     Scene scene = texturedPlanes();
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Specular specular : {Specular::Blinn, Specular::Phong})
-            for (View view : {View::Shaded, View::Ambient, View::Specular, View::Normals}) {
-                RenderSettings settings{96, 64, shading, specular};
-                settings.view = view;
+            for (View view : {View::Shaded, View::Ambient, View::Specular, View::Normals})
+            for (GBuffer gbuffer : kGBufferLayouts) {
+                RenderSettings settings{96, 64, shading, specular, view, Culling::None, gbuffer};
                 SCOPED_TRACE(std::string(nameOf(kShadingNames, shading)) + " " +
-                             std::string(nameOf(kSpecularNames, specular)) + " " + std::string(nameOf(kViewNames, view)));
+                             std::string(nameOf(kSpecularNames, specular)) + " " + std::string(nameOf(kViewNames, view)) +
+                             " " + gbufferName(gbuffer));
                 RenderResult result = render(scene, settings);
                 Comparison c = compareWithReference(scene, settings, result);
                 EXPECT_GT(c.covered, size_t(1500));

@@ -52,22 +52,25 @@ struct ModelCase {
     size_t light;
     Shading shading;
     Specular specular;
+    GBuffer gbuffer;
 };
 
 void PrintTo(const ModelCase& c, std::ostream* out) {
-    *out << lightCases()[c.light].name << ", " << shadingName(c.shading) << ", " << specularName(c.specular);
+    *out << lightCases()[c.light].name << ", " << shadingName(c.shading) << ", " << specularName(c.specular) << ", "
+         << gbufferName(c.gbuffer);
 }
 
 std::string caseName(const testing::TestParamInfo<ModelCase>& info) {
     return std::string(lightCases()[info.param.light].name) + "_" + shadingName(info.param.shading) + "_" +
-           specularName(info.param.specular);
+           specularName(info.param.specular) + "_" + gbufferName(info.param.gbuffer);
 }
 
 std::vector<ModelCase> allModelCases() {
     std::vector<ModelCase> cases;
     for (size_t l = 0; l < lightCases().size(); ++l)
         for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-            for (Specular t : {Specular::Blinn, Specular::Phong}) cases.push_back({l, s, t});
+            for (Specular t : {Specular::Blinn, Specular::Phong})
+                for (GBuffer g : kGBufferLayouts) cases.push_back({l, s, t, g});
     return cases;
 }
 
@@ -77,6 +80,7 @@ TEST_P(ModelTest, MatchesReferencePixelByPixel) {
     const LightCase lc = lightCases()[GetParam().light];
     Scene scene = sphereOnFloor(lc.lights, lc.orthographic);
     RenderSettings settings{72, 48, GetParam().shading, GetParam().specular};
+    settings.gbuffer = GetParam().gbuffer;
     RenderResult result = render(scene, settings);
     Comparison c = compareWithReference(scene, settings, result);
     EXPECT_GT(c.covered, size_t(1000));
@@ -247,12 +251,14 @@ TEST_F(ShadingTest, DebugViewsShowOnePartOfTheModel) {
     Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {1.0f, 0.9f, 0.8f}, {1.0f, 0.0f, 0.05f}),
                                  spotLight({0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 30.0f, 8.0f, {1.0f, 1.0f, 1.0f})});
     for (View view : {View::Normals, View::Positions, View::Ambient, View::Diffuse, View::Specular})
-        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
-            RenderSettings settings{48, 32, shading, Specular::Blinn, view};
-            RenderResult result = render(scene, settings);
-            Comparison c = compareWithReference(scene, settings, result);
-            EXPECT_LE(c.maxError, kTolerance) << viewName(view) << " " << shadingName(shading) << ": " << c.describe();
-        }
+        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (GBuffer gbuffer : kGBufferLayouts) {
+                RenderSettings settings{48, 32, shading, Specular::Blinn, view, Culling::None, gbuffer};
+                RenderResult result = render(scene, settings);
+                Comparison c = compareWithReference(scene, settings, result);
+                EXPECT_LE(c.maxError, kTolerance)
+                    << viewName(view) << " " << shadingName(shading) << " " << gbufferName(gbuffer) << ": " << c.describe();
+            }
 }
 
 TEST_F(ShadingTest, LightsMaterialsAndCameraChangeBetweenFrames) {
@@ -302,17 +308,20 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
     Renderer renderer(*context_, scene);
     // Phong culls per screen tile (cull.comp); flat and Gouraud per face or
     // vertex, with the world-space light grid (lightSumsInCell).
+    // The cull pass reads the points shade.comp shades, from either layout.
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-        for (Specular specular : {Specular::Blinn, Specular::Phong}) {
-            RenderSettings settings{100, 70, shading, specular, View::Shaded, Culling::None};
+        for (Specular specular : {Specular::Blinn, Specular::Phong})
+        for (GBuffer gbuffer : kGBufferLayouts) {
+            SCOPED_TRACE(std::string(shadingName(shading)) + ", " + specularName(specular) + ", " + gbufferName(gbuffer));
+            RenderSettings settings{100, 70, shading, specular, View::Shaded, Culling::None, gbuffer};
             RenderResult all = renderer.render(settings);
             settings.culling = Culling::Tiled;
             RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
             double worst = 0.0;
             for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-            EXPECT_LE(worst, 1e-5) << shadingName(shading) << ", " << specularName(specular);
+            EXPECT_LE(worst, 1e-5);
             Comparison c = compareWithReference(scene, settings, tiled);
-            EXPECT_LE(c.maxError, kTolerance) << shadingName(shading) << ": " << c.describe();
+            EXPECT_LE(c.maxError, kTolerance) << c.describe();
             if (shading != Shading::Phong) continue;
             Renderer::TileStats stats = renderer.tileStats();
             EXPECT_GT(stats.meanLightsPerPixel, 1.0);
@@ -432,6 +441,39 @@ TEST_F(ShadingTest, DepthSeparatesSurfacesFarFromANearNearPlane) {
         for (uint32_t id : result.triangleIds) {
             ASSERT_NE(id, 0u) << "the planes should fill the view";
             EXPECT_TRUE(id == nearerFirstTriangle || id == nearerFirstTriangle + 1) << "id " << id;
+        }
+    }
+}
+
+// The reference tests above hold both layouts to the model; this one shows
+// that the attributes layout is a different computation, not the visibility
+// buffer's under another name. Flat and Gouraud take the triangle under
+// either layout, so their pixels are the same bits; Phong shades from the
+// rasteriser's interpolated position and normal, which round differently
+// from the camera ray's intersection, by a float's rounding, not more.
+TEST_F(ShadingTest, TheAttributesLayoutShadesPhongFromTheInterpolatedSurface) {
+    Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {0.9f, 0.8f, 0.7f}),
+                                 spotLight({0.0f, 4.0f, 1.0f}, {0.0f, -1.0f, -0.2f}, 30.0f, 8.0f, {1.5f, 1.4f, 1.2f})});
+    Renderer renderer(*context_, scene);
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        SCOPED_TRACE(shadingName(shading));
+        RenderSettings settings{96, 64, shading, Specular::Blinn, View::Shaded, Culling::None, GBuffer::Visibility};
+        RenderResult visibility = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+        settings.gbuffer = GBuffer::Attributes;
+        RenderResult attributes = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+        EXPECT_EQ(visibility.triangleIds, attributes.triangleIds);
+        size_t differing = 0;
+        double worst = 0.0;
+        for (size_t i = 0; i < visibility.rgba.size(); ++i) {
+            double d = std::abs(double(visibility.rgba[i]) - attributes.rgba[i]);
+            differing += d > 0.0;
+            worst = std::max(worst, d);
+        }
+        if (shading == Shading::Phong) {
+            EXPECT_GT(differing, 0u);
+            EXPECT_LE(worst, kTolerance);
+        } else {
+            EXPECT_EQ(differing, 0u);
         }
     }
 }

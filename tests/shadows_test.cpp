@@ -80,11 +80,11 @@ TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
         scene.lights = casting({light});
         renderer.setLights(scene.lights);
         for (Shading shading : kMethods)
-            for (Culling culling : {Culling::None, Culling::Tiled}) {
+            for (Culling culling : {Culling::None, Culling::Tiled})
+            for (GBuffer gbuffer : kGBufferLayouts) {
                 SCOPED_TRACE(std::string(name) + " " + nameOf(kShadingNames, shading) +
-                             (culling == Culling::Tiled ? " tiled" : " plain"));
-                RenderSettings settings{72, 48, shading, Specular::Blinn};
-                settings.culling = culling;
+                             (culling == Culling::Tiled ? " tiled " : " plain ") + gbufferName(gbuffer));
+                RenderSettings settings{72, 48, shading, Specular::Blinn, View::Shaded, culling, gbuffer};
                 expectMatchesReference(renderer, scene, settings, 1000);
             }
     }
