@@ -16,10 +16,12 @@ const Material& materialOf(const Scene& scene, uint32_t triangle) {
     return scene.materials[scene.vertices[cornersOf(scene, triangle)[0]].material];
 }
 
-// What a pixel's ray finds on its triangle: the barycentrics (clamped), the
-// texture coordinates with their footprint, and the vertex colour.
+// What a pixel's ray finds on its triangle: the barycentrics (clamped, and
+// as they are), the texture coordinates with their footprint, and the vertex
+// colour.
 struct SurfaceAt {
     glm::dvec3 b;
+    glm::dvec3 unclamped;
     Texcoords texcoords{};
     glm::dvec4 colour{0.0};
 };
@@ -28,6 +30,7 @@ SurfaceAt surfaceAt(const Scene& scene, const RenderSettings& settings, uint32_t
     const uint32_t* idx = cornersOf(scene, triangle);
     glm::dvec3 centre = rayBarycentrics(scene, settings, x, y, triangle);
     SurfaceAt s;
+    s.unclamped = centre;
     s.b = glm::max(centre, glm::dvec3(0.0));
     s.b /= s.b.x + s.b.y + s.b.z;
     // The footprint: the unclamped barycentrics of the next pixels' rays, less this one's.
@@ -200,10 +203,15 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     px.coefficients = pixelMaterial(chains, m, surface.texcoords, glm::dvec3(surface.colour), phong,
                                     keepTerms ? &px.textures : nullptr);
 
+    // The attributes layout's P and N are the rasteriser's, interpolated at
+    // the pixel centre, which its snapping covers up to 1/256 pixel outside
+    // the triangle: there it extrapolates, where the ray's barycentrics are
+    // clamped (on a sliver, by far more than the 1/256 pixel suggests).
+    const glm::dvec3& interpolated = settings.gbuffer == GBuffer::Attributes ? surface.unclamped : b;
     glm::dvec3 N(0.0);
     for (int k = 0; k < 3; ++k) {
-        px.P += b[k] * position(scene, idx[k]);
-        N += b[k] * normal(scene, idx[k]);
+        px.P += interpolated[k] * position(scene, idx[k]);
+        N += interpolated[k] * normal(scene, idx[k]);
     }
     N = glm::normalize(N);
     if (phong) {
