@@ -34,7 +34,7 @@ struct BenchCommand {
 struct BenchRow {
     Shading shading;
     Culling culling;
-    GBuffer gbuffer;
+    GBuffer gbuffer;  // the layout rasterised (auto resolved)
     uint32_t lights;
     std::string pass;  // gbuffer, cull, shade (light points included), total
     uint32_t frames;

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <map>
 #include <memory>
+#include <numeric>
 
 #include "camera.h"
 #include "demo_state.h"
@@ -211,8 +212,14 @@ public:
         }
         vkDeviceWaitIdle(context_.device);
         if (command_.frames)
-            std::fprintf(stderr, "illum: %u frames; the last shaded each view at %ux%u (scale %.3g)\n", frame,
-                         state_.shadedWidth, state_.shadedHeight, state_.scale);
+            std::fprintf(stderr,
+                         "illum: %u frames; the last shaded each view at %ux%u (scale %.3g); of the last %zu, the "
+                         "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time\n",
+                         frame, state_.shadedWidth, state_.shadedHeight, state_.scale, state_.frameMs.size(),
+                         median(state_.frameMs),
+                         std::accumulate(state_.frameMs.begin(), state_.frameMs.end(), 0.0) /
+                             double(std::max<size_t>(1, state_.frameMs.size())),
+                         median(state_.gpuMs));
         return 0;
     }
 
@@ -538,13 +545,18 @@ private:
     void adjustScale() {
         if (state_.targetMs <= 0.0f || ++framesSinceAdjusting_ < 30) return;
         framesSinceAdjusting_ = 0;
-        std::vector<float> recent(state_.frameMs.end() - std::min<ptrdiff_t>(30, ptrdiff_t(state_.frameMs.size())),
-                                  state_.frameMs.end());
-        std::nth_element(recent.begin(), recent.begin() + ptrdiff_t(recent.size() / 2), recent.end());
-        double median = recent[recent.size() / 2];
-        if (!(median > 0.0)) return;
-        double wanted = state_.scale * std::clamp(std::sqrt(state_.targetMs / median), 0.75, 1.25);
+        double recent = median(state_.frameMs, 30);
+        if (!(recent > 0.0)) return;
+        double wanted = state_.scale * std::clamp(std::sqrt(state_.targetMs / recent), 0.75, 1.25);
         state_.scale = float(std::clamp(std::round(wanted * 32.0) / 32.0, 0.1, double(state_.maxScale)));
+    }
+
+    // The median of the last `count` values (all of them by default).
+    static double median(const std::deque<float>& values, size_t count = DemoState::kHistory) {
+        if (values.empty()) return 0.0;
+        std::vector<float> sorted(values.end() - ptrdiff_t(std::min(count, values.size())), values.end());
+        std::nth_element(sorted.begin(), sorted.begin() + ptrdiff_t(sorted.size() / 2), sorted.end());
+        return sorted[sorted.size() / 2];
     }
 
     void saveScreenshot(const std::string& path, VkExtent2D extent) {

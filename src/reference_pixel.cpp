@@ -207,7 +207,7 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     // the pixel centre, which its snapping covers up to 1/256 pixel outside
     // the triangle: there it extrapolates, where the ray's barycentrics are
     // clamped (on a sliver, by far more than the 1/256 pixel suggests).
-    const glm::dvec3& interpolated = settings.gbuffer == GBuffer::Attributes ? surface.unclamped : b;
+    const glm::dvec3& interpolated = layoutOf(settings) == GBuffer::Attributes ? surface.unclamped : b;
     glm::dvec3 N(0.0);
     for (int k = 0; k < 3; ++k) {
         px.P += interpolated[k] * position(scene, idx[k]);

@@ -82,6 +82,7 @@ RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInpu
 }
 
 VkPipeline RenderPipelines::gbuffer(GBuffer layout) {
+    if (layout == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     OwnedPipeline& pipeline = gbuffer_[size_t(layout)];
     if (!pipeline) pipeline = createGbufferPipeline(layout);
     return pipeline;
@@ -239,6 +240,7 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
 const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
                                                          GBuffer gbuffer, bool shadows, LightSource source) {
     if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
+    if (gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
@@ -284,14 +286,18 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
 }
 
 void RenderPipelines::createAll(bool culling, GBuffer gbuffer) {
-    this->gbuffer(gbuffer);
     for (const auto& shading : kShadingNames)
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
+                RenderSettings settings;
+                settings.shading = shading.value;
+                settings.gbuffer = gbuffer;
+                const GBuffer layout = layoutOf(settings);
+                this->gbuffer(layout);
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
-                compute(shading.value, specular.value, view.value, Culling::None, gbuffer);
-                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled, gbuffer);
+                compute(shading.value, specular.value, view.value, Culling::None, layout);
+                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled, layout);
             }
 }
 

@@ -50,10 +50,12 @@ public:
     };
     // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
     // `source`: where the plain loops read the lights (the renderer chooses by the count).
+    // `gbuffer`: the layout itself (layoutOf), not auto.
     const Compute& compute(Shading shading, Specular specular, View view, Culling culling, GBuffer gbuffer,
                            bool shadows = false, LightSource source = LightSource::Uniform);
     // Every method, term and view now (culled ones too with `culling`), for
-    // `gbuffer`, so that no later frame waits for a shader compile, for up to
+    // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
+    // for a shader compile, for up to
     // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
     void createAll(bool culling, GBuffer gbuffer);
 

@@ -26,8 +26,9 @@ enum class LightSource { Uniform = 0, Blocks = 1, Storage = 2 };
 // What the raster pass leaves the compute passes (docs/design.md, "Two
 // G-buffers"): the visibility buffer's triangle ids, from which they recover
 // the surface; or also the position and normal as the rasteriser
-// interpolated them, from which Phong shades without the triangle.
-enum class GBuffer { Visibility = 0, Attributes = 1 };
+// interpolated them, from which Phong shades without the triangle; or, auto,
+// each method's faster one (layoutOf).
+enum class GBuffer { Visibility = 0, Attributes = 1, Auto = 2 };
 
 inline constexpr NameTable<Shading, 3> kShadingNames{
     {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
@@ -39,8 +40,8 @@ inline constexpr NameTable<View, 6> kViewNames{{{View::Shaded, "shaded"},
                                                 {View::Diffuse, "diffuse"},
                                                 {View::Specular, "specular"}}};
 inline constexpr NameTable<Culling, 2> kCullingNames{{{Culling::None, "none"}, {Culling::Tiled, "tiled"}}};
-inline constexpr NameTable<GBuffer, 2> kGBufferNames{
-    {{GBuffer::Visibility, "visibility"}, {GBuffer::Attributes, "attributes"}}};
+inline constexpr NameTable<GBuffer, 3> kGBufferNames{
+    {{GBuffer::Visibility, "visibility"}, {GBuffer::Attributes, "attributes"}, {GBuffer::Auto, "auto"}}};
 
 inline const char* shadingName(Shading shading) { return nameOf(kShadingNames, shading); }
 inline const char* specularName(Specular specular) { return nameOf(kSpecularNames, specular); }
@@ -55,8 +56,17 @@ struct RenderSettings {
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
     Culling culling = Culling::None;
-    GBuffer gbuffer = GBuffer::Visibility;
+    GBuffer gbuffer = GBuffer::Auto;
 };
+
+// The layout a frame of `settings` rasterises. Auto is the faster one on
+// lavapipe for the method (docs/design.md, "Two G-buffers"): the attributes
+// for Phong, which then shades without reading the triangle; the visibility
+// buffer for flat and Gouraud, which read the triangle either way.
+inline GBuffer layoutOf(const RenderSettings& settings) {
+    if (settings.gbuffer != GBuffer::Auto) return settings.gbuffer;
+    return settings.shading == Shading::Phong ? GBuffer::Attributes : GBuffer::Visibility;
+}
 
 // GPU time of each pass from timestamp queries, in milliseconds (0 where a
 // pass did not run, or the device has no timestamps).

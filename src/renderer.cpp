@@ -228,8 +228,9 @@ LightSource Renderer::lightSource(const RenderSettings& settings) const {
 
 void Renderer::prepareFrame(const RenderSettings& settings) {
     checkImageSize(context_, settings.width, settings.height);
-    const bool attributes = settings.gbuffer == GBuffer::Attributes;
+    // Auto: a panel of this frame may be Phong's (the demo's split view).
     // A target keeps its attribute images once made: a frame of either layout can follow.
+    const bool attributes = settings.gbuffer != GBuffer::Visibility;
     const bool newTarget = settings.width != target_.width || settings.height != target_.height ||
                            (attributes && !target_.attributes);
     // Every method culls with the light grid; Phong's tiles also need their lists.

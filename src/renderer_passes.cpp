@@ -26,9 +26,11 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
     const RenderPipelines::Compute& pipelines =
-        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, settings.gbuffer,
+        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, layoutOf(settings),
                            shadows_, lightSource(settings));
-    VkPipeline gbuffer = pipelines_.gbuffer(settings.gbuffer);
+    const bool attributes = layoutOf(settings) == GBuffer::Attributes;
+    if (attributes && !target_.attributes) throw Error("recordFrame: prepareFrame was not called for the attributes layout");
+    VkPipeline gbuffer = pipelines_.gbuffer(layoutOf(settings));
     passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
     if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.
@@ -39,7 +41,6 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     recordGbufferPass(cmd, settings, gbuffer);
     timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
 
-    const bool attributes = settings.gbuffer == GBuffer::Attributes;
     for (const Image* image : {&target_.visibility, &target_.positions, &target_.normals}) {
         // Under the visibility layout the attribute images are bound but neither written nor read.
         const bool written = image == &target_.visibility || attributes;
@@ -83,7 +84,7 @@ void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint3
 // position and normal.
 void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
     const uint32_t width = settings.width, height = settings.height;
-    const uint32_t targets = settings.gbuffer == GBuffer::Attributes ? 3 : 1;
+    const uint32_t targets = layoutOf(settings) == GBuffer::Attributes ? 3 : 1;
     const Image* images[3] = {&target_.visibility, &target_.positions, &target_.normals};
     std::array<VkRenderingAttachmentInfo, 3> colour{};
     for (uint32_t i = 0; i < targets; ++i) {
