@@ -113,7 +113,7 @@ vec3 viewVector(vec3 P) { return normalize(frame.eye.xyz - P); }
 struct Surface {
     uint triangle;
     Triangle t;  // with the triangle (recoverSurface's withTriangle), else undefined
-    vec3 b;      // P's barycentrics in t, likewise
+    vec3 b;      // the pixel ray's barycentrics in t, clamped into it: likewise
     vec3 P;
     vec3 N;      // the vertex normals interpolated at P, unit
     uint material;

@@ -65,10 +65,10 @@ const char* const kSceneHelp =
     "and spheres, for benchmarks)";
 
 const char* const kGBufferHelp =
-    "what the raster pass leaves for shading: the visibility buffer's triangle ids, from which the surface is "
-    "recovered; also the position and normal as the rasteriser interpolated them; or auto, the faster of the "
-    "two for each method on lavapipe (attributes for Phong, visibility for flat and Gouraud). The same pixels "
-    "within rounding; docs/design.md compares their speed";
+    "what the raster pass leaves for shading: visibility, the triangle ids, from which the surface is "
+    "recovered; attributes, also the position and normal as the rasteriser interpolated them; auto, the faster "
+    "of the two for each method on lavapipe (attributes for Phong, visibility for flat and Gouraud). The same "
+    "pixels within rounding; docs/design.md compares their speed";
 
 // SCENE, --seed, --camera, --scene, --device and --validation, which every command that renders takes.
 template <typename Command>
