@@ -286,19 +286,20 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
 }
 
 void RenderPipelines::createAll(bool culling, GBuffer gbuffer) {
-    for (const auto& shading : kShadingNames)
+    for (const auto& shading : kShadingNames) {
+        RenderSettings settings;
+        settings.shading = shading.value;
+        settings.gbuffer = gbuffer;
+        const GBuffer layout = layoutOf(settings);
+        this->gbuffer(layout);
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
-                RenderSettings settings;
-                settings.shading = shading.value;
-                settings.gbuffer = gbuffer;
-                const GBuffer layout = layoutOf(settings);
-                this->gbuffer(layout);
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
                 compute(shading.value, specular.value, view.value, Culling::None, layout);
                 if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled, layout);
             }
+    }
 }
 
 void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {

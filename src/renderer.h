@@ -100,6 +100,8 @@ private:
         // target's size once a frame has used that layout, else 1x1 and unused.
         Image positions, normals;
         bool attributes = false;
+        // The raster pass's colour targets, in attachment order: the id, then the attributes.
+        std::array<const Image*, 3> gbufferImages() const { return {&visibility, &positions, &normals}; }
         Buffer colourReadback;
         Buffer idReadback;  // made by the first render() that reads the ids
     };

@@ -41,7 +41,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     recordGbufferPass(cmd, settings, gbuffer);
     timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
 
-    for (const Image* image : {&target_.visibility, &target_.positions, &target_.normals}) {
+    for (const Image* image : target_.gbufferImages()) {
         // Under the visibility layout the attribute images are bound but neither written nor read.
         const bool written = image == &target_.visibility || attributes;
         imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
@@ -85,7 +85,7 @@ void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint3
 void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
     const uint32_t width = settings.width, height = settings.height;
     const uint32_t targets = layoutOf(settings) == GBuffer::Attributes ? 3 : 1;
-    const Image* images[3] = {&target_.visibility, &target_.positions, &target_.normals};
+    const std::array<const Image*, 3> images = target_.gbufferImages();
     std::array<VkRenderingAttachmentInfo, 3> colour{};
     for (uint32_t i = 0; i < targets; ++i) {
         imageBarrier(cmd, images[i]->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
