@@ -402,9 +402,11 @@ private:
             renderer_.setMaterials(state_.materials);
             state_.materialsChanged = false;
         }
-        // A fitted camera frames the bounds in each panel's shape.
+        // A fitted camera frames the bounds in each panel's shape; the scene's own
+        // camera shows each panel what it shows across the views' whole width.
         const VkExtent2D shaded = shadedSize();
-        camera_.restart(fittedToView(scene_.camera, scene_.bounds, shaded.width, shaded.height));
+        camera_.restart(widenedForPanels(fittedToView(scene_.camera, scene_.bounds, shaded.width, shaded.height),
+                                         panels()));
         renderer_.setCamera(camera_.camera());
         renderer_.setAmbient(state_.ambient);
         placeExplainedLight();

@@ -144,6 +144,20 @@ Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, 
     return fitCamera(bounds, float(width) / float(height));
 }
 
+Camera widenedForPanels(const Camera& camera, uint32_t panels) {
+    if (camera.fitted || panels <= 1) return camera;
+    Camera wide = camera;
+    if (wide.orthoHeight > 0.0f) {
+        wide.orthoHeight *= float(panels);
+    } else {
+        // The same horizontal half-angle in a view 1/panels as wide: tan(halfY) grows by `panels`.
+        // (Capped short of 180 degrees, where the projection breaks down.)
+        double halfY = std::atan(std::tan(glm::radians(double(camera.fovYDeg)) * 0.5) * panels);
+        wide.fovYDeg = float(std::min(glm::degrees(2.0 * halfY), 170.0));
+    }
+    return wide;
+}
+
 Light defaultLight(const Camera& camera) {
     glm::vec3 forward = glm::normalize(camera.target - camera.eye);
     glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));

@@ -53,6 +53,13 @@ Camera fitCamera(const Bounds& bounds, float aspect = 1.0f);
 // A fitted camera fitted again for a width x height view; any other camera as it is.
 Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, uint32_t height);
 
+// A scene's own camera for one of `panels` views side by side, each 1/panels
+// of the width the camera would otherwise fill: it sees as wide as it does
+// there (and so more above and below), so that each panel shows the whole
+// picture smaller rather than its middle strip. A fitted camera, or one
+// panel, as it is (a fitted camera is fitted to each panel instead).
+Camera widenedForPanels(const Camera& camera, uint32_t panels);
+
 // The light a scene gets when neither it nor its models give one: white,
 // directional, from above the camera's left shoulder.
 Light defaultLight(const Camera& camera);

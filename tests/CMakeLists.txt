@@ -29,6 +29,7 @@ add_executable(illum_demo_tests demo_test.cpp)
 target_link_libraries(illum_demo_tests PRIVATE illum_core GTest::gtest)
 target_compile_options(illum_demo_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
+  ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   $<$<BOOL:${ILLUM_SANITIZE}>:ILLUM_SANITIZE>)
 add_dependencies(illum_demo_tests illum)
 

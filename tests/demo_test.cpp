@@ -3,6 +3,7 @@
 // with headless renders of the same scene, camera and size.
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
 #include <stb_image.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <unistd.h>
@@ -75,8 +77,23 @@ protected:
         EXPECT_EQ(run(args, &err), 0) << err;
         return load(out);
     }
+    // data/FILE with `from` (which must be there) replaced by `to`, written into this test's directory.
+    std::string editedScene(const std::string& file, const std::string& from, const std::string& to) {
+        std::ifstream in(std::string(ILLUM_SOURCE_DIR) + "/data/" + file);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << file << " no longer has " << from;
+        std::string edited = path("edited_" + std::to_string(++edits_) + "_" + file);
+        if (at != std::string::npos) std::ofstream(edited) << text.replace(at, from.size(), to);
+        return edited;
+    }
+    // data/three-lights.json less its camera: a fitted one, fitted to each view.
+    std::string fittedScene() {
+        return editedScene("three-lights.json",
+                           "\"camera\": {\"eye\": [0, 2.5, 6], \"target\": [0, 0.5, 0], \"fov_y_deg\": 45},", "");
+    }
     std::string dir_;
-    int references_ = 0;
+    int references_ = 0, edits_ = 0;
 };
 
 TEST_F(Demo, ScreenshotMatchesTheHeadlessRender) {
@@ -162,11 +179,44 @@ TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {
     }
 }
 
+// A fitted camera is fitted to each panel.
 TEST_F(Demo, SplitViewShowsTheThreeMethodsSideBySide) {
+    const std::string fitted = fittedScene();
     std::string shot = path("split.png"), err;
-    ASSERT_EQ(run({"demo", "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size", "192x64",
-                   "--validation"}, &err), 0) << err;
-    EXPECT_LE(maxDifference(load(shot), reference({"--shading", "flat,gouraud,phong", "--size", "64x64"})), kTolerance);
+    ASSERT_EQ(run({"demo", fitted, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
+                   "192x64", "--validation"}, &err), 0) << err;
+    EXPECT_LE(maxDifference(load(shot), reference({fitted, "--shading", "flat,gouraud,phong", "--size", "64x64"})),
+              kTolerance);
+}
+
+// A scene's own camera is not fitted to a split panel: it is widened, so that
+// each panel (a third of the width) shows the whole of what the camera shows
+// across the three, as a headless render with that wider field does, and not
+// the middle third of it. The perspective camera's tan(fovY/2) and the
+// orthographic one's height grow threefold.
+TEST_F(Demo, SplitViewWidensASceneCameraRatherThanCropping) {
+    std::ostringstream fov;
+    fov.precision(17);
+    fov << glm::degrees(2.0 * std::atan(3.0 * std::tan(glm::radians(45.0) * 0.5)));
+    const struct {
+        const char* file;
+        std::string own, widened;
+    } cases[] = {{"three-lights.json", "\"fov_y_deg\": 45", "\"fov_y_deg\": " + fov.str()},
+                 {"orthographic.json", "\"ortho_height\": 5", "\"ortho_height\": 15"}};
+    for (const auto& c : cases) {
+        const std::string scene = std::string(ILLUM_SOURCE_DIR) + "/data/" + c.file;
+        const std::string widened = editedScene(c.file, c.own, c.widened);
+        std::string shot = path(std::string("split_") + c.file + ".png"), err;
+        ASSERT_EQ(run({"demo", scene, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
+                       "192x64", "--validation"}, &err), 0) << err;
+        Image split = load(shot);
+        const std::vector<std::string> methods = {"--shading", "flat,gouraud,phong", "--size", "64x64"};
+        std::vector<std::string> wide = {widened}, own = {scene};
+        wide.insert(wide.end(), methods.begin(), methods.end());
+        own.insert(own.end(), methods.begin(), methods.end());
+        EXPECT_LE(maxDifference(split, reference(wide)), kTolerance) << c.file;
+        EXPECT_GT(maxDifference(split, reference(own)), 20) << c.file << ": the panels are the camera's crop";
+    }
 }
 
 // Ctrl+click (scripted: --at F:explain:X,Y) explains the pixel in the
@@ -190,11 +240,13 @@ TEST_F(Demo, CtrlClickExplainsThePixelAsIllumExplainDoes) {
     ASSERT_EQ(run({"demo", "--paused", "--size", "320x180", "--frames", "4", "--screenshot", plain}, &err), 0) << err;
     EXPECT_GT(maxDifference(load(marked), load(plain)), 20);
 
-    Outcome split = runIllum({"demo", "--split", "--paused", "--size", "192x64", "--frames", "3", "--no-ui", "--at",
-                              "1:explain:84,40", "--validation"},
+    const std::string fitted = fittedScene();
+    Outcome split = runIllum({"demo", fitted, "--split", "--paused", "--size", "192x64", "--frames", "3", "--no-ui",
+                              "--at", "1:explain:84,40", "--validation"},
                              testing::TempDir());
     ASSERT_EQ(split.status, 0) << split.err;
-    std::string gouraud = explained({"explain", "--size", "64x64", "--pixel", "20,40", "--shading", "gouraud"});
+    std::string gouraud = explained({"explain", fitted, "--size", "64x64", "--pixel", "20,40", "--shading", "gouraud"});
+    ASSERT_NE(gouraud.find("Gouraud shading"), std::string::npos) << gouraud;
     EXPECT_NE(split.out.find(gouraud), std::string::npos) << split.out << "\n--- expected:\n" << gouraud;
 }
 
