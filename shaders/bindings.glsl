@@ -9,8 +9,9 @@ layout(std140, set = 0, binding = ILLUM_BINDING_FRAME) uniform FrameBlock { Fram
 layout(std430, set = 0, binding = ILLUM_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
-// Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular;
-// Gouraud's flipped normals after the vertex count's (light_points.comp).
+// Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular,
+// or where no material varies per pixel [2i] the colour; Gouraud's flipped
+// normals after the vertex count's (light_points.comp).
 layout(std430, set = 0, binding = ILLUM_BINDING_POINT_LIGHTING) buffer PointLighting { vec4 pointLighting[]; };
 layout(set = 0, binding = ILLUM_BINDING_VISIBILITY, r32ui) uniform readonly uimage2D visibility;
 layout(set = 0, binding = ILLUM_BINDING_OUTPUT, rgba32f) uniform writeonly image2D outputImage;

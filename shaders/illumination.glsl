@@ -8,8 +8,9 @@
 //   specular = sum_l f_rad f_ang I_l (V.R)^n_s   or   (N.H)^n_s
 // so that a texture can scale k_d per pixel after Gouraud interpolation
 // (reference_model.cpp's lightSums() is the same loop body). The loops over
-// the lights are in light_loops.glsl. Needs the specialization constants
-// SPECULAR and SHADOWS declared, and shadows.glsl included, before inclusion.
+// the lights are in light_loops.glsl; viewedColour() puts the model's sum
+// together. Needs the specialization constants SPECULAR, SHADOWS and VIEW
+// declared, and material.glsl and shadows.glsl included, before inclusion.
 #ifndef ILLUM_ILLUMINATION_GLSL
 #define ILLUM_ILLUMINATION_GLSL
 
@@ -82,6 +83,18 @@ void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns
 
 void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
     addLightOfType(ILLUM_LIGHT_ANY, light, P, N, V, ns, sums);
+}
+
+// The sum of the model, unclamped (clamping happens only at 8-bit output),
+// or the one part of it that the debug view (VIEW) shows.
+vec3 viewedColour(Coefficients c, LightSums sums) {
+    vec3 ambient = c.ka * frame.ambient.rgb;
+    vec3 diffuse = c.kd * sums.diffuse;
+    vec3 specular = c.ks * sums.specular;
+    return VIEW == ILLUM_VIEW_AMBIENT    ? ambient
+           : VIEW == ILLUM_VIEW_DIFFUSE  ? diffuse
+           : VIEW == ILLUM_VIEW_SPECULAR ? specular
+                                         : c.emission + ambient + diffuse + specular;
 }
 
 #endif

@@ -11,7 +11,10 @@
 // knows per face which side the camera sees; Gouraud's vertices are shared
 // by faces seen from either side, so a second dispatch
 // (ILLUM_PASS_BACK_FACES) sums each double-sided vertex's lights for its
-// flipped normal too, into the second half of pointLighting.
+// flipped normal too, into the second half of pointLighting. Where no
+// material varies per pixel (MATERIAL_INPUTS false), the point's colour is
+// made here too, with the point's own material, so that the shading pass
+// interpolates one value rather than reading two sums and the material.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_GOURAUD;
@@ -21,6 +24,9 @@ layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
 // ILLUM_LIGHTS_*: where the plain loop reads the lights (shared_types.h).
 layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LIGHTS_UNIFORM;
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only the lights the world-space grid lists at the point
+// As shade.comp's: whether textures or vertex colours scale the coefficients per pixel, and the debug view.
+layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;
+layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"
@@ -55,6 +61,10 @@ void main() {
     }
     float ns = m.ksShininess.w;
     LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
-    pointLighting[slot] = vec4(sums.diffuse, 0.0);
-    pointLighting[slot + 1u] = vec4(sums.specular, 0.0);
+    if (MATERIAL_INPUTS) {
+        pointLighting[slot] = vec4(sums.diffuse, 0.0);
+        pointLighting[slot + 1u] = vec4(sums.specular, 0.0);
+    } else {
+        pointLighting[slot] = vec4(viewedColour(materialCoefficients(m), sums), 0.0);
+    }
 }

@@ -2,9 +2,11 @@
 #ifdef ILLUM_RAY_QUERIES
 #extension GL_EXT_ray_query : require
 #endif
-// The shading pass: one invocation per pixel. Flat and Gouraud read the sums
-// light_points.comp left per face or per vertex; Phong evaluates the lights
-// here, with the normal interpolated and renormalised.
+// The shading pass: one invocation per pixel. Flat and Gouraud read what
+// light_points.comp left per face or per vertex: the colour itself where no
+// material varies per pixel, else the two sums, which the pixel's
+// coefficients scale; Phong evaluates the lights here, with the normal
+// interpolated and renormalised.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
@@ -83,14 +85,26 @@ void main() {
         return;
     }
 
+    // The back faces' per-vertex values are in pointLighting's second half (light_points.comp).
+    const uint backHalf = SHADING == ILLUM_SHADING_GOURAUD && back ? frame.counts2.x : 0u;
+    vec3 colour;
+    if (SHADING != ILLUM_SHADING_PHONG && !MATERIAL_INPUTS) {
+        if (SHADING == ILLUM_SHADING_FLAT) {
+            colour = pointLighting[2u * triangle].rgb;
+        } else {
+            colour = vec3(0.0);
+            for (int k = 0; k < 3; ++k) colour += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
+        }
+        imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
+        return;
+    }
+
     LightSums sums;
     if (SHADING == ILLUM_SHADING_FLAT) {
         sums.diffuse = pointLighting[2 * triangle].rgb;
         sums.specular = pointLighting[2 * triangle + 1].rgb;
     } else if (SHADING == ILLUM_SHADING_GOURAUD) {
         sums = LightSums(vec3(0.0), vec3(0.0));
-        // The back faces' sums are in pointLighting's second half (light_points.comp).
-        uint backHalf = back ? frame.counts2.x : 0u;
         for (int k = 0; k < 3; ++k) {
             sums.diffuse += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
             sums.specular += b[k] * pointLighting[2u * (backHalf + t.index[k]) + 1u].rgb;
@@ -115,13 +129,6 @@ void main() {
     } else {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
-    // The sum of the model, unclamped (clamping happens only at 8-bit output).
-    vec3 ambient = c.ka * frame.ambient.rgb;
-    vec3 diffuse = c.kd * sums.diffuse;
-    vec3 specular = c.ks * sums.specular;
-    vec3 colour = VIEW == ILLUM_VIEW_AMBIENT    ? ambient
-                  : VIEW == ILLUM_VIEW_DIFFUSE  ? diffuse
-                  : VIEW == ILLUM_VIEW_SPECULAR ? specular
-                                                : c.emission + ambient + diffuse + specular;
+    colour = viewedColour(c, sums);
     imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
 }
