@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include <unistd.h>
@@ -79,8 +78,7 @@ protected:
     }
     // data/FILE with `from` (which must be there) replaced by `to`, written into this test's directory.
     std::string editedScene(const std::string& file, const std::string& from, const std::string& to) {
-        std::ifstream in(std::string(ILLUM_SOURCE_DIR) + "/data/" + file);
-        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::string text = slurp(std::string(ILLUM_SOURCE_DIR) + "/data/" + file);
         size_t at = text.find(from);
         EXPECT_NE(at, std::string::npos) << file << " no longer has " << from;
         std::string edited = path("edited_" + std::to_string(++edits_) + "_" + file);
