@@ -15,6 +15,7 @@ layout(std430, set = 0, binding = ILLUM_BINDING_LIGHTS) readonly buffer Lights {
 layout(std430, set = 0, binding = ILLUM_BINDING_POINT_LIGHTING) buffer PointLighting { vec4 pointLighting[]; };
 layout(set = 0, binding = ILLUM_BINDING_VISIBILITY, r32ui) uniform readonly uimage2D visibility;
 layout(set = 0, binding = ILLUM_BINDING_OUTPUT, rgba32f) uniform writeonly image2D outputImage;
+layout(set = 0, binding = ILLUM_BINDING_DISPLAY, rgba8) uniform writeonly image2D displayImage;
 layout(set = 0, binding = ILLUM_BINDING_POSITIONS, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = ILLUM_BINDING_NORMALS, rgba32f) uniform readonly image2D normals;
 // Tiled culling. The light grid: per cell (x + dims.x * (y + dims.y * z)) the

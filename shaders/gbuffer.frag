@@ -6,7 +6,9 @@
 // writes the position and the normal as the rasteriser interpolated them
 // (perspective-correct, at the pixel centre), with the material and the
 // facing, which Phong then shades from without the triangle
-// (ILLUM_GBUFFER_*, surface.glsl).
+// (ILLUM_GBUFFER_*, surface.glsl); or, with RASTER_COLOURS, in the
+// position's place, Gouraud's colour: the vertices' colours interpolated,
+// which shade.comp copies.
 //
 // With FACE_TESTS (gpu_types.h, faceRules) each fragment looks at its
 // material first: a single-sided face seen from behind is dropped (where the
@@ -24,6 +26,9 @@ layout(location = 3) in vec3 position;
 layout(location = 4) in vec3 normal;
 layout(location = 1) out vec4 positionMaterial;
 layout(location = 2) out vec4 normalFacing;
+layout(constant_id = ILLUM_CONST_RASTER_COLOURS) const bool RASTER_COLOURS = false;
+layout(location = 5) in vec3 frontColour;
+layout(location = 6) in vec3 backColour;
 #endif
 
 #include "material_bindings.glsl"
@@ -40,7 +45,13 @@ void main() {
     }
     triangleId = uint(gl_PrimitiveID) + 1u;
 #ifdef ILLUM_WRITE_ATTRIBUTES
-    positionMaterial = vec4(position, float(material));
-    normalFacing = vec4(normal, gl_FrontFacing ? 1.0 : -1.0);
+    if (RASTER_COLOURS) {
+        // A face seen from behind that gets here is double-sided: the
+        // pipeline or the test above drops the single-sided ones.
+        positionMaterial = vec4(gl_FrontFacing ? frontColour : backColour, float(material));
+    } else {
+        positionMaterial = vec4(position, float(material));
+        normalFacing = vec4(normal, gl_FrontFacing ? 1.0 : -1.0);
+    }
 #endif
 }

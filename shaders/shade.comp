@@ -21,6 +21,8 @@ layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LI
 layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;
 // ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
 layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
+// ILLUM_OUTPUT_*: linear floats into outputImage, or sRGB bytes into displayImage (writePixel).
+layout(constant_id = ILLUM_CONST_OUTPUT) const int OUTPUT = ILLUM_OUTPUT_LINEAR;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;
 // (GBUFFER, the G-buffer's layout, is surface.glsl's.)
@@ -33,12 +35,35 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 #include "illumination.glsl"
 #include "light_loops.glsl"
 
+// Gouraud under the attributes layout where no material varies per pixel:
+// the raster pass interpolated the vertices' colours into the position's
+// place (gbuffer.frag), and this pass copies them. The same rule as
+// render_settings.h's rasterInterpolatesColours.
+const bool RASTER_COLOURS = SHADING == ILLUM_SHADING_GOURAUD && GBUFFER == ILLUM_GBUFFER_ATTRIBUTES &&
+                            !MATERIAL_INPUTS && VIEW != ILLUM_VIEW_NORMALS && VIEW != ILLUM_VIEW_POSITIONS;
+
+// The pixel's value as OUTPUT asks: for a window, clamped and sRGB-encoded
+// as image_output.cpp encodes a .png, so that presenting it is a copy.
+void writePixel(uvec2 pixel, vec3 value) {
+    if (OUTPUT == ILLUM_OUTPUT_LINEAR) {
+        imageStore(outputImage, ivec2(pixel), vec4(value, 1.0));
+        return;
+    }
+    vec3 c = clamp(value, 0.0, 1.0);
+    vec3 encoded = mix(1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, 12.92 * c, lessThanEqual(c, vec3(0.0031308)));
+    imageStore(displayImage, ivec2(pixel), vec4(OUTPUT == ILLUM_OUTPUT_SRGB_BGRA ? encoded.bgr : encoded, 1.0));
+}
+
 void main() {
     uvec2 pixel = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
     uint id = imageLoad(visibility, ivec2(pixel)).r;
     if (id == 0u) {
-        imageStore(outputImage, ivec2(pixel), vec4(frame.background.rgb, 1.0));
+        writePixel(pixel, frame.background.rgb);
+        return;
+    }
+    if (RASTER_COLOURS) {
+        writePixel(pixel, imageLoad(positions, ivec2(pixel)).rgb);
         return;
     }
     // Phong without textures or shadows shades from the attributes alone.
@@ -76,12 +101,12 @@ void main() {
     if (back) N = -N;
     if (SHADOWS && SHADING == ILLUM_SHADING_PHONG) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
     if (VIEW == ILLUM_VIEW_NORMALS) {
-        imageStore(outputImage, ivec2(pixel), vec4(N * 0.5 + 0.5, 1.0));
+        writePixel(pixel, N * 0.5 + 0.5);
         return;
     }
     if (VIEW == ILLUM_VIEW_POSITIONS) {
         vec3 extent = max(frame.boundsMax.xyz - frame.boundsMin.xyz, vec3(1e-6));
-        imageStore(outputImage, ivec2(pixel), vec4((P - frame.boundsMin.xyz) / extent, 1.0));
+        writePixel(pixel, (P - frame.boundsMin.xyz) / extent);
         return;
     }
 
@@ -95,7 +120,7 @@ void main() {
             colour = vec3(0.0);
             for (int k = 0; k < 3; ++k) colour += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
         }
-        imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
+        writePixel(pixel, colour);
         return;
     }
 
@@ -130,5 +155,5 @@ void main() {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
     colour = viewedColour(c, sums);
-    imageStore(outputImage, ivec2(pixel), vec4(colour, 1.0));
+    writePixel(pixel, colour);
 }

@@ -64,7 +64,10 @@ using mat4 = glm::mat4;
 // 1x1 and never read under the visibility layout.
 #define ILLUM_BINDING_POSITIONS 18
 #define ILLUM_BINDING_NORMALS 19
-#define ILLUM_BINDING_COUNT 20
+// The shading pass's 8-bit, sRGB-encoded image for a window (ILLUM_OUTPUT_*
+// other than LINEAR); else 1x1 and never written.
+#define ILLUM_BINDING_DISPLAY 20
+#define ILLUM_BINDING_COUNT 21
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -76,6 +79,16 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
 #define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
 #define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
+#define ILLUM_CONST_RASTER_COLOURS 9  // gbuffer.vert and .frag built with ILLUM_WRITE_ATTRIBUTES
+#define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
+
+// Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
+// linear 32-bit floats (the files, the readback); or, for a window whose
+// images it is copied into as it is, sRGB-encoded 8-bit channels in the
+// window's order.
+#define ILLUM_OUTPUT_LINEAR 0
+#define ILLUM_OUTPUT_SRGB_RGBA 1
+#define ILLUM_OUTPUT_SRGB_BGRA 2
 
 #define ILLUM_LIGHT_POINT 0
 #define ILLUM_LIGHT_SPOT 1

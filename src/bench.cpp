@@ -137,7 +137,7 @@ int runBench(const BenchCommand& command) {
                     double cpuMedian = summarise(cpu).median;
                     for (const char* pass : {"gbuffer", "cull", "shade", "total"}) {
                         Summary sm = summarise(times[pass]);
-                        report.rows.push_back({shading, culling, layoutOf(settings), count, pass, command.frames, sm.median, sm.min, sm.max,
+                        report.rows.push_back({shading, culling, renderer.gbufferLayout(settings), count, pass, command.frames, sm.median, sm.min, sm.max,
                                                stats.meanLightsPerPixel, stats.maxLightsPerTile, cpuMedian});
                     }
                 }

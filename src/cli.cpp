@@ -66,9 +66,10 @@ const char* const kSceneHelp =
 
 const char* const kGBufferHelp =
     "what the raster pass leaves for shading: visibility, the triangle ids, from which the surface is "
-    "recovered; attributes, also the position and normal as the rasteriser interpolated them; auto, the faster "
-    "of the two for each method on lavapipe (attributes for Phong, visibility for flat and Gouraud). The same "
-    "pixels within rounding; docs/design.md compares their speed";
+    "recovered; attributes, also the position and normal as the rasteriser interpolated them (Gouraud, where no "
+    "material is textured or coloured per vertex: its colour); auto, the faster of the two on lavapipe "
+    "(attributes for Phong and for that Gouraud, visibility otherwise). The same pixels within rounding; "
+    "docs/design.md compares their speed";
 
 // SCENE, --seed, --camera, --scene, --device and --validation, which every command that renders takes.
 template <typename Command>

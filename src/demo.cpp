@@ -169,7 +169,8 @@ public:
             if (control) explain(x, y);
             else pick(x, y);
         };
-        renderer_.createAllPipelines(false, command_.settings.gbuffer);  // switching later never waits for a compile (culling's, made on first use)
+        // Switching later never waits for a compile (culling's, and those of the frames presented by a blit, made on first use).
+        renderer_.createAllPipelines(false, command_.settings.gbuffer, copiedOutput());
     }
 
     int run() {
@@ -284,6 +285,23 @@ private:
     // A view's size on screen: the views' width shared by the panels.
     VkExtent2D viewSize() const {
         return {std::max(viewsWidth() / panels(), 1u), std::max(swapchain_.extent().height, 1u)};
+    }
+    // What the shading pass writes for a view shown at its size: the window's
+    // own bytes where its images are sRGB-encoded, which presenting then
+    // copies, rather than blitting (converting) 32-bit floats.
+    Output copiedOutput() const {
+        switch (swapchain_.format()) {
+            case VK_FORMAT_B8G8R8A8_SRGB: return Output::SrgbBgra;
+            case VK_FORMAT_R8G8B8A8_SRGB: return Output::SrgbRgba;
+            default: return Output::Linear;
+        }
+    }
+    // This frame's: copied where each view is shaded at its size on screen and
+    // the views fill their width exactly; else the floats, blitted (scaled).
+    Output frameOutput() const {
+        const VkExtent2D view = viewSize(), shaded = shadedSize();
+        const bool atSize = shaded.width == view.width && shaded.height == view.height;
+        return atSize && viewsWidth() % panels() == 0 ? copiedOutput() : Output::Linear;
     }
     // What each view is shaded at: its size on screen at the scale.
     VkExtent2D shadedSize() const {
@@ -431,7 +449,7 @@ private:
         VkExtent2D extent = swapchain_.extent(), shaded = shadedSize();
         const uint32_t panels = this->panels();
         RenderSettings settings{shaded.width,  shaded.height,  state_.shading,
-                                state_.specular, state_.view, state_.culling, command_.settings.gbuffer};
+                                state_.specular, state_.view, state_.culling, command_.settings.gbuffer, frameOutput()};
         state_.shadedWidth = shaded.width;
         state_.shadedHeight = shaded.height;
         renderer_.prepareFrame(settings);
@@ -442,28 +460,38 @@ private:
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
         VkImage target = swapchain_.images()[image];
-        barrier(cmd, target, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED,
-                VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        barrier(cmd, target, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
         if (docked) {  // the docked panel's strip: no view is blitted there, the panel draws over it
             VkClearColorValue black{};
             VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
             vkCmdClearColorImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
             barrier(cmd, target, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
         }
         const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
         for (uint32_t p = 0; p < panels; ++p) {
             if (state_.split) settings.shading = splitMethods[p];
             renderer_.recordFrame(cmd, settings, p);
+            const uint32_t views = viewsWidth();
+            if (settings.output != Output::Linear) {  // the window's bytes, at its size (frameOutput)
+                VkImageCopy region{};
+                region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                region.dstSubresource = region.srcSubresource;
+                region.dstOffset = {int32_t(views * p / panels), 0, 0};
+                region.extent = {settings.width, settings.height, 1};
+                vkCmdCopyImage(cmd, renderer_.displayImage(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                continue;
+            }
             // Panels tile the width exactly; a full-size panel is copied as is (NEAREST), a
             // scaled one filtered (LINEAR, in linear light, where the device can).
             VkImageBlit region{};
             region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.srcOffsets[1] = {int32_t(settings.width), int32_t(settings.height), 1};
             region.dstSubresource = region.srcSubresource;
-            const uint32_t views = viewsWidth();
             region.dstOffsets[0] = {int32_t(views * p / panels), 0, 0};
             region.dstOffsets[1] = {int32_t(views * (p + 1) / panels), int32_t(extent.height), 1};
             bool filtered = linearUpscale_ && (shaded.width != viewSize().width || shaded.height != viewSize().height);
@@ -472,7 +500,7 @@ private:
                            filtered ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
         }
         VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
+        VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
         VkAccessFlags2 lastAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT;
         if (ui_ && state_.showUi) {
             ui_->record(cmd, image, extent);
@@ -504,7 +532,7 @@ private:
 
         VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
         wait.semaphore = sync_.acquired;
-        wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+        wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
         VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
         signal.semaphore = sync_.rendered[image];
         signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;

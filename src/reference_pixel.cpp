@@ -5,6 +5,7 @@
 
 #include "../shaders/shared_types.h"
 #include "camera.h"
+#include "gpu_types.h"
 
 namespace illum::reference {
 namespace {
@@ -207,7 +208,8 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     // the pixel centre, which its snapping covers up to 1/256 pixel outside
     // the triangle: there it extrapolates, where the ray's barycentrics are
     // clamped (on a sliver, by far more than the 1/256 pixel suggests).
-    const glm::dvec3& interpolated = layoutOf(settings) == GBuffer::Attributes ? surface.unclamped : b;
+    const bool materialInputs = needsMaterialInputs(scene);
+    const glm::dvec3& interpolated = layoutOf(settings, materialInputs) == GBuffer::Attributes ? surface.unclamped : b;
     glm::dvec3 N(0.0);
     for (int k = 0; k < 3; ++k) {
         px.P += interpolated[k] * position(scene, idx[k]);
@@ -251,17 +253,22 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
                                               (p0 + p1 + p2) / 3.0, px.faceNormal, shadows, keepTerms));
             px.sums = px.evaluations[0].sums;
             break;
-        case Shading::Gouraud:
+        case Shading::Gouraud: {
+            // Where the raster pass interpolates the vertices' colours, its
+            // weights are the interpolators', as for P and N above.
+            const glm::dvec3& weights =
+                rasterInterpolatesColours(settings, materialInputs) ? surface.unclamped : b;
             for (int k = 0; k < 3; ++k) {
                 Evaluation e = evaluate(scene, settings, px.coefficients, Evaluation::At::Vertex,
                                         position(scene, idx[k]), px.vertexNormals[k], shadows, keepTerms);
                 e.vertex = idx[k];
-                e.weight = b[k];
-                px.sums.diffuse += b[k] * e.sums.diffuse;
-                px.sums.specular += b[k] * e.sums.specular;
+                e.weight = weights[k];
+                px.sums.diffuse += weights[k] * e.sums.diffuse;
+                px.sums.specular += weights[k] * e.sums.specular;
                 px.evaluations.push_back(std::move(e));
             }
             break;
+        }
         case Shading::Phong:
             px.evaluations.push_back(
                 evaluate(scene, settings, px.coefficients, Evaluation::At::Pixel, px.P, px.N, shadows, keepTerms));

@@ -26,7 +26,8 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
     {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-    {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    // The vertex stage too: Gouraud's colours, where the raster pass interpolates them.
+    {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT},
     {ILLUM_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_TEXELS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
@@ -41,6 +42,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_SHADOW_SCENE, VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR},  // with ray queries only
     {ILLUM_BINDING_POSITIONS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_NORMALS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_DISPLAY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -73,6 +75,8 @@ static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == IL
               int(View::Positions) == ILLUM_VIEW_POSITIONS && int(View::Ambient) == ILLUM_VIEW_AMBIENT &&
               int(View::Diffuse) == ILLUM_VIEW_DIFFUSE && int(View::Specular) == ILLUM_VIEW_SPECULAR);
 static_assert(int(GBuffer::Visibility) == ILLUM_GBUFFER_VISIBILITY && int(GBuffer::Attributes) == ILLUM_GBUFFER_ATTRIBUTES);
+static_assert(int(Output::Linear) == ILLUM_OUTPUT_LINEAR && int(Output::SrgbRgba) == ILLUM_OUTPUT_SRGB_RGBA &&
+              int(Output::SrgbBgra) == ILLUM_OUTPUT_SRGB_BGRA);
 
 }  // namespace
 
@@ -81,11 +85,17 @@ RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInpu
     createLayouts();
 }
 
-VkPipeline RenderPipelines::gbuffer(GBuffer layout) {
+VkPipeline RenderPipelines::gbuffer(GBuffer layout, bool rasterColours) {
     if (layout == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
-    OwnedPipeline& pipeline = gbuffer_[size_t(layout)];
-    if (!pipeline) pipeline = createGbufferPipeline(layout);
+    if (rasterColours && layout != GBuffer::Attributes) throw Error("RenderPipelines: colours are rasterised in the attributes layout only");
+    OwnedPipeline& pipeline = gbuffer_[rasterColours ? 2 : size_t(layout)];
+    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours);
     return pipeline;
+}
+
+uint32_t gbufferTargets(GBuffer layout, bool rasterColours) {
+    if (layout == GBuffer::Visibility) return 1;
+    return rasterColours ? 2 : 3;
 }
 
 void RenderPipelines::createLayouts() {
@@ -129,7 +139,7 @@ void RenderPipelines::createLayouts() {
     VK_CHECK_CREATE(vkCreatePipelineLayout(device, &computeInfo, nullptr, &layout));
     computeLayout_ = OwnedPipelineLayout(device, layout);
 
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(GbufferPushConstants)};
     VkPipelineLayoutCreateInfo gbufferInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     gbufferInfo.setLayoutCount = 1;  // the material bindings, for FACE_TESTS
     gbufferInfo.pSetLayouts = setLayout_.address();
@@ -139,17 +149,24 @@ void RenderPipelines::createLayouts() {
     gbufferLayout_ = OwnedPipelineLayout(device, layout);
 }
 
-OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout) const {
+OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool rasterColours) const {
     const bool attributes = layout == GBuffer::Attributes;
     OwnedShaderModule vert = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.vert" : "gbuffer.vert");
     OwnedShaderModule frag = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.frag" : "gbuffer.frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
-    VkBool32 faceTests = faces_.fragmentTests;
-    VkSpecializationMapEntry faceTestsEntry{ILLUM_CONST_FACE_TESTS, 0, sizeof(VkBool32)};
-    VkSpecializationInfo fragmentConstants{1, &faceTestsEntry, sizeof(faceTests), &faceTests};
+    struct Constants {
+        VkBool32 faceTests;
+        VkBool32 rasterColours;
+    } constants{faces_.fragmentTests ? VK_TRUE : VK_FALSE, rasterColours ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[] = {
+        {ILLUM_CONST_FACE_TESTS, offsetof(Constants, faceTests), sizeof(VkBool32)},
+        {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)}};
+    // (Each stage ignores the entry for a constant it does not have.)
+    VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main",
+                 &specialization};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main",
-                 &fragmentConstants};
+                 &specialization};
 
     VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     const VkVertexInputAttributeDescription vertexAttributes[] = {
@@ -186,12 +203,12 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout) const {
     depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth (camera.cpp): nearer is larger
     const VkColorComponentFlags rgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    // The triangle id; position and material; normal and facing. All alike
+    // The triangle id; position (or Gouraud's colour) and material; normal and facing. All alike
     // (without independentBlend they must be): an R32 target ignores G, B, A.
     VkPipelineColorBlendAttachmentState targets[3]{};
     for (VkPipelineColorBlendAttachmentState& target : targets) target.colorWriteMask = rgba;
     const VkFormat formats[3] = {kVisibilityFormat, kAttributeFormat, kAttributeFormat};
-    const uint32_t targetCount = attributes ? 3 : 1;
+    const uint32_t targetCount = gbufferTargets(layout, rasterColours);
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = targetCount;
     blend.pAttachments = targets;
@@ -238,10 +255,10 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
 // constants, once, and kept. With shadows, the passes that evaluate lights
 // are the *_shadows SPIR-V.
 const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
-                                                         GBuffer gbuffer, bool shadows, LightSource source) {
+                                                         GBuffer gbuffer, bool shadows, LightSource source, Output output) {
     if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
     if (gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
-    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source);
+    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source, output);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
     struct Constants {
@@ -253,9 +270,10 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
         VkBool32 shadows;
         int32_t source;
         int32_t gbuffer;
+        int32_t output;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
-                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer)};
+                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output)};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -263,7 +281,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
                                           {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)},
                                           {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)},
                                           {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)},
-                                          {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)}};
+                                          {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)},
+                                          {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
@@ -274,7 +293,7 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     // Flat and Gouraud cull and cast shadows in their light pass only; their
     // shading pass is the same either way, so those keys share one pipeline.
     if (shading != Shading::Phong && (culling == Culling::Tiled || shadows || source != LightSource::Uniform))
-        pipelines.shade = compute(shading, specular, view, Culling::None, gbuffer, false).shade;
+        pipelines.shade = compute(shading, specular, view, Culling::None, gbuffer, false, LightSource::Uniform, output).shade;
     else
         pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
@@ -285,19 +304,22 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     return byKey_[key] = pipelines;
 }
 
-void RenderPipelines::createAll(bool culling, GBuffer gbuffer) {
+void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output) {
     for (const auto& shading : kShadingNames) {
         RenderSettings settings;
         settings.shading = shading.value;
         settings.gbuffer = gbuffer;
-        const GBuffer layout = layoutOf(settings);
+        const GBuffer layout = layoutOf(settings, materialInputs_);
         this->gbuffer(layout);
+        if (rasterInterpolatesColours(settings, materialInputs_)) this->gbuffer(layout, true);
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
-                compute(shading.value, specular.value, view.value, Culling::None, layout);
-                if (culling) compute(shading.value, specular.value, view.value, Culling::Tiled, layout);
+                compute(shading.value, specular.value, view.value, Culling::None, layout, false, LightSource::Uniform, output);
+                if (culling)
+                    compute(shading.value, specular.value, view.value, Culling::Tiled, layout, false, LightSource::Uniform,
+                            output);
             }
     }
 }

@@ -25,6 +25,20 @@ inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 // The attributes layout's two more targets (ILLUM_BINDING_POSITIONS, _NORMALS).
 inline constexpr VkFormat kAttributeFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
+// The colour targets the raster pass writes: the id; then, in the
+// attributes layout, the position and the normal, or, with rasterColours
+// (RenderPipelines::gbuffer), Gouraud's colour in the position's place.
+uint32_t gbufferTargets(GBuffer layout, bool rasterColours);
+
+// gbuffer.vert's push constants.
+struct GbufferPushConstants {
+    glm::mat4 viewProjection;
+    // Where pointLighting's colours for the faces seen from behind start
+    // (RASTER_COLOURS), in vec4s; 0 where no material is double-sided.
+    uint32_t backColours = 0;
+    uint32_t unused[3] = {};
+};
+
 // What each binding of the set holds, by its number (ILLUM_BINDING_*).
 struct DescriptorContents {
     std::array<VkDescriptorBufferInfo, ILLUM_BINDING_COUNT> buffers{};
@@ -50,29 +64,33 @@ public:
     };
     // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
     // `source`: where the plain loops read the lights (the renderer chooses by the count).
-    // `gbuffer`: the layout itself (layoutOf), not auto.
+    // `gbuffer`: the layout itself (layoutOf), not auto. `output`: where the shading pass writes.
     const Compute& compute(Shading shading, Specular specular, View view, Culling culling, GBuffer gbuffer,
-                           bool shadows = false, LightSource source = LightSource::Uniform);
+                           bool shadows = false, LightSource source = LightSource::Uniform,
+                           Output output = Output::Linear);
     // Every method, term and view now (culled ones too with `culling`), for
     // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
     // for a shader compile, for up to
     // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
-    void createAll(bool culling, GBuffer gbuffer);
+    void createAll(bool culling, GBuffer gbuffer, Output output);
 
     // Writes every binding: the shaders use them all statically, which Vulkan
     // requires to be valid on every driver (docs/design.md, "Driver quirks").
     // The set must not be in use by the device.
     void writeDescriptorSet(const DescriptorContents& contents);
 
-    // The raster pass that writes `layout` (made on first use).
-    VkPipeline gbuffer(GBuffer layout);
+    // The raster pass that writes `layout` (made on first use); with
+    // `rasterColours` (attributes only), Gouraud's interpolated colours in
+    // the position's place and no normals (rasterInterpolatesColours).
+    VkPipeline gbuffer(GBuffer layout, bool rasterColours = false);
     VkPipelineLayout gbufferLayout() const { return gbufferLayout_; }
+    bool materialInputs() const { return materialInputs_; }
     VkPipelineLayout computeLayout() const { return computeLayout_; }
     VkDescriptorSet descriptorSet() const { return descriptorSet_; }
 
 private:
     void createLayouts();
-    OwnedPipeline createGbufferPipeline(GBuffer layout) const;
+    OwnedPipeline createGbufferPipeline(GBuffer layout, bool rasterColours) const;
     VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
 
     const VulkanContext& context_;
@@ -82,9 +100,9 @@ private:
     OwnedDescriptorPool descriptorPool_;
     VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
-    std::array<OwnedPipeline, 2> gbuffer_;  // by GBuffer
+    std::array<OwnedPipeline, 3> gbuffer_;  // by GBuffer, then the attributes with rasterised colours
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource>, Compute> byKey_;
+    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource, Output>, Compute> byKey_;
     std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key
 };
 

@@ -29,6 +29,11 @@ enum class LightSource { Uniform = 0, Blocks = 1, Storage = 2 };
 // interpolated them, from which Phong shades without the triangle; or, auto,
 // each method's faster one (layoutOf).
 enum class GBuffer { Visibility = 0, Attributes = 1, Auto = 2 };
+// What the shading pass writes (shaders/shared_types.h, ILLUM_OUTPUT_*): the
+// linear 32-bit floats that files and readback take (colourImage), or, for a
+// window that shows the image at its size, sRGB-encoded bytes in the
+// window's channel order (displayImage), which presenting copies as they are.
+enum class Output { Linear = 0, SrgbRgba = 1, SrgbBgra = 2 };
 
 inline constexpr NameTable<Shading, 3> kShadingNames{
     {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
@@ -57,15 +62,31 @@ struct RenderSettings {
     View view = View::Shaded;
     Culling culling = Culling::None;
     GBuffer gbuffer = GBuffer::Auto;
+    Output output = Output::Linear;
 };
 
-// The layout a frame of `settings` rasterises. Auto is the faster one on
-// lavapipe for the method (docs/design.md, "Two G-buffers"): the attributes
-// for Phong, which then shades without reading the triangle; the visibility
-// buffer for flat and Gouraud, which read the triangle either way.
-inline GBuffer layoutOf(const RenderSettings& settings) {
+// The layout a frame of `settings` rasterises, for a scene where some
+// material varies per pixel or none does (`materialInputs`:
+// needsMaterialInputs). Auto is the faster one on lavapipe
+// (docs/design.md, "Two G-buffers"): the attributes for Phong, which then
+// shades without reading the triangle, and for Gouraud where no material
+// varies per pixel, whose colours the raster pass then interpolates
+// (rasterInterpolatesColours); else the visibility buffer, since flat and
+// textured Gouraud read the triangle either way.
+inline GBuffer layoutOf(const RenderSettings& settings, bool materialInputs) {
     if (settings.gbuffer != GBuffer::Auto) return settings.gbuffer;
-    return settings.shading == Shading::Phong ? GBuffer::Attributes : GBuffer::Visibility;
+    const bool attributes = settings.shading == Shading::Phong || (settings.shading == Shading::Gouraud && !materialInputs);
+    return attributes ? GBuffer::Attributes : GBuffer::Visibility;
+}
+
+// Whether the raster pass interpolates the vertices' colours itself, for the
+// shading pass to copy (docs/design.md, "Two G-buffers"): Gouraud under the
+// attributes layout where no material varies per pixel, in the views whose
+// colour light_points.comp makes. shade.comp's RASTER_COLOURS is the same
+// rule in the shaders' constants.
+inline bool rasterInterpolatesColours(const RenderSettings& settings, bool materialInputs) {
+    return settings.shading == Shading::Gouraud && layoutOf(settings, materialInputs) == GBuffer::Attributes &&
+           !materialInputs && settings.view != View::Normals && settings.view != View::Positions;
 }
 
 // GPU time of each pass from timestamp queries, in milliseconds (0 where a

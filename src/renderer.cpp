@@ -155,7 +155,7 @@ void Renderer::checkImageSize(const VulkanContext& context, uint32_t width, uint
 }
 
 // The device is idle.
-void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes) {
+void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes, bool display) {
     target_ = Target{};
     target_.visibility = Image(context_, width, height, kVisibilityFormat,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
@@ -170,6 +170,10 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes) {
                           VK_IMAGE_ASPECT_DEPTH_BIT);
     target_.colour = Image(context_, width, height, Renderer::kColourFormat,
                            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    // Likewise the window's bytes (Output), only for a frame that writes them.
+    target_.display = Image(context_, display ? width : 1, display ? height : 1, kDisplayFormat,
+                            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    target_.displayed = display;
     uint64_t pixels = uint64_t(width) * height;
     target_.colourReadback = Buffer(context_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     tilesX_ = tilesAcross(width);
@@ -204,6 +208,7 @@ void Renderer::writeDescriptors() {
     contents.image(ILLUM_BINDING_OUTPUT, target_.colour);
     contents.image(ILLUM_BINDING_POSITIONS, target_.positions);
     contents.image(ILLUM_BINDING_NORMALS, target_.normals);
+    contents.image(ILLUM_BINDING_DISPLAY, target_.display);
     lights_.describe(contents);
     if (shadowScene_) contents.shadowScene = shadowScene_->topLevel();
     pipelines_.writeDescriptorSet(contents);
@@ -231,8 +236,9 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     // Auto: a panel of this frame may be Phong's (the demo's split view).
     // A target keeps its attribute images once made: a frame of either layout can follow.
     const bool attributes = settings.gbuffer != GBuffer::Visibility;
+    const bool display = settings.output != Output::Linear;
     const bool newTarget = settings.width != target_.width || settings.height != target_.height ||
-                           (attributes && !target_.attributes);
+                           (attributes && !target_.attributes) || (display && !target_.displayed);
     // Every method culls with the light grid; Phong's tiles also need their lists.
     const bool grid = settings.culling == Culling::Tiled;
     const bool tileLists = grid && settings.shading == Shading::Phong;
@@ -247,7 +253,8 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     if (newTarget || lights_.stale(grid, blocks) || tileLights_.size() < listBytes || partialSums_.size() < sumBytes ||
         descriptorsStale_) {
         vkDeviceWaitIdle(context_.device);
-        if (newTarget) prepareTarget(settings.width, settings.height, attributes || target_.attributes);
+        if (newTarget)
+            prepareTarget(settings.width, settings.height, attributes || target_.attributes, display || target_.displayed);
         descriptorsStale_ |= lights_.update(grid, blocks);
         if (tileLights_.size() < listBytes) {
             tileLights_ = Buffer(context_, listBytes, kStorage, MemoryUse::DeviceLocal);

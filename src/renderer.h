@@ -34,6 +34,7 @@ class Renderer {
 public:
     // The shaded image's format: linear light, unclamped.
     static constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_UNORM;  // Output::SrgbRgba, SrgbBgra
 
     // Checks the scene against the device's limits and uploads it; the
     // renderer keeps no reference to `scene`.
@@ -69,7 +70,9 @@ public:
     // Makes the pipelines of every method, term and view now (culled ones
     // too with `culling`) for `gbuffer`, so that no later frame waits for a
     // shader compile.
-    void createAllPipelines(bool culling, GBuffer gbuffer) { pipelines_.createAll(culling, gbuffer); }
+    void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear) {
+        pipelines_.createAll(culling, gbuffer, output);
+    }
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);
@@ -83,6 +86,10 @@ public:
         uint32_t overflowingTiles = 0;
     };
     TileStats tileStats() const;
+    // The layout a frame of `settings` rasterises in this scene (layoutOf).
+    GBuffer gbufferLayout(const RenderSettings& settings) const {
+        return layoutOf(settings, pipelines_.materialInputs());
+    }
     // Sizes the targets, brings every buffer a frame with `settings` reads
     // up to date (waiting for the device at most once) and writes the frame
     // constants.
@@ -90,6 +97,8 @@ public:
     // One call per pass (renderer_passes.cpp).
     void recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, uint32_t panel);
     VkImage colourImage() const { return target_.colour.handle(); }
+    // What a frame with a display output (RenderSettings::output) wrote, in kDisplayFormat, likewise left.
+    VkImage displayImage() const { return target_.display.handle(); }
     PassTimes passTimes(uint32_t panel) const;
 
 private:
@@ -100,14 +109,16 @@ private:
         // target's size once a frame has used that layout, else 1x1 and unused.
         Image positions, normals;
         bool attributes = false;
+        Image display;           // ILLUM_BINDING_DISPLAY: the target's size once a frame wrote it, else 1x1
+        bool displayed = false;
         // The raster pass's colour targets, in attachment order: the id, then the attributes.
         std::array<const Image*, 3> gbufferImages() const { return {&visibility, &positions, &normals}; }
         Buffer colourReadback;
         Buffer idReadback;  // made by the first render() that reads the ids
     };
-    enum Timestamp : uint32_t { kStart, kAfterGbuffer, kAfterLightPoints, kAfterCull, kAfterShade, kTimestampCount };
+    enum Timestamp : uint32_t { kStart, kAfterLightPoints, kAfterGbuffer, kAfterCull, kAfterShade, kTimestampCount };
 
-    void prepareTarget(uint32_t width, uint32_t height, bool attributes);
+    void prepareTarget(uint32_t width, uint32_t height, bool attributes, bool display);
     // 1, or one per ILLUM_UNIFORM_LIGHTS lights where Phong's plain loop reads them in blocks.
     uint32_t shadePasses(const RenderSettings& settings) const;
     // Where the frame's plain loops read the lights: the pipelines' constant.
@@ -116,7 +127,8 @@ private:
 
     // The passes of recordFrame, in order.
     void timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const;
-    void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
+    void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline,
+                           uint32_t targets) const;
     void recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
     void recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const;
     void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;

@@ -25,12 +25,16 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (panel >= kMaxPanels) throw Error("at most " + std::to_string(kMaxPanels) + " panels per frame");
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
-    const RenderPipelines::Compute& pipelines =
-        pipelines_.compute(settings.shading, settings.specular, settings.view, settings.culling, layoutOf(settings),
-                           shadows_, lightSource(settings));
-    const bool attributes = layoutOf(settings) == GBuffer::Attributes;
+    const GBuffer layout = gbufferLayout(settings);
+    const RenderPipelines::Compute& pipelines = pipelines_.compute(settings.shading, settings.specular, settings.view,
+                                                                   settings.culling, layout, shadows_, lightSource(settings),
+                                                                   settings.output);
+    if (settings.output != Output::Linear && !target_.displayed)
+        throw Error("recordFrame: prepareFrame was not called for a display output");
+    const bool attributes = layout == GBuffer::Attributes;
     if (attributes && !target_.attributes) throw Error("recordFrame: prepareFrame was not called for the attributes layout");
-    VkPipeline gbuffer = pipelines_.gbuffer(layoutOf(settings));
+    const bool rasterColours = rasterInterpolatesColours(settings, pipelines_.materialInputs());
+    VkPipeline gbuffer = pipelines_.gbuffer(layout, rasterColours);
     passesRun_[panel] = {pipelines.lightPoints != VK_NULL_HANDLE, pipelines.cull != VK_NULL_HANDLE};
     if (queries_) vkCmdResetQueryPool(cmd, queries_, panel * kTimestampCount, kTimestampCount);
     // Orders this frame after everything an earlier frame (or panel) did with the same resources.
@@ -38,35 +42,43 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     timestamp(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, panel, kStart);
 
-    recordGbufferPass(cmd, settings, gbuffer);
+    // The light points first: they read no G-buffer, and the raster pass may
+    // interpolate what they make (rasterColours).
+    bindLightBlock(cmd, 0);
+    pushLightPass(cmd, pipelines_.computeLayout(), lights_.count(), 0, 1);
+    if (pipelines.lightPoints) recordLightPointsPass(cmd, settings, pipelines.lightPoints);
+    timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterLightPoints);
+
+    const uint32_t targets = gbufferTargets(layout, rasterColours);
+    recordGbufferPass(cmd, settings, gbuffer, targets);
     timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
 
-    for (const Image* image : target_.gbufferImages()) {
-        // Under the visibility layout the attribute images are bound but neither written nor read.
-        const bool written = image == &target_.visibility || attributes;
+    const std::array<const Image*, 3> images = target_.gbufferImages();
+    for (uint32_t i = 0; i < images.size(); ++i) {
+        const Image* image = images[i];
+        // The targets this layout does not write are bound but neither written nor read.
+        const bool written = i < targets;
         imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
                      written ? VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                      written ? VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT : 0,
                      written ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL);
     }
-    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                 VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
-    bindLightBlock(cmd, 0);
-    pushLightPass(cmd, pipelines_.computeLayout(), lights_.count(), 0, 1);
-
-    if (pipelines.lightPoints) recordLightPointsPass(cmd, settings, pipelines.lightPoints);
-    timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterLightPoints);
+    // The output images: the one settings.output names is written, the other only bound.
+    for (const Image* image : {&target_.colour, &target_.display})
+        imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
     if (pipelines.cull) recordCullPass(cmd, pipelines.cull);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterCull);
     recordShadePasses(cmd, settings, pipelines.shade);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterShade);
 
-    // Both images end ready to be copied or blitted: readback (render()) or the window (demo).
-    imageBarrier(cmd, target_.colour.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    // The images end ready to be copied or blitted: readback (render()) or the window (demo).
+    for (const Image* image : {&target_.colour, &target_.display})
+        imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     imageBarrier(cmd, target_.visibility.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -81,10 +93,10 @@ void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint3
 }
 
 // The nearest triangle's id per pixel; under the attributes layout, also its
-// position and normal.
-void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
+// position and normal, or Gouraud's colour (gbufferTargets).
+void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline,
+                                 uint32_t targets) const {
     const uint32_t width = settings.width, height = settings.height;
-    const uint32_t targets = layoutOf(settings) == GBuffer::Attributes ? 3 : 1;
     const std::array<const Image*, 3> images = target_.gbufferImages();
     std::array<VkRenderingAttachmentInfo, 3> colour{};
     for (uint32_t i = 0; i < targets; ++i) {
@@ -127,8 +139,10 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
         VkDescriptorSet set = pipelines_.descriptorSet();
         uint32_t noOffset = 0;
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.gbufferLayout(), 0, 1, &set, 1, &noOffset);
-        vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(viewProjection_),
-                           &viewProjection_);
+        GbufferPushConstants push;
+        push.viewProjection = viewProjection_;
+        push.backColours = backFaceSums_ ? 2u * vertexCount_ : 0u;
+        vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
         VkDeviceSize offset = 0;
         VkBuffer vertexBuffer = vertices_.handle();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
@@ -165,8 +179,10 @@ void Renderer::recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& 
             vkCmdDispatch(cmd, groupsX, groupsY, 1);
         }
     }
+    // Read by the shading pass, or by the raster pass's vertices (rasterColours).
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 // Each screen tile's list of the lights that reach it.
@@ -204,10 +220,10 @@ PassTimes Renderer::passTimes(uint32_t panel) const {
                                    ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     double msPerTick = context_.properties.limits.timestampPeriod * 1e-6;
     auto span = [&](Timestamp a, Timestamp b) { return double(ticks[b] - ticks[a]) * msPerTick; };
-    times.gbuffer = span(kStart, kAfterGbuffer);
     // A pass that did not run is 0, not the few microseconds between its timestamps.
-    times.lightPoints = passesRun_[panel].lightPoints ? span(kAfterGbuffer, kAfterLightPoints) : 0.0;
-    times.cull = passesRun_[panel].cull ? span(kAfterLightPoints, kAfterCull) : 0.0;
+    times.lightPoints = passesRun_[panel].lightPoints ? span(kStart, kAfterLightPoints) : 0.0;
+    times.gbuffer = span(kAfterLightPoints, kAfterGbuffer);
+    times.cull = passesRun_[panel].cull ? span(kAfterGbuffer, kAfterCull) : 0.0;
     times.shade = span(kAfterCull, kAfterShade);
     times.total = span(kStart, kAfterShade);
     return times;

@@ -75,8 +75,8 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
         EXPECT_GE(double(most) + 1e-9, mean);
         EXPECT_EQ(rows[r][2], "64");
         EXPECT_EQ(rows[r][rows[r].size() - 2], "off");  // no --shadows: the procedural lights cast none
-        // The default, auto: each method's faster layout.
-        EXPECT_EQ(rows[r].back(), rows[r][5] == "phong" ? "attributes" : "visibility");
+        // The default, auto: each method's faster layout (the city is untextured: Gouraud's colours are rasterised).
+        EXPECT_EQ(rows[r].back(), rows[r][5] == "flat" ? "visibility" : "attributes");
         if (rows[r][8] == "cull" && (rows[r][6] == "none" || rows[r][5] == "gouraud")) {
             EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0 (Gouraud culls in its light pass)
         }

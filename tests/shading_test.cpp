@@ -447,11 +447,13 @@ TEST_F(ShadingTest, DepthSeparatesSurfacesFarFromANearNearPlane) {
 
 // The reference tests above hold both layouts to the model; this one shows
 // that the attributes layout is a different computation, not the visibility
-// buffer's under another name. Flat and Gouraud take the triangle under
-// either layout, so their pixels are the same bits; Phong shades from the
-// rasteriser's interpolated position and normal, which round differently
-// from the camera ray's intersection, by a float's rounding, not more.
-TEST_F(ShadingTest, TheAttributesLayoutShadesPhongFromTheInterpolatedSurface) {
+// buffer's under another name. Flat takes the triangle under either layout,
+// so its pixels are the same bits; Phong shades from the rasteriser's
+// interpolated position and normal, and untextured Gouraud copies the
+// vertices' colours as the rasteriser interpolated them, which round
+// differently from the camera ray's intersection, by a float's rounding,
+// not more.
+TEST_F(ShadingTest, TheAttributesLayoutShadesFromTheInterpolatedSurface) {
     Scene scene = sphereOnFloor({pointLight({2.0f, 3.0f, 2.0f}, {0.9f, 0.8f, 0.7f}),
                                  spotLight({0.0f, 4.0f, 1.0f}, {0.0f, -1.0f, -0.2f}, 30.0f, 8.0f, {1.5f, 1.4f, 1.2f})});
     Renderer renderer(*context_, scene);
@@ -469,7 +471,7 @@ TEST_F(ShadingTest, TheAttributesLayoutShadesPhongFromTheInterpolatedSurface) {
             differing += d > 0.0;
             worst = std::max(worst, d);
         }
-        if (shading == Shading::Phong) {
+        if (shading != Shading::Flat) {
             EXPECT_GT(differing, 0u);
             EXPECT_LE(worst, kTolerance);
         } else {
