@@ -42,8 +42,21 @@ struct LightSums {
 // point light then skips the spot cone's pow() (docs/benchmarks.md says how
 // much). ILLUM_LIGHT_ANY reads the type from the light.
 #define ILLUM_LIGHT_ANY (-1)
+
+// Whether some light of the frame is of `type` (LIGHT_TYPES, a constant).
+bool hasLightsOfType(int type) { return (LIGHT_TYPES & (1 << type)) != 0; }
+
+// The frame's one light type, or ILLUM_LIGHT_ANY where it has several (or none).
+int onlyLightType() {
+    if (LIGHT_TYPES == (1 << ILLUM_LIGHT_POINT)) return ILLUM_LIGHT_POINT;
+    if (LIGHT_TYPES == (1 << ILLUM_LIGHT_SPOT)) return ILLUM_LIGHT_SPOT;
+    if (LIGHT_TYPES == (1 << ILLUM_LIGHT_DIRECTIONAL)) return ILLUM_LIGHT_DIRECTIONAL;
+    return ILLUM_LIGHT_ANY;
+}
+
 void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
     int code = int(light.positionType.w);
+    if (knownType == ILLUM_LIGHT_ANY) knownType = onlyLightType();
     int type = knownType == ILLUM_LIGHT_ANY ? (code & ILLUM_LIGHT_TYPE_MASK) : knownType;
     vec3 L;
     float attenuation = 1.0;

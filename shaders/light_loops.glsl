@@ -1,7 +1,9 @@
 // The loops over the lights, each summing addLightOfType() (illumination.glsl)
 // over the lights one pass reads: all of them from the uniform or the storage
 // buffer, a tile's list, or a light-grid cell. Needs bindings.glsl and
-// illumination.glsl before inclusion, and the constant LIGHT_SOURCE declared.
+// illumination.glsl before inclusion, and the constants LIGHT_SOURCE and
+// LIGHT_TYPES declared. A loop over a type no light has is left out
+// (hasLightsOfType, a constant).
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
@@ -28,6 +30,7 @@
 // at a time, then the chunks' sums (a float sum of 65,536 small terms in one
 // run would lose about 1e-3).
 void addStorageLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+    if (!hasLightsOfType(type)) return;
     for (uint start = first; start < end; start += ILLUM_LIGHT_CHUNK) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
         uint n = min(ILLUM_LIGHT_CHUNK, end - start);
@@ -57,9 +60,14 @@ LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float n
     uvec2 ends = lightTypeEnds();
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
     uint k = first;
-    for (; k < min(ends.x, end); ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums);
-    for (; k < min(ends.y, end); ++k) addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums);
-    for (; k < end; ++k) addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums);
+    if (hasLightsOfType(ILLUM_LIGHT_POINT))
+        for (; k < min(ends.x, end); ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums);
+    if (hasLightsOfType(ILLUM_LIGHT_SPOT))
+        for (k = max(k, ends.x); k < min(ends.y, end); ++k)
+            addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums);
+    if (hasLightsOfType(ILLUM_LIGHT_DIRECTIONAL))
+        for (k = max(k, ends.y); k < end; ++k)
+            addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums);
     return sums;
 }
 
@@ -82,10 +90,12 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
     if (counts.x != ILLUM_TILE_OVERFLOW) {
         // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
         // the point lights with their type known, then the rest from the list's back.
-        for (uint i = 0u; i < counts.z; ++i)
-            addLightOfType(ILLUM_LIGHT_POINT, lights[tileLights[base + i]], P, N, V, ns, sums);
-        for (uint i = 0u; i < counts.x - counts.z; ++i)
-            addLight(lights[tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]], P, N, V, ns, sums);
+        if (hasLightsOfType(ILLUM_LIGHT_POINT))
+            for (uint i = 0u; i < counts.z; ++i)
+                addLightOfType(ILLUM_LIGHT_POINT, lights[tileLights[base + i]], P, N, V, ns, sums);
+        if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
+            for (uint i = 0u; i < counts.x - counts.z; ++i)
+                addLight(lights[tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]], P, N, V, ns, sums);
         return sums;
     }
     return storageLightSums(P, N, V, ns);  // an overflowing tile: every light

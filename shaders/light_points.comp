@@ -23,6 +23,8 @@ layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_B
 layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
 // ILLUM_LIGHTS_*: where the plain loop reads the lights (shared_types.h).
 layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LIGHTS_UNIFORM;
+// ILLUM_LIGHT_TYPES_*: the light types the frame has (illumination.glsl, light_loops.glsl).
+layout(constant_id = ILLUM_CONST_LIGHT_TYPES) const int LIGHT_TYPES = ILLUM_LIGHT_TYPES_ALL;
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only the lights the world-space grid lists at the point
 // As shade.comp's: whether textures or vertex colours scale the coefficients per pixel, and the debug view.
 layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;

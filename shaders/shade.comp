@@ -15,6 +15,8 @@ layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_B
 layout(constant_id = ILLUM_CONST_SHADOWS) const bool SHADOWS = false;
 // ILLUM_LIGHTS_*: where the plain loop reads the lights (shared_types.h).
 layout(constant_id = ILLUM_CONST_LIGHT_SOURCE) const int LIGHT_SOURCE = ILLUM_LIGHTS_UNIFORM;
+// ILLUM_LIGHT_TYPES_*: the light types the frame has (illumination.glsl, light_loops.glsl).
+layout(constant_id = ILLUM_CONST_LIGHT_TYPES) const int LIGHT_TYPES = ILLUM_LIGHT_TYPES_ALL;
 // False when no material varies per pixel (no textures, no vertex colours):
 // lavapipe runs both sides of a branch, so the sampling code would cost every
 // pixel even where no material is textured.

@@ -81,6 +81,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
 #define ILLUM_CONST_RASTER_COLOURS 9  // gbuffer.vert and .frag built with ILLUM_WRITE_ATTRIBUTES
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
+#define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose
@@ -97,6 +98,11 @@ using mat4 = glm::mat4;
 // whether the light casts shadows (shadows.glsl).
 #define ILLUM_LIGHT_TYPE_MASK 3
 #define ILLUM_LIGHT_CASTS_SHADOWS 4
+// Which types the frame's lights have (ILLUM_CONST_LIGHT_TYPES): bit
+// 1 << ILLUM_LIGHT_* for each. The loops over a type no light has are
+// compiled out, since lavapipe pays for a loop's body even where it runs no
+// iteration; and with a single type, every light's type is known.
+#define ILLUM_LIGHT_TYPES_ALL 7
 // A shadow ray starts this fraction of the scene's bounding-box diagonal off
 // the surface, along the normal, and ends as far short of a point or spot
 // light (shadows.glsl, docs/design.md "Shadows").

@@ -169,8 +169,9 @@ public:
             if (control) explain(x, y);
             else pick(x, y);
         };
-        // Switching later never waits for a compile (culling's, and those of the frames presented by a blit, made on first use).
-        renderer_.createAllPipelines(false, command_.settings.gbuffer, copiedOutput());
+        // Switching later never waits for a compile (culling's made on first use, and the
+        // other output's, when a resize or the scale moves between a copy and a blit).
+        renderer_.createAllPipelines(false, command_.settings.gbuffer, frameOutput());
     }
 
     int run() {

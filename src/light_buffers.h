@@ -43,6 +43,12 @@ public:
     void describe(gpu::Frame& frame) const;
 
     uint32_t count() const { return uint32_t(sorted_.size()); }
+    // ILLUM_LIGHT_TYPES_*: a bit for each type some light has.
+    uint32_t types() const {
+        const uint32_t directional = count() - pointCount_ - spotCount_;
+        return (pointCount_ ? 1u << ILLUM_LIGHT_POINT : 0u) | (spotCount_ ? 1u << ILLUM_LIGHT_SPOT : 0u) |
+               (directional ? 1u << ILLUM_LIGHT_DIRECTIONAL : 0u);
+    }
 
 private:
     void uploadUniformBlocks(const std::vector<gpu::Light>& lights);

@@ -255,10 +255,11 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
 // constants, once, and kept. With shadows, the passes that evaluate lights
 // are the *_shadows SPIR-V.
 const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
-                                                         GBuffer gbuffer, bool shadows, LightSource source, Output output) {
+                                                         GBuffer gbuffer, bool shadows, LightSource source, Output output,
+                                                         uint32_t lightTypes) {
     if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
     if (gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
-    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source, output);
+    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes);
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
 
     struct Constants {
@@ -271,9 +272,10 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
         int32_t source;
         int32_t gbuffer;
         int32_t output;
+        int32_t lightTypes;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
-                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output)};
+                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes)};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -282,7 +284,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
                                           {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)},
                                           {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)},
                                           {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)},
-                                          {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)}};
+                                          {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)},
+                                          {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
@@ -293,7 +296,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     // Flat and Gouraud cull and cast shadows in their light pass only; their
     // shading pass is the same either way, so those keys share one pipeline.
     if (shading != Shading::Phong && (culling == Culling::Tiled || shadows || source != LightSource::Uniform))
-        pipelines.shade = compute(shading, specular, view, Culling::None, gbuffer, false, LightSource::Uniform, output).shade;
+        pipelines.shade =
+            compute(shading, specular, view, Culling::None, gbuffer, false, LightSource::Uniform, output, lightTypes).shade;
     else
         pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
@@ -304,7 +308,7 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     return byKey_[key] = pipelines;
 }
 
-void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output) {
+void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, uint32_t lightTypes) {
     for (const auto& shading : kShadingNames) {
         RenderSettings settings;
         settings.shading = shading.value;
@@ -316,10 +320,11 @@ void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output) {
             for (const auto& view : kViewNames) {
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
-                compute(shading.value, specular.value, view.value, Culling::None, layout, false, LightSource::Uniform, output);
+                compute(shading.value, specular.value, view.value, Culling::None, layout, false, LightSource::Uniform,
+                        output, lightTypes);
                 if (culling)
                     compute(shading.value, specular.value, view.value, Culling::Tiled, layout, false, LightSource::Uniform,
-                            output);
+                            output, lightTypes);
             }
     }
 }

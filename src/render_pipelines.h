@@ -65,14 +65,15 @@ public:
     // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
     // `source`: where the plain loops read the lights (the renderer chooses by the count).
     // `gbuffer`: the layout itself (layoutOf), not auto. `output`: where the shading pass writes.
+    // `lightTypes`: ILLUM_LIGHT_TYPES_*, the types the lights have (LightBuffers::types).
     const Compute& compute(Shading shading, Specular specular, View view, Culling culling, GBuffer gbuffer,
                            bool shadows = false, LightSource source = LightSource::Uniform,
-                           Output output = Output::Linear);
+                           Output output = Output::Linear, uint32_t lightTypes = ILLUM_LIGHT_TYPES_ALL);
     // Every method, term and view now (culled ones too with `culling`), for
     // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
     // for a shader compile, for up to
     // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
-    void createAll(bool culling, GBuffer gbuffer, Output output);
+    void createAll(bool culling, GBuffer gbuffer, Output output, uint32_t lightTypes);
 
     // Writes every binding: the shaders use them all statically, which Vulkan
     // requires to be valid on every driver (docs/design.md, "Driver quirks").
@@ -102,7 +103,7 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     std::array<OwnedPipeline, 3> gbuffer_;  // by GBuffer, then the attributes with rasterised colours
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource, Output>, Compute> byKey_;
+    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource, Output, uint32_t>, Compute> byKey_;
     std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key
 };
 

@@ -68,10 +68,11 @@ public:
     // submission has finished.
     static constexpr uint32_t kMaxPanels = 3;
     // Makes the pipelines of every method, term and view now (culled ones
-    // too with `culling`) for `gbuffer`, so that no later frame waits for a
-    // shader compile.
+    // too with `culling`) for `gbuffer`, `output` and the light types of
+    // now, so that no later frame waits for a shader compile (a light
+    // edited into a type no other light has does, once).
     void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear) {
-        pipelines_.createAll(culling, gbuffer, output);
+        pipelines_.createAll(culling, gbuffer, output, lights_.types());
     }
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.

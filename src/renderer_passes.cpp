@@ -28,7 +28,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     const GBuffer layout = gbufferLayout(settings);
     const RenderPipelines::Compute& pipelines = pipelines_.compute(settings.shading, settings.specular, settings.view,
                                                                    settings.culling, layout, shadows_, lightSource(settings),
-                                                                   settings.output);
+                                                                   settings.output, lights_.types());
     if (settings.output != Output::Linear && !target_.displayed)
         throw Error("recordFrame: prepareFrame was not called for a display output");
     const bool attributes = layout == GBuffer::Attributes;
