@@ -17,3 +17,10 @@ illum_add_shaders(
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
   VARIANT _attributes DEFINE ILLUM_WRITE_ATTRIBUTES
   SOURCES gbuffer.vert gbuffer.frag)
+# And for Gouraud's colours under the attributes layout (ILLUM_WRITE_COLOURS):
+# it interpolates the vertices' colours instead of the position and normal.
+illum_add_shaders(
+  TARGET illum_colour_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _colours DEFINE ILLUM_WRITE_COLOURS
+  SOURCES gbuffer.vert gbuffer.frag)

@@ -6,9 +6,10 @@
 // writes the position and the normal as the rasteriser interpolated them
 // (perspective-correct, at the pixel centre), with the material and the
 // facing, which Phong then shades from without the triangle
-// (ILLUM_GBUFFER_*, surface.glsl); or, with RASTER_COLOURS, in the
-// position's place, Gouraud's colour: the vertices' colours interpolated,
-// which shade.comp copies.
+// (ILLUM_GBUFFER_*, surface.glsl). Built with ILLUM_WRITE_COLOURS, it
+// writes instead, in the position's place, Gouraud's colour: the vertices'
+// colours interpolated, which shade.comp copies (a build, not a constant:
+// the targets differ, and a write to a missing one is a validation warning).
 //
 // With FACE_TESTS (gpu_types.h, faceRules) each fragment looks at its
 // material first: a single-sided face seen from behind is dropped (where the
@@ -21,12 +22,15 @@ layout(location = 0) flat in uint material;
 layout(location = 1) in vec4 texcoord;
 layout(location = 2) in float vertexAlpha;
 layout(location = 0) out uint triangleId;
+#if defined(ILLUM_WRITE_ATTRIBUTES) || defined(ILLUM_WRITE_COLOURS)
+layout(location = 1) out vec4 positionMaterial;
+#endif
 #ifdef ILLUM_WRITE_ATTRIBUTES
 layout(location = 3) in vec3 position;
 layout(location = 4) in vec3 normal;
-layout(location = 1) out vec4 positionMaterial;
 layout(location = 2) out vec4 normalFacing;
-layout(constant_id = ILLUM_CONST_RASTER_COLOURS) const bool RASTER_COLOURS = false;
+#endif
+#ifdef ILLUM_WRITE_COLOURS
 layout(location = 5) in vec3 frontColour;
 layout(location = 6) in vec3 backColour;
 #endif
@@ -45,13 +49,12 @@ void main() {
     }
     triangleId = uint(gl_PrimitiveID) + 1u;
 #ifdef ILLUM_WRITE_ATTRIBUTES
-    if (RASTER_COLOURS) {
-        // A face seen from behind that gets here is double-sided: the
-        // pipeline or the test above drops the single-sided ones.
-        positionMaterial = vec4(gl_FrontFacing ? frontColour : backColour, float(material));
-    } else {
-        positionMaterial = vec4(position, float(material));
-        normalFacing = vec4(normal, gl_FrontFacing ? 1.0 : -1.0);
-    }
+    positionMaterial = vec4(position, float(material));
+    normalFacing = vec4(normal, gl_FrontFacing ? 1.0 : -1.0);
+#endif
+#ifdef ILLUM_WRITE_COLOURS
+    // A face seen from behind that gets here is double-sided: the pipeline
+    // or the test above drops the single-sided ones.
+    positionMaterial = vec4(gl_FrontFacing ? frontColour : backColour, float(material));
 #endif
 }

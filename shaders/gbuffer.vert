@@ -3,9 +3,10 @@
 // texture coordinates and vertex alpha go on to gbuffer.frag, which reads
 // them only when it tests its fragments (FACE_TESTS there). Built a second
 // time with ILLUM_WRITE_ATTRIBUTES, for the attributes layout, which also
-// passes on the position and the vertex normal to be interpolated, or, with
-// RASTER_COLOURS, the vertex's colours, which light_points.comp made before
-// this pass: Gouraud's interpolation done by the rasteriser.
+// passes on the position and the vertex normal to be interpolated; and a
+// third with ILLUM_WRITE_COLOURS, which passes on instead the vertex's
+// colours that light_points.comp made before this pass: Gouraud's
+// interpolation done by the rasteriser (rasterInterpolatesColours).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(location = 0) in vec3 position;
@@ -23,8 +24,8 @@ layout(location = 2) out float fragmentAlpha;
 layout(location = 4) in vec3 normal;        // Vertex::normal.xyz
 layout(location = 3) out vec3 fragmentPosition;
 layout(location = 4) out vec3 fragmentNormal;
-// render_settings.h, rasterInterpolatesColours: Gouraud where no material varies per pixel.
-layout(constant_id = ILLUM_CONST_RASTER_COLOURS) const bool RASTER_COLOURS = false;
+#endif
+#ifdef ILLUM_WRITE_COLOURS
 layout(std430, set = 0, binding = ILLUM_BINDING_POINT_LIGHTING) readonly buffer PointLighting { vec4 pointLighting[]; };
 layout(location = 5) out vec3 fragmentFrontColour;
 layout(location = 6) out vec3 fragmentBackColour;
@@ -38,11 +39,11 @@ void main() {
 #ifdef ILLUM_WRITE_ATTRIBUTES
     fragmentPosition = position;
     fragmentNormal = normal;
-    if (RASTER_COLOURS) {
-        // light_points.comp's slots: a vertex's colour at 2 i, its flipped normal's at backColours + 2 i.
-        uint vertex = uint(gl_VertexIndex);
-        fragmentFrontColour = pointLighting[2u * vertex].rgb;
-        fragmentBackColour = backColours != 0u ? pointLighting[backColours + 2u * vertex].rgb : vec3(0.0);
-    }
+#endif
+#ifdef ILLUM_WRITE_COLOURS
+    // light_points.comp's slots: a vertex's colour at 2 i, its flipped normal's at backColours + 2 i.
+    uint vertex = uint(gl_VertexIndex);
+    fragmentFrontColour = pointLighting[2u * vertex].rgb;
+    fragmentBackColour = backColours != 0u ? pointLighting[backColours + 2u * vertex].rgb : vec3(0.0);
 #endif
 }

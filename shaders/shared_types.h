@@ -31,7 +31,8 @@ using mat4 = glm::mat4;
 // What the raster pass leaves for the compute passes (ILLUM_CONST_GBUFFER;
 // docs/design.md, "Two G-buffers"): the visibility buffer's triangle id
 // alone, or also the surface's attributes as the rasteriser interpolated
-// them (position and material, normal and facing).
+// them (position and material, normal and facing; for untextured Gouraud,
+// its colour and the material: gbuffer.frag's ILLUM_WRITE_COLOURS).
 #define ILLUM_GBUFFER_VISIBILITY 0
 #define ILLUM_GBUFFER_ATTRIBUTES 1
 
@@ -61,7 +62,8 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_SHADOW_SCENE 17
 // The attributes G-buffer (surface.glsl): xyz the position, w the material;
 // xyz the interpolated vertex normal, w +1 front-facing, -1 seen from behind.
-// 1x1 and never read under the visibility layout.
+// With Gouraud's colours rasterised, xyz of the first is the colour and the second
+// is not written. 1x1 and never read under the visibility layout.
 #define ILLUM_BINDING_POSITIONS 18
 #define ILLUM_BINDING_NORMALS 19
 // The shading pass's 8-bit, sRGB-encoded image for a window (ILLUM_OUTPUT_*
@@ -79,7 +81,6 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
 #define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
 #define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
-#define ILLUM_CONST_RASTER_COLOURS 9  // gbuffer.vert and .frag built with ILLUM_WRITE_ATTRIBUTES
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 

@@ -55,7 +55,7 @@ target_compile_definitions(illum_core PRIVATE ILLUM_DEFAULT_SHADER_DIR="${ILLUM_
 # {sType} initialisers leave the rest zero on purpose.
 target_compile_options(illum_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(illum_core PUBLIC illum_scene Vulkan::Vulkan illum::glfw illum::imgui CLI11::CLI11)
-add_dependencies(illum_core illum_shaders illum_shadow_shaders illum_attribute_shaders)
+add_dependencies(illum_core illum_shaders illum_shadow_shaders illum_attribute_shaders illum_colour_shaders)
 
 add_executable(illum main.cpp)
 target_link_libraries(illum PRIVATE illum_core)

@@ -150,23 +150,18 @@ void RenderPipelines::createLayouts() {
 }
 
 OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool rasterColours) const {
-    const bool attributes = layout == GBuffer::Attributes;
-    OwnedShaderModule vert = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.vert" : "gbuffer.vert");
-    OwnedShaderModule frag = loadShaderModule(context_.device, attributes ? "gbuffer_attributes.frag" : "gbuffer.frag");
+    // The raster pass's three builds (shaders/CMakeLists.txt): the id alone, with the attributes, with Gouraud's colours.
+    const bool attributes = layout == GBuffer::Attributes && !rasterColours;
+    const std::string build = rasterColours ? "gbuffer_colours" : attributes ? "gbuffer_attributes" : "gbuffer";
+    OwnedShaderModule vert = loadShaderModule(context_.device, build + ".vert");
+    OwnedShaderModule frag = loadShaderModule(context_.device, build + ".frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
-    struct Constants {
-        VkBool32 faceTests;
-        VkBool32 rasterColours;
-    } constants{faces_.fragmentTests ? VK_TRUE : VK_FALSE, rasterColours ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[] = {
-        {ILLUM_CONST_FACE_TESTS, offsetof(Constants, faceTests), sizeof(VkBool32)},
-        {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)}};
-    // (Each stage ignores the entry for a constant it does not have.)
-    VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main",
-                 &specialization};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
+    VkBool32 faceTests = faces_.fragmentTests;
+    VkSpecializationMapEntry faceTestsEntry{ILLUM_CONST_FACE_TESTS, 0, sizeof(VkBool32)};
+    VkSpecializationInfo fragmentConstants{1, &faceTestsEntry, sizeof(faceTests), &faceTests};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main",
-                 &specialization};
+                 &fragmentConstants};
 
     VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     const VkVertexInputAttributeDescription vertexAttributes[] = {

@@ -34,7 +34,7 @@ uint32_t gbufferTargets(GBuffer layout, bool rasterColours);
 struct GbufferPushConstants {
     glm::mat4 viewProjection;
     // Where pointLighting's colours for the faces seen from behind start
-    // (RASTER_COLOURS), in vec4s; 0 where no material is double-sided.
+    // (ILLUM_WRITE_COLOURS), in vec4s; 0 where no material is double-sided.
     uint32_t backColours = 0;
     uint32_t unused[3] = {};
 };

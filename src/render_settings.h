@@ -1,7 +1,6 @@
 // What one frame is asked for: the size, the shading method, the specular
-// term, the debug view, the light culling and the G-buffer's layout, with
-// each enum's names; and
-// what the frame's passes cost.
+// term, the debug view, the light culling, the G-buffer's layout and the
+// output image, with each enum's names; and what the frame's passes cost.
 #pragma once
 
 #include <cstdint>
