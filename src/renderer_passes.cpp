@@ -51,7 +51,6 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
 
     const uint32_t targets = gbufferTargets(layout, rasterColours);
     recordGbufferPass(cmd, settings, gbuffer, targets);
-    timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
 
     const std::array<const Image*, 3> images = target_.gbufferImages();
     for (uint32_t i = 0; i < images.size(); ++i) {
@@ -69,6 +68,9 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
         imageBarrier(cmd, image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                      VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
+    // After the barriers: lavapipe may finish rasterising only there, which
+    // belongs to the G-buffer's time, not to the cull pass's (0 where none runs).
+    timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
     if (pipelines.cull) recordCullPass(cmd, pipelines.cull);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterCull);
     recordShadePasses(cmd, settings, pipelines.shade);
