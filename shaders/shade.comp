@@ -56,17 +56,15 @@ void writePixel(uvec2 pixel, vec3 value) {
     imageStore(displayImage, ivec2(pixel), vec4(OUTPUT == ILLUM_OUTPUT_SRGB_BGRA ? encoded.bgr : encoded, 1.0));
 }
 
-void main() {
-    uvec2 pixel = gl_GlobalInvocationID.xy;
-    if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
+// The pixel's colour; false where this dispatch leaves the light sums for
+// the next (Phong's blocks) and the pixel is not written yet.
+bool shadePixel(uvec2 pixel, out vec3 colour) {
     uint id = imageLoad(visibility, ivec2(pixel)).r;
-    if (id == 0u) {
-        writePixel(pixel, frame.background.rgb);
-        return;
-    }
+    colour = frame.background.rgb;
+    if (id == 0u) return true;
     if (RASTER_COLOURS) {
-        writePixel(pixel, imageLoad(positions, ivec2(pixel)).rgb);
-        return;
+        colour = imageLoad(positions, ivec2(pixel)).rgb;
+        return true;
     }
     // Phong without textures or shadows shades from the attributes alone.
     const bool withTriangle = SHADING != ILLUM_SHADING_PHONG || MATERIAL_INPUTS || SHADOWS;
@@ -103,18 +101,17 @@ void main() {
     if (back) N = -N;
     if (SHADOWS && SHADING == ILLUM_SHADING_PHONG) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
     if (VIEW == ILLUM_VIEW_NORMALS) {
-        writePixel(pixel, N * 0.5 + 0.5);
-        return;
+        colour = N * 0.5 + 0.5;
+        return true;
     }
     if (VIEW == ILLUM_VIEW_POSITIONS) {
         vec3 extent = max(frame.boundsMax.xyz - frame.boundsMin.xyz, vec3(1e-6));
-        writePixel(pixel, (P - frame.boundsMin.xyz) / extent);
-        return;
+        colour = (P - frame.boundsMin.xyz) / extent;
+        return true;
     }
 
     // The back faces' per-vertex values are in pointLighting's second half (light_points.comp).
     const uint backHalf = SHADING == ILLUM_SHADING_GOURAUD && back ? frame.counts2.x : 0u;
-    vec3 colour;
     if (SHADING != ILLUM_SHADING_PHONG && !MATERIAL_INPUTS) {
         if (SHADING == ILLUM_SHADING_FLAT) {
             colour = pointLighting[2u * triangle].rgb;
@@ -122,8 +119,7 @@ void main() {
             colour = vec3(0.0);
             for (int k = 0; k < 3; ++k) colour += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
         }
-        writePixel(pixel, colour);
-        return;
+        return true;
     }
 
     LightSums sums;
@@ -151,11 +147,20 @@ void main() {
         if ((lightPass.z & ILLUM_PASS_LAST) == 0u) {
             partialSums[slot] = vec4(sums.diffuse, 0.0);
             partialSums[slot + 1u] = vec4(sums.specular, 0.0);
-            return;
+            return false;
         }
     } else {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
     colour = viewedColour(c, sums);
-    writePixel(pixel, colour);
+    return true;
+}
+
+void main() {
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
+    // One store (and sRGB encoding) in one place: lavapipe runs every side of
+    // a branch, so a store on each early way out cost each (docs/benchmarks.md).
+    vec3 colour;
+    if (shadePixel(pixel, colour)) writePixel(pixel, colour);
 }
