@@ -245,17 +245,14 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
     return pipeline;
 }
 
-// One set per (shading, specular, view, culling, G-buffer, shadows, light
-// source), made from the same shaders with different specialization
+// One set per key, made from the same shaders with different specialization
 // constants, once, and kept. With shadows, the passes that evaluate lights
 // are the *_shadows SPIR-V.
-const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specular specular, View view, Culling culling,
-                                                         GBuffer gbuffer, bool shadows, LightSource source, Output output,
-                                                         uint32_t lightTypes) {
-    if (shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
-    if (gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
-    auto key = std::make_tuple(shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes);
+const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) {
+    if (key.shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
+    if (key.gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
+    const auto [shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes] = key;
 
     struct Constants {
         int32_t shading;
@@ -288,11 +285,13 @@ const RenderPipelines::Compute& RenderPipelines::compute(Shading shading, Specul
     if (shading != Shading::Phong)
         pipelines.lightPoints =
             createComputePipeline(shadows ? "light_points_shadows.comp" : "light_points.comp", specialization);
-    // Flat and Gouraud cull and cast shadows in their light pass only; their
-    // shading pass is the same either way, so those keys share one pipeline.
-    if (shading != Shading::Phong && (culling == Culling::Tiled || shadows || source != LightSource::Uniform))
-        pipelines.shade =
-            compute(shading, specular, view, Culling::None, gbuffer, false, LightSource::Uniform, output, lightTypes).shade;
+    // Flat and Gouraud cull, cast shadows and loop over the lights in their
+    // light pass only; their shading pass is the same whatever the lights,
+    // so those keys share one pipeline.
+    ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
+    anyLights.output = output;
+    if (shading != Shading::Phong && key.tied() != anyLights.tied())
+        pipelines.shade = compute(anyLights).shade;
     else
         pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
@@ -315,11 +314,14 @@ void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, ui
             for (const auto& view : kViewNames) {
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
-                compute(shading.value, specular.value, view.value, Culling::None, layout, false, LightSource::Uniform,
-                        output, lightTypes);
-                if (culling)
-                    compute(shading.value, specular.value, view.value, Culling::Tiled, layout, false, LightSource::Uniform,
-                            output, lightTypes);
+                ComputeKey key{shading.value, specular.value, view.value, Culling::None, layout};
+                key.output = output;
+                key.lightTypes = lightTypes;
+                compute(key);
+                if (culling) {
+                    key.culling = Culling::Tiled;
+                    compute(key);
+                }
             }
     }
 }

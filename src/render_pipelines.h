@@ -62,13 +62,22 @@ public:
         VkPipeline cull = VK_NULL_HANDLE;         // Phong with tiled culling only
         VkPipeline shade = VK_NULL_HANDLE;
     };
-    // `shadows`: the lights that cast shadows are tested (the device must have ray queries).
-    // `source`: where the plain loops read the lights (the renderer chooses by the count).
-    // `gbuffer`: the layout itself (layoutOf), not auto. `output`: where the shading pass writes.
-    // `lightTypes`: ILLUM_LIGHT_TYPES_*, the types the lights have (LightBuffers::types).
-    const Compute& compute(Shading shading, Specular specular, View view, Culling culling, GBuffer gbuffer,
-                           bool shadows = false, LightSource source = LightSource::Uniform,
-                           Output output = Output::Linear, uint32_t lightTypes = ILLUM_LIGHT_TYPES_ALL);
+    // What a frame's compute passes are specialised for, one pipeline set each.
+    struct ComputeKey {
+        Shading shading = Shading::Phong;
+        Specular specular = Specular::Blinn;
+        View view = View::Shaded;
+        Culling culling = Culling::None;
+        GBuffer gbuffer = GBuffer::Visibility;  // the layout itself (layoutOf), not auto
+        bool shadows = false;                   // the lights that cast shadows are tested (needs ray queries)
+        LightSource source = LightSource::Uniform;  // where the plain loops read the lights (chosen by the count)
+        Output output = Output::Linear;             // where the shading pass writes
+        uint32_t lightTypes = ILLUM_LIGHT_TYPES_ALL;  // ILLUM_LIGHT_TYPES_*: the lights' types (LightBuffers::types)
+
+        auto tied() const { return std::tie(shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes); }
+        bool operator<(const ComputeKey& other) const { return tied() < other.tied(); }
+    };
+    const Compute& compute(const ComputeKey& key);
     // Every method, term and view now (culled ones too with `culling`), for
     // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
     // for a shader compile, for up to
@@ -103,7 +112,7 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     std::array<OwnedPipeline, 3> gbuffer_;  // by GBuffer, then the attributes with rasterised colours
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
-    std::map<std::tuple<Shading, Specular, View, Culling, GBuffer, bool, LightSource, Output, uint32_t>, Compute> byKey_;
+    std::map<ComputeKey, Compute> byKey_;
     std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key
 };
 
