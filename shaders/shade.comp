@@ -37,12 +37,10 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 #include "illumination.glsl"
 #include "light_loops.glsl"
 
-// Gouraud under the attributes layout where no material varies per pixel:
-// the raster pass interpolated the vertices' colours into the position's
-// place (gbuffer.frag), and this pass copies them. The same rule as
-// render_settings.h's rasterInterpolatesColours.
-const bool RASTER_COLOURS = SHADING == ILLUM_SHADING_GOURAUD && GBUFFER == ILLUM_GBUFFER_ATTRIBUTES &&
-                            !MATERIAL_INPUTS && VIEW != ILLUM_VIEW_NORMALS && VIEW != ILLUM_VIEW_POSITIONS;
+// True where the raster pass interpolated Gouraud's colours into the
+// position's place (gbuffer.frag's ILLUM_WRITE_COLOURS) and this pass copies
+// them: set from render_settings.h's rasterInterpolatesColours, the one rule.
+layout(constant_id = ILLUM_CONST_RASTER_COLOURS) const bool RASTER_COLOURS = false;
 
 // The pixel's value as OUTPUT asks: for a window, clamped and sRGB-encoded
 // as image_output.cpp encodes a .png, so that presenting it is a copy.

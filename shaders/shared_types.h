@@ -81,6 +81,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
 #define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
 #define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
+#define ILLUM_CONST_RASTER_COLOURS 9  // shade.comp: rasterInterpolatesColours (render_settings.h)
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 

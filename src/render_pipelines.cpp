@@ -254,6 +254,12 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
     const auto [shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes] = key;
 
+    // RASTER_COLOURS from the one rule, which reads these three of a frame's settings.
+    RenderSettings settings;
+    settings.shading = shading;
+    settings.view = view;
+    settings.gbuffer = gbuffer;
+    const bool rasterColours = rasterInterpolatesColours(settings, materialInputs_);
     struct Constants {
         int32_t shading;
         int32_t specular;
@@ -265,9 +271,11 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         int32_t gbuffer;
         int32_t output;
         int32_t lightTypes;
+        VkBool32 rasterColours;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
-                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes)};
+                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
+                rasterColours ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -277,7 +285,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
                                           {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)},
                                           {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)},
                                           {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)},
-                                          {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)}};
+                                          {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)},
+                                          {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 

@@ -81,8 +81,8 @@ inline GBuffer layoutOf(const RenderSettings& settings, bool materialInputs) {
 // Whether the raster pass interpolates the vertices' colours itself, for the
 // shading pass to copy (docs/design.md, "Two G-buffers"): Gouraud under the
 // attributes layout where no material varies per pixel, in the views whose
-// colour light_points.comp makes. shade.comp's RASTER_COLOURS is the same
-// rule in the shaders' constants.
+// colour light_points.comp makes. It also sets shade.comp's RASTER_COLOURS
+// (RenderPipelines::compute).
 inline bool rasterInterpolatesColours(const RenderSettings& settings, bool materialInputs) {
     return settings.shading == Shading::Gouraud && layoutOf(settings, materialInputs) == GBuffer::Attributes &&
            !materialInputs && settings.view != View::Normals && settings.view != View::Positions;
