@@ -19,7 +19,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
-  libglfw3-dev libimgui-dev
+  libglfw3-dev libx11-dev libxext-dev libimgui-dev
   libgtest-dev xvfb xauth
 )
 

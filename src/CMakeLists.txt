@@ -49,12 +49,13 @@ add_library(illum_core STATIC
   swapchain.cpp
   vk_check.cpp
   vulkan_context.cpp
-  window.cpp)
+  window.cpp
+  x11_shm_presenter.cpp)
 target_include_directories(illum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(illum_core PRIVATE ILLUM_DEFAULT_SHADER_DIR="${ILLUM_SHADER_DIR}")
 # {sType} initialisers leave the rest zero on purpose.
 target_compile_options(illum_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-target_link_libraries(illum_core PUBLIC illum_scene Vulkan::Vulkan illum::glfw illum::imgui CLI11::CLI11)
+target_link_libraries(illum_core PUBLIC illum_scene Vulkan::Vulkan illum::glfw illum::imgui CLI11::CLI11 X11::X11 X11::Xext)
 add_dependencies(illum_core illum_shaders illum_shadow_shaders illum_attribute_shaders illum_colour_shaders)
 
 add_executable(illum main.cpp)

@@ -124,7 +124,7 @@ public:
           window_(command.settings.width, command.settings.height, "illum: " + command.scene),
           context_(makeContext()),
           renderer_(context_, scene_),
-          swapchain_(context_, command.present),
+          swapchain_(context_, command.present, openShmPresenter()),
           camera_(scene_.camera),
           sync_(context_) {
         uint32_t w, h;
@@ -195,6 +195,7 @@ public:
                 if (a.kind == DemoAction::Kind::Memory)
                     std::printf("illum: frame %u (%s): resident memory %llu KiB\n", frame, a.label.c_str(),
                                 static_cast<unsigned long long>(residentMemoryKiB()));
+                std::fflush(stdout);  // scripted output as it happens, also into a pipe
             }
             window_.framebufferSize(w, h);
             if (w != swapchain_.extent().width || h != swapchain_.extent().height) recreateSwapchain();
@@ -216,18 +217,29 @@ public:
         if (command_.frames)
             std::fprintf(stderr,
                          "illum: %u frames; the last shaded each view at %ux%u (scale %.3g); of the last %zu, the "
-                         "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time\n",
+                         "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time%s\n",
                          frame, state_.shadedWidth, state_.shadedHeight, state_.scale, state_.frameMs.size(),
                          median(state_.frameMs),
                          std::accumulate(state_.frameMs.begin(), state_.frameMs.end(), 0.0) /
                              double(std::max<size_t>(1, state_.frameMs.size())),
-                         median(state_.gpuMs));
+                         median(state_.gpuMs), swapchain_.copiedToWindow() ? "; shown through X shared memory" : "");
         return 0;
     }
 
     std::string deviceName() const { return context_.chosenDevice().name; }
 
 private:
+    // Shared memory where it helps: a CPU device, whose swapchain on an X
+    // server without DRI3 would send each frame through the socket.
+    std::unique_ptr<X11ShmPresenter> openShmPresenter() {
+        if (!command_.sharedMemory) return nullptr;
+        VkPhysicalDeviceProperties properties;
+        vkGetPhysicalDeviceProperties(context_.physicalDevice, &properties);
+        if (properties.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return nullptr;
+        std::string whyNot;
+        return X11ShmPresenter::open(window_.x11Display(), window_.x11Window(), whyNot);
+    }
+
     VulkanContext makeContext() {
         ContextOptions options{command_.validation, command_.device};
         options.instanceExtensions = Window::requiredInstanceExtensions();
@@ -438,8 +450,7 @@ private:
         if (ui_ && state_.showUi) ui_->build(state_, context_.chosenDevice().name.c_str(), docked > 0);
 
         uint32_t image = 0;
-        VkResult acquired = vkAcquireNextImageKHR(context_.device, swapchain_.handle(), UINT64_MAX, sync_.acquired,
-                                                  VK_NULL_HANDLE, &image);
+        VkResult acquired = swapchain_.acquire(sync_.acquired, image);
         if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
             sync_.renewAcquired();
             recreateSwapchain();
@@ -514,7 +525,8 @@ private:
             std::fprintf(stderr, "illum: this window's images cannot be read back; no screenshot\n");
             capture = false;
         }
-        if (capture) {
+        const bool copied = swapchain_.copiedToWindow();  // then the frame's bytes go to the window from readback_
+        if (capture || copied) {
             size_t bytes = size_t(extent.width) * extent.height * 4;
             if (!readback_ || readback_->size() < bytes)
                 readback_ = std::make_unique<Buffer>(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -528,7 +540,8 @@ private:
             lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
             lastAccess = 0;
         }
-        barrier(cmd, target, lastStage, lastAccess, layout, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+        if (!copied)
+            barrier(cmd, target, lastStage, lastAccess, layout, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
         VK_CHECK(vkEndCommandBuffer(cmd));
 
         VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
@@ -540,11 +553,11 @@ private:
         VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
         cmdInfo.commandBuffer = cmd;
         VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.waitSemaphoreInfoCount = 1;
+        submit.waitSemaphoreInfoCount = copied ? 0 : 1;
         submit.pWaitSemaphoreInfos = &wait;
         submit.commandBufferInfoCount = 1;
         submit.pCommandBufferInfos = &cmdInfo;
-        submit.signalSemaphoreInfoCount = 1;
+        submit.signalSemaphoreInfoCount = copied ? 0 : 1;
         submit.pSignalSemaphoreInfos = &signal;
         VK_CHECK(vkResetFences(context_.device, 1, sync_.done.address()));
         VK_CHECK_SUBMIT(vkQueueSubmit2(context_.queue, 1, &submit, sync_.done));
@@ -556,8 +569,9 @@ private:
         present.swapchainCount = 1;
         present.pSwapchains = &swapchain;
         present.pImageIndices = &image;
-        VkResult presented = vkQueuePresentKHR(context_.queue, &present);
+        VkResult presented = copied ? VK_SUCCESS : vkQueuePresentKHR(context_.queue, &present);
         VK_CHECK(vkWaitForFences(context_.device, 1, sync_.done.address(), VK_TRUE, UINT64_MAX));
+        if (copied) swapchain_.showCopied(static_cast<const uint8_t*>(readback_->mapped()));
         if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
             recreateSwapchain();
         else

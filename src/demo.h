@@ -36,6 +36,7 @@ struct DemoCommand {
     std::string device;
     bool validation = false;
     VkPresentModeKHR present = VK_PRESENT_MODE_FIFO_KHR;
+    bool sharedMemory = true;  // --shared-memory auto: X11ShmPresenter where it applies
     uint32_t frames = 0;     // 0: until the window is closed
     std::string screenshot;  // the last frame, as shown
     bool ui = true;

@@ -14,13 +14,35 @@ const char* presentModeName(VkPresentModeKHR mode) {
     return mode == VK_PRESENT_MODE_FIFO_RELAXED_KHR ? "fifo-relaxed" : nameOf(kPresentModeNames, mode, "other");
 }
 
-Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode)
-    : context_(context), wantedMode_(wantedMode) {}
+Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode, std::unique_ptr<X11ShmPresenter> shm)
+    : context_(context), wantedMode_(wantedMode), shm_(std::move(shm)) {}
 
 // The members go after this, and the last frame may still use them.
 Swapchain::~Swapchain() { vkDeviceWaitIdle(context_.device); }
 
+VkResult Swapchain::acquire(VkSemaphore acquired, uint32_t& image) {
+    image = 0;
+    if (shm_) return VK_SUCCESS;
+    return vkAcquireNextImageKHR(context_.device, swapchain_, UINT64_MAX, acquired, VK_NULL_HANDLE, &image);
+}
+
 void Swapchain::recreate(uint32_t width, uint32_t height) {
+    if (shm_) {
+        // The window's own size; sRGB bytes, as the X server shows them. No
+        // mode paces these frames, as none paces Mesa's software swapchain on such a server.
+        VK_CHECK(vkDeviceWaitIdle(context_.device));
+        extent_ = {width, height};
+        format_ = VK_FORMAT_B8G8R8A8_SRGB;
+        srgb_ = readable_ = true;
+        mode_ = VK_PRESENT_MODE_IMMEDIATE_KHR;
+        copiedImage_ = Image(context_, width, height, format_,
+                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT);
+        images_ = {copiedImage_.handle()};
+        shm_->resize(width, height);
+        return;
+    }
     VkPhysicalDevice gpu = context_.physicalDevice;
     VkSurfaceKHR surface = context_.surface;
     VK_CHECK(vkDeviceWaitIdle(context_.device));

@@ -1,14 +1,19 @@
 // The window's swapchain: chosen format (sRGB where offered), present mode,
-// images and views, recreated on resize or when the surface says so.
+// images and views, recreated on resize or when the surface says so. Or,
+// with an X11ShmPresenter, one image of illum's own, which the demo copies
+// into a buffer that the presenter shows (copiedToWindow()).
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "gpu_resources.h"
 #include "named_values.h"
 #include "vk_handle.h"
+#include "x11_shm_presenter.h"
 
 namespace illum {
 
@@ -16,7 +21,8 @@ class VulkanContext;
 
 class Swapchain {
 public:
-    Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode);
+    // `shm`: null for the Vulkan swapchain.
+    Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode, std::unique_ptr<X11ShmPresenter> shm);
     ~Swapchain();
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
@@ -32,8 +38,17 @@ public:
     VkPresentModeKHR presentMode() const { return mode_; }
     bool canBeRead() const { return readable_; }  // TRANSFER_SRC usage (screenshots)
     const std::vector<VkImage>& images() const { return images_; }
-    VkImageView view(size_t image) const { return views_[image]; }
+    VkImageView view(size_t image) const { return shm_ ? copiedImage_.view() : VkImageView(views_[image]); }
     uint32_t minImageCount() const { return minImageCount_; }
+
+    // True where frames reach the window through shared memory: the frame
+    // ends with its image copied into a host buffer (no present layout, no
+    // semaphores), and showCopied() sends that buffer after the frame's fence.
+    bool copiedToWindow() const { return shm_ != nullptr; }
+    // The image to draw this frame into; for the Vulkan swapchain, `acquired`
+    // is signalled when it may be written.
+    VkResult acquire(VkSemaphore acquired, uint32_t& image);
+    void showCopied(const uint8_t* pixels) { shm_->show(pixels); }
 
 private:
     const VulkanContext& context_;
@@ -47,6 +62,8 @@ private:
     uint32_t minImageCount_ = 2;
     std::vector<VkImage> images_;
     std::vector<OwnedImageView> views_;  // declared last: they go before the swapchain
+    std::unique_ptr<X11ShmPresenter> shm_;
+    Image copiedImage_;  // with shm_: the one image
 };
 
 // The present modes the demo can ask for, by name.

@@ -3,6 +3,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -71,6 +73,23 @@ VkSurfaceKHR Window::createSurface(VkInstance instance) const {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     VK_CHECK(glfwCreateWindowSurface(instance, window_, nullptr, &surface));
     return surface;
+}
+
+// GLFW's X11 accessors are looked up rather than linked: glfw3native.h
+// needs the Xrandr headers, and a GLFW built for Wayland alone has no such
+// functions. GLFW 3.4 (Debian 13) is on X11 only where it chose that platform.
+void* Window::x11Display() const {
+#ifdef GLFW_PLATFORM
+    if (glfwGetPlatform() != GLFW_PLATFORM_X11) return nullptr;
+#endif
+    auto get = reinterpret_cast<void* (*)()>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
+    return get ? get() : nullptr;
+}
+
+unsigned long Window::x11Window() const {
+    if (!x11Display()) return 0;
+    auto get = reinterpret_cast<unsigned long (*)(GLFWwindow*)>(dlsym(RTLD_DEFAULT, "glfwGetX11Window"));
+    return get ? get(window_) : 0;
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }

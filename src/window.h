@@ -32,6 +32,10 @@ public:
     void framebufferSize(uint32_t& width, uint32_t& height) const;
     void setSize(uint32_t width, uint32_t height);  // in framebuffer pixels (tests)
     GLFWwindow* handle() const { return window_; }
+    // Xlib's Display* and Window for this window, or null and 0 where GLFW
+    // is not on X11 (Wayland), for X11ShmPresenter.
+    void* x11Display() const;
+    unsigned long x11Window() const;
 
     // Input, delivered as it arrives. Keys are GLFW key codes.
     std::function<void(int key)> onKey;

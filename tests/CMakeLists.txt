@@ -25,7 +25,7 @@ target_compile_definitions(illum_tests PRIVATE
 add_dependencies(illum_tests illum)
 
 # The window demo's tests run their own Xvfb (tests/xvfb.h), so they have their own main().
-add_executable(illum_demo_tests demo_test.cpp)
+add_executable(illum_demo_tests demo_test.cpp x11_window_grab.cpp)
 target_link_libraries(illum_demo_tests PRIVATE illum_core GTest::gtest)
 target_compile_options(illum_demo_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"

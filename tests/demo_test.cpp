@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fault_sweep.h"
@@ -20,6 +22,7 @@
 #include "light_animation.h"
 #include "orbit_camera.h"
 #include "run_illum.h"
+#include "x11_window_grab.h"
 #include "xvfb.h"
 
 namespace illum::test {
@@ -101,6 +104,58 @@ TEST_F(Demo, ScreenshotMatchesTheHeadlessRender) {
     Image demo = load(shot);
     ASSERT_EQ(demo.width, 160);
     EXPECT_LE(maxDifference(demo, reference({"builtin:default", "--size", "160x90"})), kTolerance);
+}
+
+// On lavapipe under Xvfb (no DRI3) the frames go through X shared memory
+// unless --shared-memory off; either way the frame is the headless render,
+// with the panel and a resize in between, and the validation layer quiet.
+TEST_F(Demo, SharedMemoryAndTheSwapchainShowTheSameFrames) {
+    const std::string shared = "shown through X shared memory";
+    Image expected = reference({"builtin:default", "--size", "150x100"});
+    for (const char* mode : {"auto", "off"}) {
+        std::string shot = path(std::string("demo_") + mode + ".png"), err;
+        ASSERT_EQ(run({"demo", "builtin:default", "--device", "llvmpipe", "--shared-memory", mode, "--frames", "8",
+                       "--paused", "--size", "120x80", "--at", "2:resize:150x100", "--at", "4:key:u", "--screenshot",
+                       shot, "--validation"},
+                      &err),
+                  0)
+            << err;
+        EXPECT_EQ(err.find(shared) != std::string::npos, std::string(mode) == "auto") << mode << ": " << err;
+        EXPECT_LE(maxDifference(load(shot), expected), kTolerance) << mode;
+    }
+}
+
+// What the X server shows, read from the window while the demo runs: on
+// both paths, the headless render. The demo prints a line at frame 8, by
+// when the (identical, paused) frames before it have reached the server.
+TEST_F(Demo, TheWindowShowsTheFrameOnBothPaths) {
+    Image expected = reference({"builtin:default", "--size", "120x80"});
+    for (const char* mode : {"auto", "off"}) {
+        int out[2];
+        ASSERT_EQ(pipe(out), 0);
+        pid_t pid = fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            dup2(out[1], STDOUT_FILENO);
+            close(out[0]);
+            execl(ILLUM_EXECUTABLE, ILLUM_EXECUTABLE, "demo", "builtin:default", "--device", "llvmpipe",
+                  "--shared-memory", mode, "--frames", "5000", "--paused", "--no-ui", "--size", "120x80", "--at",
+                  "8:memory:shown", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        close(out[1]);
+        std::string printed;
+        char c;
+        while (printed.find("(shown)") == std::string::npos && read(out[0], &c, 1) == 1) printed += c;
+        Image shown{120, 80, {}};
+        std::string why;
+        bool grabbed = printed.find("(shown)") != std::string::npos && grabWindow(120, 80, shown.rgb, why);
+        kill(pid, SIGTERM);
+        waitpid(pid, nullptr, 0);
+        close(out[0]);
+        ASSERT_TRUE(grabbed) << mode << ": " << (why.empty() ? "the demo ended first: " + printed : why);
+        EXPECT_LE(maxDifference(shown, expected), kTolerance) << mode;
+    }
 }
 
 TEST_F(Demo, AnimatedLightsMatchRenderAtTheSameTime) {
@@ -403,8 +458,11 @@ TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
 // The demo's own objects (window, swapchain, frame sync, panel, frames) on
 // every failure path: each allocation in turn, with the pipelines it compiles
 // up front sampled (fault_sweep.h), and a lost device at each submission.
-std::vector<std::string> demoSweepCommand(const std::string& shot) {
-    return {"demo", "builtin:shapes", "--frames", "2", "--size", "64x48", "--validation", "--screenshot", shot};
+// `sharedMemory`: auto (under Xvfb on lavapipe, no swapchain: the frames go
+// through X shared memory) or off (the Vulkan swapchain).
+std::vector<std::string> demoSweepCommand(const std::string& shot, const char* sharedMemory) {
+    return {"demo", "builtin:shapes", "--frames", "2", "--size", "64x48", "--validation", "--screenshot", shot,
+            "--shared-memory", sharedMemory};
 }
 
 TEST_F(Demo, EveryAllocationCanFailCleanly) {
@@ -414,7 +472,9 @@ TEST_F(Demo, EveryAllocationCanFailCleanly) {
     GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
 #endif
     std::string shot = path("shot.png");
-    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot), shot, dir_,
+    // The swapchain's path, the one with more objects of its own (the shared-memory
+    // path's one image is an Image like the renderer's, which this sweep fails too).
+    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir_,
                                           {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8});
     EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
     for (const char* call : {"vkCreateSwapchainKHR", "vkCreateSemaphore", "vkCreateFence", "vkCreateFramebuffer",
@@ -425,7 +485,7 @@ TEST_F(Demo, EveryAllocationCanFailCleanly) {
 
 TEST_F(Demo, ALostDeviceAtAnySubmissionEndsItCleanly) {
     std::string shot = path("shot.png");
-    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", demoSweepCommand(shot), shot, dir_);
+    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", demoSweepCommand(shot, "auto"), shot, dir_);
     EXPECT_GE(submissions.faultPoints, 2);  // at least the two frames (an upload submits only where memory is not mapped)
     for (const std::string& e : submissions.errors)
         EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST"), std::string::npos) << e;
@@ -436,6 +496,8 @@ TEST_F(Demo, BadFlagsAreUsageErrors) {
     EXPECT_EQ(run({"demo", "--screenshot", path("x.png")}, &err), 2);
     EXPECT_NE(err.find("needs --frames"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--present", "sometimes"}, &err), 2);
+    EXPECT_EQ(run({"demo", "--shared-memory", "on"}, &err), 2);
+    EXPECT_NE(err.find("--shared-memory: 'on' is not auto or off"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--at", "3:key:f13"}, &err), 2);
     EXPECT_NE(err.find("unknown key 'f13'"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--at", "3:explain:12"}, &err), 2);

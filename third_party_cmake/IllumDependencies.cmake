@@ -52,6 +52,13 @@ if(NOT TARGET illum::glfw)
   add_library(illum::glfw ALIAS illum_glfw)
 endif()
 
+# Xlib and its MIT-SHM extension (libx11-dev, libxext-dev): the demo shows
+# frames through X shared memory where the swapchain would not (src/x11_shm_presenter.h).
+find_package(X11 REQUIRED)
+if(NOT X11_Xext_FOUND)
+  message(FATAL_ERROR "libXext (libxext-dev) not found: the demo's X shared-memory frames need it")
+endif()
+
 # Dear ImGui (libimgui-dev): Debian builds the core as a static library and
 # ships the platform and renderer backends only as sources, so the GLFW and
 # Vulkan backends are compiled here.
