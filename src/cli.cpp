@@ -210,7 +210,8 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
     addSceneView(app, command, "the window's size in pixels");
     value(app, "--present", choices(kPresentModeNames),
           "presentation (default " + std::string(presentModeName(command.present)) +
-              "; falls back to fifo where the mode is not offered)",
+              "; falls back to fifo where the mode is not offered; frames shown through X shared memory, see "
+              "--shared-memory, are paced by no mode)",
           [&](const std::string& flag, const std::string& v) {
               command.present = parseChoice(flag, v, kPresentModeNames, "mode");
           });
