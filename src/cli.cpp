@@ -215,13 +215,13 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
           [&](const std::string& flag, const std::string& v) {
               command.present = parseChoice(flag, v, kPresentModeNames, "mode");
           });
-    value(app, "--shared-memory", "auto|off",
+    value(app, "--shared-memory", choices(kSharedMemoryNames),
           "auto: on a CPU device (lavapipe) and an X server without DRI3 (Xvfb, VNC), show frames through X "
           "shared memory, where the swapchain would send each through the X connection (unpaced, as the "
-          "swapchain is there); off: always the swapchain (default auto)",
+          "swapchain is there); off: always the swapchain (default " +
+              std::string(nameOf(kSharedMemoryNames, command.sharedMemory)) + ")",
           [&](const std::string& flag, const std::string& v) {
-              if (v != "auto" && v != "off") throw UsageError(flag + ": '" + v + "' is not auto or off");
-              command.sharedMemory = v == "auto";
+              command.sharedMemory = parseChoice(flag, v, kSharedMemoryNames, "choice");
           });
     value(app, "--scale", "F",
           "shade each view at F times its size on screen (each side, 0.1 to 1), upscaled when presenting: fewer "

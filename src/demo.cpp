@@ -236,8 +236,7 @@ private:
         VkPhysicalDeviceProperties properties;
         vkGetPhysicalDeviceProperties(context_.physicalDevice, &properties);
         if (properties.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return nullptr;
-        std::string whyNot;
-        return X11ShmPresenter::open(window_.x11Display(), window_.x11Window(), whyNot);
+        return X11ShmPresenter::open(window_.x11Display(), window_.x11Window());
     }
 
     VulkanContext makeContext() {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "named_values.h"
 #include "renderer.h"
 #include "scene_loader.h"
 
@@ -26,6 +27,9 @@ struct DemoAction {
     std::string label;  // Kind::Memory
 };
 
+// --shared-memory: X11ShmPresenter where it applies (auto), or always the swapchain (off).
+inline constexpr NameTable<bool, 2> kSharedMemoryNames{{{true, "auto"}, {false, "off"}}};
+
 struct DemoCommand {
     std::string scene = "builtin:default";
     SceneOptions sceneOptions;  // --camera, --scene
@@ -36,7 +40,7 @@ struct DemoCommand {
     std::string device;
     bool validation = false;
     VkPresentModeKHR present = VK_PRESENT_MODE_FIFO_KHR;
-    bool sharedMemory = true;  // --shared-memory auto: X11ShmPresenter where it applies
+    bool sharedMemory = true;  // kSharedMemoryNames
     uint32_t frames = 0;     // 0: until the window is closed
     std::string screenshot;  // the last frame, as shown
     bool ui = true;

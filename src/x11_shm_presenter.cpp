@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <string>
 
 #include "errors.h"
 
@@ -38,29 +39,17 @@ int recordError(Display*, XErrorEvent*) {
 
 }  // namespace
 
-std::unique_ptr<X11ShmPresenter> X11ShmPresenter::open(void* display, unsigned long window,
-                                                       std::string& whyNot) {
+std::unique_ptr<X11ShmPresenter> X11ShmPresenter::open(void* display, unsigned long window) {
     auto x = std::make_unique<X11>();
     x->display = static_cast<Display*>(display);
     x->window = window;
     int opcode, event, error;
-    if (!x->display || !window) {
-        whyNot = "the window is not an X11 window";
-        return nullptr;
-    }
-    if (XQueryExtension(x->display, "DRI3", &opcode, &event, &error)) {
-        whyNot = "the X server has DRI3 (the swapchain uses shared memory itself)";
-        return nullptr;
-    }
-    if (!XShmQueryExtension(x->display)) {
-        whyNot = "the X server has no MIT-SHM";
-        return nullptr;
-    }
+    if (!x->display || !window) return nullptr;  // not an X11 window
+    // With DRI3 the swapchain uses shared memory itself.
+    if (XQueryExtension(x->display, "DRI3", &opcode, &event, &error)) return nullptr;
+    if (!XShmQueryExtension(x->display)) return nullptr;
     XWindowAttributes attributes;
-    if (!XGetWindowAttributes(x->display, window, &attributes)) {
-        whyNot = "the window's attributes cannot be read";
-        return nullptr;
-    }
+    if (!XGetWindowAttributes(x->display, window, &attributes)) return nullptr;
     // The frames are B8G8R8A8 in memory: a little-endian 32-bit pixel with red in bits 16-23.
     XVisualInfo wanted{};
     wanted.visualid = XVisualIDFromVisual(attributes.visual);
@@ -70,18 +59,14 @@ std::unique_ptr<X11ShmPresenter> X11ShmPresenter::open(void* display, unsigned l
                 info->green_mask == 0xff00 && info->blue_mask == 0xff &&
                 (attributes.depth == 24 || attributes.depth == 32);
     if (info) XFree(info);
-    if (!bgrx) {
-        whyNot = "the window's visual is not 32-bit BGRX";
-        return nullptr;
-    }
+    if (!bgrx) return nullptr;
     x->visual = attributes.visual;
     x->depth = attributes.depth;
     x->gc = XCreateGC(x->display, window, 0, nullptr);
     std::unique_ptr<X11ShmPresenter> presenter(new X11ShmPresenter(std::move(x)));
     try {
         presenter->resize(1, 1);  // whether the server can attach a segment of ours at all
-    } catch (const Error& e) {
-        whyNot = e.what();
+    } catch (const Error&) {
         return nullptr;
     }
     return presenter;

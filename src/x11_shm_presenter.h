@@ -10,17 +10,15 @@
 
 #include <cstdint>
 #include <memory>
-#include <string>
 
 namespace illum {
 
 class X11ShmPresenter {
 public:
     // A presenter for `window` on `display` (Xlib's Display* and Window), or
-    // null with `whyNot` saying why this path does not apply: no MIT-SHM, a
-    // server with DRI3, a remote display, a visual other than 32-bit BGRX.
-    static std::unique_ptr<X11ShmPresenter> open(void* display, unsigned long window,
-                                                 std::string& whyNot);
+    // null where this path does not apply: no MIT-SHM, a server with DRI3, a
+    // remote display, a visual other than 32-bit BGRX.
+    static std::unique_ptr<X11ShmPresenter> open(void* display, unsigned long window);
     ~X11ShmPresenter();
     X11ShmPresenter(const X11ShmPresenter&) = delete;
     X11ShmPresenter& operator=(const X11ShmPresenter&) = delete;

@@ -497,7 +497,7 @@ TEST_F(Demo, BadFlagsAreUsageErrors) {
     EXPECT_NE(err.find("needs --frames"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--present", "sometimes"}, &err), 2);
     EXPECT_EQ(run({"demo", "--shared-memory", "on"}, &err), 2);
-    EXPECT_NE(err.find("--shared-memory: 'on' is not auto or off"), std::string::npos) << err;
+    EXPECT_NE(err.find("--shared-memory: unknown choice 'on' (auto, off)"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--at", "3:key:f13"}, &err), 2);
     EXPECT_NE(err.find("unknown key 'f13'"), std::string::npos) << err;
     EXPECT_EQ(run({"demo", "--at", "3:explain:12"}, &err), 2);
