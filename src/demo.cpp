@@ -363,7 +363,8 @@ private:
         pixel.x = px;
         pixel.y = py;
         pixel.settings = settings;
-        pixel.model = reference::explainPixel(shown, *textureChains_, settings, px, py, renderer_.triangleAt(px, py), true);
+        pixel.model = reference::explainPixel(shown, *textureChains_, settings, renderer_.materialInputs(), px, py,
+                                              renderer_.triangleAt(px, py), true);
         DemoState::Explained explained;
         explained.text = explanationText(shown, pixel);
         explained.pixel = glm::vec2(x, y);

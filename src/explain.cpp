@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "errors.h"
+#include "gpu_types.h"
 #include "image_output.h"
 #include "renderer.h"
 #include "vulkan_context.h"
@@ -34,8 +35,8 @@ int runExplain(const ExplainCommand& command) {
         pixel.y = command.pixel->y;
         pixel.settings = settings;
         size_t i = size_t(pixel.y) * settings.width + pixel.x;
-        pixel.model = reference::explainPixel(scene, reference::mipChains(scene), settings, pixel.x, pixel.y,
-                                              result.triangleIds[i], true);
+        pixel.model = reference::explainPixel(scene, reference::mipChains(scene), settings, needsMaterialInputs(scene),
+                                              pixel.x, pixel.y, result.triangleIds[i], true);
         pixel.gpu = glm::dvec3(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
         std::string text = command.json ? explanationJson(scene, pixel).dump(2) + "\n" : explanationText(scene, pixel);
         std::fputs(text.c_str(), stdout);

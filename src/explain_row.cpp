@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "explain.h"
+#include "gpu_types.h"
 
 namespace illum {
 namespace {
@@ -59,12 +60,13 @@ RowProfile rowProfile(const Scene& scene, const RenderSettings& settings, const 
                       uint32_t row, const std::vector<uint32_t>& triangleIds) {
     RowProfile profile{row, settings, shadings, triangleIds, {}};
     reference::MipChains chains = reference::mipChains(scene);
+    const bool materialInputs = needsMaterialInputs(scene);
     for (Shading shading : shadings) {
         RenderSettings method = settings;
         method.shading = shading;
         std::vector<glm::dvec3> values;
         for (uint32_t x = 0; x < settings.width; ++x)
-            values.push_back(reference::explainPixel(scene, chains, method, x, row, triangleIds[x], false).value);
+            values.push_back(reference::explainPixel(scene, chains, method, materialInputs, x, row, triangleIds[x], false).value);
         profile.values.push_back(std::move(values));
     }
     return profile;

@@ -5,7 +5,6 @@
 
 #include "../shaders/shared_types.h"
 #include "camera.h"
-#include "gpu_types.h"
 
 namespace illum::reference {
 namespace {
@@ -184,8 +183,8 @@ double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSett
     return alpha - blendThreshold(x, y, triangle);
 }
 
-PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
-                              uint32_t y, uint32_t triangleId, bool keepTerms) {
+PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings,
+                              bool materialInputs, uint32_t x, uint32_t y, uint32_t triangleId, bool keepTerms) {
     PixelExplanation px;
     if (triangleId == 0) {
         px.value = glm::dvec3(scene.background);
@@ -208,7 +207,6 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     // the pixel centre, which its snapping covers up to 1/256 pixel outside
     // the triangle: there it extrapolates, where the ray's barycentrics are
     // clamped (on a sliver, by far more than the 1/256 pixel suggests).
-    const bool materialInputs = needsMaterialInputs(scene);
     const glm::dvec3& interpolated = layoutOf(settings, materialInputs) == GBuffer::Attributes ? surface.unclamped : b;
     glm::dvec3 N(0.0);
     for (int k = 0; k < 3; ++k) {

@@ -76,9 +76,11 @@ struct PixelExplanation {
 
 // The pixel (x, y) of a width x height render (settings) whose visibility
 // buffer holds `triangleId` there (0: background, else triangle + 1).
-// `keepTerms`: keep each light's terms (Evaluation::terms) and the texture
-// values; without, only the sums.
-PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
-                              uint32_t y, uint32_t triangleId, bool keepTerms);
+// `materialInputs`: needsMaterialInputs(scene), which picks the layout the
+// GPU rasterised (layoutOf); the caller finds it once, since it reads every
+// vertex. `keepTerms`: keep each light's terms (Evaluation::terms) and the
+// texture values; without, only the sums.
+PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings,
+                              bool materialInputs, uint32_t x, uint32_t y, uint32_t triangleId, bool keepTerms);
 
 }  // namespace illum::reference

@@ -91,6 +91,8 @@ public:
     GBuffer gbufferLayout(const RenderSettings& settings) const {
         return layoutOf(settings, pipelines_.materialInputs());
     }
+    // Whether any material of the scene varies per pixel (needsMaterialInputs).
+    bool materialInputs() const { return pipelines_.materialInputs(); }
     // Sizes the targets, brings every buffer a frame with `settings` reads
     // up to date (waiting for the device at most once) and writes the frame
     // constants.

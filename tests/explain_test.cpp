@@ -19,6 +19,7 @@
 #include "builtin_scenes.h"
 #include "explain.h"
 #include "gpu_test.h"
+#include "gpu_types.h"
 #include "run_illum.h"
 #include "test_scenes.h"
 
@@ -45,7 +46,8 @@ protected:
         p.y = y;
         p.settings = settings;
         size_t i = size_t(y) * settings.width + x;
-        p.model = reference::explainPixel(scene, reference::mipChains(scene), settings, x, y, result.triangleIds[i], true);
+        p.model = reference::explainPixel(scene, reference::mipChains(scene), settings, needsMaterialInputs(scene), x, y,
+                                          result.triangleIds[i], true);
         p.gpu = glm::dvec3(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
         return p;
     }

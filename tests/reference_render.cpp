@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "camera.h"
+#include "gpu_types.h"
 #include "reference_pixel.h"
 
 namespace illum::test {
@@ -44,7 +45,9 @@ double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, u
 
 glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                           uint32_t triangleId) {
-    return reference::explainPixel(scene, reference::mipChains(scene), settings, x, y, triangleId, false).value;
+    return reference::explainPixel(scene, reference::mipChains(scene), settings, needsMaterialInputs(scene), x, y,
+                                   triangleId, false)
+        .value;
 }
 
 double alphaMargin(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t triangle) {
@@ -53,6 +56,7 @@ double alphaMargin(const Scene& scene, const RenderSettings& settings, uint32_t 
 
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result) {
     reference::MipChains chains = reference::mipChains(scene);
+    const bool materialInputs = needsMaterialInputs(scene);
     Comparison c;
     if (result.triangleIds.size() != size_t(result.width) * result.height) {
         c.maxError = std::numeric_limits<double>::infinity();  // fails every tolerance
@@ -70,7 +74,7 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
                 bool dropped = reference::alphaMargin(scene, chains, settings, x, y, triangle) < -Comparison::kAlphaSlack;
                 if (pixelInsideTriangle(scene, settings, x, y, triangle) < -0.01 || culled || dropped) ++c.badIds;
             }
-            reference::PixelExplanation pixel = reference::explainPixel(scene, chains, settings, x, y, id, false);
+            reference::PixelExplanation pixel = reference::explainPixel(scene, chains, settings, materialInputs, x, y, id, false);
             const glm::dvec3& ref = pixel.value;
             bool shadowEdge = pixel.nearShadowEdge;
             glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
