@@ -8,7 +8,7 @@
 layout(std140, set = 0, binding = ILLUM_BINDING_FRAME) uniform FrameBlock { Frame frame; };
 layout(std430, set = 0, binding = ILLUM_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
-layout(std430, set = 0, binding = ILLUM_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+layout(set = 0, binding = ILLUM_BINDING_LIGHTS) uniform samplerBuffer lightTexels;
 // Per-vertex (Gouraud) or per-face (flat) light sums: [2i] diffuse, [2i+1] specular,
 // or where no material varies per pixel [2i] the colour; Gouraud's flipped
 // normals after the vertex count's (light_points.comp).
@@ -34,5 +34,12 @@ layout(std140, set = 0, binding = ILLUM_BINDING_UNIFORM_LIGHTS) uniform UniformL
 // Per pixel (y * width + x): [2i] diffuse, [2i+1] specular sums of the passes so far.
 layout(std430, set = 0, binding = ILLUM_BINDING_PARTIAL_SUMS) buffer PartialSums { vec4 partialSums[]; };
 layout(push_constant) uniform LightPassBlock { uvec4 lightPass; };
+
+// Light `index` of binding 4 (shared_types.h, ILLUM_BINDING_LIGHTS).
+Light texelLight(uint index) {
+    int at = 4 * int(index);
+    return Light(texelFetch(lightTexels, at), texelFetch(lightTexels, at + 1), texelFetch(lightTexels, at + 2),
+                 texelFetch(lightTexels, at + 3));
+}
 
 #endif

@@ -36,7 +36,7 @@ float fromOrderedBits(uint u) { return uintBitsToFloat((u & 0x80000000u) != 0u ?
 void append(uint light, uint base) {
     uint slot = atomicAdd(listed, 1u);
     if (slot >= ILLUM_TILE_CAPACITY) return;
-    if ((int(lights[light].positionType.w) & ILLUM_LIGHT_TYPE_MASK) == ILLUM_LIGHT_POINT) {
+    if ((int(texelLight(light).positionType.w) & ILLUM_LIGHT_TYPE_MASK) == ILLUM_LIGHT_POINT) {
         tileLights[base + atomicAdd(listedPoints, 1u)] = light;
     } else {
         tileLights[base + ILLUM_TILE_CAPACITY - 1u - atomicAdd(listedOthers, 1u)] = light;
@@ -108,7 +108,7 @@ void main() {
         uvec2 entry = gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))];
         for (uint k = cellPerInvocation ? 0u : local; k < entry.y; k += cellPerInvocation ? 1u : threads) {
             uint index = gridLights[entry.x + k];
-            Light light = lights[index];
+            Light light = texelLight(index);
             vec3 p = light.positionType.xyz;
             float r = light.attenuationRange.w;
             // A light sits in every cell its sphere's box overlaps: count it

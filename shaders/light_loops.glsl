@@ -24,7 +24,7 @@
         for (; k < (COUNT); ++k) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);  \
     }
 
-#define ILLUM_STORAGE_LIGHT(K) lights[start + (K)]
+#define ILLUM_STORAGE_LIGHT(K) texelLight(start + (K))
 
 // The lights [first, end) of one type from the storage buffer, ILLUM_LIGHT_CHUNK
 // at a time, then the chunks' sums (a float sum of 65,536 small terms in one
@@ -92,10 +92,10 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
         // the point lights with their type known, then the rest from the list's back.
         if (hasLightsOfType(ILLUM_LIGHT_POINT))
             for (uint i = 0u; i < counts.z; ++i)
-                addLightOfType(ILLUM_LIGHT_POINT, lights[tileLights[base + i]], P, N, V, ns, sums);
+                addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums);
         if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
             for (uint i = 0u; i < counts.x - counts.z; ++i)
-                addLight(lights[tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]], P, N, V, ns, sums);
+                addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums);
         return sums;
     }
     return storageLightSums(P, N, V, ns);  // an overflowing tile: every light
@@ -108,8 +108,8 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
 // is in P's cell; the rest are beyond their range, where the window makes
 // them exactly 0. A cell with more than ILLUM_LIGHT_CHUNK lights in all takes
 // the chunked sum over every light instead, as an overflowing tile does.
-#define ILLUM_GLOBAL_LIGHT(K) lights[globalLights[K]]
-#define ILLUM_CELL_LIGHT(K) lights[gridLights[entry.x + (K)]]
+#define ILLUM_GLOBAL_LIGHT(K) texelLight(globalLights[K])
+#define ILLUM_CELL_LIGHT(K) texelLight(gridLights[entry.x + (K)])
 LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
     uint global = frame.gridDims.w;
     ivec3 dims = ivec3(frame.gridDims.xyz);

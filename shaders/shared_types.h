@@ -44,6 +44,9 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_VERTICES 1
 #define ILLUM_BINDING_INDICES 2
 #define ILLUM_BINDING_MATERIALS 3
+// Every light, as a uniform texel buffer of RGBA32F, four texels a light
+// (bindings.glsl, texelLight): lavapipe loads a storage buffer lane by lane
+// and component by component, but fetches texels as vectors.
 #define ILLUM_BINDING_LIGHTS 4
 #define ILLUM_BINDING_POINT_LIGHTING 5
 #define ILLUM_BINDING_VISIBILITY 6

@@ -99,6 +99,16 @@ void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::
                     std::to_string(context.properties.limits.maxStorageBufferRange));
 }
 
+OwnedBufferView texelView(const VulkanContext& context, const Buffer& buffer, VkFormat format) {
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer.handle();
+    info.format = format;
+    info.range = VK_WHOLE_SIZE;
+    VkBufferView view;
+    VK_CHECK_CREATE(vkCreateBufferView(context.device, &info, nullptr, &view));
+    return OwnedBufferView(context.device, view);
+}
+
 void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes) {
     if (bytes == 0) return;
     if (bytes > buffer.size()) throw Error("updateBuffer: " + std::to_string(bytes) + " bytes do not fit");

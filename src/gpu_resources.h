@@ -69,6 +69,10 @@ Buffer uploadBuffer(const VulkanContext& context, const std::vector<T>& data, Vk
 // of M" when one storage buffer cannot hold `bytes`.
 void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::string& what);
 
+// A view of all of `buffer` as texels of `format`, for a texel-buffer
+// descriptor (the buffer must have the matching usage and outlive the view).
+OwnedBufferView texelView(const VulkanContext& context, const Buffer& buffer, VkFormat format);
+
 // Writes `bytes` into the start of `buffer`: directly when it is mapped, else
 // through a staging copy (waits for it). The buffer must not be in use.
 void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes);

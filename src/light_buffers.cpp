@@ -12,6 +12,10 @@ namespace illum {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// The shaders read the lights as texels (ILLUM_BINDING_LIGHTS).
+constexpr VkBufferUsageFlags kLightUsage = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+constexpr VkFormat kLightTexelFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // a gpu::Light is 4 of them
+constexpr uint32_t kTexelsPerLight = sizeof(gpu::Light) / 16;
 
 // light_loops.glsl loops over each type apart, with no branch on the type.
 std::vector<Light> sortByType(const std::vector<Light>& lights, uint32_t& points, uint32_t& spots) {
@@ -29,19 +33,25 @@ std::vector<Light> sortByType(const std::vector<Light>& lights, uint32_t& points
 }  // namespace
 
 void LightBuffers::checkCount(const VulkanContext& context, size_t lights) {
-    // DriverQuirks::maxLights: a driver that stops a shader's loops early.
-    uint32_t most = context.quirks.maxLights;
-    if (most && lights > most)
+    checkCount(lights, context.quirks.maxLights, context.properties.limits.maxTexelBufferElements);
+}
+
+void LightBuffers::checkCount(size_t lights, uint32_t loopLimit, uint64_t mostTexels) {
+    if (loopLimit && lights > loopLimit)
         throw Error(std::to_string(lights) + " lights: this device's driver stops a shader's loops after 65,535 "
-                    "iterations, which allows at most " + std::to_string(most) + " lights (see 'illum devices')");
-    checkStorageRange(context, uint64_t(lights) * sizeof(gpu::Light), std::to_string(lights) + " lights");
+                    "iterations, which allows at most " + std::to_string(loopLimit) + " lights (see 'illum devices')");
+    if (uint64_t(lights) * kTexelsPerLight > mostTexels)
+        throw Error(std::to_string(lights) + " lights: over this device's texel buffer limit of " +
+                    std::to_string(mostTexels / kTexelsPerLight) + " lights (" + std::to_string(mostTexels) +
+                    " texels, " + std::to_string(kTexelsPerLight) + " a light)");
 }
 
 LightBuffers::LightBuffers(const VulkanContext& context)
     : context_(context),
-      lights_(context, 0, kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal),
+      lights_(context, 0, kLightUsage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal),
       uniformLights_(context, kUniformBlockBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                     MemoryUse::DeviceLocal) {
+                     MemoryUse::DeviceLocal),
+      lightTexels_(texelView(context, lights_, kLightTexelFormat)) {
     uploadGrid(buildLightGrid({}));
 }
 
@@ -52,9 +62,11 @@ bool LightBuffers::set(const std::vector<Light>& unsorted) {
     std::vector<gpu::Light> data = gpuLights(sorted);
     size_t bytes = data.size() * sizeof(gpu::Light);
     bool remade = bytes > lights_.size();
-    if (remade)
-        lights_ = uploadBuffer(context_, data, kStorage);
-    else
+    if (remade) {
+        lightTexels_.reset();  // the view goes before its buffer
+        lights_ = uploadBuffer(context_, data, kLightUsage);
+        lightTexels_ = texelView(context_, lights_, kLightTexelFormat);
+    } else
         updateBuffer(context_, lights_, data.data(), bytes);
     sorted_ = std::move(sorted);
     pointCount_ = points;
@@ -106,7 +118,7 @@ bool LightBuffers::update(bool grid, bool uniformBlocks) {
 }
 
 void LightBuffers::describe(DescriptorContents& contents) const {
-    contents.buffer(ILLUM_BINDING_LIGHTS, lights_);
+    contents.texels(ILLUM_BINDING_LIGHTS, lightTexels_);
     contents.buffer(ILLUM_BINDING_UNIFORM_LIGHTS, uniformLights_, kUniformBlockBytes);  // one block a dispatch
     contents.buffer(ILLUM_BINDING_GRID_CELLS, gridCells_);
     contents.buffer(ILLUM_BINDING_GRID_LIGHTS, gridLights_);

@@ -24,6 +24,9 @@ public:
 
     // Throws Error when the driver or the device cannot take that many lights.
     static void checkCount(const VulkanContext& context, size_t lights);
+    // The same from the limits themselves: `loopLimit`, DriverQuirks::maxLights
+    // (0: none); `mostTexels`, the device's maxTexelBufferElements.
+    static void checkCount(size_t lights, uint32_t loopLimit, uint64_t mostTexels);
 
     // Empty placeholders: every descriptor binding needs a buffer.
     explicit LightBuffers(const VulkanContext& context);
@@ -58,6 +61,7 @@ private:
     std::vector<Light> sorted_;  // point, then spot, then directional lights, each in the scene's order
     uint32_t pointCount_ = 0, spotCount_ = 0;
     Buffer lights_, uniformLights_;
+    OwnedBufferView lightTexels_;  // of lights_, what the shaders read (ILLUM_BINDING_LIGHTS)
     Buffer gridCells_, gridLights_, globalLights_;
     glm::vec3 gridOrigin_{0.0f}, gridCell_{1.0f};
     glm::uvec3 gridDims_{1u};

@@ -1,6 +1,7 @@
 #include "render_pipelines.h"
 
 #include <cstddef>
+#include <iterator>
 
 #include "errors.h"
 #include "shader_modules.h"
@@ -25,7 +26,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaterialStages},
-    {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
     // The vertex stage too: Gouraud's colours, where the raster pass interpolates them.
     {ILLUM_BINDING_POINT_LIGHTING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT},
     {ILLUM_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
@@ -115,10 +116,11 @@ void RenderPipelines::createLayouts() {
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)},
         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bindingsOfType(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, bindingsOfType(VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER)},
         {VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1}};  // the last: left out without ray queries
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = context_.rayQueries ? 5 : 4;
+    poolInfo.poolSizeCount = uint32_t(std::size(sizes)) - (context_.rayQueries ? 0 : 1);
     poolInfo.pPoolSizes = sizes;
     VkDescriptorPool pool;
     VK_CHECK_CREATE(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
@@ -351,6 +353,8 @@ void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {
         write.descriptorType = slot.type;
         if (slot.type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE) {
             write.pImageInfo = &contents.images[b];
+        } else if (slot.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+            write.pTexelBufferView = &contents.texelViews[b];
         } else if (slot.type == VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR) {
             // Only the shadow passes read it, and they run only once it is built.
             if (!contents.shadowScene) continue;

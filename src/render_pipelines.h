@@ -43,11 +43,13 @@ struct GbufferPushConstants {
 struct DescriptorContents {
     std::array<VkDescriptorBufferInfo, ILLUM_BINDING_COUNT> buffers{};
     std::array<VkDescriptorImageInfo, ILLUM_BINDING_COUNT> images{};
+    std::array<VkBufferView, ILLUM_BINDING_COUNT> texelViews{};
 
     void buffer(uint32_t binding, const Buffer& b, VkDeviceSize range = VK_WHOLE_SIZE) {
         buffers[binding] = {b.handle(), 0, range};
     }
     void image(uint32_t binding, const Image& i) { images[binding] = {VK_NULL_HANDLE, i.view(), VK_IMAGE_LAYOUT_GENERAL}; }
+    void texels(uint32_t binding, VkBufferView view) { texelViews[binding] = view; }
     VkAccelerationStructureKHR shadowScene = VK_NULL_HANDLE;  // ILLUM_BINDING_SHADOW_SCENE, once built
 };
 

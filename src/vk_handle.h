@@ -81,6 +81,7 @@ using OwnedSurface = Owned<VkSurfaceKHR, vkDestroySurfaceKHR, VkInstance>;
 using OwnedDebugMessenger = Owned<VkDebugUtilsMessengerEXT, destroyDebugMessenger, VkInstance>;
 
 using OwnedBuffer = Owned<VkBuffer, vkDestroyBuffer>;
+using OwnedBufferView = Owned<VkBufferView, vkDestroyBufferView>;
 using OwnedImage = Owned<VkImage, vkDestroyImage>;
 using OwnedImageView = Owned<VkImageView, vkDestroyImageView>;
 using OwnedMemory = Owned<VkDeviceMemory, vkFreeMemory>;

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "errors.h"
 #include "gltf_files.h"
+#include "light_buffers.h"
 #include "run_illum.h"
 
 namespace illum::test {
@@ -50,14 +52,11 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
         return sceneWith(dir, name, cube, R"("lights": [)" + json + "]");
     };
 
-    // Lights past the device's limit: where the driver stops shader loops
-    // early (DriverQuirks::maxLights, which `illum devices` lists), that
-    // limit; elsewhere the storage-buffer range (lavapipe: 2,097,152 lights;
-    // the default scene adds its own 3).
+    // Lights past the device's limit, where the driver stops shader loops
+    // early (DriverQuirks::maxLights, which `illum devices` lists). Elsewhere
+    // the limit is the texel buffer's (lavapipe: 33,554,432 lights), past what
+    // --lights (16,777,216) or a scene file can ask for: LightLimits checks it.
     const bool loopBudget = runIllum({"devices"}).out.find("quirk: at most") != std::string::npos;
-    const Case tooManyLights =
-        loopBudget ? Case{"light count over the device's limit", {"--lights", "200000"}, "lights: this device's driver stops a shader's loops"}
-                   : Case{"light count over the device's limit", {"--lights", "3000000"}, "3000003 lights need 192000192 bytes, over the device's storage buffer limit"};
 
     std::vector<Case> cases = {
         {"image wider than the device allows", {"--size", "20000x16"}, "over the device's limit of"},
@@ -66,7 +65,6 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
          {sceneWith(dir, "bigsphere", R"({"mesh": "builtin:sphere?segments=4096&rings=4096"})", "")},
          "would make 33554432 triangles, over the limit of 8388608"},
         {"vertex count over the limit", {gltf.at("accessor_too_many_elements")}, "has too many elements"},
-        tooManyLights,
         {"texture over the size limit", {gltf.at("image_too_large")}, "image 0 is 10000 x 10000, over the limit"},
         {"scene file over its size cap", {sparseFile(dir + "/huge.json", (64ull << 20) + 1)}, "huge.json: scene file larger than 64 MiB"},
         {"glTF file over its size cap", {sparseFile(dir + "/huge.gltf", (512ull << 20) + 1)}, "huge.gltf: larger than 512 MiB"},
@@ -106,6 +104,8 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
         {"glTF light with a negative intensity", {gltf.at("light_negative_intensity")}, "light 0 has an invalid colour or intensity"},
         {"glTF spot with an invalid cone", {gltf.at("spot_cone_invalid")}, "spot light 0 has an invalid cone"},
     };
+    if (loopBudget)
+        cases.push_back({"light count over the device's limit", {"--lights", "200000"}, "lights: this device's driver stops a shader's loops"});
 
     std::set<std::string> messages;
     for (const Case& c : cases) {
@@ -118,6 +118,26 @@ TEST(MalformedInput, EveryDefectClassGetsItsOwnMessageExitStatusAndNoFile) {
         EXPECT_NE(run.err.find(c.expected), std::string::npos) << c.defect << ": " << run.err;
         EXPECT_FALSE(fs::exists(output)) << c.defect;
         EXPECT_TRUE(messages.insert(run.err).second) << c.defect << " gives the same message as another class: " << run.err;
+    }
+}
+
+// The two limits on the light count (LightBuffers::checkCount), each at one
+// light past it: the loop quirk's count, and the texel buffer's four texels a light.
+TEST(LightLimits, EachLimitRefusesOneLightMore) {
+    EXPECT_NO_THROW(LightBuffers::checkCount(120000, 120000, 1u << 27));
+    try {
+        LightBuffers::checkCount(120001, 120000, 1u << 27);
+        ADD_FAILURE() << "the loop limit let 120001 lights through";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("120001 lights: this device's driver stops a shader's loops"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_NO_THROW(LightBuffers::checkCount(1000, 0, 4000));
+    try {
+        LightBuffers::checkCount(1001, 0, 4000);
+        ADD_FAILURE() << "the texel buffer limit let 1001 lights through";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "1001 lights: over this device's texel buffer limit of 1000 lights (4000 texels, 4 a light)");
     }
 }
 
