@@ -1,6 +1,6 @@
 // The loops over the lights, each summing addLightOfType() (illumination.glsl)
-// over the lights one pass reads: all of them from the uniform or the storage
-// buffer, a tile's list, or a light-grid cell. Needs bindings.glsl and
+// over the lights one pass reads: all of them from the uniform buffer or the
+// texel buffer (bindings.glsl, texelLight), a tile's list, or a light-grid cell. Needs bindings.glsl and
 // illumination.glsl before inclusion, and the constants LIGHT_SOURCE and
 // LIGHT_TYPES declared. A loop over a type no light has is left out
 // (hasLightsOfType, a constant).
@@ -24,17 +24,17 @@
         for (; k < (COUNT); ++k) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);  \
     }
 
-#define ILLUM_STORAGE_LIGHT(K) texelLight(start + (K))
+#define ILLUM_TEXEL_LIGHT(K) texelLight(start + (K))
 
-// The lights [first, end) of one type from the storage buffer, ILLUM_LIGHT_CHUNK
+// The lights [first, end) of one type from the texel buffer, ILLUM_LIGHT_CHUNK
 // at a time, then the chunks' sums (a float sum of 65,536 small terms in one
 // run would lose about 1e-3).
-void addStorageLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
+void addTexelLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
     if (!hasLightsOfType(type)) return;
     for (uint start = first; start < end; start += ILLUM_LIGHT_CHUNK) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
         uint n = min(ILLUM_LIGHT_CHUNK, end - start);
-        ILLUM_LIGHT_LOOP(n, ILLUM_STORAGE_LIGHT, type)
+        ILLUM_LIGHT_LOOP(n, ILLUM_TEXEL_LIGHT, type)
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;
     }
@@ -44,13 +44,13 @@ void addStorageLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, fl
 // frame.counts2.z spot lights, then the directional ones.
 uvec2 lightTypeEnds() { return uvec2(frame.counts2.y, frame.counts2.y + frame.counts2.z); }
 
-// Every light from the storage buffer, a loop per type.
-LightSums storageLightSums(vec3 P, vec3 N, vec3 V, float ns) {
+// Every light from the texel buffer, a loop per type.
+LightSums texelLightSums(vec3 P, vec3 N, vec3 V, float ns) {
     uvec2 ends = lightTypeEnds();
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    addStorageLights(ILLUM_LIGHT_POINT, 0u, ends.x, P, N, V, ns, sums);
-    addStorageLights(ILLUM_LIGHT_SPOT, ends.x, ends.y, P, N, V, ns, sums);
-    addStorageLights(ILLUM_LIGHT_DIRECTIONAL, ends.y, frame.counts.z, P, N, V, ns, sums);
+    addTexelLights(ILLUM_LIGHT_POINT, 0u, ends.x, P, N, V, ns, sums);
+    addTexelLights(ILLUM_LIGHT_SPOT, ends.x, ends.y, P, N, V, ns, sums);
+    addTexelLights(ILLUM_LIGHT_DIRECTIONAL, ends.y, frame.counts.z, P, N, V, ns, sums);
     return sums;
 }
 
@@ -72,15 +72,15 @@ LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float n
 }
 
 // Every light: from the uniform buffer when they fit one block, else from
-// the storage buffer (LIGHT_SOURCE says which, shared_types.h).
+// the texel buffer (LIGHT_SOURCE says which, shared_types.h).
 LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    if (LIGHT_SOURCE == ILLUM_LIGHTS_STORAGE) return storageLightSums(P, N, V, ns);
+    if (LIGHT_SOURCE == ILLUM_LIGHTS_TEXELS) return texelLightSums(P, N, V, ns);
     return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
 }
 
 // The same sum over the lights tile `tile`'s list names (cull.comp): the
 // others are beyond their range here, where their window makes them exactly 0.
-// Lights from the storage buffer only: the culled path's shader stays small
+// Lights from the texel buffer only: the culled path's shader stays small
 // (a uniform-buffer loop beside it made the list loop slower on lavapipe;
 // docs/benchmarks.md).
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
@@ -98,7 +98,7 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
                 addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums);
         return sums;
     }
-    return storageLightSums(P, N, V, ns);  // an overflowing tile: every light
+    return texelLightSums(P, N, V, ns);  // an overflowing tile: every light
 }
 
 // The same sum at one point P over the lights that can reach it, for the
@@ -118,7 +118,7 @@ LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
     bool inGrid = all(greaterThanEqual(g, vec3(-1e-3))) && all(lessThanEqual(g, vec3(dims) + 1e-3));
     ivec3 at = clamp(ivec3(floor(g)), ivec3(0), dims - 1);
     uvec2 entry = inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
-    if (global + entry.y > ILLUM_LIGHT_CHUNK) return storageLightSums(P, N, V, ns);
+    if (global + entry.y > ILLUM_LIGHT_CHUNK) return texelLightSums(P, N, V, ns);
     LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
     ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT, ILLUM_LIGHT_ANY)
     ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT, ILLUM_LIGHT_ANY)

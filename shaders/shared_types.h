@@ -154,11 +154,11 @@ using mat4 = glm::mat4;
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
 
 // A scene of at most ILLUM_UNIFORM_LIGHTS lights (64 KiB) also has them in a
-// uniform buffer, which the light loops read: lavapipe loads a light that
-// every lane reads alike from a uniform buffer once, from a storage buffer
-// lane by lane (docs/benchmarks.md has what it costs). Larger counts are summed
-// ILLUM_LIGHT_CHUNK at a time from the storage buffer, except in Phong's
-// plain loop, which reads them from the uniform buffer a block at a time.
+// uniform buffer, which the light loops read: with few lights its loop is
+// cheaper on lavapipe than the texel buffer's (docs/design.md, "Buffers").
+// Larger counts are summed ILLUM_LIGHT_CHUNK at a time from the texel buffer,
+// except in Phong's plain loop, which reads them from the uniform buffer a
+// block at a time.
 #define ILLUM_UNIFORM_LIGHTS 1024u
 // Phong's plain loop over more lights than that runs as one shading dispatch
 // per block of ILLUM_UNIFORM_LIGHTS, each reading its block from the uniform
@@ -170,12 +170,13 @@ using mat4 = glm::mat4;
 // Where a pass's plain loop reads its lights, a specialization constant
 // (ILLUM_CONST_LIGHT_SOURCE) that the renderer sets by the light count: all
 // of them from one uniform block; Phong's blocks, one a dispatch; or the
-// storage buffer. One loop in the compiled shader, not three beside each
-// other: lavapipe runs every side of a branch it cannot prove uniform, and
-// unused loops cost Phong much of its fixed cost (docs/benchmarks.md).
+// texel buffer (ILLUM_BINDING_LIGHTS). One loop in the compiled shader, not
+// three beside each other: lavapipe runs every side of a branch it cannot
+// prove uniform, and unused loops cost Phong much of its fixed cost
+// (docs/benchmarks.md).
 #define ILLUM_LIGHTS_UNIFORM 0
 #define ILLUM_LIGHTS_BLOCKS 1
-#define ILLUM_LIGHTS_STORAGE 2
+#define ILLUM_LIGHTS_TEXELS 2
 // light_points.comp: the second Gouraud dispatch, which sums each
 // double-sided vertex's lights for its flipped normal (the faces seen from
 // behind), into the second half of pointLighting.

@@ -1,5 +1,5 @@
 // The scene's lights on the GPU, in the three forms the passes read: the
-// storage buffer sorted by type (point, spot, directional), the uniform-buffer
+// texel buffer sorted by type (point, spot, directional), the uniform-buffer
 // copy that Phong's plain loop reads one block a pass, and the world-space
 // light grid that culling searches. The copy past one block and the grid are
 // built only for a frame that needs them.

@@ -21,7 +21,7 @@ enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse =
 enum class Culling { None = 0, Tiled = 1 };
 // Where a pass's plain loop over the lights reads them (shaders/shared_types.h,
 // ILLUM_LIGHTS_*): the renderer chooses by the light count, a pipeline each.
-enum class LightSource { Uniform = 0, Blocks = 1, Storage = 2 };
+enum class LightSource { Uniform = 0, Blocks = 1, Texels = 2 };
 // What the raster pass leaves the compute passes (docs/design.md, "Two
 // G-buffers"): the visibility buffer's triangle ids, from which they recover
 // the surface; or also the position and normal as the rasteriser

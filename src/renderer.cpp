@@ -226,9 +226,9 @@ uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
 
 LightSource Renderer::lightSource(const RenderSettings& settings) const {
     if (shadePasses(settings) > 1) return LightSource::Blocks;
-    // Tiled Phong reads its tiles' lists from the storage buffer whatever this says: it shares the default's key.
+    // Tiled Phong reads its tiles' lists from the texel buffer whatever this says: it shares the default's key.
     if (settings.shading == Shading::Phong && settings.culling == Culling::Tiled) return LightSource::Uniform;
-    return lights_.count() > ILLUM_UNIFORM_LIGHTS ? LightSource::Storage : LightSource::Uniform;
+    return lights_.count() > ILLUM_UNIFORM_LIGHTS ? LightSource::Texels : LightSource::Uniform;
 }
 
 void Renderer::prepareFrame(const RenderSettings& settings) {
