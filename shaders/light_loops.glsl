@@ -1,9 +1,9 @@
 // The loops over the lights, each summing addLightOfType() (illumination.glsl)
 // over the lights one pass reads: all of them from the uniform buffer or the
-// texel buffer (bindings.glsl, texelLight), a tile's list, or a light-grid cell. Needs bindings.glsl and
-// illumination.glsl before inclusion, and the constants LIGHT_SOURCE and
-// LIGHT_TYPES declared. A loop over a type no light has is left out
-// (hasLightsOfType, a constant).
+// texel buffer (bindings.glsl, texelLight), a tile's list, or a light-grid
+// cell. Needs bindings.glsl and illumination.glsl before inclusion, and the
+// constants LIGHT_SOURCE and LIGHT_TYPES declared. A loop over a type no
+// light has is left out (hasLightsOfType, a constant).
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
