@@ -28,6 +28,12 @@ layout(std430, set = 0, binding = ILLUM_BINDING_GLOBAL_LIGHTS) readonly buffer G
 // pixels, point lights, unused).
 layout(std430, set = 0, binding = ILLUM_BINDING_TILE_LIGHTS) buffer TileLights { uint tileLights[]; };
 layout(std430, set = 0, binding = ILLUM_BINDING_TILE_COUNTS) buffer TileCounts { uvec4 tileCounts[]; };
+// The overflowing tiles (shared_types.h): xyz the indirect dispatch that
+// shades them, w how many; then the tiles in the order the cull pass found them.
+layout(std430, set = 0, binding = ILLUM_BINDING_OVERFLOWING_TILES) buffer OverflowingTiles {
+    uvec4 overflowDispatch;
+    uint overflowingTiles[];
+};
 // A copy of binding 4's lights, seen ILLUM_UNIFORM_LIGHTS at a time: the block
 // at this dispatch's dynamic offset (shared_types.h, ILLUM_PASS_*).
 layout(std140, set = 0, binding = ILLUM_BINDING_UNIFORM_LIGHTS) uniform UniformLights { Light uniformLights[ILLUM_UNIFORM_LIGHTS]; };

@@ -120,6 +120,14 @@ void main() {
         }
     }
     barrier();
-    if (local == 0u)
-        tileCounts[tile] = uvec4(listed > ILLUM_TILE_CAPACITY ? ILLUM_TILE_OVERFLOW : listed, covered, listedPoints, 0u);
+    if (local != 0u) return;
+    bool overflows = listed > ILLUM_TILE_CAPACITY;
+    tileCounts[tile] = uvec4(overflows ? ILLUM_TILE_OVERFLOW : listed, covered, listedPoints, 0u);
+    if (overflows) {
+        // Into the list the overflow dispatch shades, which grows to hold the slot.
+        uint slot = atomicAdd(overflowDispatch.w, 1u);
+        overflowingTiles[slot] = tile;
+        atomicMax(overflowDispatch.y, min(slot + 1u, ILLUM_OVERFLOW_ROW));
+        atomicMax(overflowDispatch.z, slot / ILLUM_OVERFLOW_ROW + 1u);
+    }
 }

@@ -78,27 +78,24 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
 }
 
-// The same sum over the lights tile `tile`'s list names (cull.comp): the
-// others are beyond their range here, where their window makes them exactly 0.
-// Lights from the texel buffer only: the culled path's shader stays small
-// (a uniform-buffer loop beside it made the list loop slower on lavapipe;
-// docs/benchmarks.md).
-LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile) {
-    uvec4 counts = tileCounts[tile];
+// The same sum over the lights tile `tile`'s list names (cull.comp), whose
+// tileCounts are `counts`: the others are beyond their range here, where
+// their window makes them exactly 0. Lights from the texel buffer only: the
+// culled path's shader stays small (a uniform-buffer loop beside it made the
+// list loop slower on lavapipe; docs/benchmarks.md). Not for an overflowing
+// tile (a dispatch of its own takes every light: shared_types.h).
+LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile, uvec4 counts) {
     uint base = tile * ILLUM_TILE_CAPACITY;
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    if (counts.x != ILLUM_TILE_OVERFLOW) {
-        // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
-        // the point lights with their type known, then the rest from the list's back.
-        if (hasLightsOfType(ILLUM_LIGHT_POINT))
-            for (uint i = 0u; i < counts.z; ++i)
-                addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums);
-        if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
-            for (uint i = 0u; i < counts.x - counts.z; ++i)
-                addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums);
-        return sums;
-    }
-    return texelLightSums(P, N, V, ns);  // an overflowing tile: every light
+    // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
+    // the point lights with their type known, then the rest from the list's back.
+    if (hasLightsOfType(ILLUM_LIGHT_POINT))
+        for (uint i = 0u; i < counts.z; ++i)
+            addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums);
+    if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
+        for (uint i = 0u; i < counts.x - counts.z; ++i)
+            addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums);
+    return sums;
 }
 
 // The same sum at one point P over the lights that can reach it, for the

@@ -27,6 +27,9 @@ layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
 layout(constant_id = ILLUM_CONST_OUTPUT) const int OUTPUT = ILLUM_OUTPUT_LINEAR;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
 layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;
+// With CULLING, true in the dispatch over the tiles whose lists overflowed
+// (shared_types.h): their pixels take every light. The other dispatch leaves them.
+layout(constant_id = ILLUM_CONST_OVERFLOWING_TILES) const bool OVERFLOWING_TILES = false;
 // (GBUFFER, the G-buffer's layout, is surface.glsl's.)
 layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) in;
 
@@ -42,6 +45,25 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 // them: set from render_settings.h's rasterInterpolatesColours, the one rule.
 layout(constant_id = ILLUM_CONST_RASTER_COLOURS) const bool RASTER_COLOURS = false;
 
+uint tileOf(uvec2 pixel) {
+    uvec2 tile = pixel / ILLUM_TILE_SIZE;
+    return tile.y * frame.tiles.x + tile.x;
+}
+
+// This invocation's pixel in the dispatch over the overflowing tiles: the
+// tile in the list's slot (y, z), its quarter (with 8x8 groups) by x.
+uvec2 overflowingTilePixel() {
+    uvec3 group = gl_WorkGroupID;
+    uint slot = group.z * ILLUM_OVERFLOW_ROW + group.y;
+    // The last row of slots may run past the list: frame.counts.xy stops those.
+    if (slot >= overflowDispatch.w) return frame.counts.xy;
+    uint tile = overflowingTiles[slot];
+    const uint across = ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_X;
+    uvec2 origin = uvec2(tile % frame.tiles.x, tile / frame.tiles.x) * ILLUM_TILE_SIZE;
+    return origin + uvec2(group.x % across * ILLUM_SHADE_GROUP_X, group.x / across * ILLUM_SHADE_GROUP_Y) +
+           gl_LocalInvocationID.xy;
+}
+
 // The pixel's value as OUTPUT asks: for a window, clamped and sRGB-encoded
 // as image_output.cpp encodes a .png, so that presenting it is a copy.
 void writePixel(uvec2 pixel, vec3 value) {
@@ -54,8 +76,9 @@ void writePixel(uvec2 pixel, vec3 value) {
     imageStore(displayImage, ivec2(pixel), vec4(OUTPUT == ILLUM_OUTPUT_SRGB_BGRA ? encoded.bgr : encoded, 1.0));
 }
 
-// The pixel's colour; false where this dispatch leaves the light sums for
-// the next (Phong's blocks) and the pixel is not written yet.
+// The pixel's colour; false where this dispatch leaves the pixel to another:
+// the light sums to the next block's (Phong's blocks), or an overflowing
+// tile to the dispatch over those (OVERFLOWING_TILES).
 bool shadePixel(uvec2 pixel, out vec3 colour) {
     uint id = imageLoad(visibility, ivec2(pixel)).r;
     colour = frame.background.rgb;
@@ -130,9 +153,13 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
             sums.diffuse += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
             sums.specular += b[k] * pointLighting[2u * (backHalf + t.index[k]) + 1u].rgb;
         }
+    } else if (CULLING && OVERFLOWING_TILES) {
+        sums = texelLightSums(P, N, viewVector(P), c.ns);
     } else if (CULLING) {
-        uvec2 tile = pixel / ILLUM_TILE_SIZE;
-        sums = lightSumsInTile(P, N, viewVector(P), c.ns, tile.y * frame.tiles.x + tile.x);
+        uint tile = tileOf(pixel);
+        uvec4 counts = tileCounts[tile];
+        if (counts.x == ILLUM_TILE_OVERFLOW) return false;  // the pixel is the other dispatch's
+        sums = lightSumsInTile(P, N, viewVector(P), c.ns, tile, counts);
     } else if (LIGHT_SOURCE == ILLUM_LIGHTS_BLOCKS) {
         // One block of lights a dispatch (shared_types.h): add to the sums so far, and
         // leave them for the next pass unless this is the last.
@@ -155,7 +182,7 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
 }
 
 void main() {
-    uvec2 pixel = gl_GlobalInvocationID.xy;
+    uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel() : gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
     // One store (and sRGB encoding) in one place: lavapipe runs every side of
     // a branch, so a store on each early way out cost each (docs/benchmarks.md).

@@ -72,7 +72,10 @@ using mat4 = glm::mat4;
 // The shading pass's 8-bit, sRGB-encoded image for a window (ILLUM_OUTPUT_*
 // other than LINEAR); else 1x1 and never written.
 #define ILLUM_BINDING_DISPLAY 20
-#define ILLUM_BINDING_COUNT 21
+// The tiles whose lists overflowed, and the dispatch that shades them
+// (ILLUM_CONST_OVERFLOWING_TILES; bindings.glsl).
+#define ILLUM_BINDING_OVERFLOWING_TILES 21
+#define ILLUM_BINDING_COUNT 22
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -87,6 +90,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_RASTER_COLOURS 9  // shade.comp: rasterInterpolatesColours (render_settings.h)
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
+#define ILLUM_CONST_OVERFLOWING_TILES 12  // shade.comp: the dispatch over the overflowing tiles
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose
@@ -149,9 +153,16 @@ using mat4 = glm::mat4;
 // Tiled light culling: square screen tiles, each with a list of at most
 // ILLUM_TILE_CAPACITY light indices; a tile that would need more is marked
 // ILLUM_TILE_OVERFLOW and shades with every light (slower, never wrong).
+// Those tiles are shaded by a dispatch of their own, sized by the cull pass
+// (an indirect dispatch: ILLUM_SHADE_GROUPS_PER_TILE groups across, the
+// tiles' slots in the list over y and z, ILLUM_OVERFLOW_ROW a row): a
+// fallback loop in the listed tiles' shader would cost every pixel one
+// loop's body on lavapipe, which runs a loop's body once even with no
+// iteration (docs/benchmarks.md).
 #define ILLUM_TILE_SIZE 16
 #define ILLUM_TILE_CAPACITY 2048u
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
+#define ILLUM_OVERFLOW_ROW 256u
 
 // A scene of at most ILLUM_UNIFORM_LIGHTS lights (64 KiB) also has them in a
 // uniform buffer, which the light loops read: with few lights its loop is
@@ -186,6 +197,7 @@ using mat4 = glm::mat4;
 // Compute workgroup sizes.
 #define ILLUM_SHADE_GROUP_X 8
 #define ILLUM_SHADE_GROUP_Y 8
+#define ILLUM_SHADE_GROUPS_PER_TILE ((ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_X) * (ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_Y))
 #define ILLUM_POINTS_GROUP 64
 
 // One vertex, in world space (the loader applies the object transforms).

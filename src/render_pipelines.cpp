@@ -44,6 +44,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_POSITIONS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_NORMALS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_DISPLAY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+    {ILLUM_BINDING_OVERFLOWING_TILES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -274,10 +275,11 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         int32_t output;
         int32_t lightTypes;
         VkBool32 rasterColours;
+        VkBool32 overflowingTiles;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
                 shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
-                rasterColours ? VK_TRUE : VK_FALSE};
+                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -288,7 +290,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
                                           {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)},
                                           {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)},
                                           {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)},
-                                          {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)}};
+                                          {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)},
+                                          {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
@@ -309,6 +312,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         VkPipeline& cull = cull_[size_t(gbuffer)];
         if (!cull) cull = createComputePipeline("cull.comp", specialization);
         pipelines.cull = cull;
+        constants.overflowingTiles = VK_TRUE;
+        pipelines.shadeOverflowing = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
     }
     return byKey_[key] = pipelines;
 }

@@ -63,6 +63,7 @@ public:
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
         VkPipeline cull = VK_NULL_HANDLE;         // Phong with tiled culling only
         VkPipeline shade = VK_NULL_HANDLE;
+        VkPipeline shadeOverflowing = VK_NULL_HANDLE;  // likewise: the tiles whose lists overflowed
     };
     // What a frame's compute passes are specialised for, one pipeline set each.
     struct ComputeKey {

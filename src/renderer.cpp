@@ -186,6 +186,9 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes, b
     // Read by tileStats() on the host.
     tileCounts_ = Buffer(context_, tiles * 16, kStorage, MemoryUse::Readback);
     std::memset(tileCounts_.mapped(), 0, tiles * 16);
+    overflowingTiles_ = Buffer(context_, 16 + tiles * 4,
+                               kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               MemoryUse::DeviceLocal);
     target_.width = width;
     target_.height = height;
     descriptorsStale_ = true;
@@ -203,6 +206,7 @@ void Renderer::writeDescriptors() {
     contents.buffer(ILLUM_BINDING_TEXTURE_INFOS, textureInfos_);
     contents.buffer(ILLUM_BINDING_TILE_LIGHTS, tileLights_);
     contents.buffer(ILLUM_BINDING_TILE_COUNTS, tileCounts_);
+    contents.buffer(ILLUM_BINDING_OVERFLOWING_TILES, overflowingTiles_);
     contents.buffer(ILLUM_BINDING_PARTIAL_SUMS, partialSums_);
     contents.image(ILLUM_BINDING_VISIBILITY, target_.visibility);
     contents.image(ILLUM_BINDING_OUTPUT, target_.colour);

@@ -134,7 +134,7 @@ private:
                            uint32_t targets) const;
     void recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
     void recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const;
-    void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
+    void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, const RenderPipelines::Compute& pipelines) const;
     void bindLightBlock(VkCommandBuffer cmd, uint32_t pass) const;
 
     const VulkanContext& context_;
@@ -153,6 +153,7 @@ private:
     std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows
     std::vector<uint32_t> textureFirstLevels_;  // GpuTextures::firstLevels, for setMaterials
     Buffer tileLights_, tileCounts_;
+    Buffer overflowingTiles_;  // the cull pass's overflowing tiles, and the indirect dispatch over them
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)
     Buffer probeReadback_;  // triangleAt()'s one pixel
     uint32_t tilesX_ = 0, tilesY_ = 0;

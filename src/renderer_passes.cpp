@@ -73,7 +73,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     timestamp(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, panel, kAfterGbuffer);
     if (pipelines.cull) recordCullPass(cmd, pipelines.cull);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterCull);
-    recordShadePasses(cmd, settings, pipelines.shade);
+    recordShadePasses(cmd, settings, pipelines);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterShade);
 
     // The images end ready to be copied or blitted: readback (render()) or the window (demo).
@@ -187,19 +187,27 @@ void Renderer::recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& 
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
-// Each screen tile's list of the lights that reach it.
+// Each screen tile's list of the lights that reach it, and the list of the
+// tiles whose lists overflowed, with the dispatch over them (shared_types.h).
 void Renderer::recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const {
+    // No overflowing tile yet: a dispatch of ILLUM_SHADE_GROUPS_PER_TILE x 0 x 0 groups.
+    const glm::uvec4 noTiles(ILLUM_SHADE_GROUPS_PER_TILE, 0u, 0u, 0u);
+    vkCmdUpdateBuffer(cmd, overflowingTiles_.handle(), 0, sizeof(noTiles), &noTiles);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
 }
 
 // Per pixel. Phong's plain loop reads its lights from the uniform buffer, one
 // block a pass, and passes the sums on to the next pass in partialSums_.
-void Renderer::recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+// Tiled Phong shades the overflowing tiles in a dispatch of their own.
+void Renderer::recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings,
+                                 const RenderPipelines::Compute& pipelines) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.shade);
     const uint32_t passes = shadePasses(settings);
     for (uint32_t pass = 0; pass < passes; ++pass) {
         if (pass > 0) {
@@ -212,6 +220,12 @@ void Renderer::recordShadePasses(VkCommandBuffer cmd, const RenderSettings& sett
         vkCmdDispatch(cmd, (settings.width + ILLUM_SHADE_GROUP_X - 1) / ILLUM_SHADE_GROUP_X,
                       (settings.height + ILLUM_SHADE_GROUP_Y - 1) / ILLUM_SHADE_GROUP_Y, 1);
     }
+    if (!pipelines.shadeOverflowing) return;
+    // The two write other pixels of one image, which a barrier tells synchronization validation.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.shadeOverflowing);
+    vkCmdDispatchIndirect(cmd, overflowingTiles_.handle(), 0);
 }
 
 PassTimes Renderer::passTimes(uint32_t panel) const {

@@ -331,22 +331,62 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
         }
 }
 
+// Renders `settings` with tiled culling after a frame of other colours (the
+// normals), so that a pixel the culled frame leaves unwritten shows, and
+// returns the largest difference from the same frame unculled.
+double worstTiledDifference(Renderer& renderer, RenderSettings settings) {
+    settings.culling = Culling::None;
+    RenderResult all = renderer.render(settings);
+    RenderSettings other = settings;
+    other.view = View::Normals;
+    renderer.render(other);
+    settings.culling = Culling::Tiled;
+    RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+    double worst = 0.0;
+    for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
+    return worst;
+}
+
 TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
     Scene scene = sphereOnFloor({});
     addProceduralLights(scene, ILLUM_TILE_CAPACITY + 500, 5);  // each reaches every tile: all overflow
+    // From above, so that the floor covers every tile (a background tile lists no light).
+    scene.camera.eye = {0.0f, 3.0f, 0.5f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
     Renderer renderer(*context_, scene);
     // Likewise every grid cell holds more than a chunk of lights: flat and Gouraud take them all too.
+    // 17 x 16 tiles, nearly all overflowing: more than one row of the
+    // overflow dispatch's slots (ILLUM_OVERFLOW_ROW).
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
-        RenderSettings settings{40, 30, shading, Specular::Blinn, View::Shaded, Culling::None};
-        RenderResult all = renderer.render(settings);
-        settings.culling = Culling::Tiled;
-        RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
-        if (shading == Shading::Phong) {
-            EXPECT_GT(renderer.tileStats().overflowingTiles, 0u);
-        }
-        double worst = 0.0;
-        for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-        EXPECT_LE(worst, 1e-5) << shadingName(shading);
+        RenderSettings settings{17 * ILLUM_TILE_SIZE, 16 * ILLUM_TILE_SIZE, shading};
+        EXPECT_LE(worstTiledDifference(renderer, settings), 1e-5) << shadingName(shading);
+        if (shading == Shading::Phong) EXPECT_GT(renderer.tileStats().overflowingTiles, ILLUM_OVERFLOW_ROW);
+    }
+}
+
+// Tiles that overflow beside tiles that do not: each pixel shaded once, by
+// its tile's list or by the dispatch over the overflowing tiles.
+TEST_F(ShadingTest, OnlySomeTilesOverflow) {
+    std::vector<Light> lights;
+    // A cluster of short-range lights over the floor's front left corner, and
+    // two lights without a range, in every list.
+    for (uint32_t i = 0; i < ILLUM_TILE_CAPACITY + 100; ++i) {
+        float a = float(i) * 0.37f;
+        lights.push_back(pointLight({-2.0f + 0.2f * std::cos(a), 0.4f, 2.0f + 0.2f * std::sin(a)},
+                                    {0.0004f, 0.0003f, 0.0002f}, {1, 0, 0}, 1.0f));
+    }
+    lights.push_back(spotLight({0, 4, 1}, {0, -1, -0.2f}, 35.0f, 8.0f, {0.6f, 0.6f, 0.5f}));
+    lights.push_back(directionalLight({-1.0f, -1.0f, -1.0f}, {0.2f, 0.2f, 0.2f}));
+    Scene scene = sphereOnFloor(lights);
+    Renderer renderer(*context_, scene);
+    for (GBuffer gbuffer : kGBufferLayouts) {
+        SCOPED_TRACE(gbufferName(gbuffer));
+        RenderSettings settings{10 * ILLUM_TILE_SIZE, 7 * ILLUM_TILE_SIZE, Shading::Phong, Specular::Blinn,
+                                View::Shaded, Culling::None, gbuffer};
+        EXPECT_LE(worstTiledDifference(renderer, settings), 1e-5);
+        Renderer::TileStats stats = renderer.tileStats();
+        EXPECT_GT(stats.overflowingTiles, 0u);
+        EXPECT_LT(stats.overflowingTiles, 10u * 7u / 2u);
     }
 }
 
