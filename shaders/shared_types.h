@@ -156,9 +156,9 @@ using mat4 = glm::mat4;
 // Those tiles are shaded by a dispatch of their own, sized by the cull pass
 // (an indirect dispatch: ILLUM_SHADE_GROUPS_PER_TILE groups across, the
 // tiles' slots in the list over y and z, ILLUM_OVERFLOW_ROW a row): a
-// fallback loop in the listed tiles' shader would cost every pixel one
-// loop's body on lavapipe, which runs a loop's body once even with no
-// iteration (docs/benchmarks.md).
+// fallback loop in the listed tiles' shader would cost every pixel of
+// every tile a few light evaluations on lavapipe, which runs a loop's body
+// once even where no invocation iterates (docs/benchmarks.md).
 #define ILLUM_TILE_SIZE 16
 #define ILLUM_TILE_CAPACITY 2048u
 #define ILLUM_TILE_OVERFLOW 0xffffffffu
