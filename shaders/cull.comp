@@ -11,9 +11,11 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_basic : require
 #include "shared_types.h"
-// 8x8 invocations, each for 2x2 pixels of the tile: lavapipe runs a group's
-// invocations as fibres that switch at every barrier, so fewer is cheaper.
-layout(local_size_x = ILLUM_TILE_SIZE / 2, local_size_y = ILLUM_TILE_SIZE / 2) in;
+// 4x4 invocations, each for 4x4 pixels of the tile: lavapipe runs a group's
+// invocations as fibres that switch at every barrier, so fewer is cheaper
+// (16 were cheaper than 64 on both drivers, and than 8 on Mesa 25:
+// docs/benchmarks.md).
+layout(local_size_x = ILLUM_TILE_SIZE / 4, local_size_y = ILLUM_TILE_SIZE / 4) in;
 
 #include "bindings.glsl"
 #include "surface.glsl"
@@ -44,7 +46,7 @@ void append(uint light, uint base) {
 }
 
 void main() {
-    const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE / 4;
+    const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE / 16;
     uint local = gl_LocalInvocationIndex;
     uint tile = gl_WorkGroupID.y * frame.tiles.x + gl_WorkGroupID.x;
     if (local < 3u) {
@@ -63,8 +65,8 @@ void main() {
     const float infinity = uintBitsToFloat(0x7f800000u);
     vec3 low = vec3(infinity), high = vec3(-infinity);
     uint mine = 0u;
-    for (uint q = 0u; q < 4u; ++q) {
-        uvec2 pixel = gl_WorkGroupID.xy * ILLUM_TILE_SIZE + gl_LocalInvocationID.xy * 2u + uvec2(q & 1u, q >> 1u);
+    for (uint q = 0u; q < 16u; ++q) {
+        uvec2 pixel = gl_WorkGroupID.xy * ILLUM_TILE_SIZE + gl_LocalInvocationID.xy * 4u + uvec2(q & 3u, q >> 2u);
         if (any(greaterThanEqual(pixel, frame.counts.xy))) continue;
         uint id = imageLoad(visibility, ivec2(pixel)).r;
         if (id == 0u) continue;
