@@ -349,7 +349,7 @@ double worstTiledDifference(Renderer& renderer, RenderSettings settings) {
 
 TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
     Scene scene = sphereOnFloor({});
-    addProceduralLights(scene, ILLUM_TILE_CAPACITY + 500, 5);  // each reaches every tile: all overflow
+    addProceduralLights(scene, ILLUM_TILE_CAPACITY + 500, 5);  // each reaches (nearly) every tile: they overflow
     // From above, so that the floor covers every tile (a background tile lists no light).
     scene.camera.eye = {0.0f, 3.0f, 0.5f};
     scene.camera.target = {0.0f, 0.0f, 0.0f};
