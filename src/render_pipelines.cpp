@@ -304,16 +304,17 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     // so those keys share one pipeline.
     ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
     anyLights.output = output;
+    const char* shadeShader = shadows ? "shade_shadows.comp" : "shade.comp";
     if (shading != Shading::Phong && key.tied() != anyLights.tied())
         pipelines.shade = compute(anyLights).shade;
     else
-        pipelines.shade = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
+        pipelines.shade = createComputePipeline(shadeShader, specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
         VkPipeline& cull = cull_[size_t(gbuffer)];
         if (!cull) cull = createComputePipeline("cull.comp", specialization);
         pipelines.cull = cull;
         constants.overflowingTiles = VK_TRUE;
-        pipelines.shadeOverflowing = createComputePipeline(shadows ? "shade_shadows.comp" : "shade.comp", specialization);
+        pipelines.shadeOverflowing = createComputePipeline(shadeShader, specialization);
     }
     return byKey_[key] = pipelines;
 }

@@ -299,6 +299,13 @@ TEST_F(ShadingTest, PickingReadsTheLastFramesVisibilityBuffer) {
     EXPECT_EQ(renderer.triangleAt(64, 0), 0u);  // outside: background
 }
 
+// The largest difference of any channel of any pixel between two renders of one size.
+double largestDifference(const RenderResult& a, const RenderResult& b) {
+    double worst = 0.0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double(std::abs(a.rgba[i] - b.rgba[i])));
+    return worst;
+}
+
 TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
     Scene scene = builtinScene("builtin:shapes");
     scene.lights.clear();
@@ -317,9 +324,7 @@ TEST_F(ShadingTest, TiledCullingChangesNoPixel) {
             RenderResult all = renderer.render(settings);
             settings.culling = Culling::Tiled;
             RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
-            double worst = 0.0;
-            for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-            EXPECT_LE(worst, 1e-5);
+            EXPECT_LE(largestDifference(all, tiled), 1e-5);
             Comparison c = compareWithReference(scene, settings, tiled);
             EXPECT_LE(c.maxError, kTolerance) << c.describe();
             if (shading != Shading::Phong) continue;
@@ -341,10 +346,7 @@ double worstTiledDifference(Renderer& renderer, RenderSettings settings) {
     other.view = View::Normals;
     renderer.render(other);
     settings.culling = Culling::Tiled;
-    RenderResult tiled = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
-    double worst = 0.0;
-    for (size_t i = 0; i < all.rgba.size(); ++i) worst = std::max(worst, double(std::abs(all.rgba[i] - tiled.rgba[i])));
-    return worst;
+    return largestDifference(all, renderer.render(settings, Renderer::Readback::ColourAndTriangleIds));
 }
 
 TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
