@@ -362,7 +362,9 @@ TEST_F(ShadingTest, OverflowingTilesTakeEveryLight) {
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         RenderSettings settings{17 * ILLUM_TILE_SIZE, 16 * ILLUM_TILE_SIZE, shading};
         EXPECT_LE(worstTiledDifference(renderer, settings), 1e-5) << shadingName(shading);
-        if (shading == Shading::Phong) EXPECT_GT(renderer.tileStats().overflowingTiles, ILLUM_OVERFLOW_ROW);
+        if (shading == Shading::Phong) {
+            EXPECT_GT(renderer.tileStats().overflowingTiles, ILLUM_OVERFLOW_ROW);
+        }
     }
 }
 
