@@ -42,7 +42,7 @@ void main() {
     if (FACE_TESTS) {
         // The footprint for the mip level, before any fragment of the quad is discarded.
         PixelTexcoords uv = PixelTexcoords(texcoord, dFdx(texcoord), dFdy(texcoord));
-        Material m = materials[material];
+        Material m = materialAt(material);
         if (!gl_FrontFacing && !doubleSided(m)) discard;
         if (!alphaKeeps(m, pixelAlpha(m, uv, vertexAlpha), blendThreshold(uvec2(gl_FragCoord.xy), uint(gl_PrimitiveID))))
             discard;

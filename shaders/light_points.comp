@@ -48,13 +48,13 @@ void main() {
         if (i >= frame.counts.w) return;
         Triangle t = loadTriangle(i);
         P = (t.position[0] + t.position[1] + t.position[2]) / 3.0;
-        m = materials[triangleMaterial(t)];
+        m = materialAt(triangleMaterial(t));
         N = doubleSided(m) && seenFromBehind(t) ? -faceNormal(t) : faceNormal(t);
     } else {
         if (i >= frame.counts2.x) return;
         P = vertices[i].position.xyz;
         N = vertices[i].normal.xyz;
-        m = materials[uint(vertices[i].normal.w)];
+        m = materialAt(uint(vertices[i].normal.w));
         if ((lightPass.z & ILLUM_PASS_BACK_FACES) != 0u) {
             if (!doubleSided(m)) return;
             N = -N;

@@ -95,7 +95,7 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
     vec3 b = s.b;
     vec3 P = s.P;
 
-    Material m = materials[s.material];
+    Material m = materialAt(s.material);
     vec3 N = s.N;
     if (SHADING == ILLUM_SHADING_FLAT) N = faceNormal(t);
     Coefficients c = materialCoefficients(m);

@@ -43,6 +43,9 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_FRAME 0
 #define ILLUM_BINDING_VERTICES 1
 #define ILLUM_BINDING_INDICES 2
+// Every material, as a uniform texel buffer of RGBA32UI, ILLUM_MATERIAL_TEXELS
+// texels a material (material_bindings.glsl, materialAt): lavapipe loads a
+// storage buffer component by component (docs/benchmarks.md, part 7).
 #define ILLUM_BINDING_MATERIALS 3
 // Every light, as a uniform texel buffer of RGBA32F, four texels a light
 // (bindings.glsl, texelLight): lavapipe loads a storage buffer lane by lane
@@ -233,6 +236,8 @@ struct Material {
     uvec4 samplers[2];       // likewise: wrap modes and filters (ILLUM_WRAP_*, ILLUM_SAMPLER_*, ILLUM_MIP_*)
     vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
 };
+// A Material's 16-byte texels, in the order of its members (materialAt).
+#define ILLUM_MATERIAL_TEXELS 22
 
 // One mip level of a texture inside the texel buffer: RGBA8 as stored (sRGB
 // or linear by the slot that reads it), rows top to bottom. A texture's

@@ -99,6 +99,12 @@ void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::
                     std::to_string(context.properties.limits.maxStorageBufferRange));
 }
 
+void checkTexelCount(const VulkanContext& context, uint64_t texels, const std::string& what) {
+    if (texels > context.properties.limits.maxTexelBufferElements)
+        throw Error(what + " need " + std::to_string(texels) + " texels, over the device's texel buffer limit of " +
+                    std::to_string(context.properties.limits.maxTexelBufferElements));
+}
+
 OwnedBufferView texelView(const VulkanContext& context, const Buffer& buffer, VkFormat format) {
     VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
     info.buffer = buffer.handle();

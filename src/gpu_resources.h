@@ -68,6 +68,9 @@ Buffer uploadBuffer(const VulkanContext& context, const std::vector<T>& data, Vk
 // Throws Error "<what> need N bytes, over the device's storage buffer limit
 // of M" when one storage buffer cannot hold `bytes`.
 void checkStorageRange(const VulkanContext& context, uint64_t bytes, const std::string& what);
+// Likewise "<what> need N texels, over the device's texel buffer limit of M"
+// for a texel-buffer view of `texels` elements.
+void checkTexelCount(const VulkanContext& context, uint64_t texels, const std::string& what);
 
 // A view of all of `buffer` as texels of `format`, for a texel-buffer
 // descriptor (the buffer must have the matching usage and outlive the view).

@@ -11,7 +11,7 @@ namespace illum {
 
 static_assert(sizeof(gpu::Vertex) == 80);
 static_assert(sizeof(gpu::Light) == 64);
-static_assert(sizeof(gpu::Material) == 22 * 16);
+static_assert(sizeof(gpu::Material) == ILLUM_MATERIAL_TEXELS * 16);
 static_assert(sizeof(gpu::TextureInfo) == 16);
 static_assert(sizeof(gpu::Frame) == 64 + 15 * 16);
 

@@ -64,7 +64,10 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
     setLights(scene.lights);
     GpuTextures textures = gpuTextures(scene.textures, scene.materials);
     textureFirstLevels_ = textures.firstLevels;
-    materials_ = uploadBuffer(context, gpuMaterials(scene.materials, textureFirstLevels_), kStorage);
+    checkTexelCount(context, uint64_t(scene.materials.size()) * ILLUM_MATERIAL_TEXELS, "the materials");
+    materials_ = uploadBuffer(context, gpuMaterials(scene.materials, textureFirstLevels_),
+                              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    materialTexels_ = texelView(context, materials_, VK_FORMAT_R32G32B32A32_UINT);
     checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
     texels_ = uploadBuffer(context, textures.texels, kStorage);
     textureInfos_ = uploadBuffer(context, textures.infos, kStorage);
@@ -200,7 +203,7 @@ void Renderer::writeDescriptors() {
     contents.buffer(ILLUM_BINDING_FRAME, frame_);
     contents.buffer(ILLUM_BINDING_VERTICES, vertices_);
     contents.buffer(ILLUM_BINDING_INDICES, indices_);
-    contents.buffer(ILLUM_BINDING_MATERIALS, materials_);
+    contents.texels(ILLUM_BINDING_MATERIALS, materialTexels_);
     contents.buffer(ILLUM_BINDING_POINT_LIGHTING, pointLighting_);
     contents.buffer(ILLUM_BINDING_TEXELS, texels_);
     contents.buffer(ILLUM_BINDING_TEXTURE_INFOS, textureInfos_);

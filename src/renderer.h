@@ -150,6 +150,7 @@ private:
     RenderPipelines pipelines_;
     LightBuffers lights_;
     Buffer vertices_, indices_, materials_, pointLighting_, texels_, textureInfos_, frame_;
+    OwnedBufferView materialTexels_;  // of materials_, what the shaders read (ILLUM_BINDING_MATERIALS), destroyed before it
     std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows
     std::vector<uint32_t> textureFirstLevels_;  // GpuTextures::firstLevels, for setMaterials
     Buffer tileLights_, tileCounts_;
