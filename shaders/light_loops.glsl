@@ -7,21 +7,34 @@
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
+// lavapipe runs a loop's iterations to their end, the one whose exit test
+// fails included (a break only masks the invocations off), so a loop that
+// tests first, as a for loop does, runs its body once more than it iterates:
+// one light cost two evaluations. The loops over lights test last: BODY with
+// K from its value to END, STEP at a time, after an if for an empty range
+// (which runs masked where the driver cannot branch, as the for loop did).
+#define ILLUM_LOOP_UNTIL(K, END, STEP, BODY) \
+    if ((K) < (END))                         \
+        for (;;) {                           \
+            BODY;                            \
+            (K) += (STEP);                   \
+            if ((K) >= (END)) break;         \
+        }
+
 // Mesa 22.3's lavapipe ends an invocation's loops after 65,535 iterations in
 // all (it counts every loop's iterations together, without a message), so the
 // loops over lights take two lights an iteration (four were slower): with the
 // chunks' outer loop that leaves room for about 130,000 lights, and the
 // renderer refuses more there (DriverQuirks::maxLights). Mesa 25 and other
 // drivers have no such limit; two a time is as fast there as one
-// (docs/benchmarks.md).
-#define ILLUM_LIGHT_LOOP(COUNT, LIGHT, TYPE)                                          \
-    {                                                                                 \
-        uint k = 0u;                                                                  \
-        for (; k + 2u <= (COUNT); k += 2u) {                                          \
-            addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);                       \
-            addLightOfType(TYPE, LIGHT(k + 1u), P, N, V, ns, chunk);                  \
-        }                                                                             \
-        for (; k < (COUNT); ++k) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);  \
+// (docs/benchmarks.md). The odd light last, without a loop.
+#define ILLUM_LIGHT_LOOP(COUNT, LIGHT, TYPE)                                                      \
+    {                                                                                             \
+        uint k = 0u;                                                                              \
+        uint pairsEnd = (COUNT) & ~1u;                                                            \
+        ILLUM_LOOP_UNTIL(k, pairsEnd, 2u, addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);     \
+                         addLightOfType(TYPE, LIGHT(k + 1u), P, N, V, ns, chunk))                 \
+        if (k < (COUNT)) addLightOfType(TYPE, LIGHT(k), P, N, V, ns, chunk);                      \
     }
 
 #define ILLUM_TEXEL_LIGHT(K) texelLight(start + (K))
@@ -30,13 +43,15 @@
 // at a time, then the chunks' sums (a float sum of 65,536 small terms in one
 // run would lose about 1e-3).
 void addTexelLights(int type, uint first, uint end, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
-    if (!hasLightsOfType(type)) return;
-    for (uint start = first; start < end; start += ILLUM_LIGHT_CHUNK) {
+    if (!hasLightsOfType(type) || first >= end) return;
+    for (uint start = first;;) {
         LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
         uint n = min(ILLUM_LIGHT_CHUNK, end - start);
         ILLUM_LIGHT_LOOP(n, ILLUM_TEXEL_LIGHT, type)
         sums.diffuse += chunk.diffuse;
         sums.specular += chunk.specular;
+        start += ILLUM_LIGHT_CHUNK;  // tested last, as ILLUM_LOOP_UNTIL does
+        if (start >= end) break;
     }
 }
 
@@ -60,14 +75,19 @@ LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float n
     uvec2 ends = lightTypeEnds();
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
     uint k = first;
-    if (hasLightsOfType(ILLUM_LIGHT_POINT))
-        for (; k < min(ends.x, end); ++k) addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums);
-    if (hasLightsOfType(ILLUM_LIGHT_SPOT))
-        for (k = max(k, ends.x); k < min(ends.y, end); ++k)
-            addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums);
-    if (hasLightsOfType(ILLUM_LIGHT_DIRECTIONAL))
-        for (k = max(k, ends.y); k < end; ++k)
-            addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums);
+    if (hasLightsOfType(ILLUM_LIGHT_POINT)) {
+        uint pointsEnd = min(ends.x, end);
+        ILLUM_LOOP_UNTIL(k, pointsEnd, 1u, addLightOfType(ILLUM_LIGHT_POINT, uniformLights[k - first], P, N, V, ns, sums))
+    }
+    if (hasLightsOfType(ILLUM_LIGHT_SPOT)) {
+        k = max(k, ends.x);
+        uint spotsEnd = min(ends.y, end);
+        ILLUM_LOOP_UNTIL(k, spotsEnd, 1u, addLightOfType(ILLUM_LIGHT_SPOT, uniformLights[k - first], P, N, V, ns, sums))
+    }
+    if (hasLightsOfType(ILLUM_LIGHT_DIRECTIONAL)) {
+        k = max(k, ends.y);
+        ILLUM_LOOP_UNTIL(k, end, 1u, addLightOfType(ILLUM_LIGHT_DIRECTIONAL, uniformLights[k - first], P, N, V, ns, sums))
+    }
     return sums;
 }
 
@@ -89,12 +109,16 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile, uvec4 cou
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
     // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
     // the point lights with their type known, then the rest from the list's back.
-    if (hasLightsOfType(ILLUM_LIGHT_POINT))
-        for (uint i = 0u; i < counts.z; ++i)
-            addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums);
-    if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
-        for (uint i = 0u; i < counts.x - counts.z; ++i)
-            addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums);
+    if (hasLightsOfType(ILLUM_LIGHT_POINT)) {
+        uint i = 0u;
+        ILLUM_LOOP_UNTIL(i, counts.z, 1u,
+                         addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums))
+    }
+    if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0) {
+        uint i = 0u, others = counts.x - counts.z;
+        ILLUM_LOOP_UNTIL(i, others, 1u,
+                         addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums))
+    }
     return sums;
 }
 
