@@ -7,12 +7,13 @@
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
-// lavapipe runs a loop's iterations to their end, the one whose exit test
-// fails included (a break only masks the invocations off), so a loop that
-// tests first, as a for loop does, runs its body once more than it iterates:
-// one light cost two evaluations. The loops over lights test last: BODY with
-// K from its value to END, STEP at a time, after an if for an empty range
-// (which runs masked where the driver cannot branch, as the for loop did).
+// Mesa 22.3's lavapipe runs each iteration of a loop to its end, the one
+// whose exit test fails included (a break only masks the invocations off),
+// so a loop that tests first, as a for loop does, runs its body once more
+// than it iterates: a loop over one light ran it twice. The loops over
+// lights test last: BODY with K from its value to END, STEP at a time,
+// after an if for an empty range (which runs masked where the driver
+// cannot branch, as the for loop's body did).
 #define ILLUM_LOOP_UNTIL(K, END, STEP, BODY) \
     if ((K) < (END))                         \
         for (;;) {                           \
