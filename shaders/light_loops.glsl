@@ -1,8 +1,9 @@
 // The loops over the lights, each summing addLightOfType() (illumination.glsl)
 // over the lights one pass reads: all of them from the uniform buffer or the
 // texel buffer (bindings.glsl, texelLight), a tile's list, or a light-grid
-// cell. Needs bindings.glsl and illumination.glsl before inclusion, and the
-// constants LIGHT_SOURCE and LIGHT_TYPES declared. A loop over a type no
+// cell. Needs bindings.glsl and illumination.glsl before inclusion, the
+// constants LIGHT_SOURCE and LIGHT_TYPES declared, and
+// GL_KHR_shader_subgroup_ballot and _shuffle enabled. A loop over a type no
 // light has is left out (hasLightsOfType, a constant).
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
@@ -99,27 +100,59 @@ LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
     return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
 }
 
+// One light from another invocation of the subgroup.
+Light shuffledLight(Light light, uint invocation) {
+    return Light(subgroupShuffle(light.positionType, invocation), subgroupShuffle(light.directionCosCutoff, invocation),
+                 subgroupShuffle(light.intensityExponent, invocation),
+                 subgroupShuffle(light.attenuationRange, invocation));
+}
+
+// The lights a tile's list names at entries start, start + direction, ...
+// (count of them), of type `type` (or ILLUM_LIGHT_ANY). The invocations of
+// a subgroup read the same list (a workgroup lies in one tile), and on
+// lavapipe a light's load (the list entry, then the light's texels), lane by
+// lane, costs more than its evaluation: so each active invocation loads one
+// light of a chunk, as many as they are, and all take each in turn from it
+// by subgroupShuffle (docs/benchmarks.md).
+void addListedLights(int type, uint start, int direction, uint count, vec3 P, vec3 N, vec3 V, float ns,
+                     inout LightSums sums) {
+    if (count == 0u) return;
+    uvec4 sharing = subgroupBallot(true);
+    uint chunkSize = subgroupBallotBitCount(sharing);
+    uint rank = subgroupBallotExclusiveBitCount(sharing);
+    // Tested last, as ILLUM_LOOP_UNTIL does.
+    for (uint chunk = 0u;;) {
+        uint entry = min(chunk + rank, count - 1u);
+        Light mine = texelLight(tileLights[uint(int(start) + direction * int(entry))]);
+        uint chunkEnd = min(chunkSize, count - chunk);
+        uvec4 left = sharing;  // the invocations whose lights are still to add
+        for (uint k = 0u;;) {
+            uint invocation = subgroupBallotFindLSB(left);
+            left[invocation / 32u] &= ~(1u << (invocation % 32u));
+            addLightOfType(type, shuffledLight(mine, invocation), P, N, V, ns, sums);
+            ++k;
+            if (k >= chunkEnd) break;
+        }
+        chunk += chunkSize;
+        if (chunk >= count) break;
+    }
+}
+
 // The same sum over the lights tile `tile`'s list names (cull.comp), whose
 // tileCounts are `counts`: the others are beyond their range here, where
 // their window makes them exactly 0. Lights from the texel buffer only: the
 // culled path's shader stays small (a uniform-buffer loop beside it made the
 // list loop slower on lavapipe; docs/benchmarks.md). Not for an overflowing
-// tile (a dispatch of its own takes every light: shared_types.h).
+// tile (a dispatch of its own takes every light: shared_types.h). The point
+// lights with their type known, from the list's front, then the rest from
+// its back. The active invocations of the subgroup call it together, in
+// the same tile (addListedLights).
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile, uvec4 counts) {
     uint base = tile * ILLUM_TILE_CAPACITY;
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    // At most ILLUM_TILE_CAPACITY: plain loops (the two-a-time loop was slower here),
-    // the point lights with their type known, then the rest from the list's back.
-    if (hasLightsOfType(ILLUM_LIGHT_POINT)) {
-        uint i = 0u;
-        ILLUM_LOOP_UNTIL(i, counts.z, 1u,
-                         addLightOfType(ILLUM_LIGHT_POINT, texelLight(tileLights[base + i]), P, N, V, ns, sums))
-    }
-    if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0) {
-        uint i = 0u, others = counts.x - counts.z;
-        ILLUM_LOOP_UNTIL(i, others, 1u,
-                         addLight(texelLight(tileLights[base + ILLUM_TILE_CAPACITY - 1u - i]), P, N, V, ns, sums))
-    }
+    if (hasLightsOfType(ILLUM_LIGHT_POINT)) addListedLights(ILLUM_LIGHT_POINT, base, 1, counts.z, P, N, V, ns, sums);
+    if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
+        addListedLights(ILLUM_LIGHT_ANY, base + ILLUM_TILE_CAPACITY - 1u, -1, counts.x - counts.z, P, N, V, ns, sums);
     return sums;
 }
 

@@ -8,6 +8,8 @@
 // coefficients scale; Phong evaluates the lights here, with the normal
 // interpolated and renormalised.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_shuffle : require
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;

@@ -170,6 +170,10 @@ DeviceReport examine(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surfa
     if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
         !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
         return refuse("no subgroup arithmetic in compute shaders (tiled culling reduces with it)");
+    if (!(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT) ||
+        !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT))
+        return refuse("no subgroup ballots and shuffles in compute shaders (the tiled light loop shares its "
+                      "lights with them)");
     if (!formatSupports(device, VK_FORMAT_R32_UINT,
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
         return refuse("R32_UINT is not a storage colour attachment");
