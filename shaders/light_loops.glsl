@@ -111,7 +111,7 @@ Light shuffledLight(Light light, uint invocation) {
 // (count of them), of type `type` (or ILLUM_LIGHT_ANY). The invocations of
 // a subgroup read the same list (a workgroup lies in one tile), and on
 // lavapipe a light's load (the list entry, then the light's texels), lane by
-// lane, costs more than its evaluation: so each active invocation loads one
+// lane, costs as much as its evaluation: so each active invocation loads one
 // light of a chunk, as many as they are, and all take each in turn from it
 // by subgroupShuffle (docs/benchmarks.md).
 void addListedLights(int type, uint start, int direction, uint count, vec3 P, vec3 N, vec3 V, float ns,
