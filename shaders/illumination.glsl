@@ -94,10 +94,6 @@ void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns
     sums.specular += I * specular;
 }
 
-void addLight(Light light, vec3 P, vec3 N, vec3 V, float ns, inout LightSums sums) {
-    addLightOfType(ILLUM_LIGHT_ANY, light, P, N, V, ns, sums);
-}
-
 // The sum of the model, unclamped (clamping happens only at 8-bit output),
 // or the one part of it that the debug view (VIEW) shows.
 vec3 viewedColour(Coefficients c, LightSums sums) {
