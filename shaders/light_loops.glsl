@@ -120,19 +120,16 @@ void addListedLights(int type, uint start, int direction, uint count, vec3 P, ve
     uvec4 sharing = subgroupBallot(true);
     uint chunkSize = subgroupBallotBitCount(sharing);
     uint rank = subgroupBallotExclusiveBitCount(sharing);
-    // Tested last, as ILLUM_LOOP_UNTIL does.
+    // The chunks' loop tested last by hand, as ILLUM_LOOP_UNTIL's are.
     for (uint chunk = 0u;;) {
         uint entry = min(chunk + rank, count - 1u);
         Light mine = texelLight(tileLights[uint(int(start) + direction * int(entry))]);
         uint chunkEnd = min(chunkSize, count - chunk);
         uvec4 left = sharing;  // the invocations whose lights are still to add
-        for (uint k = 0u;;) {
-            uint invocation = subgroupBallotFindLSB(left);
-            left[invocation / 32u] &= ~(1u << (invocation % 32u));
-            addLightOfType(type, shuffledLight(mine, invocation), P, N, V, ns, sums);
-            ++k;
-            if (k >= chunkEnd) break;
-        }
+        uint k = 0u;
+        ILLUM_LOOP_UNTIL(k, chunkEnd, 1u, uint invocation = subgroupBallotFindLSB(left);
+                         left[invocation / 32u] &= ~(1u << (invocation % 32u));
+                         addLightOfType(type, shuffledLight(mine, invocation), P, N, V, ns, sums))
         chunk += chunkSize;
         if (chunk >= count) break;
     }
