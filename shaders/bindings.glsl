@@ -48,4 +48,17 @@ Light texelLight(uint index) {
                  texelFetch(lightTexels, at + 3));
 }
 
+// Whether `light` can reach some point of the box [low, high]: a light with
+// a range whose sphere misses the box is beyond its range at every point of
+// it, where the model's window makes its contribution exactly 0. The cull
+// pass tests a tile's box so, and the tiled loop its subgroup's points.
+bool lightReachesBox(Light light, vec3 low, vec3 high) {
+    float range = light.attenuationRange.w;
+    bool directional = (int(light.positionType.w) & ILLUM_LIGHT_TYPE_MASK) == ILLUM_LIGHT_DIRECTIONAL;
+    if (range <= 0.0 || directional) return true;
+    vec3 p = light.positionType.xyz;
+    vec3 gap = max(max(low - p, p - high), vec3(0.0));
+    return dot(gap, gap) < range * range;
+}
+
 #endif

@@ -117,8 +117,7 @@ void main() {
             // only in the first cell it shares with the tile's box.
             ivec3 first = max(clamp(ivec3(floor((p - r - origin) / cell)), ivec3(0), dims - 1), c0);
             if (first != at) continue;
-            vec3 gap = max(max(lo - p, p - hi), vec3(0.0));
-            if (dot(gap, gap) < r * r) append(index, base);
+            if (lightReachesBox(light, lo, hi)) append(index, base);
         }
     }
     barrier();

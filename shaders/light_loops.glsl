@@ -3,8 +3,8 @@
 // texel buffer (bindings.glsl, texelLight), a tile's list, or a light-grid
 // cell. Needs bindings.glsl and illumination.glsl before inclusion, the
 // constants LIGHT_SOURCE and LIGHT_TYPES declared, and
-// GL_KHR_shader_subgroup_ballot and _shuffle enabled. A loop over a type no
-// light has is left out (hasLightsOfType, a constant).
+// GL_KHR_shader_subgroup_ballot, _shuffle and _arithmetic enabled. A loop
+// over a type no light has is left out (hasLightsOfType, a constant).
 #ifndef ILLUM_LIGHT_LOOPS_GLSL
 #define ILLUM_LIGHT_LOOPS_GLSL
 
@@ -108,14 +108,19 @@ Light shuffledLight(Light light, uint invocation) {
 }
 
 // The lights a tile's list names at entries start, start + direction, ...
-// (count of them), of type `type` (or ILLUM_LIGHT_ANY). The invocations of
-// a subgroup read the same list (a workgroup lies in one tile), and on
-// lavapipe a light's load (the list entry, then the light's texels), lane by
-// lane, costs as much as its evaluation: so each active invocation loads one
-// light of a chunk, as many as they are, and all take each in turn from it
-// by subgroupShuffle (docs/benchmarks.md).
-void addListedLights(int type, uint start, int direction, uint count, vec3 P, vec3 N, vec3 V, float ns,
-                     inout LightSums sums) {
+// (count of them), of type `type` (or ILLUM_LIGHT_ANY), that reach the box
+// [low, high] of the subgroup's points (lightReachesBox): the others are
+// beyond their range at each of them. The invocations of a subgroup read
+// the same list (a workgroup lies in one tile), and on lavapipe a light's
+// load (the list entry, then the light's texels), lane by lane, costs as
+// much as its evaluation: so each active invocation loads one light of a
+// chunk, as many as they are, tests it against the box, and all take each
+// light that passed in turn from the invocation that loaded it, by
+// subgroupShuffle. A list holds lights that reach somewhere in the tile,
+// and a subgroup's few neighbouring points are reached by fewer of them
+// (docs/benchmarks.md).
+void addListedLights(int type, uint start, int direction, uint count, vec3 P, vec3 N, vec3 V, float ns, vec3 low,
+                     vec3 high, inout LightSums sums) {
     if (count == 0u) return;
     uvec4 sharing = subgroupBallot(true);
     uint chunkSize = subgroupBallotBitCount(sharing);
@@ -124,10 +129,13 @@ void addListedLights(int type, uint start, int direction, uint count, vec3 P, ve
     for (uint chunk = 0u;;) {
         uint entry = min(chunk + rank, count - 1u);
         Light mine = texelLight(tileLights[uint(int(start) + direction * int(entry))]);
-        uint chunkEnd = min(chunkSize, count - chunk);
-        uvec4 left = sharing;  // the invocations whose lights are still to add
+        // The invocations whose lights are still to add (none past the list's end).
+        uvec4 left = subgroupBallot(chunk + rank < count && lightReachesBox(mine, low, high));
+        uint reaching = subgroupBallotBitCount(left);
         uint k = 0u;
-        ILLUM_LOOP_UNTIL(k, chunkEnd, 1u, uint invocation = subgroupBallotFindLSB(left);
+        // Where the driver cannot branch, the body runs once masked off with
+        // no bit left: the mask keeps the invocation a valid one.
+        ILLUM_LOOP_UNTIL(k, reaching, 1u, uint invocation = subgroupBallotFindLSB(left) & (gl_SubgroupSize - 1u);
                          left[invocation / 32u] &= ~(1u << (invocation % 32u));
                          addLightOfType(type, shuffledLight(mine, invocation), P, N, V, ns, sums))
         chunk += chunkSize;
@@ -147,9 +155,12 @@ void addListedLights(int type, uint start, int direction, uint count, vec3 P, ve
 LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile, uvec4 counts) {
     uint base = tile * ILLUM_TILE_CAPACITY;
     LightSums sums = LightSums(vec3(0.0), vec3(0.0));
-    if (hasLightsOfType(ILLUM_LIGHT_POINT)) addListedLights(ILLUM_LIGHT_POINT, base, 1, counts.z, P, N, V, ns, sums);
+    vec3 low = subgroupMin(P), high = subgroupMax(P);
+    if (hasLightsOfType(ILLUM_LIGHT_POINT))
+        addListedLights(ILLUM_LIGHT_POINT, base, 1, counts.z, P, N, V, ns, low, high, sums);
     if ((LIGHT_TYPES & ~(1 << ILLUM_LIGHT_POINT)) != 0)
-        addListedLights(ILLUM_LIGHT_ANY, base + ILLUM_TILE_CAPACITY - 1u, -1, counts.x - counts.z, P, N, V, ns, sums);
+        addListedLights(ILLUM_LIGHT_ANY, base + ILLUM_TILE_CAPACITY - 1u, -1, counts.x - counts.z, P, N, V, ns, low,
+                        high, sums);
     return sums;
 }
 

@@ -10,6 +10,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_shuffle : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "shared_types.h"
 layout(constant_id = ILLUM_CONST_SHADING) const int SHADING = ILLUM_SHADING_PHONG;
 layout(constant_id = ILLUM_CONST_SPECULAR) const int SPECULAR = ILLUM_SPECULAR_BLINN;
@@ -52,6 +53,18 @@ uint tileOf(uvec2 pixel) {
     return tile.y * frame.tiles.x + tile.x;
 }
 
+// This invocation's pixel within its group's block: each run of 8
+// invocations (a subgroup on lavapipe, a part of one elsewhere) takes 4x2
+// pixels, not a row of 8, so that the tiled loop's subgroup box
+// (light_loops.glsl, addListedLights) holds nearer points. Groups are a
+// multiple of 4 across and of 2 down (shared_types.h).
+uvec2 pixelInGroup() {
+    uint i = gl_LocalInvocationIndex;
+    const uint blocksAcross = ILLUM_SHADE_GROUP_X / 4u;
+    uint block = i >> 3u;
+    return uvec2(block % blocksAcross * 4u + (i & 3u), block / blocksAcross * 2u + (i >> 2u & 1u));
+}
+
 // This invocation's pixel in the dispatch over the overflowing tiles: the
 // tile in the list's slot (y, z), its quarter (with 8x8 groups) by x.
 uvec2 overflowingTilePixel() {
@@ -63,7 +76,7 @@ uvec2 overflowingTilePixel() {
     const uint across = ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_X;
     uvec2 origin = uvec2(tile % frame.tiles.x, tile / frame.tiles.x) * ILLUM_TILE_SIZE;
     return origin + uvec2(group.x % across * ILLUM_SHADE_GROUP_X, group.x / across * ILLUM_SHADE_GROUP_Y) +
-           gl_LocalInvocationID.xy;
+           pixelInGroup();
 }
 
 // The pixel's value as OUTPUT asks: for a window, clamped and sRGB-encoded
@@ -184,7 +197,8 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
 }
 
 void main() {
-    uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel() : gl_GlobalInvocationID.xy;
+    uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel()
+                                    : gl_WorkGroupID.xy * uvec2(ILLUM_SHADE_GROUP_X, ILLUM_SHADE_GROUP_Y) + pixelInGroup();
     if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
     // One store (and sRGB encoding) in one place: lavapipe runs every side of
     // a branch, so a store on each early way out cost each (docs/benchmarks.md).
