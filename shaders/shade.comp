@@ -53,14 +53,15 @@ uint tileOf(uvec2 pixel) {
     return tile.y * frame.tiles.x + tile.x;
 }
 
-// This invocation's pixel within its group's block. Under culling, each
-// run of 8 invocations (a subgroup on lavapipe, a part of one elsewhere)
-// takes 4x2 pixels, not a row of 8, so that the tiled loop's subgroup box
-// (light_loops.glsl, addListedLights) holds nearer points; groups are a
-// multiple of 4 across and of 2 down (shared_types.h). The other passes
-// keep rows, which were 1-2 ms faster for flat and Gouraud on Mesa 25.
+// This invocation's pixel within its group's block. In the pass over the
+// tiles' lists, each run of 8 invocations (a subgroup on lavapipe, a part
+// of one elsewhere) takes 4x2 pixels, not a row of 8, so that the tiled
+// loop's subgroup box (light_loops.glsl, addListedLights) holds nearer
+// points; groups are a multiple of 4 across and of 2 down (shared_types.h).
+// The other passes, the overflowing tiles' too, read no box and keep rows,
+// which were 1-2 ms faster for flat and Gouraud on Mesa 25.
 uvec2 pixelInGroup() {
-    if (!CULLING) return gl_LocalInvocationID.xy;
+    if (!CULLING || OVERFLOWING_TILES) return gl_LocalInvocationID.xy;
     uint i = gl_LocalInvocationIndex;
     const uint blocksAcross = ILLUM_SHADE_GROUP_X / 4u;
     uint block = i >> 3u;

@@ -198,8 +198,8 @@ using mat4 = glm::mat4;
 #define ILLUM_LIGHT_CHUNK 1024u
 
 // Compute workgroup sizes. The shading pass's are a multiple of 4 across and
-// of 2 down (under culling, shade.comp's pixelInGroup takes 4x2 pixels at a
-// time).
+// of 2 down (over the tiles' lists, shade.comp's pixelInGroup takes 4x2
+// pixels at a time).
 #define ILLUM_SHADE_GROUP_X 8
 #define ILLUM_SHADE_GROUP_Y 8
 #define ILLUM_SHADE_GROUPS_PER_TILE ((ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_X) * (ILLUM_TILE_SIZE / ILLUM_SHADE_GROUP_Y))
