@@ -42,7 +42,9 @@ bool isHostVisible(const VulkanContext& context, uint32_t type) {
            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
 }
 
-OwnedMemory allocate(const VulkanContext& context, const VkMemoryRequirements& req, MemoryUse use,
+// `site`: the caller's (ILLUM_FAULT_SITE), so that the fault census tells a
+// buffer's memory from an image's.
+OwnedMemory allocate(const VulkanContext& context, const VkMemoryRequirements& req, MemoryUse use, const char* site,
                      uint32_t* typeOut = nullptr, bool deviceAddress = false) {
     VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
     flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
@@ -51,7 +53,7 @@ OwnedMemory allocate(const VulkanContext& context, const VkMemoryRequirements& r
     info.memoryTypeIndex = findMemoryType(context, req.memoryTypeBits, use);
     if (typeOut) *typeOut = info.memoryTypeIndex;
     VkDeviceMemory memory;
-    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_DEVICE_MEMORY : vkAllocateMemory(context.device, &info, nullptr, &memory);
+    VkResult result = allocationFaultDue("vkAllocateMemory", site) ? VK_ERROR_OUT_OF_DEVICE_MEMORY : vkAllocateMemory(context.device, &info, nullptr, &memory);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
         throw Error("out of " + std::string(result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "GPU" : "host") +
                     " memory allocating " + std::to_string(req.size) + " bytes (try a smaller --size or fewer lights)" +
@@ -76,7 +78,7 @@ Buffer::Buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFla
     vkGetBufferMemoryRequirements(device, buffer_, &req);
     uint32_t type = 0;
     bool deviceAddress = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
-    memory_ = allocate(context, req, use, &type, deviceAddress);
+    memory_ = allocate(context, req, use, ILLUM_FAULT_SITE, &type, deviceAddress);
     VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
     if (deviceAddress) {
         VkBufferDeviceAddressInfo address{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
@@ -149,7 +151,7 @@ Image::Image(const VulkanContext& context, uint32_t width, uint32_t height, VkFo
     image_ = OwnedImage(device, image);
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image_, &req);
-    memory_ = allocate(context, req, MemoryUse::DeviceLocal);
+    memory_ = allocate(context, req, MemoryUse::DeviceLocal, ILLUM_FAULT_SITE);
     VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
     view_ = createImageView(device, image_, format, aspect);
 }

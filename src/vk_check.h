@@ -24,12 +24,12 @@ const char* vkResultName(VkResult result);
 // replaces the call, so nothing is created that a later cleanup would miss.
 #define VK_CHECK_CREATE(call)                                                                       \
     do {                                                                                            \
-        VkResult illum_result_ = ::illum::allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : (call); \
+        VkResult illum_result_ = ::illum::allocationFaultDue(#call, ILLUM_FAULT_SITE) ? VK_ERROR_OUT_OF_HOST_MEMORY : (call); \
         if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
     } while (0)
 
 #define VK_CHECK_SUBMIT(call)                                                                 \
     do {                                                                                      \
-        VkResult illum_result_ = ::illum::submitFaultDue() ? VK_ERROR_DEVICE_LOST : (call);   \
+        VkResult illum_result_ = ::illum::submitFaultDue(#call, ILLUM_FAULT_SITE) ? VK_ERROR_DEVICE_LOST : (call);   \
         if (illum_result_ < 0) ::illum::throwVulkanError(illum_result_, #call, __FILE__, __LINE__); \
     } while (0)

@@ -243,7 +243,7 @@ void VulkanContext::createInstance(bool validation, const std::vector<std::strin
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VkInstance created;
-    VkResult result = allocationFaultDue() ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateInstance(&info, nullptr, &created);
+    VkResult result = allocationFaultDue("vkCreateInstance", ILLUM_FAULT_SITE) ? VK_ERROR_OUT_OF_HOST_MEMORY : vkCreateInstance(&info, nullptr, &created);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
     if (result < 0) throwVulkanError(result, "vkCreateInstance", __FILE__, __LINE__);

@@ -425,7 +425,9 @@ uint64_t residentKiB(const std::string& output, const std::string& label) {
 // 1-3 MiB. There the bound is 8 MiB, which a leak of 5 KiB a frame passes;
 // the default build's 2 MiB, on both releases, is the leak check, and
 // LeakSanitizer reports any unreachable block at exit.
-TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
+// `frames` frames, a resize every 100, the resident size read at frame 200
+// (after a resize to each size), half-way and at the last frame.
+void longRunKeepsMemoryFlatAndValidationQuiet(int frames, const std::string& dir) {
 #ifdef ILLUM_SANITIZE
     constexpr uint64_t kGrowthBoundKiB = 8192;
     const char* inherited = std::getenv("ASAN_OPTIONS");
@@ -435,24 +437,38 @@ TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
     constexpr uint64_t kGrowthBoundKiB = 2048;
     const std::vector<std::string> env;
 #endif
-    std::string shot = path("last.png"), err;
-    std::vector<std::string> args = {"demo", "builtin:shapes", "--lights", "16", "--size", "96x64", "--frames", "2000",
-                                     "--screenshot", shot, "--validation",
-                                     "--at", "200:memory:start", "--at", "1100:memory:middle", "--at", "1999:memory:end"};
-    for (int frame = 100; frame < 2000; frame += 100) {
+    std::string shot = dir + "/last.png", err;
+    std::string middle = std::to_string(200 + (frames - 200) / 2), last = std::to_string(frames - 1);
+    std::vector<std::string> args = {"demo", "builtin:shapes", "--lights", "16", "--size", "96x64", "--frames",
+                                     std::to_string(frames), "--screenshot", shot, "--validation",
+                                     "--at", "200:memory:start", "--at", middle + ":memory:middle", "--at", last + ":memory:end"};
+    for (int frame = 100; frame < frames; frame += 100) {
         args.push_back("--at");
         args.push_back(std::to_string(frame) + ":resize:" + (frame / 100 % 2 ? "112x72" : "96x64"));
     }
     ASSERT_EQ(run(args, &err, env), 0) << err;
-    uint64_t start = residentKiB(err, "start"), middle = residentKiB(err, "middle"), end = residentKiB(err, "end");
+    uint64_t start = residentKiB(err, "start"), half = residentKiB(err, "middle"), end = residentKiB(err, "end");
     ASSERT_GT(start, 0u) << err;
-    ASSERT_GT(middle, 0u) << err;
+    ASSERT_GT(half, 0u) << err;
     ASSERT_GT(end, 0u) << err;
-    EXPECT_LE(end, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << middle << " KiB, end " << end << " KiB";
-    EXPECT_LE(middle, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << middle << " KiB";
-    EXPECT_EQ(load(shot).width, 112);  // the last resize, at frame 1900
+    EXPECT_LE(end, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << half << " KiB, end " << end << " KiB";
+    EXPECT_LE(half, start + kGrowthBoundKiB) << "start " << start << " KiB, middle " << half << " KiB";
+    // The last resize: 112x72 after an odd hundred, 96x64 after an even one.
+    EXPECT_EQ(load(shot).width, (frames - 1) / 100 % 2 ? 112 : 96);
     // --validation makes any message a failure (exit 1); none is printed either.
     EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+}
+
+// The full tier's soak.
+TEST_F(Demo, TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
+    longRunKeepsMemoryFlatAndValidationQuiet(2000, dir_);
+}
+
+// The quick tier's sample of it: the same run cut to 400 frames, three
+// resizes. Its readings are 200 frames apart, too few for the 2 MiB bound to
+// catch a small leak a frame; the soak's 1,800 are.
+TEST_F(Demo, FourHundredFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
+    longRunKeepsMemoryFlatAndValidationQuiet(400, dir_);
 }
 
 // The demo's own objects (window, swapchain, frame sync, panel, frames) on
@@ -465,17 +481,18 @@ std::vector<std::string> demoSweepCommand(const std::string& shot, const char* s
             "--shared-memory", sharedMemory};
 }
 
-TEST_F(Demo, EveryAllocationCanFailCleanly) {
-#ifdef ILLUM_SANITIZE
-    // About 100 runs that each compile some 60 pipelines: 7 minutes under the
-    // sanitizers, against 2 in the default build, which CI runs too.
-    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
-#endif
-    std::string shot = path("shot.png");
+// Each sweep's `Every` form is in the full tier, its `Sample` form in the
+// quick one (tests/README.md, "Tiers").
+void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
+    std::string shot = dir + "/shot.png";
     // The swapchain's path, the one with more objects of its own (the shared-memory
     // path's one image is an Image like the renderer's, which this sweep fails too).
-    SweepResult allocations = sweepFaults("ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir_,
-                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8});
+    // The sample ends at the first pipeline the demo compiles up front (7 s on
+    // lavapipe): after it come the pipelines, then the frames' targets and
+    // buffers, whose sites the render sweeps' samples fail, and a failure
+    // in the frame loop unwinds as the lost-device sample's does.
+    SweepResult allocations = sweepFaults(kind, "ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir,
+                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8, true});
     EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
     for (const char* call : {"vkCreateSwapchainKHR", "vkCreateSemaphore", "vkCreateFence", "vkCreateFramebuffer",
                              "vkAllocateCommandBuffers", "vkCreateRenderPass"})
@@ -483,13 +500,27 @@ TEST_F(Demo, EveryAllocationCanFailCleanly) {
     std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
 }
 
-TEST_F(Demo, ALostDeviceAtAnySubmissionEndsItCleanly) {
-    std::string shot = path("shot.png");
-    SweepResult submissions = sweepFaults("ILLUM_FAIL_SUBMIT", demoSweepCommand(shot, "auto"), shot, dir_);
+TEST_F(Demo, EveryAllocationCanFailCleanly) {
+#ifdef ILLUM_SANITIZE
+    // About 100 runs that each compile some 60 pipelines: 7 minutes under the
+    // sanitizers, against 2 in the default build, which CI runs too.
+    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
+#endif
+    demoAllocationsFailCleanly(Sweep::Every, dir_);
+}
+
+TEST_F(Demo, SampledAllocationsFailCleanly) { demoAllocationsFailCleanly(Sweep::Sample, dir_); }
+
+void aLostDeviceEndsTheDemoCleanly(Sweep kind, const std::string& dir) {
+    std::string shot = dir + "/shot.png";
+    SweepResult submissions = sweepFaults(kind, "ILLUM_FAIL_SUBMIT", demoSweepCommand(shot, "auto"), shot, dir);
     EXPECT_GE(submissions.faultPoints, 2);  // at least the two frames (an upload submits only where memory is not mapped)
     for (const std::string& e : submissions.errors)
         EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST"), std::string::npos) << e;
 }
+
+TEST_F(Demo, ALostDeviceAtAnySubmissionEndsItCleanly) { aLostDeviceEndsTheDemoCleanly(Sweep::Every, dir_); }
+TEST_F(Demo, ALostDeviceAtSampledSubmissionsEndsItCleanly) { aLostDeviceEndsTheDemoCleanly(Sweep::Sample, dir_); }
 
 TEST_F(Demo, BadFlagsAreUsageErrors) {
     std::string err;

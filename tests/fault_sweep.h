@@ -1,79 +1,153 @@
 // The fault sweeps: one illum command run with ILLUM_FAIL_ALLOCATION (or
-// ILLUM_FAIL_SUBMIT) = 1, 2, ... until it succeeds. Every run before that
-// must end as a user should see it: one line on stderr naming the injected
-// fault, exit status 1 and no output file. The commands run with
+// ILLUM_FAIL_SUBMIT) = N for fault points N of the command. A first run with
+// no fault and ILLUM_FAULT_CENSUS lists the points and the call site of each
+// (src/fault_injection.h); it must succeed and write its output. Each run
+// with a fault must end as a user should see it: one line on stderr naming
+// the injected fault, exit status 1 and no output file. The commands run with
 // --validation, whose layer reports any object left undestroyed at
 // vkDestroyDevice: a leak on a failure path is a second line.
+//
+// Two kinds of sweep (tests/README.md, "Tiers"):
+// - Sweep::Every (the full tier) tries every point;
+// - Sweep::Sample (the quick tier) tries the first point at each call site,
+//   so that every failure path of the command is taken once, and every
+//   kSampleEvery-th point from an offset chosen by the seed (test_tiers.h),
+//   which catches what depends on the objects made before the point rather
+//   than on the site.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "run_illum.h"
+#include "test_tiers.h"
 
 namespace illum::test {
 
+enum class Sweep { Every, Sample };
+
+inline std::string sweepName(const testing::TestParamInfo<Sweep>& info) {
+    return info.param == Sweep::Every ? "every" : "sample";
+}
+
+struct FaultPoint {
+    std::string call;  // vkCreateBuffer
+    std::string site;  // its file and line: one failure path
+};
+
 struct SweepResult {
-    int faultPoints = 0;  // how many calls could be made to fail
+    int faultPoints = 0;  // how many calls could be made to fail (the census)
     int runs = 0;         // how many of them were tried
     std::vector<std::string> errors;
 };
 
-// A run of like fault points that the sweep may sample rather than try one
-// by one: consecutive failures whose message contains one of `messages`
-// (say, the pipelines the demo compiles up front) are tried every
-// `stride`-th. Each unwinds the same objects, and the sweep goes back over
-// the tail of a stride that passed the run's end, so no other point is skipped.
+// Where an exhaustive sweep may still skip: a run of consecutive points at
+// calls named in `calls` (say, the pipelines the demo compiles up front),
+// which each unwind the same objects, is tried every `stride`-th and at its
+// last point. With `sampleEndsAtCalls`, a sample ends at the first point at
+// one of `calls`: for a command whose later points are all at call sites
+// that other samples fail, behind a costly step (the demo's compile).
 struct SweepSampling {
-    std::vector<std::string> messages;
+    std::vector<std::string> calls;
     int stride = 1;
+    bool sampleEndsAtCalls = false;
 };
 
+// How far apart a sample's evenly spaced points are.
+inline constexpr int kSampleEvery = 16;
+
+// Runs `command` with no fault and lists its points of `variable`, in order.
+inline std::vector<FaultPoint> faultCensus(const std::string& variable, const std::vector<std::string>& command,
+                                           const std::string& output, const std::string& dir) {
+    std::string list = dir + "/census.txt";
+    std::filesystem::remove(list);
+    std::filesystem::remove(output);
+    Outcome run = runIllum(command, dir, {"ILLUM_FAULT_CENSUS=" + list});
+    EXPECT_EQ(run.status, 0) << "without a fault the command must succeed: " << run.err;
+    EXPECT_TRUE(std::filesystem::exists(output)) << "without a fault the command must write " << output;
+    std::vector<FaultPoint> points;
+    std::istringstream lines(slurp(list));
+    std::string name, call, site;
+    size_t n;
+    while (lines >> name >> n >> call >> site) {
+        if (name != variable) continue;
+        if (points.size() < n) points.resize(n);
+        points[n - 1] = {call, site};
+    }
+    return points;
+}
+
+// The points (counting from 1) that a sweep of `kind` tries.
+inline std::vector<int> pointsToTry(const std::vector<FaultPoint>& points, Sweep kind, const SweepSampling& sampling) {
+    std::vector<int> chosen;
+    int count = int(points.size());
+    auto strided = [&](int i) {
+        return std::find(sampling.calls.begin(), sampling.calls.end(), points[i].call) != sampling.calls.end();
+    };
+    if (kind == Sweep::Every) {
+        for (int i = 0; i < count; ++i) {
+            if (!strided(i) || sampling.stride <= 1) {
+                chosen.push_back(i + 1);
+                continue;
+            }
+            int start = i;
+            while (i + 1 < count && strided(i + 1)) ++i;  // the run is [start, i]
+            for (int j = start; j < i; j += sampling.stride) chosen.push_back(j + 1);
+            chosen.push_back(i + 1);
+        }
+        return chosen;
+    }
+    if (sampling.sampleEndsAtCalls)
+        for (int i = 0; i < count; ++i)
+            if (strided(i)) {
+                count = i + 1;
+                break;
+            }
+    std::set<std::string> sites;
+    for (int i = 0; i < count; ++i)
+        if (sites.insert(points[i].site).second) chosen.push_back(i + 1);
+    for (int n = 1 + int(sweepSeed() % kSampleEvery); n <= count; n += kSampleEvery) chosen.push_back(n);
+    std::sort(chosen.begin(), chosen.end());
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+    return chosen;
+}
+
 // `command` is illum's arguments, --validation included; it must write `output`.
-inline SweepResult sweepFaults(const std::string& variable, const std::vector<std::string>& command,
+inline SweepResult sweepFaults(Sweep kind, const std::string& variable, const std::vector<std::string>& command,
                                const std::string& output, const std::string& dir, const SweepSampling& sampling = {}) {
     SweepResult result;
-    std::filesystem::remove(output);
-    constexpr int kMaxPoints = 1000;  // far more than a command makes; stops a sweep that never succeeds
-    bool previousAlike = false;       // the last run failed with one of sampling.messages
-    int strideFrom = 0;               // the point the last stride started from; 0: the last step was 1
-    int noStrideBelow = 0;            // after an overshoot: one by one up to here
-    for (int n = 1; n <= kMaxPoints;) {
+    std::vector<FaultPoint> points = faultCensus(variable, command, output, dir);
+    result.faultPoints = int(points.size());
+    if (testing::Test::HasFailure()) return result;
+    std::vector<int> chosen = pointsToTry(points, kind, sampling);
+    std::string how = kind == Sweep::Every ? "every one"
+                                           : "each call site's first, every " + std::to_string(kSampleEvery) +
+                                                 "th from seed " + std::to_string(sweepSeed());
+    if (kind == Sweep::Every && sampling.stride > 1) how += ", runs of like calls every " + std::to_string(sampling.stride) + "th";
+    if (kind == Sweep::Sample && sampling.sampleEndsAtCalls) how += ", up to the first " + sampling.calls.front();
+    std::printf("sweep: %s, %zu fault points, trying %zu: %s; up to point %d\n", variable.c_str(), points.size(),
+                chosen.size(), how.c_str(), chosen.empty() ? 0 : chosen.back());
+    for (int n : chosen) {
+        std::filesystem::remove(output);
         std::string setting = variable + "=" + std::to_string(n);
+        std::string where = setting + " (" + points[n - 1].call + " at " + points[n - 1].site + ")";
         Outcome run = runIllum(command, dir, {setting});
         ++result.runs;
-        bool alike = run.status != 0 && std::any_of(sampling.messages.begin(), sampling.messages.end(),
-                                                    [&](const std::string& m) { return run.err.find(m) != std::string::npos; });
-        if (strideFrom && !alike) {  // the stride went past the end of the run: try its tail one by one
-            noStrideBelow = n;
-            n = strideFrom + 1;
-            strideFrom = 0;
-            previousAlike = true;
-            std::filesystem::remove(output);
-            continue;
-        }
-        if (run.status == 0) {
-            EXPECT_TRUE(std::filesystem::exists(output)) << setting;
-            return result;
-        }
-        result.faultPoints = std::max(result.faultPoints, n);
         result.errors.push_back(run.err);
-        EXPECT_EQ(run.status, 1) << setting << ": " << run.err;
-        EXPECT_EQ(lineCount(run.err), 1u) << setting << ": " << run.err;
-        EXPECT_EQ(run.err.rfind("illum: ", 0), 0u) << setting << ": " << run.err;
-        EXPECT_NE(run.err.find("[injected: " + setting + "]"), std::string::npos) << run.err;
-        EXPECT_FALSE(std::filesystem::exists(output)) << setting;
+        EXPECT_EQ(run.status, 1) << where << ": " << run.err;
+        EXPECT_EQ(lineCount(run.err), 1u) << where << ": " << run.err;
+        EXPECT_EQ(run.err.rfind("illum: ", 0), 0u) << where << ": " << run.err;
+        EXPECT_NE(run.err.find("[injected: " + setting + "]"), std::string::npos) << where << ": " << run.err;
+        EXPECT_FALSE(std::filesystem::exists(output)) << where;
         if (testing::Test::HasFailure()) return result;  // one broken path is enough to read
-        bool stride = alike && previousAlike && sampling.stride > 1 && n >= noStrideBelow;
-        strideFrom = stride ? n : 0;
-        n += stride ? sampling.stride : 1;
-        previousAlike = alike;
     }
-    ADD_FAILURE() << "the command never succeeded in " << kMaxPoints << " tries";
     return result;
 }
 

@@ -18,16 +18,18 @@ namespace {
 namespace fs = std::filesystem;
 
 // A render with --validation, swept (fault_sweep.h).
-SweepResult sweep(const std::string& variable, std::vector<std::string> render, const std::string& dir) {
+SweepResult sweep(Sweep kind, const std::string& variable, std::vector<std::string> render, const std::string& dir) {
     std::string output = dir + "/out.png";
     render.insert(render.begin(), "render");
     render.insert(render.end(), {"--validation", "--output", output});
-    return sweepFaults(variable, render, output, dir);
+    return sweepFaults(kind, variable, render, output, dir);
 }
 
-TEST(Faults, EveryAllocationOfARenderCanFailCleanly) {
+// Each test below is a sweep: its `Every` form is in the full tier, its
+// `Sample` form in the quick one (tests/README.md, "Tiers").
+void allocationsOfARenderFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
-    SweepResult sweep1 = sweep("ILLUM_FAIL_ALLOCATION", {"builtin:default", "--size", "64x48"}, dir);
+    SweepResult sweep1 = sweep(kind, "ILLUM_FAIL_ALLOCATION", {"builtin:default", "--size", "64x48"}, dir);
     // Instance, device, buffers, images, views, descriptors, pipelines: dozens.
     EXPECT_GE(sweep1.faultPoints, 30);
     EXPECT_TRUE(anyContains(sweep1.errors, "vkCreateInstance returned VK_ERROR_OUT_OF_HOST_MEMORY"));
@@ -36,19 +38,34 @@ TEST(Faults, EveryAllocationOfARenderCanFailCleanly) {
     EXPECT_TRUE(anyContains(sweep1.errors, "out of GPU memory allocating "));
 }
 
-TEST(Faults, EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly) {
+TEST(Faults, EveryAllocationOfARenderCanFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Every); }
+TEST(Faults, SampledAllocationsOfARenderFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Sample); }
+
+void allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
-    SweepResult result = sweep("ILLUM_FAIL_ALLOCATION",
+    SweepResult result = sweep(kind, "ILLUM_FAIL_ALLOCATION",
                                {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
     EXPECT_GE(result.faultPoints, 30);
 }
 
-TEST(Faults, ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang) {
+TEST(Faults, EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly) {
+    allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep::Every);
+}
+TEST(Faults, SampledAllocationsOfASplitViewRenderWithLightPassesFailCleanly) {
+    allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep::Sample);
+}
+
+void aLostDeviceEndsTheRenderWithoutAHang(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
-    SweepResult result = sweep("ILLUM_FAIL_SUBMIT",
+    SweepResult result = sweep(kind, "ILLUM_FAIL_SUBMIT",
                                {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
     EXPECT_GE(result.faultPoints, 2);  // the uploads, then the frame
     for (const std::string& e : result.errors) EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST (the GPU stopped answering)"), std::string::npos) << e;
+}
+
+TEST(Faults, ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang) { aLostDeviceEndsTheRenderWithoutAHang(Sweep::Every); }
+TEST(Faults, ALostDeviceAtSampledSubmissionsEndsTheRenderWithoutAHang) {
+    aLostDeviceEndsTheRenderWithoutAHang(Sweep::Sample);
 }
 
 TEST(Faults, MissingOrCorruptShadersAreReportedByFile) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 
@@ -14,6 +15,7 @@
 #include "reference_render.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
+#include "test_tiers.h"
 
 namespace illum::test {
 namespace {
@@ -40,27 +42,50 @@ std::vector<std::string> sharedModels() {
 
 class SharedModels : public GpuTest {};
 
+// Each model loads, is seen by its camera, and renders finite pixels in all
+// three methods, Phong's equal to the reference.
+void rendersInAllThreeMethods(const std::string& path, const std::function<RenderResult(const Scene&, const RenderSettings&)>& render) {
+    SCOPED_TRACE(path);
+    Scene scene;
+    ASSERT_NO_THROW(scene = loadScene(path));
+    EXPECT_GT(scene.triangleCount(), size_t(0));
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        RenderSettings settings{48, 32, shading, Specular::Blinn};
+        RenderResult result = render(scene, settings);
+        size_t covered = std::count_if(result.triangleIds.begin(), result.triangleIds.end(), [](uint32_t id) { return id; });
+        EXPECT_GT(covered, size_t(20)) << "the fitted or given camera should see the model";
+        for (float v : result.rgba) ASSERT_TRUE(std::isfinite(v));
+        if (shading == Shading::Phong) {
+            Comparison c = compareWithReference(scene, settings, result);
+            EXPECT_LE(c.maxError, 1e-3) << c.describe();
+        }
+    }
+}
+
+// The full tier's test (tests/README.md, "Tiers").
 TEST_F(SharedModels, EveryModelLoadsAndRendersInAllThreeMethods) {
     SKIP_WITHOUT_SHARED();
     std::vector<std::string> models = sharedModels();
     EXPECT_GE(models.size(), size_t(15));
-    for (const std::string& path : models) {
-        SCOPED_TRACE(path);
-        Scene scene;
-        ASSERT_NO_THROW(scene = loadScene(path));
-        EXPECT_GT(scene.triangleCount(), size_t(0));
-        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
-            RenderSettings settings{48, 32, shading, Specular::Blinn};
-            RenderResult result = render(scene, settings);
-            size_t covered = std::count_if(result.triangleIds.begin(), result.triangleIds.end(), [](uint32_t id) { return id; });
-            EXPECT_GT(covered, size_t(20)) << "the fitted or given camera should see the model";
-            for (float v : result.rgba) ASSERT_TRUE(std::isfinite(v));
-            if (shading == Shading::Phong) {
-                Comparison c = compareWithReference(scene, settings, result);
-                EXPECT_LE(c.maxError, 1e-3) << c.describe();
-            }
-        }
+    for (const std::string& path : models) rendersInAllThreeMethods(path, render);
+}
+
+// The quick tier's sample of it: every 7th model from an offset chosen by
+// the seed (test_tiers.h), and every binary .glb, the one container the
+// others do not go through.
+TEST_F(SharedModels, SampledModelsLoadAndRenderInAllThreeMethods) {
+    SKIP_WITHOUT_SHARED();
+    std::vector<std::string> models = sharedModels();
+    ASSERT_GE(models.size(), size_t(15));
+    constexpr size_t kEvery = 7;
+    size_t offset = sweepSeed() % kEvery, tried = 0;
+    for (size_t i = 0; i < models.size(); ++i) {
+        if (i % kEvery != offset && fs::path(models[i]).extension() != ".glb") continue;
+        rendersInAllThreeMethods(models[i], render);
+        ++tried;
     }
+    std::printf("shared models: %zu of %zu tried (every %zuth from seed %u, and each .glb)\n", tried, models.size(),
+                kEvery, sweepSeed());
 }
 
 TEST_F(SharedModels, ModelWithoutNormalsGetsAveragedFaceNormals) {

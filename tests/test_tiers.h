@@ -1,0 +1,16 @@
+// The two tiers of the suite (tests/README.md, "Tiers"): the quick tier
+// samples what the full tier does exhaustively. Every sample is seeded by
+// ILLUM_SWEEP_SEED (default 1), so that a failure can be run again as it
+// was, and another seed samples other points.
+#pragma once
+
+#include <cstdlib>
+
+namespace illum::test {
+
+inline unsigned sweepSeed() {
+    const char* seed = std::getenv("ILLUM_SWEEP_SEED");
+    return seed ? unsigned(std::strtoul(seed, nullptr, 10)) : 1u;
+}
+
+}  // namespace illum::test
