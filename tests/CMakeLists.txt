@@ -33,13 +33,55 @@ target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_F
   $<$<BOOL:${ILLUM_SANITIZE}>:ILLUM_SANITIZE>)
 add_dependencies(illum_demo_tests illum)
 
+# Two tiers (tests/README.md, "Tiers"), told apart by ctest's labels: `quick`
+# (ctest --preset default) and `full` (ctest --preset full runs both). The
+# full tier's tests are named here; every other test is quick. Each of the
+# full tier's sweeps has a sampled twin in the quick tier.
+set(ILLUM_FULL_TIER_TESTS
+  Faults.EveryAllocationOfARenderCanFailCleanly
+  Faults.EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly
+  Faults.ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang
+  SharedModels.EveryModelLoadsAndRendersInAllThreeMethods
+  # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
+  # tier's bench test runs a sweep of its own.
+  Bench.MeasuresEachGBufferLayout)
+set(ILLUM_FULL_TIER_DEMO_TESTS
+  Demo.EveryAllocationCanFailCleanly
+  Demo.ALostDeviceAtAnySubmissionEndsItCleanly
+  Demo.TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet
+  # Each starts the demo (some 60 pipelines compiled up front: 7 s on
+  # lavapipe) for one more scenario; the quick tier's demo tests show every
+  # method and term against the headless render, the split view, what the
+  # window shows on both ways of presenting, resizes, the panel and every
+  # debug view.
+  Demo.ScreenshotMatchesTheHeadlessRender
+  Demo.SharedMemoryAndTheSwapchainShowTheSameFrames
+  Demo.AnimatedLightsMatchRenderAtTheSameTime
+  Demo.ResizeGivesACorrectFrameAfterIt
+  Demo.SplitViewWidensASceneCameraRatherThanCropping
+  Demo.CtrlClickExplainsThePixelAsIllumExplainDoes
+  Demo.ScaleShadesAFractionOfTheViewAndUpscalesIt
+  Demo.DockedPanelLeavesTheViewUncovered
+  Demo.CullingKeyChangesNoPixel
+  Demo.TargetMsAdjustsTheScale)
+
 include(GoogleTest)
-gtest_discover_tests(illum_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")
-gtest_discover_tests(illum_demo_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2")
+# Registers the tests of `target` that `filter` (gtest's) selects, in tier
+# `label`. ctest starts the tests of higher `cost` first: on a clean clone it
+# knows no test's time yet, and a long one left for last runs alone.
+function(illum_discover target filter label cost)
+  gtest_discover_tests(${target} TEST_FILTER "${filter}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "LP_NUM_THREADS=2" LABELS ${label} COST ${cost})
+endfunction()
+list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
+list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
+set(longest Demo.EveryAllocationCanFailCleanly)  # about 6 minutes alone
+illum_discover(illum_tests "${full}" full 20)
+illum_discover(illum_tests "-${full}" quick 1)
+illum_discover(illum_demo_tests "${longest}" full 100)
+illum_discover(illum_demo_tests "${full_demo}-${longest}" full 20)
+illum_discover(illum_demo_tests "-${full_demo}" quick 10)
 
 if(ILLUM_SANITIZE)
   add_library(illum_keep_modules_loaded SHARED keep_modules_loaded.cpp)

@@ -11,4 +11,5 @@ foreach(target ${ILLUM_FUZZ_TARGETS})
   string(REPLACE "_fuzzer" "" corpus ${target})
   add_test(NAME fuzz_corpus.${corpus}
            COMMAND ${target} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
+  set_tests_properties(fuzz_corpus.${corpus} PROPERTIES LABELS quick)
 endforeach()
