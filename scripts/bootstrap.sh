@@ -2,7 +2,14 @@
 # Sets illum up on Debian 12 or 13 from nothing: installs the Debian packages
 # that are missing, builds with the default CMake preset, and renders the
 # built-in default scene to illum.png. Run as root (or with sudo available).
+# With --packages-only it installs the packages and stops.
 set -euo pipefail
+packages_only=false
+case "${1:-}" in
+  "") ;;
+  --packages-only) packages_only=true ;;
+  *) echo "usage: $0 [--packages-only]" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/.."
 
 . /etc/os-release
@@ -24,6 +31,7 @@ packages=(
 )
 
 bash scripts/install-packages.sh "${packages[@]}"
+$packages_only && exit 0
 
 cmake --preset default
 cmake --build --preset default

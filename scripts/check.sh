@@ -1,25 +1,59 @@
 #!/usr/bin/env bash
-# Everything CI checks on one Debian release, on this machine as it is: the
-# README's two quick-start commands, a small benchmark sweep as a smoke check
-# (its files stay in build/bench/), then the whole suite again under
-# AddressSanitizer and UndefinedBehaviorSanitizer with the release's own
-# clang, and each loader's fuzzer for 60 s. .ci/run runs it on Debian 12 and
-# in a fresh Debian 13 chroot. As root (it installs what is missing).
+# Runs the named parts of what CI checks, in order, on this machine as it is
+# (as root: parts install what is missing), and appends each part's seconds
+# to build/ci-times.txt ("PART SECONDS"). .ci/run runs the Debian 12 parts on
+# its machine and the Debian 13 parts in a fresh chroot; tests/README.md,
+# "CI", says why each part runs where it does.
+#
+#   scripts/check.sh PART...
+#
+#   bootstrap     the README's first quick-start command (packages, build,
+#                 render builtin:default)
+#   quick         the README's second: ctest --preset default (the quick tier)
+#   full          ctest --preset full (both tiers)
+#   mesa25-rays   the tests that cast rays, again on Mesa 25's lavapipe
+#                 (scripts/mesa25.sh: Debian 12 only; its own has no ray queries)
+#   bench-smoke   a small benchmark sweep; its files stay in build/bench/
+#   sanitize      clang's AddressSanitizer and UndefinedBehaviorSanitizer
+#                 build, and the quick tier and the fuzz corpora under it
+#   fuzz          each loader's fuzzer for 60 s, the three at once
+#                 (needs the sanitize part's build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-. /etc/os-release
-echo "check: ${PRETTY_NAME:-unknown release}"
-bash scripts/bootstrap.sh
-ctest --preset default
-mkdir -p build/bench
-LP_NUM_THREADS=2 ./build/illum bench builtin:city --lights 16,256,1024 --shading gouraud,phong --size 320x180 \
-  --frames 3 --warmup 1 --csv build/bench/smoke.csv --json build/bench/smoke.json --plot build/bench/smoke.svg \
-  2>/dev/null | tee build/bench/smoke.txt
 
-# The sanitizers and libFuzzer come with clang (README.md, "Dependencies");
-# libclang-rt-dev is the runtime of each release's clang (14 on Debian 12, 19 on 13).
-bash scripts/install-packages.sh clang libclang-rt-dev
-cmake --preset sanitize
-cmake --build --preset sanitize
-ctest --preset sanitize
-tests/fuzz/run.sh 60
+part_bootstrap() { bash scripts/bootstrap.sh; }
+part_quick() { ctest --preset default; }
+part_full() { ctest --preset full; }
+part_mesa25_rays() {
+  # Every test whose name says it casts a shadow ray; on Mesa 22.3 they skip.
+  scripts/mesa25.sh ctest --preset full -R 'Shadow'
+}
+part_bench_smoke() {
+  mkdir -p build/bench
+  LP_NUM_THREADS=2 ./build/illum bench builtin:city --lights 16,256,1024 --shading gouraud,phong --size 320x180 \
+    --frames 3 --warmup 1 --csv build/bench/smoke.csv --json build/bench/smoke.json --plot build/bench/smoke.svg \
+    2>/dev/null | tee build/bench/smoke.txt
+}
+part_sanitize() {
+  # The sanitizers and libFuzzer come with clang (README.md, "Dependencies");
+  # libclang-rt-dev is the runtime of each release's clang (14 on Debian 12, 19 on 13).
+  bash scripts/install-packages.sh clang libclang-rt-dev
+  cmake --preset sanitize
+  cmake --build --preset sanitize
+  ctest --preset sanitize
+}
+part_fuzz() { tests/fuzz/run.sh 60; }
+
+[ "$#" -gt 0 ] || { awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+for part in "$@"; do
+  declare -F "part_${part//-/_}" >/dev/null || { echo "check: unknown part '$part' (scripts/check.sh lists them)" >&2; exit 2; }
+done
+
+. /etc/os-release
+for part in "$@"; do
+  echo "check: ${PRETTY_NAME:-unknown release}: $part"
+  start=$SECONDS
+  "part_${part//-/_}"
+  mkdir -p build
+  echo "$part $((SECONDS - start))" >>build/ci-times.txt
+done

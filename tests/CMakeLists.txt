@@ -76,9 +76,11 @@ function(illum_discover target filter label cost)
 endfunction()
 list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
 list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
-set(longest Demo.EveryAllocationCanFailCleanly)  # about 6 minutes alone
+set(longest Demo.EveryAllocationCanFailCleanly)  # about 5 minutes alone
+set(shadows "ShadowsTest.*")  # on Mesa 25 one of them takes 2 minutes; they skip on Mesa 22.3
 illum_discover(illum_tests "${full}" full 20)
-illum_discover(illum_tests "-${full}" quick 1)
+illum_discover(illum_tests "${shadows}" quick 50)
+illum_discover(illum_tests "-${full}:${shadows}" quick 1)
 illum_discover(illum_demo_tests "${longest}" full 100)
 illum_discover(illum_demo_tests "${full_demo}-${longest}" full 20)
 illum_discover(illum_demo_tests "-${full_demo}" quick 10)

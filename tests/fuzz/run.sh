@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes each loader for a bounded time under AddressSanitizer and
-# UndefinedBehaviorSanitizer, in the 'sanitize' preset's build:
+# UndefinedBehaviorSanitizer, in the 'sanitize' preset's build, the three
+# targets at once (each prints its own log when it ends):
 #   cmake --preset sanitize && cmake --build --preset sanitize
 #   tests/fuzz/run.sh [SECONDS per target, default 60]
 # Seeds: tests/fuzz/corpus/<target>/, the example scenes in data/, and the
@@ -15,11 +16,10 @@ seconds=${1:-60}
 build=build-sanitize/fuzz
 mkdir -p "$build/findings"
 
-for target in scene_json gltf builtin; do
-  work="$build/work/$target"  # libFuzzer writes the inputs it finds interesting here
-  mkdir -p "$work"
-  seeds=("tests/fuzz/corpus/$target")
-  max_len=4096
+fuzz_target() {
+  local target=$1 work="$build/work/$1" max_len=4096
+  local seeds=("tests/fuzz/corpus/$target")
+  mkdir -p "$work"  # libFuzzer writes the inputs it finds interesting here
   case $target in
     scene_json) seeds+=(data) ;;
     gltf)
@@ -30,13 +30,29 @@ for target in scene_json gltf builtin; do
         echo "fuzz: ../shared/gltf not found, fuzzing glTF from the repository's seeds only"
       fi ;;
   esac
-  echo "fuzz: $target for ${seconds}s"
   "$build/${target}_fuzzer" "$work" "${seeds[@]}" \
     -dict=tests/fuzz/$target.dict -max_total_time="$seconds" -max_len=$max_len \
     -timeout=30 -rss_limit_mb=4096 -print_funcs=0 -print_final_stats=1 \
-    -artifact_prefix="$build/findings/$target-" 2>&1 | grep -v "^#[0-9]" || {
-      echo "fuzz: $target found a problem; the input is in $build/findings/" >&2
-      exit 1
-    }
+    -artifact_prefix="$build/findings/$target-" >"$build/$target.log" 2>&1
+}
+
+targets=(scene_json gltf builtin)
+pids=()
+for target in "${targets[@]}"; do
+  echo "fuzz: $target for ${seconds}s"
+  fuzz_target "$target" &
+  pids+=($!)
 done
+failed=0
+for i in "${!targets[@]}"; do
+  status=0
+  wait "${pids[$i]}" || status=$?
+  echo "fuzz: ${targets[$i]}'s log:"
+  grep -v "^#[0-9]" "$build/${targets[$i]}.log" || true
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz: ${targets[$i]} found a problem; the input is in $build/findings/" >&2
+    failed=1
+  fi
+done
+[ "$failed" -eq 0 ] || exit 1
 echo "fuzz: no findings"
