@@ -42,6 +42,7 @@ set(ILLUM_FULL_TIER_TESTS
   Faults.EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly
   Faults.ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang
   SharedModels.EveryModelLoadsAndRendersInAllThreeMethods
+  ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.
   Bench.MeasuresEachGBufferLayout)
@@ -77,9 +78,9 @@ endfunction()
 list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
 list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
 set(longest Demo.EveryAllocationCanFailCleanly)  # about 5 minutes alone
-set(shadows "ShadowsTest.*")  # on Mesa 25 one of them takes 2 minutes; they skip on Mesa 22.3
+set(shadows "ShadowsTest.*")  # on Mesa 25 they compile pipelines with ray queries: 3 s each; they skip on Mesa 22.3
 illum_discover(illum_tests "${full}" full 20)
-illum_discover(illum_tests "${shadows}" quick 50)
+illum_discover(illum_tests "${shadows}-${full}" quick 50)
 illum_discover(illum_tests "-${full}:${shadows}" quick 1)
 illum_discover(illum_demo_tests "${longest}" full 100)
 illum_discover(illum_demo_tests "${full_demo}-${longest}" full 20)

@@ -31,12 +31,6 @@
 
 namespace illum::test {
 
-enum class Sweep { Every, Sample };
-
-inline std::string sweepName(const testing::TestParamInfo<Sweep>& info) {
-    return info.param == Sweep::Every ? "every" : "sample";
-}
-
 struct FaultPoint {
     std::string call;  // vkCreateBuffer
     std::string site;  // its file and line: one failure path
@@ -81,6 +75,8 @@ inline std::vector<FaultPoint> faultCensus(const std::string& variable, const st
         if (points.size() < n) points.resize(n);
         points[n - 1] = {call, site};
     }
+    EXPECT_FALSE(points.empty()) << "the census lists no point of " << variable;
+    for (size_t i = 0; i < points.size(); ++i) EXPECT_FALSE(points[i].call.empty()) << "the census misses point " << i + 1;
     return points;
 }
 
@@ -145,6 +141,9 @@ inline SweepResult sweepFaults(Sweep kind, const std::string& variable, const st
         EXPECT_EQ(lineCount(run.err), 1u) << where << ": " << run.err;
         EXPECT_EQ(run.err.rfind("illum: ", 0), 0u) << where << ": " << run.err;
         EXPECT_NE(run.err.find("[injected: " + setting + "]"), std::string::npos) << where << ": " << run.err;
+        // The run failed where the census said it would (memory failures say how much, not the call).
+        std::string named = points[n - 1].call == "vkAllocateMemory" ? "memory allocating" : points[n - 1].call + " returned";
+        EXPECT_NE(run.err.find(named), std::string::npos) << where << ": " << run.err;
         EXPECT_FALSE(std::filesystem::exists(output)) << where;
         if (testing::Test::HasFailure()) return result;  // one broken path is enough to read
     }

@@ -14,6 +14,7 @@
 #include "gpu_test.h"
 #include "reference_render.h"
 #include "test_scenes.h"
+#include "test_tiers.h"
 
 namespace illum::test {
 namespace {
@@ -40,6 +41,7 @@ protected:
         EXPECT_LE(c.maxError, 2e-3) << c.describe();
         EXPECT_LE(double(c.shadowEdges), 0.005 * double(c.covered)) << c.describe();
     }
+    static void sphereOverAFloorMatchesTheReference(Sweep kind);
 };
 
 constexpr Shading kMethods[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
@@ -68,26 +70,44 @@ Scene sphereOnFineFloor(std::vector<Light> lights) {
 }
 
 // A sphere over a floor, under each light type, every method, culling on
-// and off: the sphere's shadow on the floor, and its own dark side.
-TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
+// and off, both G-buffer layouts: the sphere's shadow on the floor, and its
+// own dark side. `Sweep::Every` (the full tier) renders every combination,
+// 36 of them; `Sweep::Sample` (the quick tier) each light type in each
+// method once, 9, with the culling and the layout taking turns so that each
+// method meets both of each. Each combination compiles its own pipelines
+// with ray queries: about 3 s apiece on Mesa 25's lavapipe.
+void ShadowsTest::sphereOverAFloorMatchesTheReference(Sweep kind) {
     const std::vector<std::pair<const char*, Light>> lights = {
         {"point", pointLight({0.8f, 3.0f, 0.6f}, {2.0f, 2.0f, 2.0f}, {1.0f, 0.0f, 0.1f}, 12.0f)},
         {"spot", spotLight({-0.5f, 3.5f, 0.5f}, {0.2f, -1.0f, -0.1f}, 40.0f, 4.0f, {2.5f, 2.2f, 2.0f})},
         {"directional", directionalLight({-0.4f, -1.0f, -0.3f}, {1.0f, 1.0f, 0.9f})}};
     Scene scene = sphereOnFineFloor({lights[0].second});
     Renderer renderer(*context_, scene);
+    int combination = 0;
     for (const auto& [name, light] : lights) {
         scene.lights = casting({light});
         renderer.setLights(scene.lights);
-        for (Shading shading : kMethods)
+        for (Shading shading : kMethods) {
             for (Culling culling : {Culling::None, Culling::Tiled})
-            for (GBuffer gbuffer : kGBufferLayouts) {
-                SCOPED_TRACE(std::string(name) + " " + nameOf(kShadingNames, shading) +
-                             (culling == Culling::Tiled ? " tiled " : " plain ") + gbufferName(gbuffer));
-                RenderSettings settings{72, 48, shading, Specular::Blinn, View::Shaded, culling, gbuffer};
-                expectMatchesReference(renderer, scene, settings, 1000);
-            }
+                for (GBuffer gbuffer : kGBufferLayouts) {
+                    bool sampled = (culling == Culling::Tiled) == (combination % 2 == 1) &&
+                                   (gbuffer == kGBufferLayouts[1]) == (combination / 2 % 2 == 1);
+                    if (kind == Sweep::Sample && !sampled) continue;
+                    SCOPED_TRACE(std::string(name) + " " + nameOf(kShadingNames, shading) +
+                                 (culling == Culling::Tiled ? " tiled " : " plain ") + gbufferName(gbuffer));
+                    RenderSettings settings{72, 48, shading, Specular::Blinn, View::Shaded, culling, gbuffer};
+                    expectMatchesReference(renderer, scene, settings, 1000);
+                }
+            ++combination;
+        }
     }
+}
+
+TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
+    sphereOverAFloorMatchesTheReference(Sweep::Every);
+}
+TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEachLightInEachMethod) {
+    sphereOverAFloorMatchesTheReference(Sweep::Sample);
 }
 
 // The shadows change the picture: the same scene without them differs

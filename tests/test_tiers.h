@@ -8,6 +8,10 @@
 
 namespace illum::test {
 
+// What a test of a sweep does: try every case (the full tier) or a sample
+// of them (the quick tier).
+enum class Sweep { Every, Sample };
+
 inline unsigned sweepSeed() {
     const char* seed = std::getenv("ILLUM_SWEEP_SEED");
     return seed ? unsigned(std::strtoul(seed, nullptr, 10)) : 1u;
