@@ -25,8 +25,10 @@ part_bootstrap() { bash scripts/bootstrap.sh; }
 part_quick() { ctest --preset default; }
 part_full() { ctest --preset full; }
 part_mesa25_rays() {
-  # Every test whose name says it casts a shadow ray; on Mesa 22.3 they skip.
-  scripts/mesa25.sh ctest --preset full -R 'Shadow'
+  # Every test whose name says it casts a shadow ray (on Mesa 22.3 they
+  # skip), both tiers; less the shadow sweep's sample, which the exhaustive
+  # one beside it covers.
+  scripts/mesa25.sh ctest --preset full -R 'Shadow' -E 'UnderEachLightInEachMethod'
 }
 part_bench_smoke() {
   mkdir -p build/bench
