@@ -502,8 +502,9 @@ void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
 
 TEST_F(Demo, EveryAllocationCanFailCleanly) {
 #ifdef ILLUM_SANITIZE
-    // About 100 runs that each compile some 60 pipelines: 7 minutes under the
-    // sanitizers, against 2 in the default build, which CI runs too.
+    // 116 runs, 38 of them after compiling some 60 pipelines: 5 minutes in
+    // the default build, whose full tier CI runs, and each demo start takes
+    // twice as long under the sanitizers (whose preset runs the sample).
     GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
 #endif
     demoAllocationsFailCleanly(Sweep::Every, dir_);
