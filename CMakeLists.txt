@@ -24,8 +24,6 @@ if(ILLUM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ILLUM_FUZZ needs clang (libFuzzer): configure with the 'sanitize' preset")
   endif()
-  # Coverage for every library the fuzz targets link; the targets add libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party_cmake)
@@ -40,5 +38,14 @@ if(ILLUM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(ILLUM_FUZZ)
+  # Coverage for the libraries the fuzz targets link (the scene loaders and
+  # tinygltf), and only for those: the rest, which the test suite runs, ran
+  # slower with it and gives the fuzzers nothing. The targets add libFuzzer's main.
+  foreach(library illum_scene illum_tinygltf)
+    get_target_property(type ${library} TYPE)
+    if(NOT type STREQUAL "INTERFACE_LIBRARY")
+      target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+    endif()
+  endforeach()
   add_subdirectory(tests/fuzz)
 endif()
