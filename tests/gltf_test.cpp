@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <limits>
 
@@ -40,11 +39,14 @@ std::vector<std::string> sharedModels() {
 #define SKIP_WITHOUT_SHARED()                                                                     \
     if (!fs::is_directory(sharedGltf())) GTEST_SKIP() << sharedGltf() << " is not there: skipped"
 
-class SharedModels : public GpuTest {};
+class SharedModels : public GpuTest {
+protected:
+    static void rendersInAllThreeMethods(const std::string& path);
+};
 
 // Each model loads, is seen by its camera, and renders finite pixels in all
 // three methods, Phong's equal to the reference.
-void rendersInAllThreeMethods(const std::string& path, const std::function<RenderResult(const Scene&, const RenderSettings&)>& render) {
+void SharedModels::rendersInAllThreeMethods(const std::string& path) {
     SCOPED_TRACE(path);
     Scene scene;
     ASSERT_NO_THROW(scene = loadScene(path));
@@ -67,7 +69,7 @@ TEST_F(SharedModels, EveryModelLoadsAndRendersInAllThreeMethods) {
     SKIP_WITHOUT_SHARED();
     std::vector<std::string> models = sharedModels();
     EXPECT_GE(models.size(), size_t(15));
-    for (const std::string& path : models) rendersInAllThreeMethods(path, render);
+    for (const std::string& path : models) rendersInAllThreeMethods(path);
 }
 
 // The quick tier's sample of it: every 7th model from an offset chosen by
@@ -81,7 +83,7 @@ TEST_F(SharedModels, SampledModelsLoadAndRenderInAllThreeMethods) {
     size_t offset = sweepSeed() % kEvery, tried = 0;
     for (size_t i = 0; i < models.size(); ++i) {
         if (i % kEvery != offset && fs::path(models[i]).extension() != ".glb") continue;
-        rendersInAllThreeMethods(models[i], render);
+        rendersInAllThreeMethods(models[i]);
         ++tried;
     }
     std::printf("shared models: %zu of %zu tried (every %zuth from seed %u, and each .glb)\n", tried, models.size(),
