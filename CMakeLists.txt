@@ -41,7 +41,7 @@ if(ILLUM_FUZZ)
   # Coverage for the libraries the fuzz targets link (the scene loaders and
   # tinygltf), and only for those: the rest, which the test suite runs, ran
   # slower with it and gives the fuzzers nothing. The targets add libFuzzer's main.
-  foreach(library illum_scene illum_tinygltf)
+  foreach(library illum_model illum_scene illum_tinygltf)
     get_target_property(type ${library} TYPE)
     if(NOT type STREQUAL "INTERFACE_LIBRARY")
       target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "demo.h"
 #include "errors.h"
 
 int main(int argc, char** argv) {

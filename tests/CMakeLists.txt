@@ -13,7 +13,7 @@ add_executable(illum_tests
   shading_test.cpp
   shadows_test.cpp
   timing_test.cpp)
-target_link_libraries(illum_tests PRIVATE illum_core GTest::gtest_main)
+target_link_libraries(illum_tests PRIVATE illum_demo GTest::gtest_main)
 target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 # ../shared (the real glTF models) sits beside the checkout; tests skip without it.
 get_filename_component(ILLUM_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
@@ -26,7 +26,7 @@ add_dependencies(illum_tests illum)
 
 # The window demo's tests run their own Xvfb (tests/xvfb.h), so they have their own main().
 add_executable(illum_demo_tests demo_test.cpp x11_window_grab.cpp)
-target_link_libraries(illum_demo_tests PRIVATE illum_core GTest::gtest)
+target_link_libraries(illum_demo_tests PRIVATE illum_demo GTest::gtest)
 target_compile_options(illum_demo_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

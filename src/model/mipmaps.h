@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "scene.h"
+#include "material.h"
 
 namespace illum {
 

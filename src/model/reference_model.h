@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "material_mapping.h"
-#include "scene.h"
+#include "light.h"
+#include "material.h"
 
 namespace illum::reference {
 

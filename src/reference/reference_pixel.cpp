@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../shaders/shared_types.h"
+#include "shared_types.h"
 #include "camera.h"
 
 namespace illum::reference {

@@ -31,9 +31,6 @@
 
 namespace illum {
 
-const char* const kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "c",
-                                 "escape", nullptr};
-
 namespace {
 
 int keyCode(const std::string& name) {

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "../shaders/shared_types.h"
+#include "shared_types.h"
 
 namespace illum {
 

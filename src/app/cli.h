@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bench.h"
-#include "demo.h"
+#include "demo_command.h"
 #include "explain.h"
 #include "image_output.h"
 #include "renderer.h"

@@ -10,12 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "named_values.h"
+#include "colour_encoding.h"
 
 namespace illum {
-
-enum class Encoding { Srgb, Linear };
-inline constexpr NameTable<Encoding, 2> kEncodingNames{{{Encoding::Srgb, "srgb"}, {Encoding::Linear, "linear"}}};
 
 // Throws Error naming the file for an unknown extension or a failed write.
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
@@ -35,9 +32,6 @@ std::vector<float> boxDownsample(const std::vector<float>& rgba, uint32_t width,
 
 // True for the extensions writeImage takes (checked before rendering).
 bool isSupportedImagePath(const std::string& path);
-
-// 8-bit value of one linear channel, as the PNG stores it.
-uint8_t encodeChannel(float linear, Encoding encoding);
 
 // Reads a PFM that writeImage wrote (for tests and tools): RGB floats, row 0 at the top.
 bool readPfm(const std::string& path, uint32_t& width, uint32_t& height, std::vector<float>& rgb);

@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "demo_command.h"
 #include "errors.h"
 #include "gpu_resources.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
 namespace illum {
-
-const char* presentModeName(VkPresentModeKHR mode) {
-    return mode == VK_PRESENT_MODE_FIFO_RELAXED_KHR ? "fifo-relaxed" : nameOf(kPresentModeNames, mode, "other");
-}
 
 Swapchain::Swapchain(const VulkanContext& context, VkPresentModeKHR wantedMode, std::unique_ptr<X11ShmPresenter> shm)
     : context_(context), wantedMode_(wantedMode), shm_(std::move(shm)) {}

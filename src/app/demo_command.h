@@ -1,4 +1,6 @@
-// `illum demo`: the scene in a window, changed live (keys, mouse, panel).
+// What `illum demo` is asked for: the command line's side of the demo
+// (cli.cpp parses it, demo/ runs it), so that the commands do not depend on
+// the window.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -9,7 +11,7 @@
 #include <vector>
 
 #include "named_values.h"
-#include "renderer.h"
+#include "render_settings.h"
 #include "scene_loader.h"
 
 namespace illum {
@@ -53,10 +55,17 @@ struct DemoCommand {
     std::vector<DemoAction> actions;
 };
 
-// The key names DemoAction and the help know: "1", "2", "3", "b", "plus",
-// "minus", "space", "r", "p", "f12", "s", "h", "v", "u", "c", "escape".
-extern const char* const kDemoKeys[];
+// The key names DemoAction and the help know, the demo's key bindings
+// (demo_input.cpp), ending in nullptr.
+inline constexpr const char* kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h",
+                                            "v", "u", "c", "escape", nullptr};
 
-int runDemo(const DemoCommand& command);
+// The present modes the demo can ask for, by name.
+inline constexpr NameTable<VkPresentModeKHR, 3> kPresentModeNames{{{VK_PRESENT_MODE_FIFO_KHR, "fifo"},
+                                                                    {VK_PRESENT_MODE_MAILBOX_KHR, "mailbox"},
+                                                                    {VK_PRESENT_MODE_IMMEDIATE_KHR, "immediate"}}};
+inline const char* presentModeName(VkPresentModeKHR mode) {
+    return mode == VK_PRESENT_MODE_FIFO_RELAXED_KHR ? "fifo-relaxed" : nameOf(kPresentModeNames, mode, "other");
+}
 
 }  // namespace illum

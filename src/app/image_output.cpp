@@ -66,13 +66,6 @@ void writeTextFile(const std::string& path, const std::string& text) {
     writeFileAtomically(path, std::vector<uint8_t>(text.begin(), text.end()));
 }
 
-uint8_t encodeChannel(float linear, Encoding encoding) {
-    double c = std::clamp(double(linear), 0.0, 1.0);
-    if (std::isnan(linear)) c = 0.0;
-    if (encoding == Encoding::Srgb) c = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-    return uint8_t(std::lround(c * 255.0));
-}
-
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
                 Encoding encoding) {
     std::string ext = lowerExtension(path);

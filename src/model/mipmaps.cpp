@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "image_output.h"
+#include "colour_encoding.h"
 
 namespace illum {
 namespace {

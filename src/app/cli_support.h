@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "demo.h"
+#include "demo_command.h"
 #include "errors.h"
 #include "named_values.h"
 

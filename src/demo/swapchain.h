@@ -66,10 +66,4 @@ private:
     Image copiedImage_;  // with shm_: the one image
 };
 
-// The present modes the demo can ask for, by name.
-inline constexpr NameTable<VkPresentModeKHR, 3> kPresentModeNames{{{VK_PRESENT_MODE_FIFO_KHR, "fifo"},
-                                                                    {VK_PRESENT_MODE_MAILBOX_KHR, "mailbox"},
-                                                                    {VK_PRESENT_MODE_IMMEDIATE_KHR, "immediate"}}};
-const char* presentModeName(VkPresentModeKHR mode);
-
 }  // namespace illum

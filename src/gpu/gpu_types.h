@@ -5,7 +5,7 @@
 
 #include "scene.h"
 
-#include "../shaders/shared_types.h"
+#include "shared_types.h"
 
 namespace illum {
 

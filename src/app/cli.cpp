@@ -8,7 +8,6 @@
 
 #include "cli_support.h"
 #include "errors.h"
-#include "swapchain.h"
 
 namespace illum {
 namespace {

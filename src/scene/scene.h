@@ -1,0 +1,91 @@
+// What illum renders: a camera, lights, materials and one world-space
+// triangle list. Scene files, glTF files and built-in scenes all become this
+// (scene_builder.h), and the renderer and the CPU reference read only this.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "light.h"
+#include "material.h"
+#include "named_values.h"
+
+namespace illum {
+
+// --shadows: every light casts shadows, none does, or each as its scene file
+// says (Light::shadows; glTF's lights and procedural ones then cast none).
+enum class ShadowChoice { On, Off, Scene };
+inline constexpr NameTable<ShadowChoice, 3> kShadowChoiceNames{
+    {{ShadowChoice::On, "on"}, {ShadowChoice::Off, "off"}, {ShadowChoice::Scene, "scene"}}};
+
+// `lights` with Light::shadows set as `choice` says.
+inline std::vector<Light> withShadows(std::vector<Light> lights, ShadowChoice choice) {
+    if (choice != ShadowChoice::Scene)
+        for (Light& l : lights) l.shadows = choice == ShadowChoice::On;
+    return lights;
+}
+
+struct Camera {
+    glm::vec3 eye{0.0f, 1.0f, 5.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovYDeg = 45.0f;
+    float orthoHeight = 0.0f;  // > 0: orthographic, the view's height in world units
+    float nearPlane = 0.1f;
+    float farPlane = 100.0f;
+    // Made by fitCamera: a command refits it to the shape of the view it
+    // renders (fittedToView), so that a narrow view frames the bounds too.
+    bool fitted = false;
+};
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec2 texcoord{0.0f};   // TEXCOORD_0
+    glm::vec2 texcoord1{0.0f};  // TEXCOORD_1
+    glm::vec4 colour{1.0f};     // COLOR_0: rgb scales the base colour (k_a and k_d), a the alpha
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz unit tangent, w bitangent sign (normal maps)
+    uint32_t material = 0;
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 centre() const { return (min + max) * 0.5f; }
+    float radius() const { return glm::length(max - min) * 0.5f; }
+};
+
+// One placed model: a scene file's object, a glTF file, a built-in scene's
+// part. Its triangles run from firstTriangle to the next object's.
+struct SceneObject {
+    std::string name;
+    uint32_t firstTriangle = 0;
+};
+
+struct Scene {
+    Camera camera;
+    glm::vec3 ambient{0.1f};
+    glm::vec3 background{0.0f};
+    std::vector<Light> lights;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Vertex> vertices;   // world space
+    std::vector<uint32_t> indices;  // triangle list
+    Bounds bounds;                  // of the vertices
+    std::vector<SceneObject> objects;  // in triangle order
+    std::vector<std::string> notes; // one line each: what a model has that illum ignores (Model::notes)
+
+    size_t triangleCount() const { return indices.size() / 3; }
+    // The object a triangle belongs to (index into objects), or -1 where none is recorded.
+    int objectOf(uint32_t triangle) const {
+        int found = -1;
+        for (size_t i = 0; i < objects.size() && objects[i].firstTriangle <= triangle; ++i) found = int(i);
+        return found;
+    }
+};
+
+}  // namespace illum
