@@ -241,9 +241,8 @@ Model loadMesh(const std::string& mesh, const std::filesystem::path& sceneDir) {
     return loadGltf(path.string());
 }
 
-}  // namespace
-
-Scene parseSceneJson(const std::string& text, const std::string& path, const std::string& cameraChoice) {
+// A scene file's text read and its Scene built, not yet checked.
+Scene sceneFromJson(const std::string& text, const std::string& path, const std::string& cameraChoice) {
     checkJsonDepth(path, text.data(), text.size());
     json document;
     try {
@@ -314,40 +313,58 @@ Scene parseSceneJson(const std::string& text, const std::string& path, const std
         scene.lights = builder.modelLights();
         if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
     }
+    return scene;
+}
+
+// A built-in scene, with the camera --camera chooses (a built-in has no
+// cameras of its own to choose from, only "fit").
+Scene builtinSceneWithCamera(const std::string& argument, const SceneOptions& options) {
+    Scene scene = builtinScene(argument);
+    try {
+        if (std::optional<Camera> chosen = chosenCamera(options.camera, {}, scene.bounds)) scene.camera = *chosen;
+    } catch (const Error& e) {
+        throw Error(argument + ": " + e.what());
+    }
+    return scene;
+}
+
+// A glTF file read into a Model, and its Scene built.
+Scene gltfScene(const std::string& argument, const SceneOptions& options) {
+    Model model = loadGltf(argument, GltfOptions{options.scene});
+    try {
+        return sceneFromModel(model, options.camera);
+    } catch (const Error& e) {
+        throw Error(argument + ": " + e.what());
+    }
+}
+
+// A scene file read (at most 64 MiB) and its Scene built.
+Scene sceneFileScene(const std::string& argument, const SceneOptions& options) {
+    std::vector<unsigned char> bytes = readInputFile(argument, kMaxSceneFileBytes, "scene file larger than 64 MiB");
+    return sceneFromJson(std::string(bytes.begin(), bytes.end()), argument, options.camera);
+}
+
+}  // namespace
+
+Scene parseSceneJson(const std::string& text, const std::string& path, const std::string& cameraChoice) {
+    Scene scene = sceneFromJson(text, path, cameraChoice);
     checkScene(scene, path);
     return scene;
 }
 
+// Each kind of input is parsed and built into a Scene, which is then
+// checked once, whatever made it.
 Scene loadScene(const std::string& argument, const SceneOptions& options) {
     std::string lower = argument;
     for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
     bool builtin = argument.rfind("builtin:", 0) == 0, gltf = endsWith(lower, ".gltf") || endsWith(lower, ".glb");
     if (options.scene && !gltf)
         throw Error(argument + ": --scene " + std::to_string(*options.scene) + ": only a glTF file has scenes to choose");
-    if (builtin) {
-        Scene scene = builtinScene(argument);
-        try {
-            if (std::optional<Camera> chosen = chosenCamera(options.camera, {}, scene.bounds)) scene.camera = *chosen;
-        } catch (const Error& e) {
-            throw Error(argument + ": " + e.what());
-        }
-        checkScene(scene, argument);
-        return scene;
-    }
-    if (gltf) {
-        Model model = loadGltf(argument, GltfOptions{options.scene});
-        Scene scene;
-        try {
-            scene = sceneFromModel(model, options.camera);
-        } catch (const Error& e) {
-            throw Error(argument + ": " + e.what());
-        }
-        checkScene(scene, argument);
-        return scene;
-    }
-
-    std::vector<unsigned char> bytes = readInputFile(argument, kMaxSceneFileBytes, "scene file larger than 64 MiB");
-    return parseSceneJson(std::string(bytes.begin(), bytes.end()), argument, options.camera);
+    Scene scene = builtin ? builtinSceneWithCamera(argument, options)
+                  : gltf  ? gltfScene(argument, options)
+                          : sceneFileScene(argument, options);
+    checkScene(scene, argument);
+    return scene;
 }
 
 Scene loadSceneForCommand(const std::string& argument, const SceneOptions& options) {
