@@ -54,23 +54,11 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       indexCount_(uint32_t(scene.indices.size())),
       backFaceSums_(anyDoubleSided(scene)),
       pipelines_(context, needsMaterialInputs(scene), faceRules(scene)),
-      lights_(context) {
-    // With ray queries, the shadow rays' acceleration structure is built from them (setLights).
-    const VkBufferUsageFlags structureInput = context.rayQueries ? kAccelerationStructureInput : 0;
-    vertices_ = uploadBuffer(context, gpuVertices(scene), kStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | structureInput);
-    indices_ = uploadBuffer(context, scene.indices, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | structureInput);
+      lights_(context),
+      scene_(context, scene) {
     opaqueOccluders_ = std::none_of(scene.materials.begin(), scene.materials.end(),
                                     [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; });
     setLights(scene.lights);
-    GpuTextures textures = gpuTextures(scene.textures, scene.materials);
-    textureFirstLevels_ = textures.firstLevels;
-    checkTexelCount(context, uint64_t(scene.materials.size()) * ILLUM_MATERIAL_TEXELS, "the materials");
-    materials_ = uploadBuffer(context, gpuMaterials(scene.materials, textureFirstLevels_),
-                              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
-    materialTexels_ = texelView(context, materials_, VK_FORMAT_R32G32B32A32_UINT);
-    checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
-    texels_ = uploadBuffer(context, textures.texels, kStorage);
-    textureInfos_ = uploadBuffer(context, textures.infos, kStorage);
     pointLighting_ = Buffer(context, pointLightingBytes(scene), kStorage, MemoryUse::DeviceLocal);
     frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
     probeReadback_ = Buffer(context, sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -98,19 +86,13 @@ void Renderer::setLights(const std::vector<Light>& lights) {
     shadows_ = shadows;
     // Built once, the first time a light casts shadows; the geometry never changes after.
     if (shadows && !shadowScene_ && indexCount_ > 0) {
-        shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, vertices_, vertexCount_, indices_,
+        shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, scene_.vertices, vertexCount_, scene_.indices,
                                                                     indexCount_ / 3, opaqueOccluders_);
         descriptorsStale_ = true;
     }
 }
 
-void Renderer::setMaterials(const std::vector<Material>& materials) {
-    std::vector<gpu::Material> data = gpuMaterials(materials, textureFirstLevels_);
-    if (data.size() * sizeof(gpu::Material) > materials_.size())
-        throw Error("setMaterials: more materials than the scene had");
-    vkDeviceWaitIdle(context_.device);
-    updateBuffer(context_, materials_, data.data(), data.size() * sizeof(gpu::Material));
-}
+void Renderer::setMaterials(const std::vector<Material>& materials) { scene_.setMaterials(context_, materials); }
 
 Renderer::TileStats Renderer::tileStats() const {
     TileStats stats;
@@ -201,12 +183,12 @@ void Renderer::prepareTarget(uint32_t width, uint32_t height, bool attributes, b
 void Renderer::writeDescriptors() {
     DescriptorContents contents;
     contents.buffer(ILLUM_BINDING_FRAME, frame_);
-    contents.buffer(ILLUM_BINDING_VERTICES, vertices_);
-    contents.buffer(ILLUM_BINDING_INDICES, indices_);
-    contents.texels(ILLUM_BINDING_MATERIALS, materialTexels_);
+    contents.buffer(ILLUM_BINDING_VERTICES, scene_.vertices);
+    contents.buffer(ILLUM_BINDING_INDICES, scene_.indices);
+    contents.texels(ILLUM_BINDING_MATERIALS, scene_.materialTexels);
     contents.buffer(ILLUM_BINDING_POINT_LIGHTING, pointLighting_);
-    contents.buffer(ILLUM_BINDING_TEXELS, texels_);
-    contents.buffer(ILLUM_BINDING_TEXTURE_INFOS, textureInfos_);
+    contents.buffer(ILLUM_BINDING_TEXELS, scene_.texels);
+    contents.buffer(ILLUM_BINDING_TEXTURE_INFOS, scene_.textureInfos);
     contents.buffer(ILLUM_BINDING_TILE_LIGHTS, tileLights_);
     contents.buffer(ILLUM_BINDING_TILE_COUNTS, tileCounts_);
     contents.buffer(ILLUM_BINDING_OVERFLOWING_TILES, overflowingTiles_);

@@ -17,6 +17,7 @@
 #include "render_pipelines.h"
 #include "render_settings.h"
 #include "scene.h"
+#include "scene_buffers.h"
 #include "vk_handle.h"
 #include "vulkan_context.h"
 
@@ -149,10 +150,9 @@ private:
 
     RenderPipelines pipelines_;
     LightBuffers lights_;
-    Buffer vertices_, indices_, materials_, pointLighting_, texels_, textureInfos_, frame_;
-    OwnedBufferView materialTexels_;  // of materials_, what the shaders read (ILLUM_BINDING_MATERIALS), destroyed before it
+    SceneBuffers scene_;  // vertices, indices, materials, textures
+    Buffer pointLighting_, frame_;
     std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows
-    std::vector<uint32_t> textureFirstLevels_;  // GpuTextures::firstLevels, for setMaterials
     Buffer tileLights_, tileCounts_;
     Buffer overflowingTiles_;  // the cull pass's overflowing tiles, and the indirect dispatch over them
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)

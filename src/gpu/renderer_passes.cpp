@@ -146,9 +146,9 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
         push.backColours = backFaceSums_ ? 2u * vertexCount_ : 0u;
         vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
         VkDeviceSize offset = 0;
-        VkBuffer vertexBuffer = vertices_.handle();
+        VkBuffer vertexBuffer = scene_.vertices.handle();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
-        vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, scene_.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
     }
     vkCmdEndRendering(cmd);

@@ -1,0 +1,51 @@
+#include "scene_buffers.h"
+
+#include "acceleration_structure.h"
+#include "errors.h"
+#include "gpu_types.h"
+
+namespace illum {
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+VkBufferUsageFlags geometryUsage(const VulkanContext& context, VkBufferUsageFlags usage) {
+    return kStorage | usage | (context.rayQueries ? kAccelerationStructureInput : 0);
+}
+
+Buffer vertexBuffer(const VulkanContext& context, const Scene& scene) {
+    return uploadBuffer(context, gpuVertices(scene), geometryUsage(context, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
+}
+
+Buffer indexBuffer(const VulkanContext& context, const Scene& scene) {
+    return uploadBuffer(context, scene.indices, geometryUsage(context, VK_BUFFER_USAGE_INDEX_BUFFER_BIT));
+}
+
+Buffer materialBuffer(const VulkanContext& context, const std::vector<Material>& materials,
+                      const std::vector<uint32_t>& textureFirstLevels) {
+    checkTexelCount(context, uint64_t(materials.size()) * ILLUM_MATERIAL_TEXELS, "the materials");
+    return uploadBuffer(context, gpuMaterials(materials, textureFirstLevels), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+}
+
+}  // namespace
+
+SceneBuffers::SceneBuffers(const VulkanContext& context, const Scene& scene)
+    : vertices(vertexBuffer(context, scene)), indices(indexBuffer(context, scene)) {
+    GpuTextures textures = gpuTextures(scene.textures, scene.materials);
+    textureFirstLevels = std::move(textures.firstLevels);
+    materials = materialBuffer(context, scene.materials, textureFirstLevels);
+    materialTexels = texelView(context, materials, VK_FORMAT_R32G32B32A32_UINT);
+    checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
+    texels = uploadBuffer(context, textures.texels, kStorage);
+    textureInfos = uploadBuffer(context, textures.infos, kStorage);
+}
+
+void SceneBuffers::setMaterials(const VulkanContext& context, const std::vector<Material>& edited) {
+    std::vector<gpu::Material> data = gpuMaterials(edited, textureFirstLevels);
+    if (data.size() * sizeof(gpu::Material) > materials.size())
+        throw Error("setMaterials: more materials than the scene had");
+    vkDeviceWaitIdle(context.device);
+    updateBuffer(context, materials, data.data(), data.size() * sizeof(gpu::Material));
+}
+
+}  // namespace illum
