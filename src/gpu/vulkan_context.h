@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "device_report.h"
 #include "driver_quirks.h"
 #include "vk_handle.h"
 
@@ -23,22 +24,6 @@ struct ContextOptions {
     // must then present to that surface and have VK_KHR_swapchain.
     std::vector<std::string> instanceExtensions;
     std::function<VkSurfaceKHR(VkInstance)> createSurface;
-};
-
-// One physical device as `illum devices` reports it.
-struct DeviceReport {
-    uint32_t index = 0;
-    std::string name;
-    std::string type;        // "discrete GPU", "cpu", ...
-    std::string apiVersion;  // "1.3.230"
-    std::string driver;      // driver name and info
-    bool usable = false;
-    std::string reason;      // why it is usable or not
-    int preference = 0;      // higher is preferred among usable devices
-    std::vector<std::string> quirks;  // what illum does differently on this driver (driver_quirks.h)
-    // Shadows (light visibility by ray queries): "" when the device can
-    // cast them, else what it lacks ("no VK_KHR_ray_query").
-    std::string shadowsLack;
 };
 
 // Messages the debug messenger has reported (warnings and errors) in this

@@ -1,0 +1,45 @@
+// Which Vulkan devices illum can run on, and why: each need checked in
+// turn, the first unmet one the reason (what `illum devices` prints and
+// VulkanContext chooses by), and what else the device offers.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+// One physical device as `illum devices` reports it.
+struct DeviceReport {
+    uint32_t index = 0;
+    std::string name;
+    std::string type;        // "discrete GPU", "cpu", ...
+    std::string apiVersion;  // "1.3.230"
+    std::string driver;      // driver name and info
+    bool usable = false;
+    std::string reason;      // why it is usable or not
+    int preference = 0;      // higher is preferred among usable devices
+    std::vector<std::string> quirks;  // what illum does differently on this driver (driver_quirks.h)
+    // Shadows (light visibility by ray queries): "" when the device can
+    // cast them, else what it lacks ("no VK_KHR_ray_query").
+    std::string shadowsLack;
+};
+
+DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface);
+
+// A queue family that does everything illum asks: graphics, compute, and
+// presenting to `surface` if there is one.
+bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& family);
+
+// What a device lacks for shadows, or "" (DeviceReport::shadowsLack).
+std::string shadowsLack(VkPhysicalDevice device);
+
+// The extensions shadows need (shaders/shadows.glsl): ray queries, and the
+// acceleration structures they trace, which need deferred host operations.
+inline constexpr const char* kRayQueryExtensions[] = {VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                                                      VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                                                      VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+
+}  // namespace illum
