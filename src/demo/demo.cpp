@@ -1,3 +1,6 @@
+// `illum demo`: the scene loaded as the command asks, and the frame loop:
+// each frame's scripted input, the state the controls and the animation
+// left, the frame drawn (demo_frame.cpp), and its statistics.
 #include "demo.h"
 
 #include <algorithm>
@@ -39,7 +42,6 @@ std::string timestampedName() {
 
 }  // namespace
 
-// `filedLights`: the scene's lights with the shadows its file gives them.
 Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLights)
     : command_(command),
       scene_(std::move(scene)),
@@ -133,8 +135,6 @@ int Demo::run() {
     return 0;
 }
 
-// Shared memory where it helps: a CPU device, whose swapchain on an X
-// server without DRI3 would send each frame through the socket.
 std::unique_ptr<X11ShmPresenter> Demo::openShmPresenter() {
     if (!command_.sharedMemory) return nullptr;
     VkPhysicalDeviceProperties properties;
@@ -150,7 +150,6 @@ VulkanContext Demo::makeContext() {
     return VulkanContext(options);
 }
 
-// Lights, materials, camera and ambient as the controls and the animation left them.
 void Demo::update() {
     if (proceduralFor_ != state_.proceduralCount) {
         Scene spread;  // the procedural lights depend on the scene's bounds only
@@ -183,10 +182,6 @@ void Demo::update() {
     placeExplainedLight();
 }
 
-// --target-ms: every 30 frames, the scale moves toward the one that
-// would give the target if the time went with the pixels shaded, by at
-// most a quarter, in steps of 1/32, so that the targets are not remade
-// every frame.
 void Demo::adjustScale() {
     if (state_.targetMs <= 0.0f || ++framesSinceAdjusting_ < 30) return;
     framesSinceAdjusting_ = 0;
@@ -196,7 +191,6 @@ void Demo::adjustScale() {
     state_.scale = float(std::clamp(std::round(wanted * 32.0) / 32.0, 0.1, double(state_.maxScale)));
 }
 
-// The median of the last `count` values (all of them by default).
 double Demo::median(const std::deque<float>& values, size_t count) {
     if (values.empty()) return 0.0;
     std::vector<float> sorted(values.end() - ptrdiff_t(std::min(count, values.size())), values.end());

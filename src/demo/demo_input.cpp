@@ -79,8 +79,6 @@ void Demo::press(int key) {
     }
 }
 
-// Selects the material of the object under the cursor in the panel
-// (the last frame's visibility buffer says which triangle is there).
 void Demo::pick(uint32_t x, uint32_t y) {
     ShadedPixel at = shadedPixel(x, y);
     uint32_t id = renderer_.triangleAt(at.x, at.y);
@@ -89,8 +87,6 @@ void Demo::pick(uint32_t x, uint32_t y) {
     state_.materialPicked = true;
 }
 
-// Ctrl+click: the model's sum at the pixel, as the last frame showed it
-// (its camera, lights, materials and method), for the panel.
 void Demo::explain(uint32_t x, uint32_t y) {
     const ShadedPixel at = shadedPixel(x, y);
     const uint32_t panel = at.panel, px = at.x, py = at.y;
@@ -118,7 +114,6 @@ void Demo::explain(uint32_t x, uint32_t y) {
     state_.explained = std::move(explained);
 }
 
-// Where the explained pixel's strongest light is in the view now.
 void Demo::placeExplainedLight() {
     if (!state_.explained) return;
     DemoState::Explained& e = *state_.explained;

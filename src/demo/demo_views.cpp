@@ -8,22 +8,16 @@
 
 namespace illum {
 
-// The panel docks at the window's right where the window has room for it
-// beside views at least as wide; a narrower window floats it over them.
 uint32_t Demo::dockedPanelPixels() const {
     if (!ui_ || !state_.showUi) return 0;
     uint32_t panel = ui_->panelPixels();
     return swapchain_.extent().width >= 2 * panel ? panel : 0;
 }
 
-// A view's size on screen: the views' width shared by the panels.
 VkExtent2D Demo::viewSize() const {
     return {std::max(viewsWidth() / panels(), 1u), std::max(swapchain_.extent().height, 1u)};
 }
 
-// What the shading pass writes for a view shown at its size: the window's
-// own bytes where its images are sRGB-encoded, which presenting then
-// copies, rather than blitting (converting) 32-bit floats.
 Output Demo::copiedOutput() const {
     switch (swapchain_.format()) {
         case VK_FORMAT_B8G8R8A8_SRGB: return Output::SrgbBgra;
@@ -32,22 +26,18 @@ Output Demo::copiedOutput() const {
     }
 }
 
-// This frame's: copied where each view is shaded at its size on screen and
-// the views fill their width exactly; else the floats, blitted (scaled).
 Output Demo::frameOutput() const {
     const VkExtent2D view = viewSize(), shaded = shadedSize();
     const bool atSize = shaded.width == view.width && shaded.height == view.height;
     return atSize && viewsWidth() % panels() == 0 ? copiedOutput() : Output::Linear;
 }
 
-// What each view is shaded at: its size on screen at the scale.
 VkExtent2D Demo::shadedSize() const {
     VkExtent2D view = viewSize();
     return {std::max(uint32_t(std::lround(view.width * double(state_.scale))), 1u),
             std::max(uint32_t(std::lround(view.height * double(state_.scale))), 1u)};
 }
 
-// (A click on the docked panel does not come here: the panel takes it.)
 Demo::ShadedPixel Demo::shadedPixel(uint32_t x, uint32_t y) const {
     VkExtent2D view = viewSize(), shaded = shadedSize();
     uint32_t panel = std::min(x / view.width, panels() - 1);

@@ -12,11 +12,13 @@
 namespace illum::gltf {
 namespace {
 
-// Integer component types, for the attribute rules (Reader::ElementRule).
+// Integer component types, for the attribute rules (ElementRule).
 const std::vector<int> kSignedInts = {TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT};
 const std::vector<int> kUnsignedSmallInts = {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
 const std::vector<int> kAllSmallInts = {TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                                         TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+
+// Accessors decoded, checked as they are read.
 class AccessorReader : public FileReader {
 public:
     using FileReader::FileReader;

@@ -22,6 +22,7 @@ using namespace gltf;
 const std::set<std::string> kReadExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
                                                "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization"};
 const std::set<std::string> kIgnoredExtensions = {};
+
 // Reads a parsed file into a Model: its materials, then the nodes of one
 // scene with their meshes, cameras and lights.
 class Reader : public FileReader {
