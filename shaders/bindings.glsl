@@ -1,5 +1,5 @@
 // The one descriptor set that both compute passes use
-// (src/render_pipelines.cpp writes every binding, also those a pass does not
+// (src/gpu/render_pipelines.cpp writes every binding, also those a pass does not
 // read).
 #ifndef ILLUM_BINDINGS_GLSL
 #define ILLUM_BINDINGS_GLSL

@@ -1,5 +1,5 @@
 // The illumination model of shared/docs/illumination.md, once, in GLSL.
-// src/reference_model.cpp is the same model in C++ (double precision); the
+// src/model/reference_model.cpp is the same model in C++ (double precision); the
 // tests compare the two.
 //
 // addLightOfType() adds one light's share of the two sums the model

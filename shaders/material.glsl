@@ -1,6 +1,6 @@
 // A pixel's k_a, k_d, k_s, n_s and I_e: the material's own, scaled by its
 // textures and the vertex colour, or for a glTF metallic-roughness material
-// derived from them (src/material_mapping.cpp is the same mapping in C++, and
+// derived from them (src/model/material_mapping.cpp is the same mapping in C++, and
 // docs/gltf.md derives it). tests/reference_render.cpp is this file in C++.
 #ifndef ILLUM_MATERIAL_GLSL
 #define ILLUM_MATERIAL_GLSL

@@ -1,7 +1,7 @@
 // Structs and constants shared by the C++ host code and the GLSL shaders.
 // Every struct is laid out for std430 (storage buffers) and std140 (the frame
 // uniform) alike: only vec4/mat4/uvec4 members, so both layouts agree with
-// C++ and the static_asserts in src/gpu_types.h hold.
+// C++ and the static_asserts in src/gpu/gpu_types.h hold.
 #ifndef ILLUM_SHARED_TYPES_H
 #define ILLUM_SHARED_TYPES_H
 
@@ -45,7 +45,7 @@ using mat4 = glm::mat4;
 #define ILLUM_BINDING_INDICES 2
 // Every material, as a uniform texel buffer of RGBA32UI, ILLUM_MATERIAL_TEXELS
 // texels a material (material_bindings.glsl, materialAt): lavapipe loads a
-// storage buffer component by component (docs/benchmarks.md, part 7).
+// storage buffer component by component (docs/benchmarks.md).
 #define ILLUM_BINDING_MATERIALS 3
 // Every light, as a uniform texel buffer of RGBA32F, four texels a light
 // (bindings.glsl, texelLight): lavapipe loads a storage buffer lane by lane

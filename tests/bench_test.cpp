@@ -50,7 +50,7 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
                           "/out.txt 2>" + dir + "/err.txt";
     ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir + "/err.txt");
 
-    // CSV: the header the issue names, then one row per combination and pass.
+    // CSV: the documented header, then one row per combination and pass.
     auto rows = parseCsv(slurp(dir + "/b.csv"));
     ASSERT_FALSE(rows.empty());
     std::vector<std::string> expected = {"device", "scene", "width", "height", "triangles", "shading", "culling",

@@ -1,4 +1,4 @@
-// Which quirks each driver gets (src/driver_quirks.cpp): the decisions of
+// Which quirks each driver gets (src/gpu/driver_quirks.cpp): the decisions of
 // docs/design.md, "Driver quirks", from the driver strings the two Debian
 // releases' lavapipes report.
 #include <gtest/gtest.h>

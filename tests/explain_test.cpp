@@ -28,7 +28,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kGpuTolerance = 1e-3;  // relative to max(1, |value|), as the issue asks
+constexpr double kGpuTolerance = 1e-3;  // relative to max(1, |value|), as for every shader path
 
 glm::dvec3 vec3Of(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 

@@ -1,7 +1,7 @@
 // The fault sweeps: one illum command run with ILLUM_FAIL_ALLOCATION (or
 // ILLUM_FAIL_SUBMIT) = N for fault points N of the command. A first run with
 // no fault and ILLUM_FAULT_CENSUS lists the points and the call site of each
-// (src/fault_injection.h); it must succeed and write its output. Each run
+// (src/gpu/fault_injection.h); it must succeed and write its output. Each run
 // with a fault must end as a user should see it: one line on stderr naming
 // the injected fault, exit status 1 and no output file. The commands run with
 // --validation, whose layer reports any object left undestroyed at

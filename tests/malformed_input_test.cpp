@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Case {
-    std::string defect;              // the class, as the robustness issue lists them
+    std::string defect;              // the class of defect (docs/robustness.md)
     std::vector<std::string> args;   // after "render --output FILE"
     std::string expected;            // part of the one line it must print
 };

@@ -169,7 +169,7 @@ TEST(Meshes, AveragedFaceNormals) {
     EXPECT_NEAR(n[3].z, 1.0f, 1e-6f);
 }
 
-TEST(SceneFile, ParsesTheIssueExample) {
+TEST(SceneFile, ParsesASceneWithEachLightType) {
     const char* text = R"({
       "camera": {"eye": [0,1,5], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 45, "near": 0.1, "far": 100},
       "ambient": [0.1, 0.1, 0.1],

@@ -1,6 +1,6 @@
 // The CPU reference image: for each pixel, the triangle the GPU's visibility
 // buffer names is intersected with the pixel's ray in double precision, and
-// the model is evaluated as each shading method says (src/reference_pixel.h).
+// the model is evaluated as each shading method says (src/reference/reference_pixel.h).
 // Comparing with it tests everything after rasterisation: reconstruction,
 // interpolation, textures, the lights and the sums.
 #pragma once

@@ -17,7 +17,7 @@
 namespace illum::test {
 namespace {
 
-// The bound: the passes within 10% of the total, on every driver.
+// The bound: the passes within 10% of the total, on every driver.
 constexpr double kSumTolerance = 0.10;
 
 double median(std::vector<double> values) {

@@ -43,7 +43,7 @@ FaceRules faceRules(const Scene& scene);
 bool anyDoubleSided(const Scene& scene);
 
 // All textures in one buffer of RGBA8 texels, each followed by its mip
-// levels (src/mipmaps.h), and one TextureInfo per level: a texture's levels
+// levels (mipmaps.h), and one TextureInfo per level: a texture's levels
 // are consecutive infos, from firstLevels[texture].
 struct GpuTextures {
     std::vector<uint32_t> texels;

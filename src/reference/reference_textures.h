@@ -12,7 +12,7 @@
 
 namespace illum::reference {
 
-// Each texture's mip chain (src/mipmaps.h), made once per scene.
+// Each texture's mip chain (src/model/mipmaps.h), made once per scene.
 using MipChains = std::vector<std::vector<Texture>>;
 MipChains mipChains(const Scene& scene);
 
