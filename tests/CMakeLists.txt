@@ -1,5 +1,6 @@
 add_executable(illum_tests
   bench_test.cpp
+  bvh_test.cpp
   cli_test.cpp
   driver_quirks_test.cpp
   explain_test.cpp
@@ -45,7 +46,10 @@ set(ILLUM_FULL_TIER_TESTS
   ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.
-  Bench.MeasuresEachGBufferLayout)
+  Bench.MeasuresEachGBufferLayout
+  # 2^20 triangles built and checked; the quick tier's BVH tests check the
+  # same on smaller meshes.
+  Bvh.AMillionTrianglesBuildWithinTheDepthAndHitAsABruteForceLoopDoes)
 set(ILLUM_FULL_TIER_DEMO_TESTS
   Demo.EveryAllocationCanFailCleanly
   Demo.ALostDeviceAtAnySubmissionEndsItCleanly
