@@ -20,8 +20,8 @@ esac
 
 # What each package is for: README.md, "Dependencies". Debian 12 and 13 name
 # them alike; the versions differ (tinygltf 2.7 / 2.9, Dear ImGui 1.86 / 1.90,
-# Mesa 22.3 / 25.0), and src/tinygltf_compat.h and src/imgui_vulkan_compat.h
-# are the only code that knows it.
+# Mesa 22.3 / 25.0), and src/scene/tinygltf_compat.h and
+# src/demo/imgui_vulkan_compat.h are the only code that knows it.
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
