@@ -55,8 +55,8 @@ struct DemoCommand {
     std::vector<DemoAction> actions;
 };
 
-// The key names DemoAction and the help know, the demo's key bindings
-// (demo_input.cpp), ending in nullptr.
+// The key names DemoAction and the help know, ending in nullptr; the demo
+// binds each to a key in this order (Demo::keyCode, demo_input.cpp).
 inline constexpr const char* kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h",
                                             "v", "u", "c", "escape", nullptr};
 

@@ -4,7 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <map>
+#include <iterator>
 
 #include "camera.h"
 #include "demo_loop.h"
@@ -32,13 +32,15 @@ void Demo::connectInput() {
 }
 
 int Demo::keyCode(const std::string& name) {
-    static const std::map<std::string, int> codes = {
-        {"1", GLFW_KEY_1}, {"2", GLFW_KEY_2}, {"3", GLFW_KEY_3}, {"b", GLFW_KEY_B}, {"plus", GLFW_KEY_KP_ADD},
-        {"minus", GLFW_KEY_KP_SUBTRACT}, {"space", GLFW_KEY_SPACE}, {"r", GLFW_KEY_R}, {"p", GLFW_KEY_P},
-        {"f12", GLFW_KEY_F12}, {"s", GLFW_KEY_S}, {"h", GLFW_KEY_H}, {"v", GLFW_KEY_V}, {"u", GLFW_KEY_U}, {"c", GLFW_KEY_C},
-        {"escape", GLFW_KEY_ESCAPE}};
-    auto it = codes.find(name);
-    return it == codes.end() ? GLFW_KEY_UNKNOWN : it->second;
+    // GLFW's key for each of kDemoKeys' names, in its order: the names are
+    // written once, where the command line checks --at's keys too.
+    constexpr int codes[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_B, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT,
+                             GLFW_KEY_SPACE, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_F12, GLFW_KEY_S, GLFW_KEY_H,
+                             GLFW_KEY_V, GLFW_KEY_U, GLFW_KEY_C, GLFW_KEY_ESCAPE};
+    static_assert(std::size(codes) + 1 == std::size(kDemoKeys), "a code for each name (kDemoKeys ends in nullptr)");
+    for (size_t i = 0; kDemoKeys[i]; ++i)
+        if (name == kDemoKeys[i]) return codes[i];
+    return GLFW_KEY_UNKNOWN;
 }
 
 void Demo::press(int key) {

@@ -61,7 +61,6 @@ public:
     Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLights);
 
     int run();
-    std::string deviceName() const { return context_.chosenDevice().name; }
 
 private:
     // Shared memory where it helps: a CPU device, whose swapchain on an X
