@@ -48,6 +48,22 @@ bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFla
     return (props.optimalTilingFeatures & features) == features;
 }
 
+// What a device lacks for shadows, or "" (DeviceReport::shadowsLack).
+std::string shadowsLack(VkPhysicalDevice device) {
+    for (const char* extension : kRayQueryExtensions)
+        if (!hasDeviceExtension(device, extension)) return std::string("no ") + extension;
+    VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
+    VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &structures};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    if (!rayQuery.rayQuery) return "no rayQuery feature";
+    if (!structures.accelerationStructure) return "no accelerationStructure feature";
+    if (!f12.bufferDeviceAddress) return "no bufferDeviceAddress feature";
+    return "";
+}
+
 }  // namespace
 
 bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& family) {
@@ -67,20 +83,6 @@ bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& fa
     return false;
 }
 
-std::string shadowsLack(VkPhysicalDevice device) {
-    for (const char* extension : kRayQueryExtensions)
-        if (!hasDeviceExtension(device, extension)) return std::string("no ") + extension;
-    VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
-    VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
-        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &structures};
-    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-    vkGetPhysicalDeviceFeatures2(device, &features);
-    if (!rayQuery.rayQuery) return "no rayQuery feature";
-    if (!structures.accelerationStructure) return "no accelerationStructure feature";
-    if (!f12.bufferDeviceAddress) return "no bufferDeviceAddress feature";
-    return "";
-}
 
 DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
     VkPhysicalDeviceProperties props;

@@ -33,9 +33,6 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
 // presenting to `surface` if there is one.
 bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& family);
 
-// What a device lacks for shadows, or "" (DeviceReport::shadowsLack).
-std::string shadowsLack(VkPhysicalDevice device);
-
 // The extensions shadows need (shaders/shadows.glsl): ray queries, and the
 // acceleration structures they trace, which need deferred host operations.
 inline constexpr const char* kRayQueryExtensions[] = {VK_KHR_RAY_QUERY_EXTENSION_NAME,

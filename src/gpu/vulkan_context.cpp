@@ -183,10 +183,10 @@ void VulkanContext::createDevice() {
     f13.maintenance4 = VK_TRUE;  // glslang's Vulkan 1.3 SPIR-V sizes workgroups with LocalSizeId
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     features.features.geometryShader = VK_TRUE;
-    // Shadows where the device can cast them (shadowsLack).
+    // Shadows where the device can cast them (its report's shadowsLack, examined when it was chosen).
     std::vector<const char*> extensions;
     if (surface) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    rayQueries = shadowsLack(physicalDevice).empty();
+    rayQueries = chosenDevice().shadowsLack.empty();
     VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
     VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};
@@ -196,7 +196,7 @@ void VulkanContext::createDevice() {
         structures.accelerationStructure = VK_TRUE;
         f12.bufferDeviceAddress = VK_TRUE;
         f13.pNext = &f12;
-        extensions.insert(extensions.end(), std::begin(kRayQueryExtensions), std::end(kRayQueryExtensions));
+        for (const char* extension : kRayQueryExtensions) extensions.push_back(extension);
     }
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
