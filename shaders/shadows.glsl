@@ -1,8 +1,11 @@
-// The visibility S of a light at a surface point: a shadow ray through the
-// scene's acceleration structure (VK_KHR_ray_query). Only the *_shadows
-// SPIR-V has it (compiled with ILLUM_RAY_QUERIES, which also enables
-// GL_EXT_ray_query at the top of the shader); elsewhere every light is
-// visible. Needs bindings.glsl and material.glsl before inclusion.
+// The visibility S of a light at a surface point: a shadow ray, cast one of
+// two ways with the same rules. Only the *_shadows SPIR-V has rays
+// (compiled with ILLUM_RAY_QUERIES: through the scene's acceleration
+// structure, VK_KHR_ray_query, which the define also enables at the top of
+// the shader) and the *_bvh_shadows SPIR-V (compiled with ILLUM_BVH_RAYS:
+// through the scene's BVH in compute, bvh.glsl, on any device); elsewhere
+// every light is visible. Needs bindings.glsl and material.glsl before
+// inclusion.
 //
 // The ray starts at P (lifted by shadowLift) moved off the surface along N
 // by frame.shadowRays.x (the scene-scaled offset, docs/design.md "Shadows")
@@ -15,8 +18,9 @@
 // Added to every shadow ray's origin: shade.comp sets it per pixel (liftToSmoothSurface).
 vec3 shadowLift = vec3(0.0);
 
-#ifdef ILLUM_RAY_QUERIES
-layout(set = 0, binding = ILLUM_BINDING_SHADOW_SCENE) uniform accelerationStructureEXT shadowScene;
+#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+// True when no material's alpha can let a shadow ray through: no hit asks candidateStops.
+layout(constant_id = ILLUM_CONST_OPAQUE_OCCLUDERS) const bool OPAQUE_OCCLUDERS = false;
 
 // Whether the candidate triangle a ray met stops it: its material's alpha at
 // the hit, at the texture's full resolution (a ray has no footprint). MASK
@@ -38,22 +42,33 @@ bool candidateStops(uint triangle, vec2 hit) {
     return (flags & ILLUM_ALPHA_MASK) != 0u ? alpha >= m.normalScale.z : alpha >= 0.5;
 }
 
-// d: the distance to the light, or < 0 for a directional light.
-bool lightVisible(vec3 P, vec3 N, vec3 L, float d) {
-    float offset = frame.shadowRays.x;
-    float end = d < 0.0 ? frame.shadowRays.y : d - offset;
-    if (end <= 0.0) return true;
+#ifdef ILLUM_RAY_QUERIES
+layout(set = 0, binding = ILLUM_BINDING_SHADOW_SCENE) uniform accelerationStructureEXT shadowScene;
+
+// Whether the ray (origin, unit direction L) reaches `end` unblocked.
+bool rayReaches(vec3 origin, vec3 L, float end) {
     rayQueryEXT query;
     // Any hit will do: the first one ends the search. Opaque triangles
     // (the acceleration structure marks them so) never come back as candidates.
-    rayQueryInitializeEXT(query, shadowScene, gl_RayFlagsTerminateOnFirstHitEXT, 0xffu, P + shadowLift + N * offset,
-                          0.0, L, end);
+    rayQueryInitializeEXT(query, shadowScene, gl_RayFlagsTerminateOnFirstHitEXT, 0xffu, origin, 0.0, L, end);
     while (rayQueryProceedEXT(query)) {
         if (candidateStops(rayQueryGetIntersectionPrimitiveIndexEXT(query, false),
                            rayQueryGetIntersectionBarycentricsEXT(query, false)))
             rayQueryConfirmIntersectionEXT(query);
     }
     return rayQueryGetIntersectionTypeEXT(query, true) == gl_RayQueryCommittedIntersectionNoneEXT;
+}
+#else
+#include "bvh.glsl"
+
+bool rayReaches(vec3 origin, vec3 L, float end) { return !bvhOccluded(origin, L, end, OPAQUE_OCCLUDERS); }
+#endif
+
+// d: the distance to the light, or < 0 for a directional light.
+bool lightVisible(vec3 P, vec3 N, vec3 L, float d) {
+    float offset = frame.shadowRays.x;
+    float end = d < 0.0 ? frame.shadowRays.y : d - offset;
+    return end <= 0.0 || rayReaches(P + shadowLift + N * offset, L, end);
 }
 #else
 bool lightVisible(vec3 P, vec3 N, vec3 L, float d) { return true; }

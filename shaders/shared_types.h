@@ -78,7 +78,14 @@ using mat4 = glm::mat4;
 // The tiles whose lists overflowed, and the dispatch that shades them
 // (ILLUM_CONST_OVERFLOWING_TILES; bindings.glsl).
 #define ILLUM_BINDING_OVERFLOWING_TILES 21
-#define ILLUM_BINDING_COUNT 22
+// The scene's BVH for shadow rays traversed in compute (bvh.glsl; the
+// *_bvh_shadows SPIR-V), each a uniform texel buffer of RGBA32F: two texels
+// a node (src/scene/bvh.h's BvhNode as it is), and three a leaf entry (its
+// triangle's corners, the first's w the triangle's index as bits). Written
+// on every device: one texel each where the rays are ray queries.
+#define ILLUM_BINDING_BVH_NODES 22
+#define ILLUM_BINDING_BVH_TRIANGLES 23
+#define ILLUM_BINDING_COUNT 24
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -87,13 +94,14 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_VIEW 3
 #define ILLUM_CONST_CULLING 4
 #define ILLUM_CONST_FACE_TESTS 5  // gbuffer.frag
-#define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES
+#define ILLUM_CONST_SHADOWS 6     // shade.comp and light_points.comp built with ILLUM_RAY_QUERIES or ILLUM_BVH_RAYS
 #define ILLUM_CONST_LIGHT_SOURCE 7  // shade.comp and light_points.comp: ILLUM_LIGHTS_*
 #define ILLUM_CONST_GBUFFER 8       // shade.comp and cull.comp (surface.glsl): ILLUM_GBUFFER_*
 #define ILLUM_CONST_RASTER_COLOURS 9  // shade.comp: rasterInterpolatesColours (render_settings.h)
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 #define ILLUM_CONST_OVERFLOWING_TILES 12  // shade.comp: the dispatch over the overflowing tiles
+#define ILLUM_CONST_OPAQUE_OCCLUDERS 13   // shadows.glsl: no material's alpha lets a shadow ray through
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose
@@ -119,6 +127,10 @@ using mat4 = glm::mat4;
 // the surface, along the normal, and ends as far short of a point or spot
 // light (shadows.glsl, docs/design.md "Shadows").
 #define ILLUM_SHADOW_RAY_OFFSET 1e-4
+// The deepest BVH the builder makes (src/scene/bvh.h, kBvhMaxDepth), and so
+// the traversal's stack (bvh.glsl).
+#define ILLUM_BVH_MAX_DEPTH 48
+#define ILLUM_BVH_MAX_LEAF_TRIANGLES 4
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 

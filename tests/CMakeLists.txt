@@ -43,7 +43,7 @@ set(ILLUM_FULL_TIER_TESTS
   Faults.EveryAllocationOfASplitViewRenderWithLightPassesCanFailCleanly
   Faults.ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang
   SharedModels.EveryModelLoadsAndRendersInAllThreeMethods
-  ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight
+  Rays/ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight/*
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.
   Bench.MeasuresEachGBufferLayout
@@ -82,7 +82,9 @@ endfunction()
 list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
 list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
 set(longest Demo.EveryAllocationCanFailCleanly)  # about 5 minutes alone
-set(shadows "ShadowsTest.*")  # on Mesa 25 they compile pipelines with ray queries: 3 s each; they skip on Mesa 22.3
+# Each compiles pipelines with rays: about 3 s apiece on Mesa 25 (the
+# ray-query path skips on Mesa 22.3).
+set(shadows "Rays/ShadowsTest.*:RayPaths.*")
 illum_discover(illum_tests "${full}" full 20)
 illum_discover(illum_tests "${shadows}-${full}" quick 50)
 illum_discover(illum_tests "-${full}:${shadows}" quick 1)

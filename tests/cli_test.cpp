@@ -276,39 +276,46 @@ TEST_F(Cli, DevicesListsLavapipeWithAReason) {
     }
 }
 
-// Shadows where the chosen device has ray queries; elsewhere one line that
-// names what is missing and what to use instead, exit status 1, no file.
-TEST_F(Cli, ShadowsRenderOrSayWhatTheDeviceLacks) {
+// Shadows on every device: `illum devices` names the path --rays auto takes,
+// and the compute path renders anywhere. --rays query renders where the
+// device has ray queries; elsewhere one line that names what is missing and
+// what to use instead, exit status 1, no file.
+TEST_F(Cli, ShadowsRenderOnEveryDeviceAndQueryRaysSayWhatTheDeviceLacks) {
     Outcome devices = illum({"devices"});
     ASSERT_EQ(devices.status, 0) << devices.err;
     size_t chosen = devices.out.find("(chosen)");
     ASSERT_NE(chosen, std::string::npos) << devices.out;
-    size_t shadows = devices.out.find("\n    shadows: ", chosen);
-    ASSERT_NE(shadows, std::string::npos) << devices.out;
-    const std::string yes = "\n    shadows: yes";
-    bool canCast = devices.out.compare(shadows, yes.size(), yes) == 0;
+    size_t rays = devices.out.find("\n    shadow rays: ", chosen);
+    ASSERT_NE(rays, std::string::npos) << devices.out;
+    const std::string line = devices.out.substr(rays + 1, devices.out.find('\n', rays + 1) - rays - 1);
+    const bool queries = line.find("no VK_KHR_ray_query") == std::string::npos;
 
-    std::string output = dir_ + "/shadows.png";
-    Outcome run = illum({"render", "--shadows", "on", "--size", "32x24", "--output", output});
-    if (canCast) {
+    for (const char* path : {"auto", "compute"}) {
+        std::string output = dir_ + "/shadows-" + path + ".png";
+        Outcome run = illum({"render", "--shadows", "on", "--rays", path, "--size", "32x24", "--output", output});
+        EXPECT_EQ(run.status, 0) << path << ": " << run.err;
+        EXPECT_TRUE(fs::exists(output)) << path;
+    }
+    std::string output = dir_ + "/shadows-query.png";
+    Outcome run = illum({"render", "--shadows", "on", "--rays", "query", "--size", "32x24", "--output", output});
+    if (queries) {
         EXPECT_EQ(run.status, 0) << run.err;
         EXPECT_TRUE(fs::exists(output));
     } else {
         EXPECT_EQ(run.status, 1);
         EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+        EXPECT_NE(run.err.find("--rays query: "), std::string::npos) << run.err;
         EXPECT_NE(run.err.find("VK_KHR_ray_query"), std::string::npos) << run.err;
-        EXPECT_NE(run.err.find("--shadows off"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("--rays compute"), std::string::npos) << run.err;
         EXPECT_FALSE(fs::exists(output));
     }
-    // Without shadows, every device renders the same scene.
-    EXPECT_EQ(illum({"render", "--shadows", "off", "--size", "32x24", "--output", output}).status, 0);
 }
 
 TEST_F(Cli, HelpTellsEveryFlag) {
     Outcome run = illum({"render", "--help"});
     EXPECT_EQ(run.status, 0);
     for (const char* flag : {"--shading", "--specular", "--view", "--size", "--lights", "--seed", "--output", "--encoding",
-                             "--shadows", "--device", "--validation", "builtin:default"})
+                             "--shadows", "--rays", "--device", "--validation", "builtin:default"})
         EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
     EXPECT_EQ(illum({"--help"}).status, 0);
     EXPECT_EQ(illum({}).status, 2);

@@ -185,12 +185,8 @@ TEST_F(Demo, ResizeGivesACorrectFrameAfterIt) {
 }
 
 // H cycles the shadows: scene (builtin:default marks none), on, off; each
-// frame is the headless render with the same --shadows. Only where the
-// device has ray queries.
+// frame is the headless render with the same --shadows (and --rays auto).
 TEST_F(Demo, ShadowsKeyGivesTheHeadlessImages) {
-    Outcome devices = runIllum({"devices"}, testing::TempDir());
-    if (devices.out.find("    shadows: yes") == std::string::npos)
-        GTEST_SKIP() << "the device has no ray queries: no shadows to show";
     std::string err;
     ASSERT_EQ(run({"demo", "--no-ui", "--paused", "--size", "96x64", "--validation", "--at", "2:key:h", "--at",
                    "2:screenshot:" + path("on.png"), "--at", "4:key:h", "--at", "4:screenshot:" + path("off.png"),

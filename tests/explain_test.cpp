@@ -117,11 +117,8 @@ TEST_F(ExplainTest, EveryPartAddsUpToTheGpuPixel) {
 }
 
 // A light that casts shadows: under the sphere the floor's explanation says
-// "in shadow", and the total is still the GPU's. Only with ray queries.
+// "in shadow", and the total is still the GPU's (whichever path --rays auto takes).
 TEST_F(ExplainTest, AShadowedLightSaysSo) {
-    if (!context_->rayQueries)
-        GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().shadowsLack
-                     << ": no shadows to explain (Mesa 25's lavapipe has ray queries)";
     Light above = pointLight({0.2f, 4.0f, 0.3f}, {1, 1, 1});
     above.shadows = true;
     Scene scene = sphereOnFloor({above});

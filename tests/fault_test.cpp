@@ -41,10 +41,14 @@ void allocationsOfARenderFailCleanly(Sweep kind) {
 TEST(Faults, EveryAllocationOfARenderCanFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Every); }
 TEST(Faults, SampledAllocationsOfARenderFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Sample); }
 
+// With shadows through the BVH in compute (--rays compute, on any device):
+// its buffers, views and pipelines are swept too.
 void allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
     SweepResult result = sweep(kind, "ILLUM_FAIL_ALLOCATION",
-                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32",
+                                "--shadows", "on", "--rays", "compute"},
+                               dir);
     EXPECT_GE(result.faultPoints, 30);
 }
 

@@ -1,13 +1,16 @@
-// Shadows by ray queries (docs/design.md, "Shadows"): each light's
-// visibility S, cast per pixel (Phong), per vertex (Gouraud) or at the face
-// centroid (flat), against the CPU reference's own shadow rays, and
-// hand-worked cases. They need a device with VK_KHR_ray_query (Mesa 25's
-// lavapipe: the Debian 13 run, or scripts/mesa25.sh on Debian 12) and skip
-// with the reason elsewhere.
+// Shadows (docs/design.md, "Shadows"): each light's visibility S, cast per
+// pixel (Phong), per vertex (Gouraud) or at the face centroid (flat),
+// against the CPU reference's own shadow rays, and hand-worked cases. Each
+// test runs on both ray paths: through the BVH in compute (any device) and
+// by ray queries, which only a device with VK_KHR_ray_query has (Mesa 25's
+// lavapipe: the Debian 13 run, or scripts/mesa25.sh on Debian 12); those
+// skip with the reason elsewhere.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,13 +22,21 @@
 namespace illum::test {
 namespace {
 
-class ShadowsTest : public GpuTest {
+class ShadowsTest : public GpuTest, public ::testing::WithParamInterface<RayPath> {
 protected:
+    // The suite's context, made again for this test's path where the last test took the other.
     void SetUp() override {
+        const bool queries = GetParam() == RayPath::Query;
+        if (queries && !context_->chosenDevice().rayQueriesLack.empty())
+            GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().rayQueriesLack
+                         << ": the ray-query path is not tested here (Mesa 25's lavapipe has ray queries)";
+        if (context_->rayQueries != queries) {
+            const uint32_t before = validationMessageCount();
+            context_.reset();
+            context_ = std::make_unique<VulkanContext>(ContextOptions{true, "", GetParam()});
+            ASSERT_EQ(validationMessageCount(), before) << "validation messages while changing the ray path";
+        }
         GpuTest::SetUp();
-        if (!context_->rayQueries)
-            GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().shadowsLack
-                         << ": shadows are not tested here (Mesa 25's lavapipe has ray queries)";
     }
 
     // The reference comparison, with the pixels whose shadow rays pass near
@@ -103,16 +114,16 @@ void ShadowsTest::sphereOverAFloorMatchesTheReference(Sweep kind) {
     }
 }
 
-TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
+TEST_P(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEveryLight) {
     sphereOverAFloorMatchesTheReference(Sweep::Every);
 }
-TEST_F(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEachLightInEachMethod) {
+TEST_P(ShadowsTest, SphereOverAFloorMatchesTheReferenceUnderEachLightInEachMethod) {
     sphereOverAFloorMatchesTheReference(Sweep::Sample);
 }
 
 // The shadows change the picture: the same scene without them differs
 // (so the comparison above cannot pass with the rays ignored).
-TEST_F(ShadowsTest, ShadowsDarkenTheFloorUnderTheSphere) {
+TEST_P(ShadowsTest, ShadowsDarkenTheFloorUnderTheSphere) {
     Scene lit = sphereOnFloor({directionalLight({0.0f, -1.0f, 0.0f}, glm::vec3(1.0f))});
     Scene shadowed = lit;
     shadowed.lights = casting(lit.lights);
@@ -125,7 +136,7 @@ TEST_F(ShadowsTest, ShadowsDarkenTheFloorUnderTheSphere) {
 
 // A light above a roof over the whole floor: every floor pixel is in shadow,
 // k_a I_a + I_e and nothing else, in every method.
-TEST_F(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
+TEST_P(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
     SceneBuilder builder;
     Material floor = testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f, {0.3f, 0.2f, 0.1f}, {0.01f, 0.02f, 0.03f});
     builder.addModel(modelOf(makePlane(4)), glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)), floor);
@@ -157,7 +168,7 @@ TEST_F(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
 // An occluder beyond a point light (above it, the floor below): the ray ends
 // at the light, so the floor is lit exactly as without shadows. And a floor
 // lit from below faces away: no ray is cast, and nothing changes either.
-TEST_F(ShadowsTest, OccludersBeyondTheLightAndReceiversFacingAwayCastNothing) {
+TEST_P(ShadowsTest, OccludersBeyondTheLightAndReceiversFacingAwayCastNothing) {
     SceneBuilder builder;
     builder.addModel(modelOf(makePlane(4)), glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)),
                      testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f));
@@ -183,7 +194,7 @@ TEST_F(ShadowsTest, OccludersBeyondTheLightAndReceiversFacingAwayCastNothing) {
 // Alpha-masked occluders stop shadow rays where their alpha reaches the
 // cutoff only: a masked plane (alpha rising across it) between a
 // directional light and the floor, against the reference.
-TEST_F(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
+TEST_P(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
     Model roof = modelOf(makePlane(2));
     roof.textures.push_back(Texture{2, 1, {0x00ffffffu, 0xffffffffu}});
     Material mask = testMaterial(glm::vec3(0.5f), glm::vec3(0.0f), 1.0f);
@@ -207,6 +218,48 @@ TEST_F(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
         expectMatchesReference(renderer, scene, RenderSettings{72, 48, shading, Specular::Blinn}, 1000);
     }
 }
+
+// The two paths on the same device give the same images but at shadow
+// edges, where float rays may decide a grazing hit either way: at most 0.5%
+// of the covered pixels differ, in each method, under three lights of each
+// type at once. Needs ray queries (Mesa 25's lavapipe).
+class RayPaths : public GpuTest {};
+
+TEST_F(RayPaths, ComputeAndQueryImagesAgreeButAtShadowEdges) {
+    if (!context_->chosenDevice().rayQueriesLack.empty())
+        GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().rayQueriesLack
+                     << ": only one path to compare (Mesa 25's lavapipe has both)";
+    VulkanContext compute(ContextOptions{true, "", RayPath::Compute});
+    VulkanContext query(ContextOptions{true, "", RayPath::Query});
+    ASSERT_FALSE(compute.rayQueries);
+    ASSERT_TRUE(query.rayQueries);
+    Scene scene = sphereOnFineFloor({pointLight({0.8f, 3.0f, 0.6f}, {1.0f, 1.0f, 1.0f}),
+                                     spotLight({-0.5f, 3.5f, 0.5f}, {0.2f, -1.0f, -0.1f}, 40.0f, 4.0f, {1.5f, 1.2f, 1.0f}),
+                                     directionalLight({-0.4f, -1.0f, -0.3f}, {0.6f, 0.6f, 0.5f})});
+    Renderer byCompute(compute, scene), byQuery(query, scene);
+    for (Shading shading : kMethods) {
+        SCOPED_TRACE(nameOf(kShadingNames, shading));
+        RenderSettings settings{96, 64, shading, Specular::Blinn};
+        RenderResult a = byCompute.render(settings, Renderer::Readback::ColourAndTriangleIds);
+        RenderResult b = byQuery.render(settings, Renderer::Readback::ColourAndTriangleIds);
+        ASSERT_EQ(a.triangleIds, b.triangleIds);
+        size_t covered = 0, differing = 0;
+        for (size_t i = 0; i < a.triangleIds.size(); ++i) {
+            if (a.triangleIds[i] == 0) continue;
+            ++covered;
+            float d = 0.0f;
+            for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a.rgba[4 * i + k] - b.rgba[4 * i + k]));
+            differing += d > 1e-3f;
+        }
+        EXPECT_GT(covered, size_t(2000));
+        EXPECT_LE(double(differing), 0.005 * double(covered)) << differing << " of " << covered << " pixels differ";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rays, ShadowsTest, ::testing::Values(RayPath::Compute, RayPath::Query),
+                         [](const ::testing::TestParamInfo<RayPath>& info) {
+                             return std::string(nameOf(kRayPathNames, info.param));
+                         });
 
 }  // namespace
 }  // namespace illum::test

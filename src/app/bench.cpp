@@ -62,7 +62,7 @@ int runBench(const BenchCommand& command) {
                                    "'s lights from its cell of the world-space light grid in the light pass "
                                    "(no cull pass; lights/px is Phong's, per pixel)");
     {
-        VulkanContext context({command.validation, command.device});
+        VulkanContext context({command.validation, command.device, command.rays});
         report.device = context.chosenDevice().name;
         report.driver = context.chosenDevice().driver;
         Renderer::checkImageSize(context, command.width, command.height);

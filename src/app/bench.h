@@ -27,6 +27,7 @@ struct BenchCommand {
     uint64_t seed = 1;
     std::string csv, json, plot;
     std::string device;
+    RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
 };
 

@@ -70,7 +70,8 @@ const char* const kGBufferHelp =
     "(attributes for Phong and for that Gouraud, visibility otherwise). The same pixels within rounding; "
     "docs/design.md compares their speed";
 
-// SCENE, --seed, --camera, --scene, --device and --validation, which every command that renders takes.
+// SCENE, --seed, --camera, --scene, --shadows, --rays, --device and --validation, which every command that
+// renders takes.
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_option("SCENE", command.scene, wrap(sceneHelp + " (default " + command.scene + ")"));
@@ -90,10 +91,17 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
           });
     value(app, "--shadows", choices(kShadowChoiceNames),
           "shadow rays for every light (on), none (off), or the lights the scene file marks \"shadows\": true "
-          "(scene, the default; glTF and procedural lights cast none). Needs a device with ray queries "
-          "(see 'illum devices')",
+          "(scene, the default; glTF and procedural lights cast none). Any device casts them (--rays)",
           [&](const std::string& flag, const std::string& v) {
               command.sceneOptions.shadows = parseChoice(flag, v, kShadowChoiceNames, "shadow choice");
+          });
+    value(app, "--rays", choices(kRayPathNames),
+          "how shadow rays are cast: query, by the device's ray queries (VK_KHR_ray_query); compute, through the "
+          "scene's BVH in a compute shader, on any device; auto, the default, query where the device has ray "
+          "queries and compute elsewhere ('illum devices' says which each device takes). The same images but "
+          "at occluders' edges",
+          [&](const std::string& flag, const std::string& v) {
+              command.rays = parseChoice(flag, v, kRayPathNames, "ray path");
           });
     value(app, "--device", "NAME|INDEX",
           "the Vulkan device to use (see 'illum devices'; default: a discrete GPU if there is one)",
@@ -191,7 +199,7 @@ void declareDemo(CLI::App& app, DemoCommand& command) {
   + -       double / halve the procedural lights
   space     pause the lights' animation   R     reset the camera
   S         split view                    V     next debug view
-  H         shadows: as the scene says, on, off (a device with ray queries)
+  H         shadows: as the scene says, on, off
   C         tiled light culling on / off (the same pixels; faster with many
             lights that have a range, such as the procedural ones)
   U         show / hide the panel         P, F12  screenshot (illum-DATE-TIME.png)

@@ -30,6 +30,7 @@ struct RenderCommand {
     double time = 0.0;  // the lights as the demo's animation has them at this time
     uint32_t samples = 1;  // --samples: a square; the image is rendered sqrt(samples) times larger and box-filtered
     std::string device;
+    RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
 };
 

@@ -47,7 +47,7 @@ int runRender(const RenderCommand& command) {
     std::vector<RenderResult> results;
     std::string deviceName;
     {
-        VulkanContext context({command.validation, command.device});
+        VulkanContext context({command.validation, command.device, command.rays});
         deviceName = context.chosenDevice().name;
         try {
             Renderer::checkImageSize(context, width * factor, height * factor);
@@ -110,9 +110,15 @@ int runDevices(const DevicesCommand& command) {
         std::printf("[%u] %s (%s, Vulkan %s, driver %s): %s, %s%s\n", r.index, r.name.c_str(), r.type.c_str(),
                     r.apiVersion.c_str(), r.driver.c_str(), r.usable ? "usable" : "refused", r.reason.c_str(),
                     r.name == chosen ? " (chosen)" : "");
+        // The path --rays auto takes, and the other where the device has both.
         if (r.usable)
-            std::printf("    %s\n", r.shadowsLack.empty() ? "shadows: yes (ray queries)"
-                                                         : ("shadows: no (" + r.shadowsLack + ")").c_str());
+            std::printf("    shadow rays: %s (%s)%s\n",
+                        r.autoRays == RayPath::Query ? "query, by the device's ray queries"
+                                                     : "compute, through the scene's BVH in a compute shader",
+                        r.autoRaysReason.c_str(),
+                        !r.rayQueriesLack.empty() ? ""
+                        : r.autoRays == RayPath::Query ? "; --rays compute also works"
+                                                       : "; --rays query also works");
         for (const std::string& quirk : r.quirks) std::printf("    quirk: %s\n", quirk.c_str());
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;

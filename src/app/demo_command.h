@@ -40,6 +40,7 @@ struct DemoCommand {
     std::optional<uint32_t> proceduralLights;
     uint64_t seed = 1;
     std::string device;
+    RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
     VkPresentModeKHR present = VK_PRESENT_MODE_FIFO_KHR;
     bool sharedMemory = true;  // kSharedMemoryNames

@@ -35,6 +35,7 @@ struct ExplainCommand {
     uint64_t seed = 1;
     double time = 0.0;
     std::string device;
+    RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
     std::optional<glm::uvec2> pixel;  // --pixel X,Y
     std::optional<uint32_t> row;      // --row Y

@@ -62,7 +62,6 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     state_.view = command.settings.view;
     state_.split = command.split;
     state_.shadows = command.sceneOptions.shadows;
-    state_.canCastShadows = context_.rayQueries;
     state_.showUi = command.ui;
     state_.paused = command.paused;
     state_.scale = state_.maxScale = float(command.scale);
@@ -144,7 +143,7 @@ std::unique_ptr<X11ShmPresenter> Demo::openShmPresenter() {
 }
 
 VulkanContext Demo::makeContext() {
-    ContextOptions options{command_.validation, command_.device};
+    ContextOptions options{command_.validation, command_.device, command_.rays};
     options.instanceExtensions = Window::requiredInstanceExtensions();
     options.createSurface = [this](VkInstance instance) { return window_.createSurface(instance); };
     return VulkanContext(options);

@@ -67,7 +67,6 @@ void Demo::press(int key) {
         case GLFW_KEY_F12: state_.screenshotRequested = true; break;
         case GLFW_KEY_S: state_.split = !state_.split; break;
         case GLFW_KEY_H:  // scene, on, off, scene, ...
-            if (!state_.canCastShadows) break;
             state_.shadows = state_.shadows == ShadowChoice::Scene ? ShadowChoice::On
                              : state_.shadows == ShadowChoice::On  ? ShadowChoice::Off
                                                                    : ShadowChoice::Scene;

@@ -20,7 +20,6 @@ struct DemoState {
     Culling culling = Culling::None;  // C, or the panel: tiled culling (changes no pixel; docs/benchmarks.md)
     bool split = false;  // flat, Gouraud and Phong side by side
     ShadowChoice shadows = ShadowChoice::Scene;  // H, or the panel: which lights cast shadows
-    bool canCastShadows = false;                 // the device has ray queries
     bool showUi = true;
     float scale = 1.0f;     // each panel shaded at this fraction of its size on screen, then upscaled
     float maxScale = 1.0f;  // --scale: the adjustment's ceiling

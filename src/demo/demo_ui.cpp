@@ -234,17 +234,13 @@ void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
         ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
         bool tiled = s.culling == Culling::Tiled;
         if (ImGui::Checkbox("tiled light culling (C)", &tiled)) s.culling = tiled ? Culling::Tiled : Culling::None;
-        if (s.canCastShadows) {
-            ImGui::TextUnformatted("shadows (H):");
-            for (const auto& choice : kShadowChoiceNames) {
-                ImGui::SameLine();
-                if (ImGui::RadioButton(choice.name, s.shadows == choice.value) && s.shadows != choice.value) {
-                    s.shadows = choice.value;
-                    s.lightsChanged = true;
-                }
+        ImGui::TextUnformatted("shadows (H):");
+        for (const auto& choice : kShadowChoiceNames) {
+            ImGui::SameLine();
+            if (ImGui::RadioButton(choice.name, s.shadows == choice.value) && s.shadows != choice.value) {
+                s.shadows = choice.value;
+                s.lightsChanged = true;
             }
-        } else {
-            ImGui::TextDisabled("shadows: none (the device has no ray queries)");
         }
     }
 

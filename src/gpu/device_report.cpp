@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "driver_quirks.h"
+#include "errors.h"
 
 namespace illum {
 namespace {
@@ -48,8 +49,8 @@ bool formatSupports(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFla
     return (props.optimalTilingFeatures & features) == features;
 }
 
-// What a device lacks for shadows, or "" (DeviceReport::shadowsLack).
-std::string shadowsLack(VkPhysicalDevice device) {
+// What a device lacks for ray queries, or "" (DeviceReport::rayQueriesLack).
+std::string rayQueriesLack(VkPhysicalDevice device) {
     for (const char* extension : kRayQueryExtensions)
         if (!hasDeviceExtension(device, extension)) return std::string("no ") + extension;
     VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
@@ -139,8 +140,24 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
         return refuse("D32_SFLOAT is not a depth attachment");
     report.usable = true;
     report.reason = "meets every need";
-    report.shadowsLack = shadowsLack(device);
+    report.rayQueriesLack = rayQueriesLack(device);
+    if (!report.rayQueriesLack.empty()) {
+        report.autoRaysReason = report.rayQueriesLack;
+    } else if (driverQuirks(driver.driverID, driver.driverInfo).computeRaysFaster) {
+        report.autoRaysReason = "faster than this driver's ray queries, as measured (docs/benchmarks.md)";
+    } else {
+        report.autoRays = RayPath::Query;
+        report.autoRaysReason = "VK_KHR_ray_query";
+    }
     return report;
+}
+
+RayPath resolveRays(RayPath wanted, const DeviceReport& device) {
+    if (wanted == RayPath::Auto) return device.autoRays;
+    if (wanted == RayPath::Query && !device.rayQueriesLack.empty())
+        throw Error("--rays query: " + device.name + " has " + device.rayQueriesLack +
+                    "; use --rays compute or auto (see 'illum devices')");
+    return wanted;
 }
 
 }  // namespace illum

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "render_settings.h"
+
 namespace illum {
 
 // One physical device as `illum devices` reports it.
@@ -22,10 +24,16 @@ struct DeviceReport {
     std::string reason;      // why it is usable or not
     int preference = 0;      // higher is preferred among usable devices
     std::vector<std::string> quirks;  // what illum does differently on this driver (driver_quirks.h)
-    // Shadows (light visibility by ray queries): "" when the device can
-    // cast them, else what it lacks ("no VK_KHR_ray_query").
-    std::string shadowsLack;
+    // Ray queries: "" when the device has them, else what it lacks ("no VK_KHR_ray_query").
+    std::string rayQueriesLack;
+    // How --rays auto casts shadow rays here (Query or Compute), and why.
+    RayPath autoRays = RayPath::Compute;
+    std::string autoRaysReason;
 };
+
+// The path `wanted` takes on `device`: Query or Compute. --rays query on a
+// device without ray queries is an error that says what it lacks.
+RayPath resolveRays(RayPath wanted, const DeviceReport& device);
 
 DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface);
 
@@ -33,7 +41,7 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
 // presenting to `surface` if there is one.
 bool findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface, uint32_t& family);
 
-// The extensions shadows need (shaders/shadows.glsl): ray queries, and the
+// The extensions the ray-query path needs (shaders/shadows.glsl): ray queries, and the
 // acceleration structures they trace, which need deferred host operations.
 inline constexpr const char* kRayQueryExtensions[] = {VK_KHR_RAY_QUERY_EXTENSION_NAME,
                                                       VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,

@@ -24,6 +24,10 @@ struct DriverQuirks {
     // iterations in all, without a message: the light loops then fit about
     // 130,000 lights, and more are refused. 0: no limit. Mesa 25 has none.
     uint32_t maxLights = 0;
+    // Shadow rays through the BVH in compute are faster than the driver's
+    // own ray queries: --rays auto takes the compute path though the device
+    // has ray queries.
+    bool computeRaysFaster = false;
 };
 
 // The quirks of a device, from its driver's id and its driverInfo string

@@ -45,6 +45,8 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_NORMALS, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_DISPLAY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
     {ILLUM_BINDING_OVERFLOWING_TILES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_BVH_NODES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
+    {ILLUM_BINDING_BVH_TRIANGLES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -82,8 +84,9 @@ static_assert(int(Output::Linear) == ILLUM_OUTPUT_LINEAR && int(Output::SrgbRgba
 
 }  // namespace
 
-RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces)
-    : context_(context), materialInputs_(materialInputs), faces_(faces) {
+RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces,
+                                 bool opaqueOccluders)
+    : context_(context), materialInputs_(materialInputs), opaqueOccluders_(opaqueOccluders), faces_(faces) {
     createLayouts();
 }
 
@@ -250,9 +253,8 @@ VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSp
 
 // One set per key, made from the same shaders with different specialization
 // constants, once, and kept. With shadows, the passes that evaluate lights
-// are the *_shadows SPIR-V.
+// are the *_shadows SPIR-V (ray queries) or the *_bvh_shadows (the BVH in compute).
 const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) {
-    if (key.shadows && !context_.rayQueries) throw Error("shadows need ray queries, which this device lacks");
     if (key.gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
     const auto [shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes] = key;
@@ -276,10 +278,11 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         int32_t lightTypes;
         VkBool32 rasterColours;
         VkBool32 overflowingTiles;
+        VkBool32 opaqueOccluders;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
                 shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
-                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE};
+                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE, opaqueOccluders_ ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -291,30 +294,32 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
                                           {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)},
                                           {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)},
                                           {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)},
-                                          {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)}};
+                                          {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)},
+                                          {ILLUM_CONST_OPAQUE_OCCLUDERS, offsetof(Constants, opaqueOccluders), sizeof(VkBool32)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
+    // The shaders' three builds (shaders/CMakeLists.txt): no rays, ray queries, the BVH in compute.
+    const std::string build = !shadows ? "" : context_.rayQueries ? "_shadows" : "_bvh_shadows";
     Compute pipelines;
     if (shading != Shading::Phong)
-        pipelines.lightPoints =
-            createComputePipeline(shadows ? "light_points_shadows.comp" : "light_points.comp", specialization);
+        pipelines.lightPoints = createComputePipeline(("light_points" + build + ".comp").c_str(), specialization);
     // Flat and Gouraud cull, cast shadows and loop over the lights in their
     // light pass only; their shading pass is the same whatever the lights,
     // so those keys share one pipeline.
     ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
     anyLights.output = output;
-    const char* shadeShader = shadows ? "shade_shadows.comp" : "shade.comp";
+    const std::string shadeShader = "shade" + build + ".comp";
     if (shading != Shading::Phong && key.tied() != anyLights.tied())
         pipelines.shade = compute(anyLights).shade;
     else
-        pipelines.shade = createComputePipeline(shadeShader, specialization);
+        pipelines.shade = createComputePipeline(shadeShader.c_str(), specialization);
     if (culling == Culling::Tiled && shading == Shading::Phong) {
         VkPipeline& cull = cull_[size_t(gbuffer)];
         if (!cull) cull = createComputePipeline("cull.comp", specialization);
         pipelines.cull = cull;
         constants.overflowingTiles = VK_TRUE;
-        pipelines.shadeOverflowing = createComputePipeline(shadeShader, specialization);
+        pipelines.shadeOverflowing = createComputePipeline(shadeShader.c_str(), specialization);
     }
     return byKey_[key] = pipelines;
 }

@@ -57,7 +57,9 @@ class RenderPipelines {
 public:
     // `materialInputs`: whether any material varies per pixel (needsMaterialInputs, a specialization constant).
     // `faces`: how the G-buffer pass culls and tests its fragments (faceRules).
-    RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces);
+    // `opaqueOccluders`: no material's alpha can let a shadow ray through
+    // (a specialization constant: the BVH's rays then test no alpha).
+    RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces, bool opaqueOccluders);
 
     struct Compute {
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
@@ -108,6 +110,7 @@ private:
 
     const VulkanContext& context_;
     bool materialInputs_;
+    bool opaqueOccluders_;
     FaceRules faces_;
     OwnedDescriptorSetLayout setLayout_;
     OwnedDescriptorPool descriptorPool_;

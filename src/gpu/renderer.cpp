@@ -53,11 +53,18 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       vertexCount_(uint32_t(scene.vertices.size())),
       indexCount_(uint32_t(scene.indices.size())),
       backFaceSums_(anyDoubleSided(scene)),
-      pipelines_(context, needsMaterialInputs(scene), faceRules(scene)),
+      opaqueOccluders_(std::none_of(scene.materials.begin(), scene.materials.end(),
+                                    [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; })),
+      pipelines_(context, needsMaterialInputs(scene), faceRules(scene), opaqueOccluders_),
       lights_(context),
-      scene_(context, scene) {
-    opaqueOccluders_ = std::none_of(scene.materials.begin(), scene.materials.end(),
-                                    [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; });
+      scene_(context, scene),
+      bvh_(context) {
+    // The compute path's BVH is built from these when a light first casts shadows.
+    if (!context.rayQueries) {
+        positions_.reserve(scene.vertices.size());
+        for (const Vertex& v : scene.vertices) positions_.push_back(v.position);
+        indices_ = scene.indices;
+    }
     setLights(scene.lights);
     pointLighting_ = Buffer(context, pointLightingBytes(scene), kStorage, MemoryUse::DeviceLocal);
     frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
@@ -77,17 +84,19 @@ Renderer::~Renderer() { vkDeviceWaitIdle(context_.device); }
 
 void Renderer::setLights(const std::vector<Light>& lights) {
     bool shadows = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadows; });
-    if (shadows && !context_.rayQueries)
-        throw Error("shadows need ray queries, and " + context_.chosenDevice().name + " has " +
-                    context_.chosenDevice().shadowsLack +
-                    ": use a device with VK_KHR_ray_query (Mesa 25's lavapipe, most desktop GPUs), or --shadows off");
     vkDeviceWaitIdle(context_.device);  // the buffers may be in use by a frame in flight
     descriptorsStale_ |= lights_.set(lights);
     shadows_ = shadows;
     // Built once, the first time a light casts shadows; the geometry never changes after.
-    if (shadows && !shadowScene_ && indexCount_ > 0) {
+    if (shadows && context_.rayQueries && !shadowScene_ && indexCount_ > 0) {
         shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, scene_.vertices, vertexCount_, scene_.indices,
                                                                     indexCount_ / 3, opaqueOccluders_);
+        descriptorsStale_ = true;
+    }
+    if (shadows && !context_.rayQueries && !positions_.empty()) {
+        bvh_ = BvhBuffers(context_, positions_, indices_);
+        positions_ = {};
+        indices_ = {};
         descriptorsStale_ = true;
     }
 }
@@ -199,6 +208,7 @@ void Renderer::writeDescriptors() {
     contents.image(ILLUM_BINDING_NORMALS, target_.normals);
     contents.image(ILLUM_BINDING_DISPLAY, target_.display);
     lights_.describe(contents);
+    bvh_.describe(contents);
     if (shadowScene_) contents.shadowScene = shadowScene_->topLevel();
     pipelines_.writeDescriptorSet(contents);
     descriptorsStale_ = false;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "acceleration_structure.h"
+#include "bvh_buffers.h"
 #include "gpu_resources.h"
 #include "gpu_types.h"
 #include "light_buffers.h"
@@ -152,7 +153,11 @@ private:
     LightBuffers lights_;
     SceneBuffers scene_;  // vertices, indices, materials, textures
     Buffer pointLighting_, frame_;
-    std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows
+    std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows (ray queries)
+    BvhBuffers bvh_;  // likewise for the compute path; until then one node that no ray enters
+    // The compute path's input for the BVH, kept until it is built.
+    std::vector<glm::vec3> positions_;
+    std::vector<uint32_t> indices_;
     Buffer tileLights_, tileCounts_;
     Buffer overflowingTiles_;  // the cull pass's overflowing tiles, and the indirect dispatch over them
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)

@@ -64,7 +64,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     createInstance(options.validation, options.instanceExtensions);
     if (options.createSurface) surface = OwnedSurface(instance, options.createSurface(instance));
     selectDevice(options.device);
-    createDevice();
+    createDevice(resolveRays(options.rays, chosenDevice()));
 }
 
 VulkanContext::~VulkanContext() {
@@ -162,7 +162,7 @@ void VulkanContext::selectDevice(const std::string& wanted) {
     vkGetPhysicalDeviceMemoryProperties(physicalDevice, &memoryProperties);
 }
 
-void VulkanContext::createDevice() {
+void VulkanContext::createDevice(RayPath rays) {
     findQueueFamily(physicalDevice, surface, queueFamily);
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, nullptr);
@@ -183,10 +183,10 @@ void VulkanContext::createDevice() {
     f13.maintenance4 = VK_TRUE;  // glslang's Vulkan 1.3 SPIR-V sizes workgroups with LocalSizeId
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     features.features.geometryShader = VK_TRUE;
-    // Shadows where the device can cast them (its report's shadowsLack, examined when it was chosen).
+    // The ray-query path's extensions only where it was chosen (resolveRays).
     std::vector<const char*> extensions;
     if (surface) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    rayQueries = chosenDevice().shadowsLack.empty();
+    rayQueries = rays == RayPath::Query;
     VkPhysicalDeviceRayQueryFeaturesKHR rayQuery{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
     VkPhysicalDeviceAccelerationStructureFeaturesKHR structures{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &rayQuery};

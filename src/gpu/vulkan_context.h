@@ -12,6 +12,7 @@
 
 #include "device_report.h"
 #include "driver_quirks.h"
+#include "render_settings.h"
 #include "vk_handle.h"
 
 namespace illum {
@@ -19,6 +20,7 @@ namespace illum {
 struct ContextOptions {
     bool validation = false;  // VK_LAYER_KHRONOS_validation, synchronization validation included
     std::string device;       // "" picks the best; else an index or part of a device name
+    RayPath rays = RayPath::Auto;  // how shadow rays are cast (render_settings.h)
     // For a window: the instance extensions the window system needs, and a
     // function that makes the surface once the instance exists. The device
     // must then present to that surface and have VK_KHR_swapchain.
@@ -58,7 +60,10 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     bool timestampsSupported = false;
-    // VK_KHR_ray_query and VK_KHR_acceleration_structure are enabled: lights can cast shadows.
+    // How shadow rays are cast, resolved from ContextOptions::rays: true,
+    // by ray queries (VK_KHR_ray_query and VK_KHR_acceleration_structure are
+    // enabled); false, through the scene's BVH in compute. Either way every
+    // light can cast shadows.
     bool rayQueries = false;
     VkDriverId driverId = VkDriverId(0);
     DriverQuirks quirks;
@@ -66,7 +71,7 @@ public:
 private:
     void createInstance(bool validation, const std::vector<std::string>& extensions);
     void selectDevice(const std::string& wanted);
-    void createDevice();
+    void createDevice(RayPath rays);
 
     std::vector<DeviceReport> reports_;
     size_t chosen_ = 0;

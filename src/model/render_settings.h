@@ -33,6 +33,12 @@ enum class GBuffer { Visibility = 0, Attributes = 1, Auto = 2 };
 // window that shows the image at its size, sRGB-encoded bytes in the
 // window's channel order (displayImage), which presenting copies as they are.
 enum class Output { Linear = 0, SrgbRgba = 1, SrgbBgra = 2 };
+// How shadow rays are cast (--rays; a device's choice, made once with its
+// context): by the device's ray queries, through the scene's BVH in a
+// compute shader (any device), or, auto, ray queries where the device has
+// them and the compute path elsewhere, or where it is measured faster
+// (src/gpu/driver_quirks.h). The same images, but at an occluder's edges.
+enum class RayPath { Auto, Query, Compute };
 
 inline constexpr NameTable<Shading, 3> kShadingNames{
     {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
@@ -46,6 +52,9 @@ inline constexpr NameTable<View, 6> kViewNames{{{View::Shaded, "shaded"},
 inline constexpr NameTable<Culling, 2> kCullingNames{{{Culling::None, "none"}, {Culling::Tiled, "tiled"}}};
 inline constexpr NameTable<GBuffer, 3> kGBufferNames{
     {{GBuffer::Visibility, "visibility"}, {GBuffer::Attributes, "attributes"}, {GBuffer::Auto, "auto"}}};
+
+inline constexpr NameTable<RayPath, 3> kRayPathNames{
+    {{RayPath::Auto, "auto"}, {RayPath::Query, "query"}, {RayPath::Compute, "compute"}}};
 
 inline const char* shadingName(Shading shading) { return nameOf(kShadingNames, shading); }
 inline const char* specularName(Specular specular) { return nameOf(kSpecularNames, specular); }
