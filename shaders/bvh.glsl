@@ -25,23 +25,30 @@ const float kBvhFarScale = 1.0 + 2.0 * (3.0 * 5.9604645e-8) / (1.0 - 3.0 * 5.960
 struct BvhRay {
     vec3 origin;
     vec3 inverseDirection;
-    int kx, ky, kz;
-    vec3 shear;  // sx, sy, sz
+    // The permutation and shear as three rows, so that a corner c (relative
+    // to the origin) becomes (dot(c, toX), dot(c, toY), dot(c, toZ)): the
+    // paper's c[kx] - sx c[kz], c[ky] - sy c[kz] and sz c[kz], each with the
+    // same rounding (the other products are exact zeros), without indexing
+    // a vector by a lane's own axis, which lavapipe does lane by lane.
+    vec3 toX, toY, toZ;
 };
 
 BvhRay bvhRay(vec3 origin, vec3 d) {
     BvhRay ray;
     ray.origin = origin;
     vec3 a = abs(d);
-    ray.kz = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
-    ray.kx = ray.kz == 2 ? 0 : ray.kz + 1;
-    ray.ky = ray.kx == 2 ? 0 : ray.kx + 1;
-    if (d[ray.kz] < 0.0) {  // keeps the triangles' winding
-        int swap = ray.kx;
-        ray.kx = ray.ky;
-        ray.ky = swap;
+    // The largest axis z, and x, y after it in turn (swapped where d_z < 0, which keeps the winding).
+    vec3 ez = a.x >= a.y && a.x >= a.z ? vec3(1, 0, 0) : a.y >= a.z ? vec3(0, 1, 0) : vec3(0, 0, 1);
+    vec3 ex = ez.zxy, ey = ez.yzx;
+    float dz = dot(d, ez);
+    if (dz < 0.0) {
+        vec3 swap = ex;
+        ex = ey;
+        ey = swap;
     }
-    ray.shear = vec3(d[ray.kx], d[ray.ky], 1.0) / d[ray.kz];
+    ray.toX = ex - (dot(d, ex) / dz) * ez;
+    ray.toY = ey - (dot(d, ey) / dz) * ez;
+    ray.toZ = ez / dz;
     // A zero component's slab is then crossed at +-1e30 times the distance, never at 0 x infinity.
     vec3 safe = mix(sign(d) * 1e-30, d, greaterThan(a, vec3(1e-30)));
     safe = mix(vec3(1e-30), safe, notEqual(safe, vec3(0.0)));
@@ -67,16 +74,17 @@ float bvhEntry(BvhRay ray, vec3 lower, vec3 upper, float tMax) {
 // side), it only settles a ray exactly on an edge for both triangles.
 bool bvhTriangleHit(BvhRay ray, vec3 p0, vec3 p1, vec3 p2, float tMax, out float t, out vec2 barycentrics) {
     vec3 a = p0 - ray.origin, b = p1 - ray.origin, c = p2 - ray.origin;
-    float ax = a[ray.kx] - ray.shear.x * a[ray.kz], ay = a[ray.ky] - ray.shear.y * a[ray.kz];
-    float bx = b[ray.kx] - ray.shear.x * b[ray.kz], by = b[ray.ky] - ray.shear.y * b[ray.kz];
-    float cx = c[ray.kx] - ray.shear.x * c[ray.kz], cy = c[ray.ky] - ray.shear.y * c[ray.kz];
-    // Scaled barycentrics: twice the signed areas of the edges with the origin.
-    float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+    float ax = dot(a, ray.toX), ay = dot(a, ray.toY);
+    float bx = dot(b, ray.toX), by = dot(b, ray.toY);
+    float cx = dot(c, ray.toX), cy = dot(c, ray.toY);
+    // Scaled barycentrics: twice the signed areas of the edges with the
+    // origin. `precise`: no product fused into a sum, so that the triangle
+    // on the other side of an edge computes exactly its negation.
+    precise float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
     if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
     float det = u + v + w;
     if (det == 0.0) return false;
-    float z = u * a[ray.kz] + v * b[ray.kz] + w * c[ray.kz];
-    t = ray.shear.z * z / det;
+    t = (u * dot(a, ray.toZ) + v * dot(b, ray.toZ) + w * dot(c, ray.toZ)) / det;
     barycentrics = vec2(v, w) / det;
     return t > 0.0 && t < tMax;
 }
@@ -85,20 +93,31 @@ bool bvhTriangleHit(BvhRay ray, vec3 p0, vec3 p1, vec3 p2, float tMax, out float
 // the alpha of masked and blended materials).
 bool candidateStops(uint triangle, vec2 hit);
 
+// The traversal stacks, in workgroup memory, one per invocation, of node
+// indices: lavapipe keeps a local array indexed by a variable in memory lane
+// by lane, which made each step of the traversal dearer. 12 KiB for 64
+// invocations, inside Vulkan's least maxComputeSharedMemorySize (16 KiB).
+shared uint bvhStacks[gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z][ILLUM_BVH_MAX_DEPTH];
+
 // Whether a triangle that stops rays meets the ray (origin, direction) with t
 // in (0, tMax): depth first, the nearer child first, ended by the first
-// such hit (a shadow ray's question).
+// such hit (a shadow ray's question). Each invocation traverses alone:
+// visiting the union of a subgroup's nodes together, as a packet, was
+// measured no faster on lavapipe (docs/benchmarks.md).
+//
+// A node is visited with its first entry and count as its parent's fetch
+// found them: an inner node's children lie side by side, so one step
+// fetches both boxes and both children's (offset, count) in four texels;
+// only a node taken back from the stack is fetched again.
 bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
     BvhRay ray = bvhRay(origin, direction);
-    if (bvhEntry(ray, texelFetch(bvhNodes, 0).xyz, texelFetch(bvhNodes, 1).xyz, tMax) == kBvhInfinity) return false;
-    uint stack[ILLUM_BVH_MAX_DEPTH];
+    vec4 rootLower = texelFetch(bvhNodes, 0), rootUpper = texelFetch(bvhNodes, 1);
+    if (bvhEntry(ray, rootLower.xyz, rootUpper.xyz, tMax) == kBvhInfinity) return false;
     int size = 0;
-    uint current = 0u;
+    uvec2 current = floatBitsToUint(vec2(rootLower.w, rootUpper.w));  // (offset, count)
     for (;;) {
-        vec4 lower = texelFetch(bvhNodes, int(2u * current)), upper = texelFetch(bvhNodes, int(2u * current + 1u));
-        uint offset = floatBitsToUint(lower.w), count = floatBitsToUint(upper.w);
-        if (count > 0u) {
-            for (uint i = offset; i < offset + count; ++i) {
+        if (current.y > 0u) {
+            for (uint i = current.x; i < current.x + current.y; ++i) {
                 vec4 p0 = texelFetch(bvhTriangles, int(3u * i));
                 float t;
                 vec2 barycentrics;
@@ -108,26 +127,28 @@ bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
                     return true;
             }
         } else {
-            uint first = offset, second = offset + 1u;
-            float near = bvhEntry(ray, texelFetch(bvhNodes, int(2u * first)).xyz,
-                                  texelFetch(bvhNodes, int(2u * first + 1u)).xyz, tMax);
-            float far = bvhEntry(ray, texelFetch(bvhNodes, int(2u * second)).xyz,
-                                 texelFetch(bvhNodes, int(2u * second + 1u)).xyz, tMax);
+            int at = int(2u * current.x);
+            vec4 lower0 = texelFetch(bvhNodes, at), upper0 = texelFetch(bvhNodes, at + 1);
+            vec4 lower1 = texelFetch(bvhNodes, at + 2), upper1 = texelFetch(bvhNodes, at + 3);
+            float near = bvhEntry(ray, lower0.xyz, upper0.xyz, tMax), far = bvhEntry(ray, lower1.xyz, upper1.xyz, tMax);
+            uvec2 first = floatBitsToUint(vec2(lower0.w, upper0.w)), second = floatBitsToUint(vec2(lower1.w, upper1.w));
+            uint secondIndex = current.x + 1u;
             if (far < near) {
                 float d = near;
                 near = far;
                 far = d;
                 first = second;
-                second = offset;
+                secondIndex = current.x;
             }
             if (near != kBvhInfinity) {
-                if (far != kBvhInfinity) stack[size++] = second;
+                if (far != kBvhInfinity) bvhStacks[gl_LocalInvocationIndex][size++] = secondIndex;
                 current = first;
                 continue;
             }
         }
         if (size == 0) return false;
-        current = stack[--size];
+        uint popped = bvhStacks[gl_LocalInvocationIndex][--size];
+        current = floatBitsToUint(vec2(texelFetch(bvhNodes, int(2u * popped)).w, texelFetch(bvhNodes, int(2u * popped + 1u)).w));
     }
 }
 

@@ -165,6 +165,41 @@ TEST_P(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
     }
 }
 
+// A point light at the centre of a closed cube, floating over the floor:
+// every floor pixel is in shadow. Seen straight down, the floor's diagonal
+// pixels send their rays through the cube's vertical edges, where two faces
+// meet, and others cross the faces' own diagonals: none may pass between
+// two triangles (the watertight test, on both paths).
+TEST_P(ShadowsTest, ALightInsideAClosedCubeLeavesTheWholeFloorInShadow) {
+    SceneBuilder builder;
+    Material floor = testMaterial({0.6f, 0.6f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f, {0.3f, 0.2f, 0.1f});
+    builder.addModel(modelOf(makePlane(8)), glm::scale(glm::mat4(1.0f), glm::vec3(3.0f)), floor);
+    builder.addModel(modelOf(makeCube()),
+                     glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.4f)),
+                     testMaterial(glm::vec3(0.5f), glm::vec3(0.0f), 1.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.0f, 4.0f, 0.0f};  // straight down: the floor around the cube
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    scene.ambient = {0.2f, 0.3f, 0.4f};
+    scene.lights = casting({pointLight({0.0f, 1.0f, 0.0f}, glm::vec3(4.0f))});
+    const glm::vec3 expected = floor.ka * scene.ambient;
+    const uint32_t floorTriangles = 2 * 8 * 8;
+    for (Shading shading : kMethods) {
+        SCOPED_TRACE(nameOf(kShadingNames, shading));
+        RenderSettings settings{97, 97, shading, Specular::Blinn};  // odd: a pixel's centre on each axis of the floor
+        RenderResult result = render(scene, settings);
+        size_t floorPixels = 0;
+        for (size_t i = 0; i < result.triangleIds.size(); ++i) {
+            if (result.triangleIds[i] == 0 || result.triangleIds[i] > floorTriangles) continue;
+            ++floorPixels;
+            for (int k = 0; k < 3; ++k) ASSERT_NEAR(result.rgba[4 * i + k], expected[k], 1e-5) << "pixel " << i;
+        }
+        EXPECT_GT(floorPixels, size_t(4000));
+    }
+}
+
 // An occluder beyond a point light (above it, the floor below): the ray ends
 // at the light, so the floor is lit exactly as without shadows. And a floor
 // lit from below faces away: no ray is cast, and nothing changes either.
