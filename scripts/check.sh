@@ -11,8 +11,9 @@
 #                 render builtin:default)
 #   quick         the README's second: ctest --preset default (the quick tier)
 #   full          ctest --preset full (both tiers)
-#   mesa25-rays   the tests that cast rays, again on Mesa 25's lavapipe
-#                 (scripts/mesa25.sh: Debian 12 only; its own has no ray queries)
+#   mesa25-rays   the tests that cast rays, again on Mesa 25's lavapipe, both
+#                 ray paths (scripts/mesa25.sh: Debian 12 only; its own has no
+#                 ray queries)
 #   bench-smoke   a small benchmark sweep; its files stay in build/bench/
 #   sanitize      clang's AddressSanitizer and UndefinedBehaviorSanitizer
 #                 build, and the quick tier and the fuzz corpora under it
@@ -25,10 +26,11 @@ part_bootstrap() { bash scripts/bootstrap.sh; }
 part_quick() { ctest --preset default; }
 part_full() { ctest --preset full; }
 part_mesa25_rays() {
-  # Every test whose name says it casts a shadow ray (on Mesa 22.3 they
-  # skip), both tiers; less the shadow sweep's sample, which the exhaustive
-  # one beside it covers.
-  scripts/mesa25.sh ctest --preset full -R 'Shadow' -E 'UnderEachLightInEachMethod'
+  # Every test whose name says it casts a shadow ray, both tiers, both
+  # paths (Mesa 22.3 has no ray queries, so the full part took the compute
+  # path only). The shadow sweep runs whole for the ray queries and sampled
+  # for the compute path, whose whole sweep the full part ran on Mesa 22.3.
+  scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths' -E 'UnderEachLightInEachMethod/query|UnderEveryLight/compute'
 }
 part_bench_smoke() {
   mkdir -p build/bench

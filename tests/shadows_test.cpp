@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "errors.h"
 #include "gpu_test.h"
 #include "reference_render.h"
 #include "test_scenes.h"
@@ -252,6 +253,29 @@ TEST_P(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
         SCOPED_TRACE(nameOf(kShadingNames, shading));
         expectMatchesReference(renderer, scene, RenderSettings{72, 48, shading, Specular::Blinn}, 1000);
     }
+}
+
+// Mesa 22.3's loop budget bounds the rays a pixel may cast through the
+// BVH (DriverQuirks::maxShadowingLights): past it, setting the lights is a
+// one-line error that names the driver and the limit; elsewhere as many
+// lights cast shadows and the frame is rendered.
+TEST_P(ShadowsTest, ManyShadowingLightsRenderOrNameTheDriversLimit) {
+    std::vector<Light> lights;
+    for (int i = 0; i < 600; ++i)
+        lights.push_back(pointLight({0.01f * float(i % 30) - 0.15f, 3.0f, 0.01f * float(i / 30) - 0.1f}, glm::vec3(0.004f)));
+    Scene scene = sphereOnFloor(casting(lights));
+    const uint32_t limit = context_->quirks.maxShadowingLights;
+    if (!context_->rayQueries && limit > 0 && limit < lights.size()) {
+        try {
+            Renderer renderer(*context_, scene);
+            FAIL() << "600 shadowing lights were taken";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("at most " + std::to_string(limit)), std::string::npos) << e.what();
+        }
+        return;
+    }
+    RenderResult result = render(scene, RenderSettings{48, 32, Shading::Phong, Specular::Blinn});
+    EXPECT_EQ(result.triangleIds.size(), size_t(48 * 32));
 }
 
 // The two paths on the same device give the same images but at shadow

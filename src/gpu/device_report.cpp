@@ -144,7 +144,7 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
     if (!report.rayQueriesLack.empty()) {
         report.autoRaysReason = report.rayQueriesLack;
     } else if (driverQuirks(driver.driverID, driver.driverInfo).computeRaysFaster) {
-        report.autoRaysReason = "faster than this driver's ray queries, as measured (docs/benchmarks.md)";
+        report.autoRaysReason = "measured faster than this driver's ray queries: docs/benchmarks.md, \"Rays\"";
     } else {
         report.autoRays = RayPath::Query;
         report.autoRaysReason = "VK_KHR_ray_query";

@@ -24,9 +24,13 @@ struct DriverQuirks {
     // iterations in all, without a message: the light loops then fit about
     // 130,000 lights, and more are refused. 0: no limit. Mesa 25 has none.
     uint32_t maxLights = 0;
+    // The same budget bounds the shadow rays a pixel casts through the BVH
+    // in compute (each step of a traversal is an iteration): with that path,
+    // at most this many lights may cast shadows. 0: no limit.
+    uint32_t maxShadowingLights = 0;
     // Shadow rays through the BVH in compute are faster than the driver's
     // own ray queries: --rays auto takes the compute path though the device
-    // has ray queries.
+    // has ray queries (lavapipe, docs/benchmarks.md "Rays").
     bool computeRaysFaster = false;
 };
 

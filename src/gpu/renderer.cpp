@@ -83,7 +83,13 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device); }
 
 void Renderer::setLights(const std::vector<Light>& lights) {
-    bool shadows = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadows; });
+    const size_t shadowing = size_t(std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.shadows; }));
+    const bool shadows = shadowing > 0;
+    const uint32_t mostShadowing = context_.quirks.maxShadowingLights;
+    if (!context_.rayQueries && mostShadowing && shadowing > mostShadowing)
+        throw Error(std::to_string(shadowing) + " lights cast shadows; " + context_.chosenDevice().driver +
+                    " takes at most " + std::to_string(mostShadowing) +
+                    " through the BVH in compute (its shader loops stop after 65,535 iterations): use fewer, or Mesa 25");
     vkDeviceWaitIdle(context_.device);  // the buffers may be in use by a frame in flight
     descriptorsStale_ |= lights_.set(lights);
     shadows_ = shadows;
