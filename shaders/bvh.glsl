@@ -1,7 +1,8 @@
-// Rays through the scene's BVH in compute, where the device has no ray
-// queries (or --rays compute chose this path): the same hierarchy and the
-// same watertight triangle test as src/scene/bvh.cpp, which the BVH's unit
-// tests check against brute force. Needs bindings.glsl before inclusion.
+// Rays through the scene's BVH in compute: the compute ray path (--rays
+// compute, and auto where the device has no ray queries or they were
+// measured slower). The same hierarchy and the same watertight triangle
+// test as src/scene/bvh.cpp, which the BVH's unit tests check against
+// brute force. Needs bindings.glsl before inclusion.
 //
 // A ray here is (origin, direction, tMax) with t in (0, tMax) in units of
 // the direction's length, as a ray query's is with tMin 0.
@@ -9,7 +10,8 @@
 #define ILLUM_BVH_GLSL
 
 // Texel buffers, not storage buffers: lavapipe fetches a texel as one
-// vector, where it loads a storage buffer's components one by one.
+// vector, where it loads a storage buffer's components one by one (Mesa
+// 22.3's traversal was the faster for it; docs/benchmarks.md, "Rays").
 layout(set = 0, binding = ILLUM_BINDING_BVH_NODES) uniform samplerBuffer bvhNodes;
 layout(set = 0, binding = ILLUM_BINDING_BVH_TRIANGLES) uniform samplerBuffer bvhTriangles;
 
@@ -99,20 +101,33 @@ bool candidateStops(uint triangle, vec2 hit);
 // invocations, inside Vulkan's least maxComputeSharedMemorySize (16 KiB).
 shared uint bvhStacks[gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z][ILLUM_BVH_MAX_DEPTH];
 
-// Whether a triangle that stops rays meets the ray (origin, direction) with t
-// in (0, tMax): depth first, the nearer child first, ended by the first
-// such hit (a shadow ray's question). Each invocation traverses alone:
+// Where a ray met a triangle: the triangle (its index in the index list,
+// / 3), the distance along the ray, and the barycentrics of corners 1 and 2.
+struct BvhHit {
+    uint triangle;
+    float t;
+    vec2 barycentrics;
+};
+
+// The traversal both questions share: depth first, the nearer child first.
+// `anyHit`: a shadow ray's question, ended by the first hit whose triangle
+// stops it (candidateStops, unless `opaque`); else the nearest hit, the
+// range shrinking to each hit found. Callers pass both as constants, so
+// each call compiles to one of the two. Each invocation traverses alone:
 // visiting the union of a subgroup's nodes together, as a packet, was
-// measured no faster on lavapipe (docs/benchmarks.md).
+// measured only a little faster on lavapipe, and is not kept
+// (docs/benchmarks.md, "Rays", says why).
 //
 // A node is visited with its first entry and count as its parent's fetch
 // found them: an inner node's children lie side by side, so one step
 // fetches both boxes and both children's (offset, count) in four texels;
 // only a node taken back from the stack is fetched again.
-bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
+bool bvhTrace(vec3 origin, vec3 direction, float tMax, bool anyHit, bool opaque, out BvhHit hit) {
+    hit = BvhHit(0u, 0.0, vec2(0.0));
     BvhRay ray = bvhRay(origin, direction);
     vec4 rootLower = texelFetch(bvhNodes, 0), rootUpper = texelFetch(bvhNodes, 1);
     if (bvhEntry(ray, rootLower.xyz, rootUpper.xyz, tMax) == kBvhInfinity) return false;
+    bool found = false;
     int size = 0;
     uvec2 current = floatBitsToUint(vec2(rootLower.w, rootUpper.w));  // (offset, count)
     for (;;) {
@@ -123,8 +138,12 @@ bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
                 vec2 barycentrics;
                 if (bvhTriangleHit(ray, p0.xyz, texelFetch(bvhTriangles, int(3u * i + 1u)).xyz,
                                    texelFetch(bvhTriangles, int(3u * i + 2u)).xyz, tMax, t, barycentrics) &&
-                    (opaque || candidateStops(floatBitsToUint(p0.w), barycentrics)))
-                    return true;
+                    (opaque || candidateStops(floatBitsToUint(p0.w), barycentrics))) {
+                    hit = BvhHit(floatBitsToUint(p0.w), t, barycentrics);
+                    if (anyHit) return true;
+                    found = true;
+                    tMax = t;
+                }
             }
         } else {
             int at = int(2u * current.x);
@@ -146,10 +165,24 @@ bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
                 continue;
             }
         }
-        if (size == 0) return false;
+        if (size == 0) return found;
         uint popped = bvhStacks[gl_LocalInvocationIndex][--size];
         current = floatBitsToUint(vec2(texelFetch(bvhNodes, int(2u * popped)).w, texelFetch(bvhNodes, int(2u * popped + 1u)).w));
     }
+}
+
+// Whether a triangle that stops rays meets the ray (origin, direction) with
+// t in (0, tMax): a shadow ray's question.
+bool bvhOccluded(vec3 origin, vec3 direction, float tMax, bool opaque) {
+    BvhHit hit;
+    return bvhTrace(origin, direction, tMax, true, opaque, hit);
+}
+
+// The nearest triangle the ray meets with t in (0, tMax), whatever its
+// material: true and `hit`, or false where it meets none (the CPU's
+// closestHit, src/scene/bvh.h).
+bool bvhClosestHit(vec3 origin, vec3 direction, float tMax, out BvhHit hit) {
+    return bvhTrace(origin, direction, tMax, false, true, hit);
 }
 
 #endif

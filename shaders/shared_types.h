@@ -82,7 +82,8 @@ using mat4 = glm::mat4;
 // *_bvh_shadows SPIR-V), each a uniform texel buffer of RGBA32F: two texels
 // a node (src/scene/bvh.h's BvhNode as it is), and three a leaf entry (its
 // triangle's corners, the first's w the triangle's index as bits). Written
-// on every device: one texel each where the rays are ray queries.
+// on every device: until the BVH is built (or where the rays are ray
+// queries), a root that no ray enters (src/gpu/bvh_buffers.h).
 #define ILLUM_BINDING_BVH_NODES 22
 #define ILLUM_BINDING_BVH_TRIANGLES 23
 #define ILLUM_BINDING_COUNT 24
@@ -130,7 +131,6 @@ using mat4 = glm::mat4;
 // The deepest BVH the builder makes (src/scene/bvh.h, kBvhMaxDepth), and so
 // the traversal's stack (bvh.glsl).
 #define ILLUM_BVH_MAX_DEPTH 48
-#define ILLUM_BVH_MAX_LEAF_TRIANGLES 4
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 

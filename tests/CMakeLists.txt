@@ -1,5 +1,6 @@
 add_executable(illum_tests
   bench_test.cpp
+  bvh_shader_test.cpp
   bvh_test.cpp
   cli_test.cpp
   driver_quirks_test.cpp
@@ -22,8 +23,15 @@ target_compile_definitions(illum_tests PRIVATE
   ILLUM_SHARED_DIR="${ILLUM_SHARED_DIR}"
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ILLUM_SHADER_BUILD_DIR="${ILLUM_SHADER_DIR}"
-  ILLUM_EXECUTABLE="$<TARGET_FILE:illum>")
+  ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
+  ILLUM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 add_dependencies(illum_tests illum)
+# The tests' own shaders (bvh_shader_test.cpp), beside the tests, not with illum's.
+illum_add_shaders(
+  TARGET illum_test_shaders
+  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  SOURCES shaders/trace_rays.comp)
+add_dependencies(illum_tests illum_test_shaders)
 
 # The window demo's tests run their own Xvfb (tests/xvfb.h), so they have their own main().
 add_executable(illum_demo_tests demo_test.cpp x11_window_grab.cpp)

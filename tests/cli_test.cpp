@@ -68,6 +68,7 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "--encoding", "gamma"}, 2, "--encoding: unknown encoding"},
         {{"render", "--view", "depth"}, 2, "--view: unknown view 'depth'"},
         {{"render", "--shadows", "maybe"}, 2, "--shadows: unknown shadow choice 'maybe'"},
+        {{"render", "--rays", "fast"}, 2, "--rays: unknown ray path 'fast'"},
         {{"render", file("shadows.json", R"({"objects": [], "lights": [{"type": "point", "shadows": 1}]})")}, 1,
          "shadows.json: lights[0].shadows: must be true or false"},
         {{"render", file("inline1.json", R"({"objects": [{"mesh": {"normals": []}}]})")}, 1,

@@ -27,6 +27,7 @@ class ShadowsTest : public GpuTest, public ::testing::WithParamInterface<RayPath
 protected:
     // The suite's context, made again for this test's path where the last test took the other.
     void SetUp() override {
+        GpuTest::SetUp();
         const bool queries = GetParam() == RayPath::Query;
         if (queries && !context_->chosenDevice().rayQueriesLack.empty())
             GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().rayQueriesLack
@@ -37,7 +38,6 @@ protected:
             context_ = std::make_unique<VulkanContext>(ContextOptions{true, "", GetParam()});
             ASSERT_EQ(validationMessageCount(), before) << "validation messages while changing the ray path";
         }
-        GpuTest::SetUp();
     }
 
     // The reference comparison, with the pixels whose shadow rays pass near

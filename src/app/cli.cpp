@@ -97,9 +97,9 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
           });
     value(app, "--rays", choices(kRayPathNames),
           "how shadow rays are cast: query, by the device's ray queries (VK_KHR_ray_query); compute, through the "
-          "scene's BVH in a compute shader, on any device; auto, the default, query where the device has ray "
-          "queries and compute elsewhere ('illum devices' says which each device takes). The same images but "
-          "at occluders' edges",
+          "scene's BVH in a compute shader, on any device; auto, the default, the path 'illum devices' names "
+          "for the device: query where it has ray queries, unless compute was measured faster there (as on "
+          "lavapipe). The same images but at occluders' edges",
           [&](const std::string& flag, const std::string& v) {
               command.rays = parseChoice(flag, v, kRayPathNames, "ray path");
           });

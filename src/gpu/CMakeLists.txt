@@ -1,6 +1,7 @@
 # Vulkan: the context and its device, resources and RAII handles, pipelines
 # and passes, the renderer, the lights' buffers and grid, acceleration
-# structures, driver quirks and the fault injection the tests sweep.
+# structures and the BVH's buffers (the two ray paths), driver quirks and
+# the fault injection the tests sweep.
 illum_layer(illum_gpu
   SOURCES acceleration_structure.cpp bvh_buffers.cpp device_report.cpp driver_quirks.cpp fault_injection.cpp gpu_barriers.cpp
           gpu_resources.cpp gpu_types.cpp light_buffers.cpp light_grid.cpp render_pipelines.cpp renderer.cpp
