@@ -27,9 +27,12 @@ SweepResult sweep(Sweep kind, const std::string& variable, std::vector<std::stri
 
 // Each test below is a sweep: its `Every` form is in the full tier, its
 // `Sample` form in the quick one (tests/README.md, "Tiers").
+// With shadows through the BVH in compute (--rays compute, on any device):
+// its buffers, views and pipelines are swept too.
 void allocationsOfARenderFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
-    SweepResult sweep1 = sweep(kind, "ILLUM_FAIL_ALLOCATION", {"builtin:default", "--size", "64x48"}, dir);
+    SweepResult sweep1 = sweep(kind, "ILLUM_FAIL_ALLOCATION",
+                               {"builtin:default", "--size", "64x48", "--shadows", "on", "--rays", "compute"}, dir);
     // Instance, device, buffers, images, views, descriptors, pipelines: dozens.
     EXPECT_GE(sweep1.faultPoints, 30);
     EXPECT_TRUE(anyContains(sweep1.errors, "vkCreateInstance returned VK_ERROR_OUT_OF_HOST_MEMORY"));
@@ -41,14 +44,10 @@ void allocationsOfARenderFailCleanly(Sweep kind) {
 TEST(Faults, EveryAllocationOfARenderCanFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Every); }
 TEST(Faults, SampledAllocationsOfARenderFailCleanly) { allocationsOfARenderFailCleanly(Sweep::Sample); }
 
-// With shadows through the BVH in compute (--rays compute, on any device):
-// its buffers, views and pipelines are swept too.
 void allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
     SweepResult result = sweep(kind, "ILLUM_FAIL_ALLOCATION",
-                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32",
-                                "--shadows", "on", "--rays", "compute"},
-                               dir);
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
     EXPECT_GE(result.faultPoints, 30);
 }
 
