@@ -7,7 +7,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "gpu_test.h"
 #include "render_pipelines.h"
 #include "scene_loader.h"
+#include "shader_modules.h"
 #include "vk_check.h"
 
 namespace illum::test {
@@ -109,17 +109,7 @@ protected:
         VK_CHECK(vkCreatePipelineLayout(device, &pipelineLayoutInfo, nullptr, &pipelineLayoutHandle));
         OwnedPipelineLayout pipelineLayout(device, pipelineLayoutHandle);
 
-        std::ifstream file(ILLUM_TEST_SHADER_DIR "/trace_rays.comp.spv", std::ios::binary);
-        std::vector<char> code((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        EXPECT_FALSE(code.empty()) << "no " ILLUM_TEST_SHADER_DIR "/trace_rays.comp.spv";
-        std::vector<uint32_t> words(code.size() / 4);
-        std::memcpy(words.data(), code.data(), words.size() * 4);
-        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = words.size() * 4;
-        moduleInfo.pCode = words.data();
-        VkShaderModule moduleHandle;
-        VK_CHECK(vkCreateShaderModule(device, &moduleInfo, nullptr, &moduleHandle));
-        OwnedShaderModule module(device, moduleHandle);
+        OwnedShaderModule module = loadShaderModuleFile(device, ILLUM_TEST_SHADER_DIR "/trace_rays.comp.spv");
         VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
         pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
                               module, "main", nullptr};

@@ -100,7 +100,8 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
     report.apiVersion = versionString(props.apiVersion);
     report.driver = std::string(driver.driverName) + " " + driver.driverInfo;
     report.preference = typePreference(props.deviceType);
-    report.quirks = describeQuirks(driverQuirks(driver.driverID, driver.driverInfo));
+    const DriverQuirks quirks = driverQuirks(driver.driverID, driver.driverInfo);
+    report.quirks = describeQuirks(quirks);
 
     auto refuse = [&](std::string why) {
         report.usable = false;
@@ -143,7 +144,7 @@ DeviceReport examineDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR
     report.rayQueriesLack = rayQueriesLack(device);
     if (!report.rayQueriesLack.empty()) {
         report.autoRaysReason = report.rayQueriesLack;
-    } else if (driverQuirks(driver.driverID, driver.driverInfo).computeRaysFaster) {
+    } else if (quirks.computeRaysFaster) {
         report.autoRaysReason = "measured faster than this driver's ray queries: docs/benchmarks.md, \"Rays\"";
     } else {
         report.autoRays = RayPath::Query;

@@ -40,8 +40,11 @@ void checkSpirvStructure(const std::string& path, const std::vector<uint32_t>& c
 
 OwnedShaderModule loadShaderModule(VkDevice device, const std::string& name) {
     const char* overrideDir = std::getenv("ILLUM_SHADER_DIR");
-    std::string path = std::string(overrideDir && *overrideDir ? overrideDir : ILLUM_DEFAULT_SHADER_DIR) +
-                       "/" + name + ".spv";
+    return loadShaderModuleFile(device, std::string(overrideDir && *overrideDir ? overrideDir : ILLUM_DEFAULT_SHADER_DIR) +
+                                            "/" + name + ".spv");
+}
+
+OwnedShaderModule loadShaderModuleFile(VkDevice device, const std::string& path) {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw Error(path + ": shader not found (build illum, or set ILLUM_SHADER_DIR)");
     std::streamsize size = in.tellg();
