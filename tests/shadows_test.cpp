@@ -58,6 +58,19 @@ protected:
 
 constexpr Shading kMethods[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
 
+// Every pixel of the floor (triangles 1 to `floorTriangles`: the floor went
+// into the scene first) is `expected` within 1e-5, and more than
+// `minPixels` of them are seen.
+void expectFloorIs(const RenderResult& result, uint32_t floorTriangles, const glm::vec3& expected, size_t minPixels) {
+    size_t floorPixels = 0;
+    for (size_t i = 0; i < result.triangleIds.size(); ++i) {
+        if (result.triangleIds[i] == 0 || result.triangleIds[i] > floorTriangles) continue;
+        ++floorPixels;
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(result.rgba[4 * i + k], expected[k], 1e-5) << "pixel " << i;
+    }
+    EXPECT_GT(floorPixels, minPixels);
+}
+
 std::vector<Light> casting(std::vector<Light> lights) {
     for (Light& l : lights) l.shadows = true;
     return lights;
@@ -154,15 +167,7 @@ TEST_P(ShadowsTest, ALightBehindAnOccluderLeavesTheWholeFloorInShadow) {
     const uint32_t floorTriangles = 2 * 4 * 4;
     for (Shading shading : kMethods) {
         SCOPED_TRACE(nameOf(kShadingNames, shading));
-        RenderSettings settings{64, 48, shading, Specular::Blinn};
-        RenderResult result = render(scene, settings);
-        size_t floorPixels = 0;
-        for (size_t i = 0; i < result.triangleIds.size(); ++i) {
-            if (result.triangleIds[i] == 0 || result.triangleIds[i] > floorTriangles) continue;
-            ++floorPixels;
-            for (int k = 0; k < 3; ++k) ASSERT_NEAR(result.rgba[4 * i + k], expected[k], 1e-5) << "pixel " << i;
-        }
-        EXPECT_GT(floorPixels, size_t(500));
+        expectFloorIs(render(scene, RenderSettings{64, 48, shading, Specular::Blinn}), floorTriangles, expected, 500);
     }
 }
 
@@ -189,15 +194,8 @@ TEST_P(ShadowsTest, ALightInsideAClosedCubeLeavesTheWholeFloorInShadow) {
     const uint32_t floorTriangles = 2 * 8 * 8;
     for (Shading shading : kMethods) {
         SCOPED_TRACE(nameOf(kShadingNames, shading));
-        RenderSettings settings{97, 97, shading, Specular::Blinn};  // odd: a pixel's centre on each axis of the floor
-        RenderResult result = render(scene, settings);
-        size_t floorPixels = 0;
-        for (size_t i = 0; i < result.triangleIds.size(); ++i) {
-            if (result.triangleIds[i] == 0 || result.triangleIds[i] > floorTriangles) continue;
-            ++floorPixels;
-            for (int k = 0; k < 3; ++k) ASSERT_NEAR(result.rgba[4 * i + k], expected[k], 1e-5) << "pixel " << i;
-        }
-        EXPECT_GT(floorPixels, size_t(4000));
+        // Odd: a pixel's centre on each axis of the floor.
+        expectFloorIs(render(scene, RenderSettings{97, 97, shading, Specular::Blinn}), floorTriangles, expected, 4000);
     }
 }
 
