@@ -199,6 +199,10 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
         {"light_negative_intensity", variant("darklight", [&](auto& t) {
              withLight(t, {{"type", "point"}, {"intensity", -1}});
          }), "light 0 has an invalid colour or intensity"},
+        {"light_index_past_int", variant("hugelight", [&](auto& t) {
+             withLight(t, {{"type", "point"}});
+             t.json["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 1.1e40;
+         }), "KHR_lights_punctual light is not a light index"},
         {"spot_cone_invalid", variant("widecone", [&](auto& t) {
              withLight(t, {{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}});
          }), "spot light 0 has an invalid cone"},
