@@ -202,7 +202,18 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
         {"light_index_past_int", variant("hugelight", [&](auto& t) {
              withLight(t, {{"type", "point"}});
              t.json["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 1.1e40;
-         }), "KHR_lights_punctual light is not a light index"},
+         }), "nodes[1].extensions.KHR_lights_punctual.light is not an index"},
+        {"light_index_fraction", variant("halflight", [&](auto& t) {
+             withLight(t, {{"type", "point"}});
+             t.json["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 0.5;
+         }), "nodes[1].extensions.KHR_lights_punctual.light is not an index"},
+        {"light_index_missing", variant("nolight", [&](auto& t) {
+             withLight(t, {{"type", "point"}});
+             t.json["nodes"][1]["extensions"]["KHR_lights_punctual"].erase("light");
+         }), "nodes[1].extensions.KHR_lights_punctual.light is not an index"},
+        {"lod_index_past_int", variant("hugelod", [](auto& t) {
+             t.json["nodes"][0]["extensions"]["MSFT_lod"]["ids"] = {0, -3e9};
+         }), "nodes[0].extensions.MSFT_lod.ids[1] is not an index"},
         {"spot_cone_invalid", variant("widecone", [&](auto& t) {
              withLight(t, {{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}});
          }), "spot light 0 has an invalid cone"},

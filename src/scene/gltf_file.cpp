@@ -4,9 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "gltf_reading.h"
 #include "json_depth.h"
@@ -44,10 +46,7 @@ std::string checkGlb(const std::string& path, const std::vector<unsigned char>& 
 }
 
 // A buffer of byteLength 0 makes tinygltf throw std::out_of_range.
-void checkBufferLengths(const std::string& path, const std::string& json) {
-    nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
-    if (doc.is_discarded()) fail(path, "malformed JSON");
-    if (!doc.is_object()) fail(path, "JSON is not an object");
+void checkBufferLengths(const std::string& path, const nlohmann::json& doc) {
     if (!doc.contains("buffers")) return;
     const auto& buffers = doc["buffers"];
     if (!buffers.is_array()) fail(path, "'buffers' is not an array");
@@ -56,6 +55,59 @@ void checkBufferLengths(const std::string& path, const std::string& json) {
         if (!length.is_number() || !(length.get<double>() >= 1.0))
             fail(path, "buffers[" + std::to_string(i) + "].byteLength must be >= 1");
     }
+}
+
+// The indices inside extensions that tinygltf reads with GetNumberAsInt,
+// which converts a real as it is: undefined past int's range (the glTF
+// fuzzer found "light": 1.1e40 under UBSan), and 0 from what is no number.
+// Debian 13's tinygltf reads all of these while it parses; Debian 12's reads
+// none, and illum reads the light itself. Each must be an index.
+void checkExtensionIndices(const std::string& path, const nlohmann::json& doc) {
+    auto checkIndexAt = [&](const nlohmann::json& value, const std::string& where) {
+        double index = value.is_number() ? value.get<double>() : -1.0;
+        if (!(index >= 0.0 && index <= double(std::numeric_limits<int>::max()) && index == std::floor(index)))
+            fail(path, where + " is not an index (a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max()) + ")");
+    };
+    // Calls check(extension, where) for each object's extension `name`.
+    auto eachExtension = [&](const char* list, const char* name, auto check) {
+        const auto objects = doc.find(list);
+        if (objects == doc.end() || !objects->is_array()) return;  // tinygltf refuses these itself
+        for (size_t i = 0; i < objects->size(); ++i) {
+            const auto& object = (*objects)[i];
+            if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) continue;
+            const auto extension = object["extensions"].find(name);
+            if (extension != object["extensions"].end())
+                check(*extension, std::string(list) + "[" + std::to_string(i) + "].extensions." + name);
+        }
+    };
+    // The index this extension must name (glTF requires it).
+    auto oneIndex = [&](const char* key) {
+        return [&, key](const nlohmann::json& extension, const std::string& where) {
+            checkIndexAt(extension.is_object() ? extension.value(key, nlohmann::json()) : nlohmann::json(), where + "." + key);
+        };
+    };
+    // A list of indices, where the extension has one.
+    auto indexList = [&](const char* key) {
+        return [&, key](const nlohmann::json& extension, const std::string& where) {
+            if (!extension.is_object() || !extension.contains(key) || !extension[key].is_array()) return;
+            for (size_t j = 0; j < extension[key].size(); ++j)
+                checkIndexAt(extension[key][j], where + "." + key + "[" + std::to_string(j) + "]");
+        };
+    };
+    eachExtension("nodes", "KHR_lights_punctual", oneIndex("light"));
+    eachExtension("nodes", "KHR_audio", oneIndex("emitter"));
+    eachExtension("nodes", "MSFT_lod", indexList("ids"));
+    eachExtension("materials", "MSFT_lod", indexList("ids"));
+    eachExtension("scenes", "KHR_audio", indexList("emitters"));
+}
+
+// What tinygltf assumes of the JSON and does not check.
+void checkJsonForTinygltf(const std::string& path, const std::string& json) {
+    nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
+    if (doc.is_discarded()) fail(path, "malformed JSON");
+    if (!doc.is_object()) fail(path, "JSON is not an object");
+    checkBufferLengths(path, doc);
+    checkExtensionIndices(path, doc);
 }
 
 struct FileAccess {
@@ -132,7 +184,7 @@ tinygltf::Model parseFile(const std::vector<unsigned char>& bytes, const std::st
         fail(path, "not a GLB file (bad magic)");
     std::string json = binary ? checkGlb(path, bytes) : std::string(bytes.begin(), bytes.end());
     checkJsonDepth(path, json.data(), json.size());
-    checkBufferLengths(path, json);
+    checkJsonForTinygltf(path, json);
 
     std::error_code ec;
     FileAccess access{fs::weakly_canonical(fs::absolute(path), ec).parent_path()};

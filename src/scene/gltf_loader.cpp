@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <set>
 
 #include "gltf_reading.h"
@@ -136,9 +135,9 @@ private:
                 checkIndex(node.camera, gltf_.cameras, "camera");
                 model.cameras.push_back({node.camera, gltf_.cameras[size_t(node.camera)].name, readCamera(node.camera, world)});
             }
-            if (auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end() &&
-                                                                        ext->second.Has("light"))
-                model.lights.push_back(readLight(lightIndexOf(ext->second.Get("light")), world));
+            // parseFile checked that the extension names a light by an index in int's range.
+            if (auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end())
+                model.lights.push_back(readLight(ext->second.Get("light").GetNumberAsInt(), world));
             for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
                 stack.push_back({*it, world, e.depth + 1});
         }
@@ -167,17 +166,6 @@ private:
         camera.nearPlane = float(znear);
         camera.farPlane = float(zfar);
         return transformCamera(camera, world);
-    }
-
-    // A node's KHR_lights_punctual "light": a whole number in int's range.
-    // tinygltf's GetNumberAsInt converts a real as it is, which is undefined
-    // past int's range (1e40 was found by the glTF fuzzer), and reads 0 from
-    // what is no number at all.
-    int lightIndexOf(const tinygltf::Value& value) const {
-        const double index = value.IsNumber() ? value.GetNumberAsDouble() : -1.0;
-        if (!(index >= 0.0 && index <= double(std::numeric_limits<int>::max())) || index != std::floor(index))
-            fail(path_, "a node's KHR_lights_punctual light is not a light index");
-        return int(index);
     }
 
     Light readLight(int index, const glm::mat4& world) const {
