@@ -38,7 +38,10 @@ bool inside(const glm::vec3& p, const BvhNode& box) {
 // Every node reached once from the root, no deeper than kBvhMaxDepth, each
 // child's box inside its parent's, each leaf's corners inside its box, and
 // every triangle in exactly one leaf.
-void expectWellFormed(const Bvh& bvh, const Mesh& mesh) {
+// Every triangle in one leaf of at most kBvhMaxLeafTriangles, every box
+// inside its parent's, no deeper than kBvhMaxDepth; `deepest` gets the
+// deepest leaf's depth (the root's is 1).
+void expectWellFormed(const Bvh& bvh, const Mesh& mesh, uint32_t* deepest = nullptr) {
     ASSERT_EQ(bvh.triangles.size(), mesh.triangles());
     if (mesh.triangles() == 0) {
         EXPECT_TRUE(bvh.nodes.empty());
@@ -63,6 +66,8 @@ void expectWellFormed(const Bvh& bvh, const Mesh& mesh) {
             continue;
         }
         ASSERT_LE(size_t(node.offset) + node.count, bvh.triangles.size());
+        ASSERT_LE(node.count, kBvhMaxLeafTriangles) << "leaf " << index;
+        if (deepest) *deepest = std::max(*deepest, depth);
         for (uint32_t i = node.offset; i < node.offset + node.count; ++i) {
             uint32_t t = bvh.triangles[i];
             ASSERT_LT(t, mesh.triangles());
@@ -133,6 +138,25 @@ TEST(Bvh, EveryTriangleIsInOneLeafAndEveryBoxHoldsWhatItHolds) {
         Mesh mesh = meshOf(loadScene(name));
         expectWellFormed(buildBvh(mesh.positions, mesh.indices), mesh);
     }
+}
+
+TEST(Bvh, LeavesStayWithinTheirCountWhereSahWouldPassTheDepthLimit) {
+    // 100 triangles nested in one another at a shared corner, each 1.5 times
+    // the one before: SAH splits off the largest few at each level.
+    Mesh nested;
+    for (uint32_t i = 0; i < 100; ++i) {
+        const float size = std::pow(1.5f, float(i));
+        const uint32_t first = uint32_t(nested.positions.size());
+        nested.positions.insert(nested.positions.end(), {{0, 0, 0}, {size, 0, 0}, {0, size, 0}});
+        nested.indices.insert(nested.indices.end(), {first, first + 1, first + 2});
+    }
+    uint32_t unlimited = 0, limited = 0;
+    expectWellFormed(buildBvh(nested.positions, nested.indices), nested, &unlimited);
+    // 100 triangles in leaves of at most 7 need 5 levels; SAH alone goes deeper.
+    const uint32_t limit = 6;
+    ASSERT_GT(unlimited, limit) << "SAH no longer goes past the limit on this mesh, so this tests nothing";
+    expectWellFormed(buildBvh(nested.positions, nested.indices, limit), nested, &limited);
+    EXPECT_LE(limited, limit);
 }
 
 TEST(Bvh, ClosestHitsEqualABruteForceLoopOverEveryTriangle) {

@@ -10,6 +10,10 @@ namespace illum {
 namespace {
 
 constexpr int kBins = 16;
+// SAH's cost of a node's test against a triangle's: two box tests and a
+// stack step cost the compute path on lavapipe about three triangle tests
+// (docs/benchmarks.md, "Rays": the traversal was fastest with 3).
+constexpr float kNodeCost = 3.0f;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // A box's far distance grown by 2 gamma(3) (Ize, 2013), so that rounding in
 // the slab test never culls a box whose triangle the watertight test hits.
@@ -40,12 +44,14 @@ struct Builder {
     std::vector<glm::vec3> centroids;   // per triangle, of its box
     std::vector<uint32_t> order;        // triangles, partitioned in place as the tree grows
     std::vector<BvhNode> nodes;
+    uint32_t maxDepth;
 
     struct Range {
         uint32_t node, first, count, depth;
     };
 
-    Builder(const std::vector<glm::vec3>& p, const std::vector<uint32_t>& i) : positions(p), indices(i) {
+    Builder(const std::vector<glm::vec3>& p, const std::vector<uint32_t>& i, uint32_t depth)
+        : positions(p), indices(i), maxDepth(depth) {
         const size_t triangles = indices.size() / 3;
         boxes.resize(triangles);
         centroids.resize(triangles);
@@ -55,6 +61,25 @@ struct Builder {
         }
         order.resize(triangles);
         std::iota(order.begin(), order.end(), 0u);
+    }
+
+    // How many levels of halving by count take `count` triangles to leaves.
+    static uint32_t levelsToLeaves(uint32_t count) {
+        uint32_t levels = 0;
+        for (; count > kBvhMaxLeafTriangles; count = (count + 1) / 2) ++levels;
+        return levels;
+    }
+
+    // `r` as a leaf where it fits one, else halved by count at the median
+    // centroid on the axis of their largest extent.
+    std::array<uint32_t, 2> halvesAtMedian(const Range& r, const Box& centres) {
+        if (r.count <= kBvhMaxLeafTriangles) return {0, 0};
+        const glm::vec3 extent = centres.upper - centres.lower;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        const uint32_t half = (r.count + 1) / 2;
+        std::nth_element(order.begin() + r.first, order.begin() + r.first + half, order.begin() + r.first + r.count,
+                         [&](uint32_t a, uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+        return {half, r.count - half};
     }
 
     // Splits `r` where SAH says, or makes it a leaf; returns the two halves' sizes (0, 0 for a leaf).
@@ -67,25 +92,29 @@ struct Builder {
         BvhNode& node = nodes[r.node];
         node.lower = bounds.lower;
         node.upper = bounds.upper;
-        if (r.count == 1 || r.depth >= kBvhMaxDepth) return {0, 0};
+        if (r.count == 1) return {0, 0};
+        // Near the depth limit, halves by count: below this depth that is
+        // what still leaves every leaf within kBvhMaxLeafTriangles.
+        if (r.depth + 1 + levelsToLeaves(r.count) > maxDepth) return halvesAtMedian(r, centres);
 
+        // SAH over the bins of each axis: a split costs a node's test and each
+        // side's triangles by its area; a leaf costs its triangles.
         const glm::vec3 extent = centres.upper - centres.lower;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-        uint32_t leftCount = 0;
-        if (extent[axis] > 0.0f) {
+        auto binOf = [&](uint32_t t, int axis) {
+            const float scale = float(kBins) / extent[axis];
+            return std::min(kBins - 1, int((centroids[t][axis] - centres.lower[axis]) * scale));
+        };
+        float best = kInfinity;
+        int bestAxis = 0, bestSplit = 0;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (!(extent[axis] > 0.0f)) continue;
             std::array<Box, kBins> binBoxes;
             std::array<uint32_t, kBins> binCounts{};
-            const float scale = float(kBins) / extent[axis];
-            auto binOf = [&](uint32_t t) {
-                return std::min(kBins - 1, int((centroids[t][axis] - centres.lower[axis]) * scale));
-            };
             for (uint32_t i = r.first; i < r.first + r.count; ++i) {
-                int b = binOf(order[i]);
+                int b = binOf(order[i], axis);
                 binBoxes[size_t(b)].grow(boxes[order[i]]);
                 ++binCounts[size_t(b)];
             }
-            // SAH: a split costs a node test and each side's triangles by its area;
-            // a leaf costs its triangles.
             std::array<float, kBins> rightCost{};
             Box sweep;
             uint32_t count = 0;
@@ -94,26 +123,22 @@ struct Builder {
                 count += binCounts[size_t(b)];
                 rightCost[size_t(b)] = sweep.halfArea() * float(count);
             }
-            float best = kInfinity;
-            int bestSplit = 0;
             sweep = Box();
             count = 0;
             for (int b = 1; b < kBins; ++b) {
                 sweep.grow(binBoxes[size_t(b - 1)]);
                 count += binCounts[size_t(b - 1)];
                 float cost = sweep.halfArea() * float(count) + rightCost[size_t(b)];
-                if (count > 0 && count < r.count && cost < best) best = cost, bestSplit = b;
+                if (count > 0 && count < r.count && cost < best) best = cost, bestAxis = axis, bestSplit = b;
             }
-            const float leafCost = bounds.halfArea() * float(r.count);
-            if (r.count <= kBvhMaxLeafTriangles && (bestSplit == 0 || bounds.halfArea() + best >= leafCost))
-                return {0, 0};
-            if (bestSplit > 0) {
-                auto middle = std::partition(order.begin() + r.first, order.begin() + r.first + r.count,
-                                             [&](uint32_t t) { return binOf(t) < bestSplit; });
-                leftCount = uint32_t(middle - (order.begin() + r.first));
-            }
-        } else if (r.count <= kBvhMaxLeafTriangles) {
-            return {0, 0};
+        }
+        const float leafCost = bounds.halfArea() * float(r.count);
+        if (r.count <= kBvhMaxLeafTriangles && (bestSplit == 0 || kNodeCost * bounds.halfArea() + best >= leafCost)) return {0, 0};
+        uint32_t leftCount = 0;
+        if (bestSplit > 0) {
+            auto middle = std::partition(order.begin() + r.first, order.begin() + r.first + r.count,
+                                         [&](uint32_t t) { return binOf(t, bestAxis) < bestSplit; });
+            leftCount = uint32_t(middle - (order.begin() + r.first));
         }
         if (leftCount == 0 || leftCount == r.count) leftCount = r.count / 2;  // every centroid in one place
         return {leftCount, r.count - leftCount};
@@ -198,8 +223,8 @@ void traverse(const Bvh& bvh, const std::vector<glm::vec3>& positions, const std
 
 }  // namespace
 
-Bvh buildBvh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
-    return Builder(positions, indices).build();
+Bvh buildBvh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices, uint32_t maxDepth) {
+    return Builder(positions, indices, std::min(maxDepth, kBvhMaxDepth)).build();
 }
 
 WatertightRay::WatertightRay(const glm::vec3& o, const glm::vec3& d) : origin(o), direction(d) {

@@ -1,6 +1,7 @@
 // A bounding-volume hierarchy over a scene's triangles, for rays: built once
 // on the CPU, in world space, by binned SAH (the surface area heuristic over
-// 16 bins of the triangles' centroids along the longest axis). Rays are
+// 16 bins of the triangles' centroids along each axis, the cheapest split
+// taken). Rays are
 // tested against triangles with the watertight test of Woop, Benthin and
 // Wald (2013, "Watertight Ray/Triangle Intersection"), so that no ray passes
 // between two triangles that share an edge.
@@ -33,10 +34,14 @@ struct Bvh {
 // Deep enough for any tree the builder makes: it stops splitting at this
 // depth, so a traversal's stack of this many entries never overflows.
 inline constexpr uint32_t kBvhMaxDepth = 48;
-inline constexpr uint32_t kBvhMaxLeafTriangles = 4;  // leaves hold at most this many, short of kBvhMaxDepth
+// Leaves hold at most this many, short of kBvhMaxDepth (7 with kNodeCost 3
+// was the fastest on lavapipe; docs/benchmarks.md, "Rays").
+inline constexpr uint32_t kBvhMaxLeafTriangles = 7;
 
-// `indices` a triangle list into `positions`.
-Bvh buildBvh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices);
+// `indices` a triangle list into `positions`. `maxDepth`, at most
+// kBvhMaxDepth, is there for the tests, to reach the limit on a small mesh.
+Bvh buildBvh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
+             uint32_t maxDepth = kBvhMaxDepth);
 
 // A ray set up for the watertight test: its axes permuted so that z is its
 // largest component, and the shear that takes it to +z. `direction` is not
