@@ -95,11 +95,15 @@ bool bvhTriangleHit(BvhRay ray, vec3 p0, vec3 p1, vec3 p2, float tMax, out float
 // the alpha of masked and blended materials).
 bool candidateStops(uint triangle, vec2 hit);
 
-// The traversal stacks, in workgroup memory, one per invocation, of node
-// indices: lavapipe keeps a local array indexed by a variable in memory lane
-// by lane, which made each step of the traversal dearer. 12 KiB for 64
+// The traversal stacks, in workgroup memory, one per invocation: lavapipe
+// keeps a local array indexed by a variable in memory lane by lane, which
+// made each step of the traversal dearer. An entry is a node's (offset,
+// count) in one uint (bvhEntryBits), so a pop needs no fetch: 12 KiB for 64
 // invocations, inside Vulkan's least maxComputeSharedMemorySize (16 KiB).
 shared uint bvhStacks[gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z][ILLUM_BVH_MAX_DEPTH];
+
+uint bvhEntryBits(uvec2 node) { return (node.x << ILLUM_BVH_COUNT_BITS) | node.y; }
+uvec2 bvhEntryNode(uint bits) { return uvec2(bits >> ILLUM_BVH_COUNT_BITS, bits & ((1u << ILLUM_BVH_COUNT_BITS) - 1u)); }
 
 // Where a ray met a triangle: the triangle (its index in the index list,
 // / 3), the distance along the ray, and the barycentrics of corners 1 and 2.
@@ -118,10 +122,11 @@ struct BvhHit {
 // measured only a little faster on lavapipe, and is not kept
 // (docs/benchmarks.md, "Rays", says why).
 //
-// A node is visited with its first entry and count as its parent's fetch
-// found them: an inner node's children lie side by side, so one step
-// fetches both boxes and both children's (offset, count) in four texels;
-// only a node taken back from the stack is fetched again.
+// A node is visited with its (offset, count) as its parent's fetch found
+// them: an inner node's children lie side by side, so one step fetches both
+// boxes and both children's (offset, count) in four texels, and the stack
+// keeps the (offset, count) of the child left for later. The inner nodes
+// are walked until the ray has a leaf, then the leaf's triangles tested.
 bool bvhTrace(vec3 origin, vec3 direction, float tMax, bool anyHit, bool opaque, out BvhHit hit) {
     hit = BvhHit(0u, 0.0, vec2(0.0));
     BvhRay ray = bvhRay(origin, direction);
@@ -131,43 +136,44 @@ bool bvhTrace(vec3 origin, vec3 direction, float tMax, bool anyHit, bool opaque,
     int size = 0;
     uvec2 current = floatBitsToUint(vec2(rootLower.w, rootUpper.w));  // (offset, count)
     for (;;) {
-        if (current.y > 0u) {
-            for (uint i = current.x; i < current.x + current.y; ++i) {
-                vec4 p0 = texelFetch(bvhTriangles, int(3u * i));
-                float t;
-                vec2 barycentrics;
-                if (bvhTriangleHit(ray, p0.xyz, texelFetch(bvhTriangles, int(3u * i + 1u)).xyz,
-                                   texelFetch(bvhTriangles, int(3u * i + 2u)).xyz, tMax, t, barycentrics) &&
-                    (opaque || candidateStops(floatBitsToUint(p0.w), barycentrics))) {
-                    hit = BvhHit(floatBitsToUint(p0.w), t, barycentrics);
-                    if (anyHit) return true;
-                    found = true;
-                    tMax = t;
-                }
-            }
-        } else {
+        // Inner nodes, until this ray has a leaf to test.
+        while (current.y == 0u) {
             int at = int(2u * current.x);
             vec4 lower0 = texelFetch(bvhNodes, at), upper0 = texelFetch(bvhNodes, at + 1);
             vec4 lower1 = texelFetch(bvhNodes, at + 2), upper1 = texelFetch(bvhNodes, at + 3);
             float near = bvhEntry(ray, lower0.xyz, upper0.xyz, tMax), far = bvhEntry(ray, lower1.xyz, upper1.xyz, tMax);
             uvec2 first = floatBitsToUint(vec2(lower0.w, upper0.w)), second = floatBitsToUint(vec2(lower1.w, upper1.w));
-            uint secondIndex = current.x + 1u;
             if (far < near) {
                 float d = near;
                 near = far;
                 far = d;
+                uvec2 swap = first;
                 first = second;
-                secondIndex = current.x;
+                second = swap;
             }
             if (near != kBvhInfinity) {
-                if (far != kBvhInfinity) bvhStacks[gl_LocalInvocationIndex][size++] = secondIndex;
+                if (far != kBvhInfinity) bvhStacks[gl_LocalInvocationIndex][size++] = bvhEntryBits(second);
                 current = first;
-                continue;
+            } else {
+                if (size == 0) return found;
+                current = bvhEntryNode(bvhStacks[gl_LocalInvocationIndex][--size]);
+            }
+        }
+        for (uint i = current.x; i < current.x + current.y; ++i) {
+            vec4 p0 = texelFetch(bvhTriangles, int(3u * i));
+            float t;
+            vec2 barycentrics;
+            if (bvhTriangleHit(ray, p0.xyz, texelFetch(bvhTriangles, int(3u * i + 1u)).xyz,
+                               texelFetch(bvhTriangles, int(3u * i + 2u)).xyz, tMax, t, barycentrics) &&
+                (opaque || candidateStops(floatBitsToUint(p0.w), barycentrics))) {
+                hit = BvhHit(floatBitsToUint(p0.w), t, barycentrics);
+                if (anyHit) return true;
+                found = true;
+                tMax = t;
             }
         }
         if (size == 0) return found;
-        uint popped = bvhStacks[gl_LocalInvocationIndex][--size];
-        current = floatBitsToUint(vec2(texelFetch(bvhNodes, int(2u * popped)).w, texelFetch(bvhNodes, int(2u * popped + 1u)).w));
+        current = bvhEntryNode(bvhStacks[gl_LocalInvocationIndex][--size]);
     }
 }
 

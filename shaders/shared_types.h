@@ -131,6 +131,10 @@ using mat4 = glm::mat4;
 // The deepest BVH the builder makes (src/scene/bvh.h, kBvhMaxDepth), and so
 // the traversal's stack (bvh.glsl).
 #define ILLUM_BVH_MAX_DEPTH 48
+// A traversal stack entry packs a node's (offset, count) into one uint:
+// the count in the low bits (src/scene/bvh.h, kBvhMaxLeafTriangles, is below
+// 1 << ILLUM_BVH_COUNT_BITS), the offset above them.
+#define ILLUM_BVH_COUNT_BITS 3
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 

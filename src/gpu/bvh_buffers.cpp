@@ -1,8 +1,10 @@
 #include "bvh_buffers.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "bvh.h"
+#include "errors.h"
 #include "render_pipelines.h"
 #include "shared_types.h"
 
@@ -10,6 +12,7 @@ namespace illum {
 namespace {
 
 static_assert(ILLUM_BVH_MAX_DEPTH == kBvhMaxDepth, "the shaders' traversal stack is the builder's depth");
+static_assert(kBvhMaxLeafTriangles < (1u << ILLUM_BVH_COUNT_BITS), "a leaf's count fits a stack entry's low bits");
 
 constexpr VkBufferUsageFlags kTexels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 
@@ -37,6 +40,10 @@ BvhBuffers::BvhBuffers(const VulkanContext& context, const std::vector<glm::vec3
     }
     checkTexelCount(context, 2 * uint64_t(bvh.nodes.size()), "the BVH's nodes");
     checkTexelCount(context, 3 * uint64_t(bvh.triangles.size()), "the BVH's triangles");
+    // A stack entry keeps an offset (a node's, or a leaf's first triangle) above the count's bits.
+    if (std::max(bvh.nodes.size(), bvh.triangles.size()) >= (size_t(1) << (32 - ILLUM_BVH_COUNT_BITS)))
+        throw Error("the BVH has " + std::to_string(bvh.nodes.size()) + " nodes, over the traversal's limit of " +
+                    std::to_string(size_t(1) << (32 - ILLUM_BVH_COUNT_BITS)));
     std::vector<glm::vec4> nodes(2 * bvh.nodes.size());
     static_assert(sizeof(BvhNode) == 2 * sizeof(glm::vec4));
     std::memcpy(nodes.data(), bvh.nodes.data(), bvh.nodes.size() * sizeof(BvhNode));
