@@ -10,8 +10,8 @@
 # Needs ./build/illum, ../shared, and libembree-dev (apt-get install
 # libembree-dev). On Debian 12 it measures Mesa 22.3's lavapipe, and Mesa
 # 25's too through scripts/mesa25.sh. illum's rays take the shading pass's
-# time with shadows less its time without (the median of 5 renders each)
-# over the number of rays Embree counts: the same rays, one per covered
+# time with shadows less its time without (the median over 7 pairs of
+# renders, one without and one with) over the number of rays Embree counts: the same rays, one per covered
 # pixel whose normal faces the light. Nothing is written to the checkout.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -29,13 +29,11 @@ cd "$work"
 python3 "$anchor/gen_scene.py" "$n" > /dev/null
 g++ -O2 -std=c++17 "$anchor/embree_shadows.cpp" -o embree_shadows -lembree3 -lpthread
 
-# The median of the shading pass's GPU ms over 5 renders of the scene, by
-# the command in the array `illum`, with the flags given.
+# The shading pass's GPU ms in one render of the scene, by the command in
+# the array `illum`, with the flags given.
 shade_ms() {
-  for _ in 1 2 3 4 5; do
-    "${illum[@]}" render scene.json --shading phong --size 1280x720 "$@" --output "$work/out.pfm" 2>&1 |
-      grep -o 'shade [0-9.]*' | cut -d' ' -f2
-  done | sort -n | sed -n 3p
+  "${illum[@]}" render scene.json --shading phong --size 1280x720 "$@" --output "$work/out.pfm" 2>&1 |
+    grep -o 'shade [0-9.]*' | cut -d' ' -f2
 }
 
 out="$(./embree_shadows "$n" "$LP_NUM_THREADS")"
@@ -52,11 +50,25 @@ measure() {  # LABEL RAYS-FLAG COMMAND...
     echo "$label: --rays $path is not available here"
     return 0
   fi
-  off="$(shade_ms --shadows off)"
-  on="$(shade_ms --shadows on --rays "$path")"
-  awk -v l="$label" -v off="$off" -v on="$on" -v rays="$rays" 'BEGIN {
-    printf "%s: shading %.1f ms without shadows, %.1f with: %.2f million rays a second\n",
-           l, off, on, rays / ((on - off) / 1000) / 1e6 }'
+  # Renders without and with shadows in turn, 7 pairs: each pair's
+  # difference is taken while the machine runs at one speed, and the
+  # medians of the differences and of each side are printed.
+  local pairs=""
+  for _ in 1 2 3 4 5 6 7; do
+    off="$(shade_ms --shadows off)"
+    on="$(shade_ms --shadows on --rays "$path")"
+    pairs+="$off $on"$'\n'
+  done
+  printf '%s' "$pairs" | awk -v l="$label" -v rays="$rays" '
+    function median(a, n,   i, j, t) {
+      for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
+      return a[int((n + 1) / 2)]
+    }
+    { off[NR] = $1; on[NR] = $2; diff[NR] = $2 - $1 }
+    END {
+      d = median(diff, NR)
+      printf "%s: shading %.1f ms without shadows, %.1f with (medians of 7 pairs): %.2f million rays a second\n",
+             l, median(off, NR), median(on, NR), rays / (d / 1000) / 1e6 }'
 }
 
 driver="$("$root/build/illum" devices | grep -o 'Mesa [0-9.]*' | head -1)"
