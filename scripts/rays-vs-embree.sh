@@ -11,8 +11,9 @@
 # libembree-dev). On Debian 12 it measures Mesa 22.3's lavapipe, and Mesa
 # 25's too through scripts/mesa25.sh. illum's rays take the shading pass's
 # time with shadows less its time without (the median over 7 pairs of
-# renders, one without and one with) over the number of rays Embree counts: the same rays, one per covered
-# pixel whose normal faces the light. Nothing is written to the checkout.
+# renders, one without and one with) over the number of rays Embree counts:
+# the same rays, one per covered pixel whose normal faces the light. Nothing
+# is written to the checkout.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 anchor="$root/../shared/anchors/embree-shadows"

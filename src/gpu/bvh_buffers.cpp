@@ -42,8 +42,9 @@ BvhBuffers::BvhBuffers(const VulkanContext& context, const std::vector<glm::vec3
     checkTexelCount(context, 3 * uint64_t(bvh.triangles.size()), "the BVH's triangles");
     // A stack entry keeps an offset (a node's, or a leaf's first triangle) above the count's bits.
     if (std::max(bvh.nodes.size(), bvh.triangles.size()) >= (size_t(1) << (32 - ILLUM_BVH_COUNT_BITS)))
-        throw Error("the BVH has " + std::to_string(bvh.nodes.size()) + " nodes, over the traversal's limit of " +
-                    std::to_string(size_t(1) << (32 - ILLUM_BVH_COUNT_BITS)));
+        throw Error("the BVH's " + std::to_string(bvh.nodes.size()) + " nodes and " +
+                    std::to_string(bvh.triangles.size()) + " leaf triangles are over the traversal's limit of " +
+                    std::to_string(size_t(1) << (32 - ILLUM_BVH_COUNT_BITS)) + " each");
     std::vector<glm::vec4> nodes(2 * bvh.nodes.size());
     static_assert(sizeof(BvhNode) == 2 * sizeof(glm::vec4));
     std::memcpy(nodes.data(), bvh.nodes.data(), bvh.nodes.size() * sizeof(BvhNode));

@@ -133,7 +133,8 @@ struct Builder {
             }
         }
         const float leafCost = bounds.halfArea() * float(r.count);
-        if (r.count <= kBvhMaxLeafTriangles && (bestSplit == 0 || kNodeCost * bounds.halfArea() + best >= leafCost)) return {0, 0};
+        if (r.count <= kBvhMaxLeafTriangles && (bestSplit == 0 || kNodeCost * bounds.halfArea() + best >= leafCost))
+            return {0, 0};
         uint32_t leftCount = 0;
         if (bestSplit > 0) {
             auto middle = std::partition(order.begin() + r.first, order.begin() + r.first + r.count,

@@ -31,11 +31,11 @@ struct Bvh {
     std::vector<uint32_t> triangles;  // triangle indices (into the index list, / 3), leaf by leaf
 };
 
-// Deep enough for any tree the builder makes: it stops splitting at this
-// depth, so a traversal's stack of this many entries never overflows.
+// Deep enough for any tree the builder makes: it never goes past this depth,
+// so a traversal's stack of this many entries never overflows.
 inline constexpr uint32_t kBvhMaxDepth = 48;
-// Leaves hold at most this many, short of kBvhMaxDepth (7 with kNodeCost 3
-// was the fastest on lavapipe; docs/benchmarks.md, "Rays").
+// Leaves hold at most this many triangles (7, with SAH weighing a node's test
+// as three triangles', was the fastest on lavapipe; docs/benchmarks.md, "Rays").
 inline constexpr uint32_t kBvhMaxLeafTriangles = 7;
 
 // `indices` a triangle list into `positions`. `maxDepth`, at most

@@ -64,9 +64,10 @@ void checkBufferLengths(const std::string& path, const nlohmann::json& doc) {
 // none, and illum reads the light itself. Each must be an index.
 void checkExtensionIndices(const std::string& path, const nlohmann::json& doc) {
     auto checkIndexAt = [&](const nlohmann::json& value, const std::string& where) {
+        const int largest = std::numeric_limits<int>::max();
         double index = value.is_number() ? value.get<double>() : -1.0;
-        if (!(index >= 0.0 && index <= double(std::numeric_limits<int>::max()) && index == std::floor(index)))
-            fail(path, where + " is not an index (a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max()) + ")");
+        if (!(index >= 0.0 && index <= double(largest) && index == std::floor(index)))
+            fail(path, where + " is not an index (a whole number from 0 to " + std::to_string(largest) + ")");
     };
     // Calls check(extension, where) for each object's extension `name`.
     auto eachExtension = [&](const char* list, const char* name, auto check) {
@@ -83,7 +84,8 @@ void checkExtensionIndices(const std::string& path, const nlohmann::json& doc) {
     // The index this extension must name (glTF requires it).
     auto oneIndex = [&](const char* key) {
         return [&, key](const nlohmann::json& extension, const std::string& where) {
-            checkIndexAt(extension.is_object() ? extension.value(key, nlohmann::json()) : nlohmann::json(), where + "." + key);
+            const nlohmann::json none;
+            checkIndexAt(extension.is_object() ? extension.value(key, none) : none, where + "." + key);
         };
     };
     // A list of indices, where the extension has one.
