@@ -36,11 +36,9 @@ bool inside(const glm::vec3& p, const BvhNode& box) {
 }
 
 // Every node reached once from the root, no deeper than kBvhMaxDepth, each
-// child's box inside its parent's, each leaf's corners inside its box, and
-// every triangle in exactly one leaf.
-// Every triangle in one leaf of at most kBvhMaxLeafTriangles, every box
-// inside its parent's, no deeper than kBvhMaxDepth; `deepest` gets the
-// deepest leaf's depth (the root's is 1).
+// child's box inside its parent's, each leaf's corners inside its box, every
+// leaf of at most kBvhMaxLeafTriangles, and every triangle in exactly one
+// leaf. `deepest` gets the deepest leaf's depth (the root's is 1).
 void expectWellFormed(const Bvh& bvh, const Mesh& mesh, uint32_t* deepest = nullptr) {
     ASSERT_EQ(bvh.triangles.size(), mesh.triangles());
     if (mesh.triangles() == 0) {
