@@ -19,6 +19,9 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // the slab test never culls a box whose triangle the watertight test hits.
 constexpr float kFarScale = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
 
+// The axis of v's largest component, the first of equals.
+int largestAxis(const glm::vec3& v) { return v.x >= v.y && v.x >= v.z ? 0 : v.y >= v.z ? 1 : 2; }
+
 struct Box {
     glm::vec3 lower{kInfinity}, upper{-kInfinity};
 
@@ -74,8 +77,7 @@ struct Builder {
     // centroid on the axis of their largest extent.
     std::array<uint32_t, 2> halvesAtMedian(const Range& r, const Box& centres) {
         if (r.count <= kBvhMaxLeafTriangles) return {0, 0};
-        const glm::vec3 extent = centres.upper - centres.lower;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        const int axis = largestAxis(centres.upper - centres.lower);
         const uint32_t half = (r.count + 1) / 2;
         std::nth_element(order.begin() + r.first, order.begin() + r.first + half, order.begin() + r.first + r.count,
                          [&](uint32_t a, uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
@@ -229,8 +231,7 @@ Bvh buildBvh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t
 }
 
 WatertightRay::WatertightRay(const glm::vec3& o, const glm::vec3& d) : origin(o), direction(d) {
-    const glm::vec3 a = glm::abs(d);
-    kz = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+    kz = largestAxis(glm::abs(d));
     kx = (kz + 1) % 3;
     ky = (kx + 1) % 3;
     if (d[kz] < 0.0f) std::swap(kx, ky);  // keeps the triangles' winding
