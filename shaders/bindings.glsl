@@ -40,6 +40,8 @@ layout(std140, set = 0, binding = ILLUM_BINDING_UNIFORM_LIGHTS) uniform UniformL
 // Per pixel (y * width + x): [2i] diffuse, [2i+1] specular sums of the passes so far.
 layout(std430, set = 0, binding = ILLUM_BINDING_PARTIAL_SUMS) buffer PartialSums { vec4 partialSums[]; };
 layout(push_constant) uniform LightPassBlock { uvec4 lightPass; };
+// Whitted's rays, counted (shared_types.h, ILLUM_BINDING_RAY_COUNTS).
+layout(std430, set = 0, binding = ILLUM_BINDING_RAY_COUNTS) buffer RayCounts { uvec4 rayCounts; };
 
 // Light `index` of binding 4 (shared_types.h, ILLUM_BINDING_LIGHTS).
 Light texelLight(uint index) {

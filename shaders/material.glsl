@@ -13,10 +13,27 @@ struct Coefficients {
     vec3 ks;
     float ns;
     vec3 emission;
+    // Whitted's (the local methods leave them unread): k_r, k_t, the index of refraction.
+    vec3 kr;
+    vec3 kt;
+    float ior;
 };
 
+// A metallic-roughness material's k_r and k_t (material_mapping.cpp):
+// F0 x (1 - roughness)^2, and the transmission factor x the base colour.
+void metallicRoughnessRays(Material m, vec3 base, vec3 f0, float roughness, inout Coefficients c) {
+    c.kr = f0 * ((1.0 - roughness) * (1.0 - roughness));
+    c.kt = m.transmit.w * base;
+}
+
 Coefficients materialCoefficients(Material m) {
-    return Coefficients(m.ka.rgb, m.kd.rgb, m.ksShininess.rgb, m.ksShininess.w, m.emission.rgb);
+    Coefficients c = Coefficients(m.ka.rgb, m.kd.rgb, m.ksShininess.rgb, m.ksShininess.w, m.emission.rgb,
+                                  m.reflectIor.rgb, m.transmit.rgb, m.reflectIor.w);
+    if (int(m.kd.w) == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
+        vec3 f0 = mix(vec3(ILLUM_DIELECTRIC_F0), m.baseColor.rgb, m.baseColor.w);
+        metallicRoughnessRays(m, m.baseColor.rgb, f0, m.emission.w, c);
+    }
+    return c;
 }
 
 // The texture coordinates at a pixel (xy TEXCOORD_0, zw TEXCOORD_1), and
@@ -83,6 +100,7 @@ Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertex
         c.ns = textureRoughness ? shininessForRoughness(roughness) : m.ksShininess.w;
         c.ks = f0 * ((c.ns + 2.0) / 8.0);
         c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+        metallicRoughnessRays(m, base, f0, roughness, c);
     } else {  // unlit: the base colour, emitted
         c.emission = m.baseColor.rgb * surface;
     }

@@ -26,6 +26,8 @@ Material materialAt(uint index) {
         m.samplers[k] = texelFetch(materialTexels, at + 10 + k);
     }
     for (int k = 0; k < 2 * ILLUM_SLOTS; ++k) m.transforms[k] = uintBitsToFloat(texelFetch(materialTexels, at + 12 + k));
+    m.reflectIor = uintBitsToFloat(texelFetch(materialTexels, at + 22));
+    m.transmit = uintBitsToFloat(texelFetch(materialTexels, at + 23));
     return m;
 }
 

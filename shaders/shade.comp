@@ -6,7 +6,8 @@
 // light_points.comp left per face or per vertex: the colour itself where no
 // material varies per pixel, else the two sums, which the pixel's
 // coefficients scale; Phong evaluates the lights here, with the normal
-// interpolated and renormalised.
+// interpolated and renormalised; Whitted as Phong, then adds what its
+// reflected and refracted rays bring back (whitted.glsl).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_shuffle : require
@@ -42,6 +43,10 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 #include "shadows.glsl"
 #include "illumination.glsl"
 #include "light_loops.glsl"
+#include "whitted.glsl"
+
+// Phong and Whitted evaluate the lights at the pixel's own point.
+const bool PER_PIXEL = SHADING == ILLUM_SHADING_PHONG || SHADING == ILLUM_SHADING_WHITTED;
 
 // True where the raster pass interpolated Gouraud's colours into the
 // position's place (gbuffer.frag's ILLUM_WRITE_COLOURS) and this pass copies
@@ -131,14 +136,14 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
             colour += b[k] * vertices[t.index[k]].colour.rgb;
             tangent += b[k] * vertices[t.index[k]].tangent;
         }
-        c = pixelCoefficients(m, texcoords, colour, SHADING == ILLUM_SHADING_PHONG);
-        if (SHADING == ILLUM_SHADING_PHONG) N = mappedNormal(m, texcoords, N, tangent);
+        c = pixelCoefficients(m, texcoords, colour, PER_PIXEL);
+        if (PER_PIXEL) N = mappedNormal(m, texcoords, N, tangent);
     }
     // A face seen from behind is double-sided (the G-buffer pass culled the
     // others): it is lit with its normal flipped toward the viewer.
     bool back = doubleSided(m) && s.fromBehind;
     if (back) N = -N;
-    if (SHADOWS && SHADING == ILLUM_SHADING_PHONG) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
+    if (SHADOWS && PER_PIXEL) shadowLift = liftToSmoothSurface(t, b, P, back ? -1.0 : 1.0);
     if (VIEW == ILLUM_VIEW_NORMALS) {
         colour = N * 0.5 + 0.5;
         return true;
@@ -151,7 +156,7 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
 
     // The back faces' per-vertex values are in pointLighting's second half (light_points.comp).
     const uint backHalf = SHADING == ILLUM_SHADING_GOURAUD && back ? frame.counts2.x : 0u;
-    if (SHADING != ILLUM_SHADING_PHONG && !MATERIAL_INPUTS) {
+    if (!PER_PIXEL && !MATERIAL_INPUTS) {
         if (SHADING == ILLUM_SHADING_FLAT) {
             colour = pointLighting[2u * triangle].rgb;
         } else {
@@ -196,8 +201,25 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
     colour = viewedColour(c, sums);
+#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+    // The primary ray's direction from the eye to P, under either camera.
+    if (SHADING == ILLUM_SHADING_WHITTED && VIEW == ILLUM_VIEW_SHADED && frame.counts2.w > 0u)
+        colour += tracedLight(P, N, geometricNormal(t), normalize(P - frame.eye.xyz), c);
+#endif
     return true;
 }
+
+#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+// Adds this invocation's rays to the frame's counts (the benchmark reports
+// them): a sum over the subgroup, and one atomic add for it.
+void countRays() {
+    uvec2 counts = subgroupAdd(uvec2(raysTraced, shadowRaysCast));
+    if (subgroupElect()) {
+        atomicAdd(rayCounts.x, counts.x);
+        atomicAdd(rayCounts.y, counts.y);
+    }
+}
+#endif
 
 void main() {
     uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel()
@@ -207,4 +229,7 @@ void main() {
     // a branch, so a store on each early way out cost each (docs/benchmarks.md).
     vec3 colour;
     if (shadePixel(pixel, colour)) writePixel(pixel, colour);
+#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+    if (SHADING == ILLUM_SHADING_WHITTED) countRays();
+#endif
 }

@@ -17,6 +17,8 @@
 
 // Added to every shadow ray's origin: shade.comp sets it per pixel (liftToSmoothSurface).
 vec3 shadowLift = vec3(0.0);
+// The shadow rays this invocation cast (Whitted's frames count them: shade.comp's countRays).
+uint shadowRaysCast = 0u;
 
 #if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
 // True when no material's alpha can let a shadow ray through: no hit asks candidateStops.
@@ -68,7 +70,9 @@ bool rayReaches(vec3 origin, vec3 L, float end) { return !bvhOccluded(origin, L,
 bool lightVisible(vec3 P, vec3 N, vec3 L, float d) {
     float offset = frame.shadowRays.x;
     float end = d < 0.0 ? frame.shadowRays.y : d - offset;
-    return end <= 0.0 || rayReaches(P + shadowLift + N * offset, L, end);
+    if (end <= 0.0) return true;
+    ++shadowRaysCast;
+    return rayReaches(P + shadowLift + N * offset, L, end);
 }
 #else
 bool lightVisible(vec3 P, vec3 N, vec3 L, float d) { return true; }

@@ -18,6 +18,7 @@ using mat4 = glm::mat4;
 #define ILLUM_SHADING_FLAT 0
 #define ILLUM_SHADING_GOURAUD 1
 #define ILLUM_SHADING_PHONG 2
+#define ILLUM_SHADING_WHITTED 3
 #define ILLUM_SPECULAR_BLINN 0
 #define ILLUM_SPECULAR_PHONG 1
 
@@ -86,7 +87,10 @@ using mat4 = glm::mat4;
 // queries), a root that no ray enters (src/gpu/bvh_buffers.h).
 #define ILLUM_BINDING_BVH_NODES 22
 #define ILLUM_BINDING_BVH_TRIANGLES 23
-#define ILLUM_BINDING_COUNT 24
+// What a Whitted frame's shading pass traced (shade.comp, countRays): x the
+// reflected and refracted rays, y the shadow rays; zw unused.
+#define ILLUM_BINDING_RAY_COUNTS 24
+#define ILLUM_BINDING_COUNT 25
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -135,6 +139,9 @@ using mat4 = glm::mat4;
 // the count in the low bits (src/scene/bvh.h, kBvhMaxLeafTriangles, is below
 // 1 << ILLUM_BVH_COUNT_BITS), the offset above them.
 #define ILLUM_BVH_COUNT_BITS 3
+// Whitted's deepest ray tree (--depth, render_settings.h's kMaxDepth), and
+// so its stack of rays waiting to be traced (whitted.glsl).
+#define ILLUM_MAX_DEPTH 16
 
 #define ILLUM_NO_TEXTURE 0xffffffffu
 
@@ -253,9 +260,13 @@ struct Material {
     uvec4 texCoords[2];      // likewise: the slot's TEXCOORD set, 0 or 1
     uvec4 samplers[2];       // likewise: wrap modes and filters (ILLUM_WRAP_*, ILLUM_SAMPLER_*, ILLUM_MIP_*)
     vec4 transforms[2 * ILLUM_SLOTS];  // slot k: rows 2k and 2k+1, uv' = (dot(row, (u, v, 1)), ...)
+    // Whitted's: rgb k_r (metallic-roughness: derived per pixel instead); w the index of refraction.
+    vec4 reflectIor;
+    // rgb k_t; w: KHR_materials_transmission's factor (metallic-roughness, where k_t = it x the base colour).
+    vec4 transmit;
 };
 // A Material's 16-byte texels, in the order of its members (materialAt).
-#define ILLUM_MATERIAL_TEXELS 22
+#define ILLUM_MATERIAL_TEXELS 24
 
 // One mip level of a texture inside the texel buffer: RGBA8 as stored (sRGB
 // or linear by the slot that reads it), rows top to bottom. A texture's
@@ -276,7 +287,7 @@ struct Frame {
     vec4 boundsMin;      // xyz: the scene's bounds (the positions debug view)
     vec4 boundsMax;
     uvec4 counts;        // x: width, y: height, z: light count, w: triangle count
-    uvec4 counts2;       // x: vertex count; y, z: point and spot lights (the lights are sorted by type); w unused
+    uvec4 counts2;       // x: vertex count; y, z: point and spot lights (the lights are sorted by type); w: Whitted's depth
     // Tiled culling: the world-space grid of lights with a range (cull.comp).
     vec4 gridMin;        // xyz: the grid's lower corner
     vec4 gridCell;       // xyz: one cell's size

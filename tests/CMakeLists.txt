@@ -14,7 +14,8 @@ add_executable(illum_tests
   reference_render.cpp
   shading_test.cpp
   shadows_test.cpp
-  timing_test.cpp)
+  timing_test.cpp
+  whitted_test.cpp)
 target_link_libraries(illum_tests PRIVATE illum_demo GTest::gtest_main)
 target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 # ../shared (the real glTF models) sits beside the checkout; tests skip without it.
@@ -52,6 +53,11 @@ set(ILLUM_FULL_TIER_TESTS
   Faults.ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang
   SharedModels.EveryModelLoadsAndRendersInAllThreeMethods
   Rays/ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight/*
+  # Whitted: depth 0 against Phong on every scene, shadows on and off (the
+  # quick tier: one scene with shadows), and under tiled culling (each
+  # pipeline of it compiles for seconds with ray queries).
+  Rays/WhittedTest.DepthZeroIsPhongOnEverySceneWithAndWithoutShadows/*
+  Rays/WhittedTest.AMirrorSphereMatchesTheReferenceUnderTiledCulling/*
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.
   Bench.MeasuresEachGBufferLayout

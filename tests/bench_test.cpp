@@ -57,8 +57,10 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
                                          "lights", "pass", "frames", "median_ms", "min_ms", "max_ms",
                                          "mean_lights_per_pixel", "max_lights_per_pixel"};
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(rows[0].at(i), expected[i]);
-    EXPECT_EQ(rows[0][rows[0].size() - 2], "shadows");
-    EXPECT_EQ(rows[0].back(), "gbuffer");
+    EXPECT_EQ(rows[0][rows[0].size() - 4], "shadows");
+    EXPECT_EQ(rows[0][rows[0].size() - 3], "gbuffer");
+    EXPECT_EQ(rows[0][rows[0].size() - 2], "rays_per_pixel");
+    EXPECT_EQ(rows[0].back(), "rays_per_second");
     // (gouraud, phong) x (none, tiled) x 2 counts x 4 passes
     ASSERT_EQ(rows.size(), 1u + 4 * 2 * 4);
     for (size_t r = 1; r < rows.size(); ++r) {
@@ -74,9 +76,11 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
         EXPECT_LE(most, lights);
         EXPECT_GE(double(most) + 1e-9, mean);
         EXPECT_EQ(rows[r][2], "64");
-        EXPECT_EQ(rows[r][rows[r].size() - 2], "off");  // no --shadows: the procedural lights cast none
+        EXPECT_EQ(rows[r][rows[r].size() - 4], "off");  // no --shadows: the procedural lights cast none
         // The default, auto: each method's faster layout (the city is untextured: Gouraud's colours are rasterised).
-        EXPECT_EQ(rows[r].back(), rows[r][5] == "flat" ? "visibility" : "attributes");
+        EXPECT_EQ(rows[r][rows[r].size() - 3], rows[r][5] == "flat" ? "visibility" : "attributes");
+        EXPECT_EQ(rows[r][rows[r].size() - 2], "0.0000");  // rays: Whitted's only
+        EXPECT_EQ(rows[r].back(), "0.0000");
         if (rows[r][8] == "cull" && (rows[r][6] == "none" || rows[r][5] == "gouraud")) {
             EXPECT_EQ(median, 0.0);  // no cull pass ran: written as 0 (Gouraud culls in its light pass)
         }
@@ -113,7 +117,7 @@ TEST(Bench, MeasuresEachGBufferLayout) {
     auto rows = parseCsv(slurp(dir + "/b.csv"));
     ASSERT_EQ(rows.size(), 1u + 2 * 4);  // two layouts x 4 passes
     std::map<std::string, size_t> byLayout;
-    for (size_t r = 1; r < rows.size(); ++r) ++byLayout[rows[r].back()];
+    for (size_t r = 1; r < rows.size(); ++r) ++byLayout[rows[r][rows[r].size() - 3]];
     EXPECT_EQ(byLayout["visibility"], 4u);
     EXPECT_EQ(byLayout["attributes"], 4u);
     std::string table = slurp(dir + "/out.txt");

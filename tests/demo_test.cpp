@@ -229,37 +229,37 @@ TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {
 }
 
 // A fitted camera is fitted to each panel.
-TEST_F(Demo, SplitViewShowsTheThreeMethodsSideBySide) {
+TEST_F(Demo, SplitViewShowsTheFourMethodsSideBySide) {
     const std::string fitted = fittedScene();
     std::string shot = path("split.png"), err;
     ASSERT_EQ(run({"demo", fitted, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
-                   "192x64", "--validation"}, &err), 0) << err;
-    EXPECT_LE(maxDifference(load(shot), reference({fitted, "--shading", "flat,gouraud,phong", "--size", "64x64"})),
+                   "256x64", "--validation"}, &err), 0) << err;
+    EXPECT_LE(maxDifference(load(shot), reference({fitted, "--shading", "flat,gouraud,phong,whitted", "--size", "64x64"})),
               kTolerance);
 }
 
 // A scene's own camera is not fitted to a split panel: it is widened, so that
-// each panel (a third of the width) shows the whole of what the camera shows
-// across the three, as a headless render with that wider field does, and not
-// the middle third of it. The perspective camera's tan(fovY/2) and the
-// orthographic one's height grow threefold.
+// each panel (a quarter of the width) shows the whole of what the camera shows
+// across the four, as a headless render with that wider field does, and not
+// the second quarter of it. The perspective camera's tan(fovY/2) and the
+// orthographic one's height grow fourfold.
 TEST_F(Demo, SplitViewWidensASceneCameraRatherThanCropping) {
     std::ostringstream fov;
     fov.precision(17);
-    fov << glm::degrees(2.0 * std::atan(3.0 * std::tan(glm::radians(45.0) * 0.5)));
+    fov << glm::degrees(2.0 * std::atan(4.0 * std::tan(glm::radians(45.0) * 0.5)));
     const struct {
         const char* file;
         std::string own, widened;
     } cases[] = {{"three-lights.json", "\"fov_y_deg\": 45", "\"fov_y_deg\": " + fov.str()},
-                 {"orthographic.json", "\"ortho_height\": 5", "\"ortho_height\": 15"}};
+                 {"orthographic.json", "\"ortho_height\": 5", "\"ortho_height\": 20"}};
     for (const auto& c : cases) {
         const std::string scene = std::string(ILLUM_SOURCE_DIR) + "/data/" + c.file;
         const std::string widened = editedScene(c.file, c.own, c.widened);
         std::string shot = path(std::string("split_") + c.file + ".png"), err;
         ASSERT_EQ(run({"demo", scene, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
-                       "192x64", "--validation"}, &err), 0) << err;
+                       "256x64", "--validation"}, &err), 0) << err;
         Image split = load(shot);
-        const std::vector<std::string> methods = {"--shading", "flat,gouraud,phong", "--size", "64x64"};
+        const std::vector<std::string> methods = {"--shading", "flat,gouraud,phong,whitted", "--size", "64x64"};
         std::vector<std::string> wide = {widened}, own = {scene};
         wide.insert(wide.end(), methods.begin(), methods.end());
         own.insert(own.end(), methods.begin(), methods.end());
@@ -290,7 +290,7 @@ TEST_F(Demo, CtrlClickExplainsThePixelAsIllumExplainDoes) {
     EXPECT_GT(maxDifference(load(marked), load(plain)), 20);
 
     const std::string fitted = fittedScene();
-    Outcome split = runIllum({"demo", fitted, "--split", "--paused", "--size", "192x64", "--frames", "3", "--no-ui",
+    Outcome split = runIllum({"demo", fitted, "--split", "--paused", "--size", "256x64", "--frames", "3", "--no-ui",
                               "--at", "1:explain:84,40", "--validation"},
                              testing::TempDir());
     ASSERT_EQ(split.status, 0) << split.err;

@@ -47,7 +47,7 @@ TEST(Faults, SampledAllocationsOfARenderFailCleanly) { allocationsOfARenderFailC
 void allocationsOfASplitViewRenderWithLightPassesFailCleanly(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
     SweepResult result = sweep(kind, "ILLUM_FAIL_ALLOCATION",
-                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong,whitted", "--lights", "4", "--size", "48x32"}, dir);
     EXPECT_GE(result.faultPoints, 30);
 }
 
@@ -61,7 +61,7 @@ TEST(Faults, SampledAllocationsOfASplitViewRenderWithLightPassesFailCleanly) {
 void aLostDeviceEndsTheRenderWithoutAHang(Sweep kind) {
     std::string dir = freshTestDirectory("fault_");
     SweepResult result = sweep(kind, "ILLUM_FAIL_SUBMIT",
-                               {"builtin:shapes", "--shading", "flat,gouraud,phong", "--lights", "4", "--size", "48x32"}, dir);
+                               {"builtin:shapes", "--shading", "flat,gouraud,phong,whitted", "--lights", "4", "--size", "48x32"}, dir);
     EXPECT_GE(result.faultPoints, 2);  // the uploads, then the frame
     for (const std::string& e : result.errors) EXPECT_NE(e.find("VK_ERROR_DEVICE_LOST (the GPU stopped answering)"), std::string::npos) << e;
 }

@@ -265,6 +265,15 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
              t.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] =
                  {{"offset", {"a", 0}}};
          }), "KHR_texture_transform value that is not a finite number"},
+        {"ior_below_one", variant("ior", [&](auto& t) {
+             t.json["materials"] = json::array({json{{"extensions", {{"KHR_materials_ior", {{"ior", 0.5}}}}}}});
+             t.json["meshes"][0]["primitives"][0]["material"] = 0;
+         }), "material 0 has an ior below 1"},
+        {"transmission_not_a_number", variant("transmission", [&](auto& t) {
+             t.json["materials"] =
+                 json::array({json{{"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", "clear"}}}}}}});
+             t.json["meshes"][0]["primitives"][0]["material"] = 0;
+         }), "material 0 has a KHR_materials_transmission transmissionFactor that is not a number"},
         {"deep_nesting", variant("deep", [&](auto& t) { t.json["extras"] = deep; }), "nested deeper than"},
         {"malformed_json", malformed, "malformed.gltf"},
         {"missing_file", dir + "/nothing.gltf", "no such file"},

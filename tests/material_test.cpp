@@ -52,6 +52,23 @@ Material metallicRoughness(glm::vec3 base, float metallic, float roughness) {
     return m;
 }
 
+// Whitted's terms of a glTF material: k_r = F0 (1 - roughness)^2, k_t the
+// transmission times the base colour, the ior as given.
+TEST(MaterialMapping, WhittedsTermsByHand) {
+    const glm::dvec3 base(0.8, 0.6, 0.2);
+    PhongCoefficients metal = metallicRoughnessCoefficients(base, 1.0, 0.5, 1.0);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(metal.kr[k], base[k] * 0.25, 1e-12);
+    EXPECT_EQ(metal.kt, glm::dvec3(0.0));
+    PhongCoefficients rough = metallicRoughnessCoefficients(base, 0.0, 1.0, 1.0);
+    EXPECT_EQ(rough.kr, glm::dvec3(0.0));
+    PhongCoefficients glass = metallicRoughnessCoefficients(base, 0.0, 0.0, 1.0, 0.75, 1.33);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(glass.kr[k], kDielectricF0, 1e-12);
+        EXPECT_NEAR(glass.kt[k], 0.75 * base[k], 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(glass.ior, 1.33);
+}
+
 TEST(MaterialMapping, HandWorkedCoefficients) {
     glm::dvec3 base(0.5, 0.25, 1.0);
     // A rough dielectric: n_s 1 (2 / 1 - 2, clamped), k_s = 0.04 * 3 / 8.

@@ -1,5 +1,7 @@
 #include "reference_render.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,11 +78,11 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
             }
             reference::PixelExplanation pixel = reference::explainPixel(scene, chains, settings, materialInputs, x, y, id, false);
             const glm::dvec3& ref = pixel.value;
-            bool shadowEdge = pixel.nearShadowEdge;
             glm::dvec3 gpu(result.rgba[4 * i], result.rgba[4 * i + 1], result.rgba[4 * i + 2]);
             auto errorOf = [&](int k) { return std::abs(gpu[k] - ref[k]) / std::max(1.0, std::abs(ref[k])); };
-            if (shadowEdge && !(std::max({errorOf(0), errorOf(1), errorOf(2)}) <= Comparison::kPixelOff)) {
-                ++c.shadowEdges;  // excused, and counted
+            if ((pixel.nearShadowEdge || pixel.nearRayEdge) &&
+                !(std::max({errorOf(0), errorOf(1), errorOf(2)}) <= Comparison::kPixelOff)) {
+                ++(pixel.nearShadowEdge ? c.shadowEdges : c.rayEdges);  // excused, and counted
                 continue;
             }
             bool off = false;
@@ -100,13 +102,24 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
     return c;
 }
 
+void expectRenderMatchesReference(Renderer& renderer, const Scene& scene, const RenderSettings& settings,
+                                  size_t minCovered, double maxError) {
+    RenderResult result = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_GT(c.covered, minCovered);
+    EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
+    EXPECT_LE(c.maxError, maxError) << c.describe();
+    EXPECT_LE(double(c.shadowEdges + c.rayEdges), 0.005 * double(c.covered)) << c.describe();
+}
+
 std::string Comparison::describe() const {
     std::ostringstream out;
     out << "max error " << maxError << " at (" << worstX << ", " << worstY << "): gpu (" << worstGpu.x << ", "
         << worstGpu.y << ", " << worstGpu.z << ") reference (" << worstReference.x << ", " << worstReference.y
         << ", " << worstReference.z << "); " << covered << " pixels covered, " << badIds << " with a doubtful id, "
         << pixelsOff << " off by more than " << kPixelOff << ", " << shadowEdges
-        << " with a shadow ray near an occluder's edge";
+        << " with a shadow ray near an occluder's edge, " << rayEdges
+        << " with a reflected or refracted ray near a triangle's edge";
     return out.str();
 }
 

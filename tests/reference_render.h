@@ -53,10 +53,23 @@ struct Comparison {
     // test, where float and double may decide differently.
     size_t shadowEdges = 0;
     static constexpr double kShadowEdge = reference::kEdgeMargin;
+    // Likewise Whitted's pixels (and not shadowEdges) where a reflected or
+    // refracted ray's hit is within kShadowEdge of its triangle's edge, or
+    // another triangle is met as near within it: the silhouettes that
+    // mirrors and glass show (reference::NearestHit::nearEdge).
+    size_t rayEdges = 0;
     static constexpr double kPixelOff = 2e-3;
     std::string describe() const;
 };
 
 Comparison compareWithReference(const Scene& scene, const RenderSettings& settings, const RenderResult& result);
+
+// Renders a frame of `settings` and expects it to match the reference within
+// `maxError` (relative), with more than `minCovered` pixels covered, no
+// doubtful id, and at most 0.5% of the covered pixels excused at an edge
+// (Comparison::shadowEdges, rayEdges). `renderer` keeps its pipelines from
+// one call to the next: compiling them is most of a test's time.
+void expectRenderMatchesReference(Renderer& renderer, const Scene& scene, const RenderSettings& settings,
+                                  size_t minCovered, double maxError);
 
 }  // namespace illum::test

@@ -23,36 +23,8 @@
 namespace illum::test {
 namespace {
 
-class ShadowsTest : public GpuTest, public ::testing::WithParamInterface<RayPath> {
+class ShadowsTest : public RayPathTest {
 protected:
-    // The suite's context, made again for this test's path where the last test took the other.
-    void SetUp() override {
-        GpuTest::SetUp();
-        const bool queries = GetParam() == RayPath::Query;
-        if (queries && !context_->chosenDevice().rayQueriesLack.empty())
-            GTEST_SKIP() << context_->chosenDevice().name << " has " << context_->chosenDevice().rayQueriesLack
-                         << ": the ray-query path is not tested here (Mesa 25's lavapipe has ray queries)";
-        if (context_->rayQueries != queries) {
-            const uint32_t before = validationMessageCount();
-            context_.reset();
-            context_ = std::make_unique<VulkanContext>(ContextOptions{true, "", GetParam()});
-            ASSERT_EQ(validationMessageCount(), before) << "validation messages while changing the ray path";
-        }
-    }
-
-    // The reference comparison, with the pixels whose shadow rays pass near
-    // an occluder's edge excused only if they differ, and at most 0.5% of
-    // those covered. `renderer` (with the scene's lights set) keeps its
-    // pipelines from one case to the next: compiling them is most of the time.
-    static void expectMatchesReference(Renderer& renderer, const Scene& scene, const RenderSettings& settings,
-                                       size_t minCovered) {
-        RenderResult result = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
-        Comparison c = compareWithReference(scene, settings, result);
-        EXPECT_GT(c.covered, minCovered);
-        EXPECT_EQ(c.badIds, size_t(0)) << c.describe();
-        EXPECT_LE(c.maxError, 2e-3) << c.describe();
-        EXPECT_LE(double(c.shadowEdges), 0.005 * double(c.covered)) << c.describe();
-    }
     static void sphereOverAFloorMatchesTheReference(Sweep kind);
 };
 
@@ -121,7 +93,7 @@ void ShadowsTest::sphereOverAFloorMatchesTheReference(Sweep kind) {
                     SCOPED_TRACE(std::string(name) + " " + nameOf(kShadingNames, shading) +
                                  (culling == Culling::Tiled ? " tiled " : " plain ") + gbufferName(gbuffer));
                     RenderSettings settings{72, 48, shading, Specular::Blinn, View::Shaded, culling, gbuffer};
-                    expectMatchesReference(renderer, scene, settings, 1000);
+                    expectRenderMatchesReference(renderer, scene, settings, 1000, 2e-3);
                 }
             ++combination;
         }
@@ -249,7 +221,7 @@ TEST_P(ShadowsTest, AlphaMaskedOccludersShadowByTheirMask) {
     Renderer renderer(*context_, scene);
     for (Shading shading : kMethods) {
         SCOPED_TRACE(nameOf(kShadingNames, shading));
-        expectMatchesReference(renderer, scene, RenderSettings{72, 48, shading, Specular::Blinn}, 1000);
+        expectRenderMatchesReference(renderer, scene, RenderSettings{72, 48, shading, Specular::Blinn}, 1000, 2e-3);
     }
 }
 
@@ -313,10 +285,7 @@ TEST_F(RayPaths, ComputeAndQueryImagesAgreeButAtShadowEdges) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Rays, ShadowsTest, ::testing::Values(RayPath::Compute, RayPath::Query),
-                         [](const ::testing::TestParamInfo<RayPath>& info) {
-                             return std::string(nameOf(kRayPathNames, info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Rays, ShadowsTest, kBothRayPaths, rayPathName);
 
 }  // namespace
 }  // namespace illum::test

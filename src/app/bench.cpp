@@ -56,7 +56,7 @@ int runBench(const BenchCommand& command) {
     // The benchmark's lights are procedural: --shadows scene gives them none.
     report.shadows = command.sceneOptions.shadows == ShadowChoice::On;
     for (Shading s : command.shadings)
-        if (s != Shading::Phong && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
+        if (!perPixel(s) && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
             report.notes.push_back(std::string(shadingName(s)) + ": tiled culling takes each " +
                                    (s == Shading::Flat ? "face" : "vertex") +
                                    "'s lights from its cell of the world-space light grid in the light pass "
@@ -116,6 +116,7 @@ int runBench(const BenchCommand& command) {
                     ++done;
                     RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling,
                                             gbuffer};
+                    settings.depth = command.depth;
                     std::map<std::string, std::vector<double>> times;
                     std::vector<double> cpu;
                     for (uint32_t f = 0; f < command.warmup + command.frames; ++f) {
@@ -135,10 +136,16 @@ int runBench(const BenchCommand& command) {
                         cpu.push_back(wall);
                     }
                     double cpuMedian = summarise(cpu).median;
+                    // Every frame traces the same rays: the last one's count.
+                    const Renderer::RayCounts rays = renderer.rayCounts();
+                    const double traced = double(rays.secondary + rays.shadow);
+                    const double shadeMs = summarise(times["shade"]).median;
                     for (const char* pass : {"gbuffer", "cull", "shade", "total"}) {
                         Summary sm = summarise(times[pass]);
                         report.rows.push_back({shading, culling, renderer.gbufferLayout(settings), count, pass, command.frames, sm.median, sm.min, sm.max,
-                                               stats.meanLightsPerPixel, stats.maxLightsPerTile, cpuMedian});
+                                               stats.meanLightsPerPixel, stats.maxLightsPerTile, cpuMedian,
+                                               traced / (double(command.width) * command.height),
+                                               shadeMs > 0.0 ? traced / (shadeMs * 1e-3) : 0.0});
                     }
                 }
         }
@@ -155,18 +162,27 @@ int runBench(const BenchCommand& command) {
     std::printf("%s, %s, %ux%u, %zu triangles\n", report.device.c_str(), report.scene.c_str(), report.width,
                 report.height, report.triangles);
     // "raster" is the G-buffer pass's time; "gbuffer" the layout it wrote.
-    std::printf("%-8s %-6s %-10s %8s %7s %10s %10s %10s %10s %10s %9s %8s\n", "shading", "cull", "gbuffer", "lights",
-                "shadows", "raster", "cull", "shade", "total", "cpu", "lights/px", "max");
+    const bool whitted = std::count(command.shadings.begin(), command.shadings.end(), Shading::Whitted) > 0;
+    std::printf("%-8s %-6s %-10s %8s %7s %10s %10s %10s %10s %10s %9s %8s%s\n", "shading", "cull", "gbuffer", "lights",
+                "shadows", "raster", "cull", "shade", "total", "cpu", "lights/px", "max",
+                whitted ? "  rays/px  Mrays/s" : "");
     for (size_t i = 0; i + 3 < report.rows.size(); i += 4) {
         const BenchRow& r = report.rows[i];
-        std::printf("%-8s %-6s %-10s %8u %7s %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u\n", shadingName(r.shading),
+        std::printf("%-8s %-6s %-10s %8u %7s %10.3f %10.3f %10.3f %10.3f %10.3f %9.1f %8u", shadingName(r.shading),
                     cullingName(r.culling), gbufferName(r.gbuffer), r.lights, report.shadows ? "on" : "off",
                     report.rows[i].medianMs, report.rows[i + 1].medianMs,
                     report.rows[i + 2].medianMs, report.rows[i + 3].medianMs, r.cpuMedianMs, r.meanLightsPerPixel,
                     r.maxLightsPerPixel);
+        if (whitted && r.shading == Shading::Whitted) std::printf(" %8.2f %8.2f", r.raysPerPixel, r.raysPerSecond * 1e-6);
+        else if (whitted) std::printf(" %8s %8s", "-", "-");
+        std::printf("\n");
     }
     std::printf("(median ms of %u frames after %u warm-up; 'shade' includes the per-face or per-vertex light pass)\n",
                 command.frames, command.warmup);
+    if (whitted)
+        std::printf("(whitted, depth %u: rays/px counts the reflected, refracted and shadow rays a frame traced per "
+                    "pixel; Mrays/s, per second of the shade pass)\n",
+                    command.depth);
     for (size_t i = 0; i < report.ranges.size(); ++i)
         std::printf("%s%u lights: range %.4g", i ? ", " : "light ranges: ", command.lights[i], report.ranges[i]);
     std::printf("\n");
@@ -186,20 +202,21 @@ std::string benchCsv(const BenchReport& report) {
     };
     std::ostringstream out;
     out << "device,scene,width,height,triangles,shading,culling,lights,pass,frames,median_ms,min_ms,max_ms,"
-           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms,shadows,gbuffer\n";
+           "mean_lights_per_pixel,max_lights_per_pixel,cpu_ms,shadows,gbuffer,rays_per_pixel,rays_per_second\n";
     for (const BenchRow& r : report.rows)
         out << quoted(report.device) << ',' << quoted(report.scene) << ',' << report.width << ',' << report.height << ','
             << report.triangles << ',' << shadingName(r.shading) << ',' << cullingName(r.culling) << ',' << r.lights
             << ',' << r.pass << ',' << r.frames << ',' << format(r.medianMs) << ',' << format(r.minMs) << ','
             << format(r.maxMs) << ',' << format(r.meanLightsPerPixel) << ',' << r.maxLightsPerPixel << ','
-            << format(r.cpuMedianMs) << ',' << (report.shadows ? "on" : "off") << ',' << gbufferName(r.gbuffer) << '\n';
+            << format(r.cpuMedianMs) << ',' << (report.shadows ? "on" : "off") << ',' << gbufferName(r.gbuffer) << ','
+            << format(r.raysPerPixel) << ',' << format(r.raysPerSecond) << '\n';
     return out.str();
 }
 
 std::string benchJson(const BenchReport& report, const BenchCommand& command) {
     nlohmann::json settings = {{"scene", command.scene},   {"width", command.width},   {"height", command.height},
                                {"frames", command.frames}, {"warmup", command.warmup}, {"seed", command.seed},
-                               {"lights", command.lights}};
+                               {"lights", command.lights}, {"depth", command.depth}};
     settings["light_range"] = command.lightRange ? nlohmann::json(*command.lightRange) : nlohmann::json("chosen per count");
     settings["lights_per_pixel_target"] = command.lightsPerPixel;
     settings["ranges"] = report.ranges;
@@ -209,7 +226,8 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
                         {"gbuffer", gbufferName(r.gbuffer)}, {"lights", r.lights},
                         {"shadows", report.shadows}, {"pass", r.pass}, {"frames", r.frames}, {"median_ms", r.medianMs}, {"min_ms", r.minMs},
                         {"max_ms", r.maxMs}, {"mean_lights_per_pixel", r.meanLightsPerPixel},
-                        {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs}});
+                        {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs},
+                        {"rays_per_pixel", r.raysPerPixel}, {"rays_per_second", r.raysPerSecond}});
     nlohmann::json doc = {{"device", report.device}, {"driver", report.driver},   {"scene", report.scene},
                           {"width", report.width},   {"height", report.height}, {"triangles", report.triangles},
                           {"settings", settings},    {"rows", rows},            {"notes", report.notes}};

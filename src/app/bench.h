@@ -24,6 +24,7 @@ struct BenchCommand {
     std::optional<float> lightRange;  // else chosen per count so that a pixel sees lightsPerPixel
     double lightsPerPixel = 30.0;
     uint32_t frames = 5, warmup = 2;
+    uint32_t depth = kDefaultDepth;  // --depth: whitted's
     uint64_t seed = 1;
     std::string csv, json, plot;
     std::string device;
@@ -43,6 +44,10 @@ struct BenchRow {
     double meanLightsPerPixel;  // lights in the tile lists, per covered pixel
     uint32_t maxLightsPerPixel;  // the longest tile list
     double cpuMedianMs;          // wall time per frame on the CPU (submit to fence), the combination's
+    // Whitted only (else 0): the reflected, refracted and shadow rays a frame
+    // traced, per pixel of the image, and per second of the shade pass's median.
+    double raysPerPixel = 0.0;
+    double raysPerSecond = 0.0;
 };
 
 struct BenchReport {

@@ -60,15 +60,19 @@ std::vector<Enum> parseChoices(const std::string& flag, const std::vector<std::s
 
 const char* const kSceneHelp =
     "a scene file (.json), a glTF model (.gltf or .glb, with its own camera and lights, or a fitted camera and a "
-    "default light), or builtin:NAME: builtin:default, builtin:shapes, or builtin:city?blocks=N&detail=D (many boxes "
-    "and spheres, for benchmarks)";
+    "default light), or builtin:NAME: builtin:default, builtin:shapes, builtin:gallery (mirrors and glass, for "
+    "whitted), or builtin:city?blocks=N&detail=D (many boxes and spheres, for benchmarks)";
 
 const char* const kGBufferHelp =
     "what the raster pass leaves for shading: visibility, the triangle ids, from which the surface is "
     "recovered; attributes, also the position and normal as the rasteriser interpolated them (Gouraud, where no "
     "material is textured or coloured per vertex: its colour); auto, the faster of the two on lavapipe "
-    "(attributes for Phong and for that Gouraud, visibility otherwise). The same pixels within rounding; "
+    "(attributes for Phong, Whitted and that Gouraud, visibility otherwise). The same pixels within rounding; "
     "docs/design.md compares their speed";
+
+const char* const kDepthHelp =
+    "whitted's bounces: a hit at depth k (the pixel's own is 0) casts its reflected and refracted rays only if "
+    "k < D, so 0 is phong with the same shadows";
 
 // SCENE, --seed, --camera, --scene, --shadows, --rays, --device and --validation, which every command that
 // renders takes.
@@ -110,6 +114,13 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
                  wrap("enable the Khronos validation layer; any message it reports makes the command fail"));
 }
 
+// --depth, which every command that renders takes.
+void addDepth(CLI::App& app, uint32_t& depth) {
+    value(app, "--depth", "D",
+          std::string(kDepthHelp) + " (default " + std::to_string(depth) + ", at most " + std::to_string(kMaxDepth) + ")",
+          [&](const std::string& flag, const std::string& v) { depth = parseInteger<uint32_t>(flag, v, 0, kMaxDepth); });
+}
+
 // The flags `render`, `demo` and `explain` share.
 template <typename Command>
 void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) {
@@ -131,6 +142,7 @@ void addSceneView(CLI::App& app, Command& command, const std::string& sizeHelp) 
           [&](const std::string& flag, const std::string& v) {
               command.settings.gbuffer = parseChoice(flag, v, kGBufferNames, "layout");
           });
+    addDepth(app, command.settings.depth);
     addCommon(app, command, kSceneHelp);
 }
 
@@ -157,8 +169,10 @@ void declareRender(CLI::App& app, RenderCommand& command) {
     app.footer(wrap("Exit status: 0 on success, 2 for a usage error, 1 for anything else. On failure no output file "
                     "is written.", kHelpWidth));
     list(app, "--shading", choices(kShadingNames),
-         "polygon shading method (default " + shownList(command.shadings, shadingName) +
-             "); a list such as flat,gouraud,phong renders each method and puts them side by side, left to right",
+         "shading method: a polygon method (flat, gouraud, phong) or whitted, ray tracing (default " +
+             shownList(command.shadings, shadingName) +
+             "); a list such as flat,gouraud,phong,whitted renders each method and puts them side by side, left to "
+             "right",
          [&](const std::string& flag, const std::vector<std::string>& items) {
              command.shadings = parseChoices(flag, items, kShadingNames, "method");
          });
@@ -195,10 +209,10 @@ void declareDemo(CLI::App& app, DemoCommand& command) {
             a left click on an object shows its material in the panel;
             Ctrl+click explains the pixel: the model's sum, term by term,
             in the panel, the light that adds most marked in the view
-  1 2 3     flat, Gouraud, Phong          B     Blinn-Phong / Phong specular
+  1 2 3 4   flat, Gouraud, Phong, Whitted B     Blinn-Phong / Phong specular
   + -       double / halve the procedural lights
   space     pause the lights' animation   R     reset the camera
-  S         split view                    V     next debug view
+  S         split view: the four methods  V     next debug view
   H         shadows: as the scene says, on, off
   C         tiled light culling on / off (the same pixels; faster with many
             lights that have a range, such as the procedural ones)
@@ -209,10 +223,10 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
     value(app, "--shading", choices(kShadingNames),
           "the starting method (default " + std::string(shadingName(command.settings.shading)) + ")",
           [&](const std::string& flag, const std::string& v) {
-              if (v.find(',') != std::string::npos) throw UsageError("--shading: give one method (--split shows all three)");
+              if (v.find(',') != std::string::npos) throw UsageError("--shading: give one method (--split shows all four)");
               command.settings.shading = parseChoice(flag, v, kShadingNames, "method");
           });
-    app.add_flag("--split", command.split, "flat, Gouraud and Phong side by side");
+    app.add_flag("--split", command.split, "flat, Gouraud, Phong and Whitted side by side");
     addView(app, command);
     addSceneView(app, command, "the window's size in pixels");
     value(app, "--present", choices(kPresentModeNames),
@@ -253,7 +267,7 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
            [&](const std::vector<std::string>& actions) {
                for (const std::string& a : actions) command.actions.push_back(parseDemoAction(a));
            },
-           wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 b plus minus space r "
+           wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 4 b plus minus space r "
                 "p f12 s h v u c escape), resize:WxH, screenshot:FILE.png, memory:LABEL (prints the resident memory "
                 "on stdout), or explain:X,Y (a Ctrl+click at that pixel; the explanation also goes to stdout)"))
         ->type_name("FRAME:ACTION")
@@ -361,6 +375,7 @@ void declareBench(CLI::App& app, BenchCommand& command) {
           [&](const std::string&, const std::string& v) { command.json = v; });
     value(app, "--plot", "FILE.svg", "total time against lights, log-log",
           [&](const std::string& flag, const std::string& v) { command.plot = requireSuffix(flag, v, ".svg"); });
+    addDepth(app, command.depth);
     addCommon(app, command, "as for 'illum render'; its own lights are dropped");
 }
 

@@ -58,7 +58,7 @@ struct DemoCommand {
 
 // The key names DemoAction and the help know, ending in nullptr; the demo
 // binds each to a key in this order (Demo::keyCode, demo_input.cpp).
-inline constexpr const char* kDemoKeys[] = {"1", "2", "3", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h",
+inline constexpr const char* kDemoKeys[] = {"1", "2", "3", "4", "b", "plus", "minus", "space", "r", "p", "f12", "s", "h",
                                             "v", "u", "c", "escape", nullptr};
 
 // The present modes the demo can ask for, by name.

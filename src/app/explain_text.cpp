@@ -14,6 +14,7 @@ namespace {
 using reference::Evaluation;
 using reference::LightTerm;
 using reference::PixelExplanation;
+using reference::TracedRay;
 using reference::Unreached;
 
 // Text shows at most this many lights per evaluation, the largest first; JSON shows them all.
@@ -75,9 +76,9 @@ struct LightPart {
     glm::dvec3 diffuse, specular, contribution;
 };
 
-std::vector<LightPart> contributing(const Scene& scene, const PixelExplanation& px, const Evaluation& e) {
+// `c`: the coefficients of the evaluation's surface.
+std::vector<LightPart> contributing(const Scene& scene, const PhongCoefficients& c, const Evaluation& e) {
     std::vector<LightPart> parts;
-    const PhongCoefficients& c = px.coefficients.c;
     for (size_t i = 0; i < e.terms.size(); ++i) {
         const LightTerm& t = e.terms[i];
         if (t.unreached != Unreached::No) continue;
@@ -106,9 +107,9 @@ std::string objectName(const Scene& scene, uint32_t triangle) {
     return object < 0 ? "-" : scene.objects[size_t(object)].name + " (object " + std::to_string(object) + ")";
 }
 
-void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, const Evaluation& e,
-                const std::string& indent) {
-    std::vector<LightPart> parts = contributing(scene, p.model, e);
+void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, const PhongCoefficients& c,
+                const Evaluation& e, const std::string& indent) {
+    std::vector<LightPart> parts = contributing(scene, c, e);
     out += indent + printf("%zu of %zu light%s reach%s it", parts.size(), e.terms.size(), e.terms.size() == 1 ? "" : "s",
                            e.terms.size() == 1 ? "es" : "");
     std::string why;
@@ -157,12 +158,146 @@ void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, c
     }
 }
 
+std::string coefficientsText(const reference::PixelMaterial& m, bool rays) {
+    const PhongCoefficients& c = m.c;
+    std::string out = "k_a " + vec(c.ka) + ", k_d " + vec(c.kd) + ", k_s " + vec(c.ks) + ", n_s " + num(c.ns) +
+                      ", I_e " + vec(m.emission);
+    if (rays) out += ", k_r " + vec(c.kr) + ", k_t " + vec(c.kt) + ", ior " + num(c.ior);
+    return out;
+}
+
+// The secondary rays' shares, all together: what Whitted adds to Phong.
+glm::dvec3 raysShare(const PixelExplanation& px) {
+    glm::dvec3 sum(0.0);
+    for (size_t r = 1; r < px.rays.size(); ++r) sum += px.rays[r].share;
+    return sum;
+}
+
+// Whitted's ray tree, one ray after the other as they were traced (depth first).
+void textRays(std::string& out, const Scene& scene, const ExplainedPixel& p) {
+    const PixelExplanation& px = p.model;
+    if (px.rays.empty()) return;
+    out += printf("ray tree: %zu rays; each ray's share is its weight (the k_r and k_t above it) times what it "
+                  "brings\n", px.rays.size());
+    for (size_t r = 0; r < px.rays.size(); ++r) {
+        const TracedRay& ray = px.rays[r];
+        out += printf("  ray %zu   %s, depth %u", r, reference::rayKindName(ray.kind), ray.depth);
+        if (ray.parent >= 0) out += printf(", cast at ray %d's hit", ray.parent);
+        out += "\n    origin " + vec(ray.origin) + ", direction " + vec(ray.direction) + "\n";
+        out += "    weight " + vec(ray.weight) + "\n";
+        if (!ray.hit) {
+            out += "    miss: background " + vec(glm::dvec3(scene.background)) + "; share " + vec(ray.share) + "\n";
+            continue;
+        }
+        out += printf("    hits %s, triangle %u, barycentrics ", objectName(scene, ray.triangle).c_str(), ray.triangle) +
+               vec(ray.barycentrics) + "\n";
+        if (r == 0) {
+            out += "    local: the model at the pixel, above: " + vec(ray.local.intensity) + "; share " + vec(ray.share) +
+                   "\n";
+            continue;
+        }
+        out += printf("    material %u: ", ray.material) + coefficientsText(ray.coefficients, true) + "\n";
+        out += "    P " + vec(ray.local.P) + ", N " + vec(ray.local.N) + " (interpolated, not flipped), V " +
+               vec(ray.local.V) + " (back along the ray)\n";
+        textLights(out, scene, p, ray.coefficients.c, ray.local, "    ");
+        out += "    local I = I_e + k_a I_a + k_d diffuse + k_s specular = " + vec(ray.local.intensity) + "; share " +
+               vec(ray.share) + "\n";
+    }
+}
+
+// One evaluation of the model, every light listed; `c` its surface's coefficients.
+nlohmann::json evaluationJson(const Scene& scene, const ExplainedPixel& p, const PhongCoefficients& c,
+                              const Evaluation& e) {
+    nlohmann::json lights = nlohmann::json::array();
+    for (const LightPart& part : contributing(scene, c, e)) {
+        const LightTerm& t = *part.term;
+        lights.push_back({{"index", part.index},
+                          {"type", nameOf(kLightTypeNames, scene.lights[part.index].type)},
+                          {"L", arr(t.L)},
+                          {"d", t.d < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(t.d)},
+                          {"attenuation_factor", t.attenuationFactor},
+                          {"range_window", t.rangeWindow},
+                          {"f_rad", t.fRad},
+                          {"cos_alpha", t.cosAlpha},
+                          {"f_ang", t.fAng},
+                          {"n_dot_l", t.nDotL},
+                          {blinn(p) ? "H" : "R", arr(t.reflected)},
+                          {blinn(p) ? "n_dot_h" : "v_dot_r", t.specularDot},
+                          {"specular_base", t.specularBase},
+                          {"I_diff", arr(part.diffuse)},
+                          {"I_spec", arr(part.specular)},
+                          {"contribution", arr(part.contribution)}});
+    }
+    nlohmann::json unreached = nlohmann::json::object();
+    for (const Reason& r : kReasons) {
+        nlohmann::json indices = nlohmann::json::array();
+        for (size_t i = 0; i < e.terms.size(); ++i)
+            if (e.terms[i].unreached == r.why) indices.push_back(i);
+        unreached[r.key] = indices;
+    }
+    nlohmann::json evaluation = {{"at", atName(e.at)},       {"P", arr(e.P)},
+                                 {"N", arr(e.N)},            {"V", arr(e.V)},
+                                 {"lights", lights},         {"unreached", unreached},
+                                 {"diffuse_sum", arr(e.sums.diffuse)}, {"specular_sum", arr(e.sums.specular)},
+                                 {"intensity", arr(e.intensity)}};
+    if (e.at == Evaluation::At::Vertex) {
+        evaluation["vertex"] = e.vertex;
+        evaluation["weight"] = e.weight;
+    }
+    return evaluation;
+}
+
+nlohmann::json materialJson(const Scene& scene, uint32_t index, const reference::PixelMaterial& m, bool rays) {
+    const PhongCoefficients& c = m.c;
+    nlohmann::json out = {{"index", index},
+                          {"kind", materialKindName(scene.materials[index].kind)},
+                          {"ka", arr(c.ka)},
+                          {"kd", arr(c.kd)},
+                          {"ks", arr(c.ks)},
+                          {"ns", c.ns},
+                          {"emission", arr(m.emission)}};
+    if (rays) {
+        out["kr"] = arr(c.kr);
+        out["kt"] = arr(c.kt);
+        out["ior"] = c.ior;
+    }
+    return out;
+}
+
+nlohmann::json raysJson(const Scene& scene, const ExplainedPixel& p) {
+    nlohmann::json rays = nlohmann::json::array();
+    for (size_t r = 0; r < p.model.rays.size(); ++r) {
+        const TracedRay& ray = p.model.rays[r];
+        nlohmann::json entry = {{"index", r},
+                                {"kind", reference::rayKindName(ray.kind)},
+                                {"depth", ray.depth},
+                                {"parent", ray.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(ray.parent)},
+                                {"origin", arr(ray.origin)},
+                                {"direction", arr(ray.direction)},
+                                {"weight", arr(ray.weight)},
+                                {"hit", ray.hit},
+                                {"share", arr(ray.share)}};
+        if (ray.hit) {
+            int object = scene.objectOf(ray.triangle);
+            entry["object"] = {{"index", object}, {"name", object < 0 ? "" : scene.objects[size_t(object)].name}};
+            entry["triangle"] = ray.triangle;
+            entry["barycentrics"] = arr(ray.barycentrics);
+            entry["material"] = materialJson(scene, ray.material, ray.coefficients, true);
+            entry["local"] = evaluationJson(scene, p, ray.coefficients.c, ray.local);
+        } else {
+            entry["background"] = arr(glm::dvec3(scene.background));
+        }
+        rays.push_back(entry);
+    }
+    return rays;
+}
+
 }  // namespace
 
 int strongestLight(const Scene& scene, const PixelExplanation& px) {
     std::vector<double> added(scene.lights.size(), 0.0);
     for (const Evaluation& e : px.evaluations)
-        for (const LightPart& part : contributing(scene, px, e)) added[part.index] += e.weight * luminance(part.contribution);
+        for (const LightPart& part : contributing(scene, px.coefficients.c, e)) added[part.index] += e.weight * luminance(part.contribution);
     auto most = std::max_element(added.begin(), added.end());
     return most == added.end() || !(*most > 0.0) ? -1 : int(most - added.begin());
 }
@@ -197,8 +332,8 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
     out += printf("  triangle  %u, vertices %u %u %u, barycentrics ", px.triangle, px.vertices[0], px.vertices[1],
                   px.vertices[2]) + vec(px.barycentrics) + "\n";
     if (px.flipped) out += "            double-sided, seen from behind: every normal flipped toward the viewer\n";
-    out += printf("  material  %u (%s): ", px.material, materialKindName(m.kind)) + "k_a " + vec(c.ka) + ", k_d " +
-           vec(c.kd) + ", k_s " + vec(c.ks) + ", n_s " + num(c.ns) + ", I_e " + vec(px.coefficients.emission) + "\n";
+    out += printf("  material  %u (%s): ", px.material, materialKindName(m.kind)) +
+           coefficientsText(px.coefficients, s.shading == Shading::Whitted) + "\n";
     for (const reference::TextureValue& t : px.textures)
         out += printf("  texture   %s: texture %d reads ", t.slot, t.texture) + vec(t.value) + "\n";
     out += "  P         " + vec(px.P) + "\n";
@@ -206,20 +341,27 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
         out += printf("  N%d        ", k + 1) + vec(px.vertexNormals[k]) + printf("  (vertex %u)\n", px.vertices[k]);
     if (s.shading == Shading::Flat) out += "  face N    " + vec(px.faceNormal) + "  (flat's normal)\n";
     else out += "  N         " + vec(px.N) + "  (interpolated, renormalised" +
-               (s.shading == Shading::Phong && m.normalTexture.index >= 0 ? ", normal-mapped)\n" : ")\n");
+               (perPixel(s.shading) && m.normalTexture.index >= 0 ? ", normal-mapped)\n" : ")\n");
     out += "  V         " + vec(px.V) + "\n";
 
     switch (s.shading) {
         case Shading::Phong:
             out += "Phong shading: the model evaluated at the pixel\n";
-            textLights(out, scene, p, px.evaluations[0], "  ");
+            textLights(out, scene, p, px.coefficients.c, px.evaluations[0], "  ");
+            break;
+        case Shading::Whitted:
+            out += "Whitted ray tracing: the model evaluated at the pixel, as Phong does";
+            out += px.rays.empty() ? " (the debug views show its terms alone)\n"
+                                   : printf(", then at each hit of the rays it casts, to depth %u\n", s.depth);
+            textLights(out, scene, p, px.coefficients.c, px.evaluations[0], "  ");
+            textRays(out, scene, p);
             break;
         case Shading::Flat: {
             const Evaluation& e = px.evaluations[0];
             out += "flat shading: the model evaluated once, at the face's centroid " + vec(e.P) +
                    " with the face normal; the whole face gets " + vec(e.intensity) + "\n";
             out += "  V         " + vec(e.V) + "  (from the centroid)\n";
-            textLights(out, scene, p, e, "  ");
+            textLights(out, scene, p, px.coefficients.c, e, "  ");
             break;
         }
         case Shading::Gouraud: {
@@ -228,7 +370,7 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
                 const Evaluation& e = px.evaluations[k];
                 out += printf("  V%zu: vertex %u at ", k + 1, e.vertex) + vec(e.P) + ", N " + vec(e.N) + ", V " +
                        vec(e.V) + "\n";
-                textLights(out, scene, p, e, "    ");
+                textLights(out, scene, p, px.coefficients.c, e, "    ");
                 out += printf("    I%zu = ", k + 1) + vec(e.intensity) + "\n";
             }
             const glm::dvec3& b = px.barycentrics;
@@ -244,6 +386,7 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
     out += "  emission  I_e = " + vec(px.coefficients.emission) + "\n";
     out += "  diffuse   k_d sum = " + vec(c.kd * px.sums.diffuse) + "\n";
     out += "  specular  k_s sum = " + vec(c.ks * px.sums.specular) + "\n";
+    if (!px.rays.empty()) out += "  rays      the reflected and refracted rays' shares = " + vec(raysShare(px)) + "\n";
     totals(out);
     return out;
 }
@@ -280,14 +423,7 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
         {"vertices", {px.vertices[0], px.vertices[1], px.vertices[2]}},
         {"barycentrics", arr(px.barycentrics)},
         {"flipped", px.flipped},
-        {"material",
-         {{"index", px.material},
-          {"kind", materialKindName(scene.materials[px.material].kind)},
-          {"ka", arr(c.ka)},
-          {"kd", arr(c.kd)},
-          {"ks", arr(c.ks)},
-          {"ns", c.ns},
-          {"emission", arr(px.coefficients.emission)}}},
+        {"material", materialJson(scene, px.material, px.coefficients, s.shading == Shading::Whitted)},
         {"textures", textures},
         {"P", arr(px.P)},
         {"vertex_normals", {arr(px.vertexNormals[0]), arr(px.vertexNormals[1]), arr(px.vertexNormals[2])}},
@@ -295,46 +431,13 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
         {"face_normal", arr(px.faceNormal)},
         {"V", arr(px.V)}};
     nlohmann::json evaluations = nlohmann::json::array();
-    for (const Evaluation& e : px.evaluations) {
-        nlohmann::json lights = nlohmann::json::array();
-        for (const LightPart& part : contributing(scene, px, e)) {
-            const LightTerm& t = *part.term;
-            lights.push_back({{"index", part.index},
-                              {"type", nameOf(kLightTypeNames, scene.lights[part.index].type)},
-                              {"L", arr(t.L)},
-                              {"d", t.d < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(t.d)},
-                              {"attenuation_factor", t.attenuationFactor},
-                              {"range_window", t.rangeWindow},
-                              {"f_rad", t.fRad},
-                              {"cos_alpha", t.cosAlpha},
-                              {"f_ang", t.fAng},
-                              {"n_dot_l", t.nDotL},
-                              {blinn(p) ? "H" : "R", arr(t.reflected)},
-                              {blinn(p) ? "n_dot_h" : "v_dot_r", t.specularDot},
-                              {"specular_base", t.specularBase},
-                              {"I_diff", arr(part.diffuse)},
-                              {"I_spec", arr(part.specular)},
-                              {"contribution", arr(part.contribution)}});
-        }
-        nlohmann::json unreached = nlohmann::json::object();
-        for (const Reason& r : kReasons) {
-            nlohmann::json indices = nlohmann::json::array();
-            for (size_t i = 0; i < e.terms.size(); ++i)
-                if (e.terms[i].unreached == r.why) indices.push_back(i);
-            unreached[r.key] = indices;
-        }
-        nlohmann::json evaluation = {{"at", atName(e.at)},       {"P", arr(e.P)},
-                                     {"N", arr(e.N)},            {"V", arr(e.V)},
-                                     {"lights", lights},         {"unreached", unreached},
-                                     {"diffuse_sum", arr(e.sums.diffuse)}, {"specular_sum", arr(e.sums.specular)},
-                                     {"intensity", arr(e.intensity)}};
-        if (e.at == Evaluation::At::Vertex) {
-            evaluation["vertex"] = e.vertex;
-            evaluation["weight"] = e.weight;
-        }
-        evaluations.push_back(evaluation);
-    }
+    for (const Evaluation& e : px.evaluations) evaluations.push_back(evaluationJson(scene, p, c, e));
     doc["evaluations"] = evaluations;
+    if (s.shading == Shading::Whitted) {
+        doc["depth"] = s.depth;
+        doc["rays"] = raysJson(scene, p);
+        totalJson["rays"] = arr(raysShare(px));
+    }
     totalJson["ambient"] = arr(px.ambient);
     totalJson["emission"] = arr(px.coefficients.emission);
     totalJson["diffuse"] = arr(c.kd * px.sums.diffuse);

@@ -58,6 +58,7 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     if (command.ui) ui_ = std::make_unique<DemoUi>(context_, window_, swapchain_);
 
     state_.shading = command.settings.shading;
+    state_.depth = command.settings.depth;
     state_.specular = command.settings.specular;
     state_.view = command.settings.view;
     state_.split = command.split;

@@ -59,8 +59,11 @@ bool Demo::drawFrame(const std::string& screenshot) {
 
     VkExtent2D extent = swapchain_.extent(), shaded = shadedSize();
     const uint32_t panels = this->panels();
-    RenderSettings settings{shaded.width,  shaded.height,  state_.shading,
+    // Split, the frame is prepared for every method's panel: Whitted's needs
+    // all that Phong's does, and its rays.
+    RenderSettings settings{shaded.width,  shaded.height,  state_.split ? Shading::Whitted : state_.shading,
                             state_.specular, state_.view, state_.culling, command_.settings.gbuffer, frameOutput()};
+    settings.depth = state_.depth;
     state_.shadedWidth = shaded.width;
     state_.shadedHeight = shaded.height;
     renderer_.prepareFrame(settings);
@@ -82,9 +85,8 @@ bool Demo::drawFrame(const std::string& screenshot) {
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     }
-    const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
     for (uint32_t p = 0; p < panels; ++p) {
-        if (state_.split) settings.shading = splitMethods[p];
+        if (state_.split) settings.shading = kSplitMethods[p];
         renderer_.recordFrame(cmd, settings, p);
         const uint32_t views = viewsWidth();
         if (settings.output != Output::Linear) {  // the window's bytes, at its size (frameOutput)

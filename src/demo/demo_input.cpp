@@ -34,7 +34,7 @@ void Demo::connectInput() {
 int Demo::keyCode(const std::string& name) {
     // GLFW's key for each of kDemoKeys' names, in its order: the names are
     // written once, where the command line checks --at's keys too.
-    constexpr int codes[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_B, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT,
+    constexpr int codes[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4, GLFW_KEY_B, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT,
                              GLFW_KEY_SPACE, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_F12, GLFW_KEY_S, GLFW_KEY_H,
                              GLFW_KEY_V, GLFW_KEY_U, GLFW_KEY_C, GLFW_KEY_ESCAPE};
     static_assert(std::size(codes) + 1 == std::size(kDemoKeys), "a code for each name (kDemoKeys ends in nullptr)");
@@ -48,6 +48,7 @@ void Demo::press(int key) {
         case GLFW_KEY_1: state_.shading = Shading::Flat; break;
         case GLFW_KEY_2: state_.shading = Shading::Gouraud; break;
         case GLFW_KEY_3: state_.shading = Shading::Phong; break;
+        case GLFW_KEY_4: state_.shading = Shading::Whitted; break;
         case GLFW_KEY_B:
             state_.specular = state_.specular == Specular::Blinn ? Specular::Phong : Specular::Blinn;
             break;
@@ -92,9 +93,9 @@ void Demo::explain(uint32_t x, uint32_t y) {
     const ShadedPixel at = shadedPixel(x, y);
     const uint32_t panel = at.panel, px = at.x, py = at.y;
     const VkExtent2D shaded = shadedSize();
-    const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
-    RenderSettings settings{shaded.width, shaded.height, state_.split ? splitMethods[panel] : state_.shading,
+    RenderSettings settings{shaded.width, shaded.height, state_.split ? kSplitMethods[panel] : state_.shading,
                             state_.specular};
+    settings.depth = state_.depth;
     Scene shown = scene_;
     shown.camera = camera_.camera();
     shown.lights = shownLights_;

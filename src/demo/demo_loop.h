@@ -73,7 +73,7 @@ private:
     // The demo's key bindings (kDemoKeys names them for --at).
     static int keyCode(const std::string& name);
     void press(int key);
-    uint32_t panels() const { return state_.split ? 3 : 1; }
+    uint32_t panels() const { return state_.split ? uint32_t(std::size(kSplitMethods)) : 1; }
     // The panel docks at the window's right where the window has room for it
     // beside views at least as wide; a narrower window floats it over them.
     uint32_t dockedPanelPixels() const;

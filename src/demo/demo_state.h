@@ -13,12 +13,16 @@
 
 namespace illum {
 
+// The split view's panels, left to right.
+inline constexpr Shading kSplitMethods[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Whitted};
+
 struct DemoState {
     Shading shading = Shading::Phong;
+    uint32_t depth = kDefaultDepth;  // Whitted's (--depth, or the panel)
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
     Culling culling = Culling::None;  // C, or the panel: tiled culling (changes no pixel; docs/benchmarks.md)
-    bool split = false;  // flat, Gouraud and Phong side by side
+    bool split = false;  // the four methods side by side (kSplitMethods)
     ShadowChoice shadows = ShadowChoice::Scene;  // H, or the panel: which lights cast shadows
     bool showUi = true;
     float scale = 1.0f;     // each panel shaded at this fraction of its size on screen, then upscaled

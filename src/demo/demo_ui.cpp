@@ -58,12 +58,11 @@ void statistics(DemoState& s) {
     if (!s.lastPasses.empty() && ImGui::BeginTable("passes", 4, ImGuiTableFlags_SizingFixedFit)) {
         for (const char* heading : {"GPU ms", "G-buffer", "lights", "shade"}) ImGui::TableSetupColumn(heading);
         ImGui::TableHeadersRow();
-        const Shading splitMethods[3] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
         for (size_t i = 0; i < s.lastPasses.size(); ++i) {
             const PassTimes& t = s.lastPasses[i];
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(shadingName(s.split && i < 3 ? splitMethods[i] : s.shading));
+            ImGui::TextUnformatted(shadingName(s.split && i < std::size(kSplitMethods) ? kSplitMethods[i] : s.shading));
             for (double ms : {t.gbuffer, t.lightPoints, t.shade}) {
                 ImGui::TableNextColumn();
                 ImGui::Text("%.2f", ms);
@@ -216,7 +215,7 @@ void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
     statistics(s);
 
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
-        // The keys 1 2 3 pick the methods in the table's order; B toggles the term.
+        // The keys 1 2 3 4 pick the methods in the table's order; B toggles the term.
         for (size_t i = 0; i < kShadingNames.size(); ++i) {
             std::string label = std::string(kShadingNames[i].name) + " (" + std::to_string(i + 1) + ")";
             if (i > 0) ImGui::SameLine();
@@ -231,7 +230,9 @@ void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
         ImGui::SameLine();
         ImGui::TextUnformatted("(B)");
         comboOf("view (V)", s.view, kViewNames);
-        ImGui::Checkbox("split: flat | Gouraud | Phong (S)", &s.split);
+        int depth = int(s.depth);
+        if (ImGui::SliderInt("Whitted's depth", &depth, 0, int(kMaxDepth))) s.depth = uint32_t(depth);
+        ImGui::Checkbox("split: flat | Gouraud | Phong | Whitted (S)", &s.split);
         bool tiled = s.culling == Culling::Tiled;
         if (ImGui::Checkbox("tiled light culling (C)", &tiled)) s.culling = tiled ? Culling::Tiled : Culling::None;
         ImGui::TextUnformatted("shadows (H):");

@@ -68,6 +68,8 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
                                                             : 0u) |
                          (m.doubleSided ? ILLUM_DOUBLE_SIDED : 0u);
         g.normalScale = glm::vec4(m.normalScale, m.alpha, m.alphaCutoff, float(flags));
+        g.reflectIor = glm::vec4(m.reflect, m.ior);
+        g.transmit = glm::vec4(m.transmit, m.transmission);
         auto slots = textureSlots(m);
         static_assert(std::tuple_size_v<decltype(slots)> == ILLUM_SLOTS);
         for (int k = 0; k < int(slots.size()); ++k) {

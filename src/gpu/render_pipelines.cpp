@@ -47,6 +47,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_OVERFLOWING_TILES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {ILLUM_BINDING_BVH_NODES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
     {ILLUM_BINDING_BVH_TRIANGLES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
+    {ILLUM_BINDING_RAY_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -73,7 +74,8 @@ constexpr uint32_t bindingsOfType(VkDescriptorType type) {
 
 // The C++ enums are the shaders' specialization-constant values.
 static_assert(int(Shading::Flat) == ILLUM_SHADING_FLAT && int(Shading::Gouraud) == ILLUM_SHADING_GOURAUD &&
-              int(Shading::Phong) == ILLUM_SHADING_PHONG);
+              int(Shading::Phong) == ILLUM_SHADING_PHONG && int(Shading::Whitted) == ILLUM_SHADING_WHITTED);
+static_assert(kMaxDepth == ILLUM_MAX_DEPTH, "whitted.glsl's stack holds the deepest tree");
 static_assert(int(Specular::Blinn) == ILLUM_SPECULAR_BLINN && int(Specular::Phong) == ILLUM_SPECULAR_PHONG);
 static_assert(int(View::Shaded) == ILLUM_VIEW_SHADED && int(View::Normals) == ILLUM_VIEW_NORMALS &&
               int(View::Positions) == ILLUM_VIEW_POSITIONS && int(View::Ambient) == ILLUM_VIEW_AMBIENT &&
@@ -299,10 +301,13 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 
-    // The shaders' three builds (shaders/CMakeLists.txt): no rays, ray queries, the BVH in compute.
-    const std::string build = !shadows ? "" : context_.rayQueries ? "_shadows" : "_bvh_shadows";
+    // The shaders' three builds (shaders/CMakeLists.txt): no rays, ray queries,
+    // the BVH in compute. Whitted's rays are in the last two, whose SHADOWS
+    // (a constant) may still be off.
+    const bool rays = shadows || shading == Shading::Whitted;
+    const std::string build = !rays ? "" : context_.rayQueries ? "_shadows" : "_bvh_shadows";
     Compute pipelines;
-    if (shading != Shading::Phong)
+    if (!perPixel(shading))
         pipelines.lightPoints = createComputePipeline(("light_points" + build + ".comp").c_str(), specialization);
     // Flat and Gouraud cull, cast shadows and loop over the lights in their
     // light pass only; their shading pass is the same whatever the lights,
@@ -310,11 +315,11 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
     anyLights.output = output;
     const std::string shadeShader = "shade" + build + ".comp";
-    if (shading != Shading::Phong && key.tied() != anyLights.tied())
+    if (!perPixel(shading) && key.tied() != anyLights.tied())
         pipelines.shade = compute(anyLights).shade;
     else
         pipelines.shade = createComputePipeline(shadeShader.c_str(), specialization);
-    if (culling == Culling::Tiled && shading == Shading::Phong) {
+    if (culling == Culling::Tiled && perPixel(shading)) {
         VkPipeline& cull = cull_[size_t(gbuffer)];
         if (!cull) cull = createComputePipeline("cull.comp", specialization);
         pipelines.cull = cull;
@@ -334,6 +339,8 @@ void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, ui
         if (rasterInterpolatesColours(settings, materialInputs_)) this->gbuffer(layout, true);
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
+                // Whitted's debug views are Phong's (its rays add to the sum only): made when first shown.
+                if (shading.value == Shading::Whitted && view.value != View::Shaded) continue;
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
                 ComputeKey key{shading.value, specular.value, view.value, Culling::None, layout};

@@ -7,6 +7,7 @@
 #include "camera.h"
 #include "errors.h"
 #include "gpu_barriers.h"
+#include "material_mapping.h"
 #include "vk_check.h"
 
 namespace illum {
@@ -66,9 +67,11 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         indices_ = scene.indices;
     }
     setLights(scene.lights);
+    for (const Material& m : scene.materials) raysPerHit_ = std::max(raysPerHit_, secondaryRays(m));
     pointLighting_ = Buffer(context, pointLightingBytes(scene), kStorage, MemoryUse::DeviceLocal);
     frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
     probeReadback_ = Buffer(context, sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    rayCounts_ = Buffer(context, sizeof(glm::uvec4), kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     if (context.timestampsSupported) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         info.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -93,21 +96,52 @@ void Renderer::setLights(const std::vector<Light>& lights) {
     vkDeviceWaitIdle(context_.device);  // the buffers may be in use by a frame in flight
     descriptorsStale_ |= lights_.set(lights);
     shadows_ = shadows;
-    // Built once, the first time a light casts shadows; the geometry never changes after.
-    if (shadows && context_.rayQueries && !shadowScene_ && indexCount_ > 0) {
+    shadowingLights_ = uint32_t(shadowing);
+    if (shadows) buildRays();
+}
+
+void Renderer::buildRays() {
+    if (raysBuilt()) return;
+    if (context_.rayQueries) {
         shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, scene_.vertices, vertexCount_, scene_.indices,
                                                                     indexCount_ / 3, opaqueOccluders_);
-        descriptorsStale_ = true;
-    }
-    if (shadows && !context_.rayQueries && !positions_.empty()) {
+    } else {
         bvh_ = BvhBuffers(context_, positions_, indices_);
         positions_ = {};
         indices_ = {};
-        descriptorsStale_ = true;
     }
+    descriptorsStale_ = true;
 }
 
-void Renderer::setMaterials(const std::vector<Material>& materials) { scene_.setMaterials(context_, materials); }
+void Renderer::checkRayBudget(uint32_t depth) const {
+    const DriverQuirks& quirks = context_.quirks;
+    if (!quirks.maxLights) return;
+    // The tree's secondary rays at most: raysPerHit_ + raysPerHit_^2 + ... to the depth.
+    uint64_t secondary = 0, level = 1;
+    for (uint32_t k = 0; k < depth && raysPerHit_; ++k) secondary += level *= raysPerHit_;
+    const uint64_t shadowing = shadowingLights_;
+    const uint64_t traversals = secondary * (1 + shadowing) + shadowing;
+    const uint64_t evaluations = (secondary + 1) * lights_.count();
+    const std::string driver = context_.chosenDevice().driver;
+    const std::string tree = "--depth " + std::to_string(depth) + " traces up to " + std::to_string(secondary) +
+                             " rays a pixel here";
+    if (!context_.rayQueries && quirks.maxShadowingLights && traversals > quirks.maxShadowingLights)
+        throw Error(tree + ", with " + std::to_string(shadowing) + " shadow rays at each hit; " + driver +
+                    " takes at most " + std::to_string(quirks.maxShadowingLights) +
+                    " traversals of the BVH a pixel (its shader loops stop after 65,535 iterations): use a smaller "
+                    "--depth, fewer shadowing lights, or Mesa 25");
+    if (evaluations > quirks.maxLights)
+        throw Error(tree + ", each hit lit by " + std::to_string(lights_.count()) + " lights; " + driver +
+                    " takes at most " + std::to_string(quirks.maxLights) +
+                    " light evaluations a pixel (its shader loops stop after 65,535 iterations): use a smaller "
+                    "--depth, fewer lights, or Mesa 25");
+}
+
+void Renderer::setMaterials(const std::vector<Material>& materials) {
+    scene_.setMaterials(context_, materials);
+    raysPerHit_ = 0;
+    for (const Material& m : materials) raysPerHit_ = std::max(raysPerHit_, secondaryRays(m));
+}
 
 Renderer::TileStats Renderer::tileStats() const {
     TileStats stats;
@@ -208,6 +242,7 @@ void Renderer::writeDescriptors() {
     contents.buffer(ILLUM_BINDING_TILE_COUNTS, tileCounts_);
     contents.buffer(ILLUM_BINDING_OVERFLOWING_TILES, overflowingTiles_);
     contents.buffer(ILLUM_BINDING_PARTIAL_SUMS, partialSums_);
+    contents.buffer(ILLUM_BINDING_RAY_COUNTS, rayCounts_);
     contents.image(ILLUM_BINDING_VISIBILITY, target_.visibility);
     contents.image(ILLUM_BINDING_OUTPUT, target_.colour);
     contents.image(ILLUM_BINDING_POSITIONS, target_.positions);
@@ -220,7 +255,15 @@ void Renderer::writeDescriptors() {
     descriptorsStale_ = false;
 }
 
+Renderer::RayCounts Renderer::rayCounts() const {
+    if (!raysCounted_) return {};
+    glm::uvec4 counts;
+    std::memcpy(&counts, rayCounts_.mapped(), sizeof(counts));
+    return {counts.x, counts.y};
+}
+
 uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
+    // (Whitted's rays sum every light at each hit: its loop is never in blocks.)
     bool plainLoop = settings.shading == Shading::Phong && settings.culling == Culling::None &&
                      (settings.view == View::Shaded || settings.view == View::Diffuse || settings.view == View::Specular);
     if (!plainLoop || lights_.count() <= ILLUM_UNIFORM_LIGHTS) return 1;
@@ -232,7 +275,7 @@ uint32_t Renderer::shadePasses(const RenderSettings& settings) const {
 LightSource Renderer::lightSource(const RenderSettings& settings) const {
     if (shadePasses(settings) > 1) return LightSource::Blocks;
     // Tiled Phong reads its tiles' lists from the texel buffer whatever this says: it shares the default's key.
-    if (settings.shading == Shading::Phong && settings.culling == Culling::Tiled) return LightSource::Uniform;
+    if (perPixel(settings.shading) && settings.culling == Culling::Tiled) return LightSource::Uniform;
     return lights_.count() > ILLUM_UNIFORM_LIGHTS ? LightSource::Texels : LightSource::Uniform;
 }
 
@@ -246,7 +289,12 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
                            (attributes && !target_.attributes) || (display && !target_.displayed);
     // Every method culls with the light grid; Phong's tiles also need their lists.
     const bool grid = settings.culling == Culling::Tiled;
-    const bool tileLists = grid && settings.shading == Shading::Phong;
+    const bool tileLists = grid && perPixel(settings.shading);
+    const bool whitted = settings.shading == Shading::Whitted;
+    if (whitted) {
+        if (settings.depth > kMaxDepth) throw Error("Whitted's depth is at most " + std::to_string(kMaxDepth));
+        checkRayBudget(settings.depth);
+    }
     const bool blocks = shadePasses(settings) > 1;
     const uint64_t listBytes =
         tileLists ? uint64_t(tilesAcross(settings.width)) * tilesAcross(settings.height) * ILLUM_TILE_CAPACITY * 4 : 0;
@@ -256,8 +304,9 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     const uint64_t sumBytes = blocks ? lightSumBytes(settings) : 0;
     // Anything to remake waits for the frame in flight, once.
     if (newTarget || lights_.stale(grid, blocks) || tileLights_.size() < listBytes || partialSums_.size() < sumBytes ||
-        descriptorsStale_) {
+        descriptorsStale_ || (whitted && !raysBuilt())) {
         vkDeviceWaitIdle(context_.device);
+        if (whitted) buildRays();
         if (newTarget)
             prepareTarget(settings.width, settings.height, attributes || target_.attributes, display || target_.displayed);
         descriptorsStale_ |= lights_.update(grid, blocks);
@@ -284,7 +333,7 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     frame.boundsMin = glm::vec4(bounds_.min, 0.0f);
     frame.boundsMax = glm::vec4(bounds_.max, 0.0f);
     frame.counts = glm::uvec4(settings.width, settings.height, 0, indexCount_ / 3);
-    frame.counts2 = glm::uvec4(vertexCount_, 0, 0, 0);
+    frame.counts2 = glm::uvec4(vertexCount_, 0, 0, whitted ? settings.depth : 0);
     frame.tiles = glm::uvec4(tilesX_, tilesY_, 0, 0);
     // Shadow rays start this far off the surface, scaled to the scene (docs/design.md, "Shadows").
     float diagonal = std::max(glm::length(bounds_.max - bounds_.min), 1e-6f);

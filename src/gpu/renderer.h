@@ -68,7 +68,7 @@ public:
     // share the targets, so they must all have the same size; their
     // pipelines (method, term, view) may differ. passTimes() once the
     // submission has finished.
-    static constexpr uint32_t kMaxPanels = 3;
+    static constexpr uint32_t kMaxPanels = 4;
     // Makes the pipelines of every method, term and view now (culled ones
     // too with `culling`) for `gbuffer`, `output` and the light types of
     // now, so that no later frame waits for a shader compile (a light
@@ -105,6 +105,13 @@ public:
     // What a frame with a display output (RenderSettings::output) wrote, in kDisplayFormat, likewise left.
     VkImage displayImage() const { return target_.display.handle(); }
     PassTimes passTimes(uint32_t panel) const;
+    // What the frame's Whitted panel traced (its last, if several), once the
+    // submission has finished: zero where no panel was Whitted's.
+    struct RayCounts {
+        uint64_t secondary = 0;  // reflected and refracted rays
+        uint64_t shadow = 0;     // shadow rays, at every hit
+    };
+    RayCounts rayCounts() const;
 
 private:
     struct Target {
@@ -129,6 +136,14 @@ private:
     // Where the frame's plain loops read the lights: the pipelines' constant.
     LightSource lightSource(const RenderSettings& settings) const;
     void writeDescriptors();
+    // Builds the scene's rays (the acceleration structure or the BVH) the
+    // first time a frame needs them; the geometry never changes after. The
+    // device must be idle.
+    void buildRays();
+    bool raysBuilt() const { return context_.rayQueries ? shadowScene_ != nullptr || indexCount_ == 0 : positions_.empty(); }
+    // Throws Error where the device's shader loops cannot hold the rays a
+    // Whitted frame of `depth` may trace (DriverQuirks).
+    void checkRayBudget(uint32_t depth) const;
 
     // The passes of recordFrame, in order.
     void timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const;
@@ -148,12 +163,17 @@ private:
     bool backFaceSums_ = false;  // some material is double-sided: Gouraud sums the flipped normals too
     bool opaqueOccluders_ = true;  // no material's alpha lets a shadow ray through
     bool shadows_ = false;         // some light casts shadows
+    uint32_t shadowingLights_ = 0;  // how many
+    // The most rays a hit on one of the scene's materials casts (0, 1 or 2:
+    // secondaryRays), which bounds a Whitted frame's ray tree.
+    uint32_t raysPerHit_ = 0;
 
     RenderPipelines pipelines_;
     LightBuffers lights_;
     SceneBuffers scene_;  // vertices, indices, materials, textures
     Buffer pointLighting_, frame_;
-    std::unique_ptr<SceneAccelerationStructure> shadowScene_;  // made when a light first casts shadows (ray queries)
+    // Made when a light first casts shadows or a frame is first Whitted's (ray queries).
+    std::unique_ptr<SceneAccelerationStructure> shadowScene_;
     BvhBuffers bvh_;  // likewise for the compute path; until then one node that no ray enters
     // The compute path's input for the BVH, kept until it is built.
     std::vector<glm::vec3> positions_;
@@ -162,6 +182,8 @@ private:
     Buffer overflowingTiles_;  // the cull pass's overflowing tiles, and the indirect dispatch over them
     Buffer partialSums_;  // per pixel: diffuse, specular sums so far (several shading passes)
     Buffer probeReadback_;  // triangleAt()'s one pixel
+    Buffer rayCounts_;      // ILLUM_BINDING_RAY_COUNTS, read by rayCounts()
+    bool raysCounted_ = false;  // the last frame had a Whitted panel
     uint32_t tilesX_ = 0, tilesY_ = 0;
     Target target_;
     bool descriptorsStale_ = true;  // a bound buffer or image was made anew since the set was written

@@ -41,6 +41,15 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     timestamp(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, panel, kStart);
+    const bool whitted = settings.shading == Shading::Whitted;
+    if (panel == 0) raysCounted_ = false;
+    if (whitted) {
+        raysCounted_ = true;
+        vkCmdFillBuffer(cmd, rayCounts_.handle(), 0, VK_WHOLE_SIZE, 0);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    }
 
     // The light points first: they read no G-buffer, and the raster pass may
     // interpolate what they make (rasterColours).
@@ -75,6 +84,9 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterCull);
     recordShadePasses(cmd, settings, pipelines);
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterShade);
+    if (whitted)
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 
     // The images end ready to be copied or blitted: readback (render()) or the window (demo).
     for (const Image* image : {&target_.colour, &target_.display})

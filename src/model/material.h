@@ -68,6 +68,15 @@ struct Material {
     // False: a face seen from behind (its winding clockwise on screen) is
     // culled. True: it is drawn, lit with its normal flipped toward the viewer.
     bool doubleSided = false;
+    // Whitted ray tracing only (the other methods are local and ignore
+    // them): k_r scales what the reflected ray finds, k_t what the refracted
+    // ray finds, and ior is the index of refraction relative to the outside.
+    // (MetallicRoughness derives k_r from F0 and the roughness, and k_t from
+    // `transmission` and the base colour: material_mapping.h.)
+    glm::vec3 reflect{0.0f};
+    glm::vec3 transmit{0.0f};
+    float ior = 1.5f;
+    float transmission = 0.0f;  // MetallicRoughness: KHR_materials_transmission's factor
 };
 
 // A material's four texture slots, in the order above (Material or const Material).

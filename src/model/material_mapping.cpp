@@ -10,7 +10,7 @@ double shininessForRoughness(double roughness) {
 }
 
 PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double metallic, double roughness,
-                                                double occlusion) {
+                                                double occlusion, double transmission, double ior) {
     PhongCoefficients c;
     glm::dvec3 f0 = glm::mix(glm::dvec3(kDielectricF0), base, metallic);
     c.kd = base * (1.0 - metallic);
@@ -21,7 +21,24 @@ PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double m
     // A uniform ambient light is reflected as diffuse where the Fresnel term
     // lets light in, and as specular (F0) where it does not.
     c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+    // Whitted's mirror term: F0, the specular colour, where the surface is
+    // smooth, fading as the lobe widens (docs/gltf.md, "Ray tracing").
+    c.kr = f0 * ((1.0 - roughness) * (1.0 - roughness));
+    c.kt = transmission * base;
+    c.ior = ior;
     return c;
+}
+
+uint32_t secondaryRays(const Material& m) {
+    auto nonZero = [](const glm::vec3& v) { return v != glm::vec3(0.0f); };
+    switch (m.kind) {
+        case MaterialKind::Coefficients: return uint32_t(nonZero(m.reflect)) + uint32_t(nonZero(m.transmit));
+        case MaterialKind::MetallicRoughness:
+            return uint32_t(m.roughness < 1.0f || m.metallicRoughnessTexture.index >= 0) +
+                   uint32_t(m.transmission > 0.0f && nonZero(m.baseColor));
+        case MaterialKind::Unlit: break;
+    }
+    return 0;
 }
 
 }  // namespace illum

@@ -6,6 +6,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+
+#include "material.h"
 #include "shared_types.h"
 
 namespace illum {
@@ -20,11 +23,20 @@ double shininessForRoughness(double roughness);
 struct PhongCoefficients {
     glm::dvec3 ka{0.0}, kd{0.0}, ks{0.0};
     double ns = 1.0;
+    // Whitted's (the local methods ignore them): k_r, k_t and the index of refraction.
+    glm::dvec3 kr{0.0}, kt{0.0};
+    double ior = 1.5;
 };
 
 // `base` the base colour (factor x texture x vertex colour), `occlusion` the
-// occlusion texture's value after its strength (1: none).
+// occlusion texture's value after its strength (1: none), `transmission`
+// KHR_materials_transmission's factor (0: none), `ior` KHR_materials_ior's.
 PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double metallic, double roughness,
-                                                double occlusion);
+                                                double occlusion, double transmission = 0.0, double ior = 1.5);
+
+// How many rays (reflected, refracted) a Whitted hit on `m` may cast: 0, 1
+// or 2. A metallic-roughness material reflects wherever its roughness can be
+// below 1 (material_mapping.cpp, k_r), a texture's included.
+uint32_t secondaryRays(const Material& m);
 
 }  // namespace illum

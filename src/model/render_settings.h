@@ -9,7 +9,11 @@
 
 namespace illum {
 
-enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
+// Whitted: ray tracing, the global method the model names: Phong's local
+// model at the pixel's surface, plus k_r times what the reflected ray
+// finds and k_t times what the refracted ray finds, to RenderSettings::depth
+// bounces (docs/design.md, "Whitted ray tracing").
+enum class Shading { Flat = 0, Gouraud = 1, Phong = 2, Whitted = 3 };
 enum class Specular { Blinn = 0, Phong = 1 };
 // What the shading pass writes: the model's sum, or one of its parts (debug views).
 enum class View { Shaded = 0, Normals = 1, Positions = 2, Ambient = 3, Diffuse = 4, Specular = 5 };
@@ -40,8 +44,10 @@ enum class Output { Linear = 0, SrgbRgba = 1, SrgbBgra = 2 };
 // (src/gpu/driver_quirks.h). The same images, but at an occluder's edges.
 enum class RayPath { Auto, Query, Compute };
 
-inline constexpr NameTable<Shading, 3> kShadingNames{
-    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}}};
+inline constexpr NameTable<Shading, 4> kShadingNames{{{Shading::Flat, "flat"},
+                                                     {Shading::Gouraud, "gouraud"},
+                                                     {Shading::Phong, "phong"},
+                                                     {Shading::Whitted, "whitted"}}};
 inline constexpr NameTable<Specular, 2> kSpecularNames{{{Specular::Blinn, "blinn"}, {Specular::Phong, "phong"}}};
 inline constexpr NameTable<View, 6> kViewNames{{{View::Shaded, "shaded"},
                                                 {View::Normals, "normals"},
@@ -57,6 +63,14 @@ inline constexpr NameTable<RayPath, 3> kRayPathNames{
     {{RayPath::Auto, "auto"}, {RayPath::Query, "query"}, {RayPath::Compute, "compute"}}};
 
 inline const char* shadingName(Shading shading) { return nameOf(kShadingNames, shading); }
+
+// Whitted's bounces (RenderSettings::depth, --depth): 3 unless asked, at most 16.
+inline constexpr uint32_t kDefaultDepth = 3;
+inline constexpr uint32_t kMaxDepth = 16;
+
+// Whether a method evaluates the lights at each pixel's own point and
+// normal (Phong, and Whitted at its primary hit).
+inline bool perPixel(Shading shading) { return shading == Shading::Phong || shading == Shading::Whitted; }
 inline const char* specularName(Specular specular) { return nameOf(kSpecularNames, specular); }
 inline const char* viewName(View view) { return nameOf(kViewNames, view); }
 inline const char* cullingName(Culling culling) { return nameOf(kCullingNames, culling); }
@@ -71,19 +85,22 @@ struct RenderSettings {
     Culling culling = Culling::None;
     GBuffer gbuffer = GBuffer::Auto;
     Output output = Output::Linear;
+    // Whitted only: a hit at depth k (the pixel's own is 0) casts its
+    // reflected and refracted rays only if k < depth; 0 is Phong.
+    uint32_t depth = kDefaultDepth;
 };
 
 // The layout a frame of `settings` rasterises, for a scene where some
 // material varies per pixel or none does (`materialInputs`:
 // needsMaterialInputs). Auto is the faster one on lavapipe
-// (docs/design.md, "Two G-buffers"): the attributes for Phong, which then
+// (docs/design.md, "Two G-buffers"): the attributes for Phong and Whitted, which then
 // shades without reading the triangle, and for Gouraud where no material
 // varies per pixel, whose colours the raster pass then interpolates
 // (rasterInterpolatesColours); else the visibility buffer, since flat and
 // textured Gouraud read the triangle either way.
 inline GBuffer layoutOf(const RenderSettings& settings, bool materialInputs) {
     if (settings.gbuffer != GBuffer::Auto) return settings.gbuffer;
-    const bool attributes = settings.shading == Shading::Phong || (settings.shading == Shading::Gouraud && !materialInputs);
+    const bool attributes = perPixel(settings.shading) || (settings.shading == Shading::Gouraud && !materialInputs);
     return attributes ? GBuffer::Attributes : GBuffer::Visibility;
 }
 

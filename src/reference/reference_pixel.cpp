@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shared_types.h"
 #include "camera.h"
+#include "shadow_tracer.h"
+#include "shared_types.h"
 
 namespace illum::reference {
 namespace {
-
-glm::dvec3 position(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].position); }
-glm::dvec3 normal(const Scene& scene, uint32_t index) { return glm::dvec3(scene.vertices[index].normal); }
-const uint32_t* cornersOf(const Scene& scene, uint32_t triangle) { return &scene.indices[3 * size_t(triangle)]; }
-const Material& materialOf(const Scene& scene, uint32_t triangle) {
-    return scene.materials[scene.vertices[cornersOf(scene, triangle)[0]].material];
-}
 
 // What a pixel's ray finds on its triangle: the barycentrics (clamped, and
 // as they are), the texture coordinates with their footprint, and the vertex
@@ -60,92 +54,7 @@ double blendThreshold(uint32_t x, uint32_t y, uint32_t triangle) {
     return double(h >> 8) / 16777216.0;
 }
 
-// Shadow rays in double precision, from the origin shaders/shadows.glsl
-// uses, over every triangle in a plain loop. `nearEdge` is set when a ray
-// that nothing surely stops passes within kEdgeMargin (barycentric) of an
-// occluder's edge, or within kAlphaMargin of an alpha test's threshold:
-// there float and double may decide differently.
-struct ShadowTracer {
-    const Scene& scene;
-    const MipChains& chains;
-    bool nearEdge = false;
-    glm::dvec3 lift{0.0};  // added to each origin, as shaders/shadows.glsl's shadowLift
-
-    // By how much triangle t's material stops the ray at barycentrics b (its
-    // alpha at the texture's full resolution, less the threshold); negative: it lets the ray through.
-    double alphaStops(uint32_t t, const glm::dvec3& b) const {
-        const uint32_t* idx = cornersOf(scene, t);
-        const Material& m = materialOf(scene, t);
-        if (m.alphaMode == AlphaMode::Opaque) return INFINITY;
-        Texcoords uv{};
-        double vertexAlpha = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            const Vertex& v = scene.vertices[idx[k]];
-            uv.at[0] += b[k] * glm::dvec2(v.texcoord);
-            uv.at[1] += b[k] * glm::dvec2(v.texcoord1);
-            vertexAlpha += b[k] * v.colour.a;
-        }
-        double alpha = m.alpha * vertexAlpha * sampleSlot(chains, m.baseColorTexture, uv, true).a;
-        return alpha - (m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : 0.5);
-    }
-
-    bool visible(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& L, double d) {
-        double diagonal = std::max(glm::length(glm::dvec3(scene.bounds.max - scene.bounds.min)), 1e-6);
-        double offset = ILLUM_SHADOW_RAY_OFFSET * diagonal;
-        double end = d < 0.0 ? 2.0 * diagonal : d - offset;
-        if (end <= 0.0) return true;
-        glm::dvec3 origin = P + lift + N * offset;
-        // A hit inside a triangle (in double precision) stops the ray; one
-        // within the margins is a hit or a miss that float may see otherwise.
-        bool sureHit = false, hit = false, close = false;
-        for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
-            const uint32_t* idx = cornersOf(scene, t);
-            glm::dvec3 p0 = position(scene, idx[0]), e1 = position(scene, idx[1]) - p0, e2 = position(scene, idx[2]) - p0;
-            glm::dvec3 p = glm::cross(L, e2);
-            double det = glm::dot(e1, p);
-            if (std::abs(det) < 1e-300) continue;
-            glm::dvec3 s = origin - p0, q = glm::cross(s, e1);
-            double u = glm::dot(s, p) / det, v = glm::dot(L, q) / det, along = glm::dot(e2, q) / det;
-            if (!(along > 0.0 && along < end)) continue;
-            glm::dvec3 b(1.0 - u - v, u, v);
-            double inside = std::min({b.x, b.y, b.z});
-            if (inside < -kEdgeMargin) continue;
-            double stops = alphaStops(t, b);
-            bool sure = inside > kEdgeMargin && std::abs(stops) > kAlphaMargin;
-            if (inside >= 0.0 && stops >= 0.0) {
-                hit = true;
-                sureHit |= sure;
-            } else if (!sure) {
-                close = true;
-            }
-            if (sureHit) return false;
-        }
-        nearEdge |= hit || close;
-        return !hit;
-    }
-};
-
-// The model at P, with the pixel's material.
-Evaluation evaluate(const Scene& scene, const RenderSettings& settings, const PixelMaterial& material,
-                    Evaluation::At at, const glm::dvec3& P, const glm::dvec3& N, ShadowTracer& shadows,
-                    bool keepTerms) {
-    Evaluation e;
-    e.at = at;
-    e.P = P;
-    e.N = N;
-    e.V = glm::normalize(glm::dvec3(scene.camera.eye) - P);
-    e.sums = lightSums(scene.lights, P, N, e.V, material.c.ns, specularTerm(settings.specular),
-                       [&](const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& l, double d) {
-                           return shadows.visible(p, n, l, d);
-                       },
-                       keepTerms ? &e.terms : nullptr);
-    e.intensity = intensity(material.c, material.emission, glm::dvec3(scene.ambient), e.sums);
-    return e;
-}
-
 }  // namespace
-
-SpecularTerm specularTerm(Specular s) { return s == Specular::Phong ? SpecularTerm::Phong : SpecularTerm::Blinn; }
 
 glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                            uint32_t triangle) {
@@ -199,7 +108,7 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     const Material& m = scene.materials[px.material];
     SurfaceAt surface = surfaceAt(scene, settings, x, y, triangle);
     const glm::dvec3& b = px.barycentrics = surface.b;
-    const bool phong = settings.shading == Shading::Phong;
+    const bool phong = perPixel(settings.shading);
     px.coefficients = pixelMaterial(chains, m, surface.texcoords, glm::dvec3(surface.colour), phong,
                                     keepTerms ? &px.textures : nullptr);
 
@@ -245,20 +154,25 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
         return px;
     }
 
+    const glm::dvec3 eye(scene.camera.eye);
+    auto towardEye = [&](const glm::dvec3& at) { return glm::normalize(eye - at); };
     switch (settings.shading) {
-        case Shading::Flat:
-            px.evaluations.push_back(evaluate(scene, settings, px.coefficients, Evaluation::At::Centroid,
-                                              (p0 + p1 + p2) / 3.0, px.faceNormal, shadows, keepTerms));
+        case Shading::Flat: {
+            const glm::dvec3 centroid = (p0 + p1 + p2) / 3.0;
+            px.evaluations.push_back(evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Centroid,
+                                                   centroid, px.faceNormal, towardEye(centroid), shadows, keepTerms));
             px.sums = px.evaluations[0].sums;
             break;
+        }
         case Shading::Gouraud: {
             // Where the raster pass interpolates the vertices' colours, its
             // weights are the interpolators', as for P and N above.
             const glm::dvec3& weights =
                 rasterInterpolatesColours(settings, materialInputs) ? surface.unclamped : b;
             for (int k = 0; k < 3; ++k) {
-                Evaluation e = evaluate(scene, settings, px.coefficients, Evaluation::At::Vertex,
-                                        position(scene, idx[k]), px.vertexNormals[k], shadows, keepTerms);
+                const glm::dvec3 corner = position(scene, idx[k]);
+                Evaluation e = evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Vertex, corner,
+                                             px.vertexNormals[k], towardEye(corner), shadows, keepTerms);
                 e.vertex = idx[k];
                 e.weight = weights[k];
                 px.sums.diffuse += weights[k] * e.sums.diffuse;
@@ -268,8 +182,9 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
             break;
         }
         case Shading::Phong:
-            px.evaluations.push_back(
-                evaluate(scene, settings, px.coefficients, Evaluation::At::Pixel, px.P, px.N, shadows, keepTerms));
+        case Shading::Whitted:
+            px.evaluations.push_back(evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Pixel,
+                                                   px.P, px.N, px.V, shadows, keepTerms));
             px.sums = px.evaluations[0].sums;
             break;
     }
@@ -280,6 +195,25 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
         case View::Diffuse: px.value = c.kd * px.sums.diffuse; break;
         case View::Specular: px.value = c.ks * px.sums.specular; break;
         default: px.value = intensity(c, px.coefficients.emission, glm::dvec3(scene.ambient), px.sums);
+    }
+    // Whitted's rays add to the model's sum (its debug views are Phong's).
+    if (settings.shading == Shading::Whitted && settings.view == View::Shaded) {
+        TracedRay primary;
+        primary.origin = eye;
+        primary.direction = glm::normalize(px.P - eye);
+        primary.hit = true;
+        primary.triangle = triangle;
+        primary.barycentrics = b;
+        primary.material = px.material;
+        primary.coefficients = px.coefficients;
+        primary.local = px.evaluations[0];
+        primary.share = px.value;
+        px.rays.push_back(std::move(primary));
+        bool nearEdge = false;
+        traceSecondaryRays(scene, chains, settings.specular, settings.depth, px.rays, keepTerms, nearEdge);
+        px.nearRayEdge = nearEdge;
+        px.value = glm::dvec3(0.0);
+        for (const TracedRay& ray : px.rays) px.value += ray.share;
     }
     return px;
 }

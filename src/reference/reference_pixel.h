@@ -15,15 +15,10 @@
 #include "reference_textures.h"
 #include "render_settings.h"
 #include "scene.h"
+#include "reference_rays.h"
+#include "shadow_tracer.h"
 
 namespace illum::reference {
-
-// Where float and double may decide differently: a shadow ray this close
-// (barycentric) to an occluder's edge, an alpha this close to its test.
-inline constexpr double kEdgeMargin = 1e-4;
-inline constexpr double kAlphaMargin = 0.02;
-
-SpecularTerm specularTerm(Specular s);
 
 // Unclamped barycentrics of the pixel's ray (through its centre) on the triangle.
 glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
@@ -39,18 +34,6 @@ bool seenFromBehind(const Scene& scene, uint32_t triangle);
 // fragment; +infinity for an opaque material.
 double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSettings& settings, uint32_t x,
                    uint32_t y, uint32_t triangle);
-
-// One evaluation of the model: at the pixel (Phong), at a vertex (Gouraud),
-// at the face's centroid (flat).
-struct Evaluation {
-    enum class At { Pixel, Vertex, Centroid } at = At::Pixel;
-    uint32_t vertex = 0;  // At::Vertex: its index in Scene::vertices
-    double weight = 1.0;  // At::Vertex: its barycentric weight at the pixel
-    glm::dvec3 P{0.0}, N{0.0}, V{0.0};
-    std::vector<LightTerm> terms;  // one per scene light, in order (kept only when explaining)
-    LightSums sums;
-    glm::dvec3 intensity{0.0};  // I_e + k_a I_a + k_d diffuse + k_s specular, with the pixel's material
-};
 
 // Everything the pixel's value is made of.
 struct PixelExplanation {
@@ -71,7 +54,11 @@ struct PixelExplanation {
     LightSums sums;                // as the method combines them (Gouraud: interpolated)
     glm::dvec3 ambient{0.0};       // k_a I_a
     glm::dvec3 value{0.0};         // what the view shows; with View::Shaded the model's sum I
-    bool nearShadowEdge = false;   // a shadow ray passed within the margins above
+    bool nearShadowEdge = false;   // a shadow ray passed within the margins (shadow_tracer.h)
+    // Whitted: the ray tree, the pixel's own ray first, each ray after the
+    // one whose hit cast it (depth first); its shares sum to `value`.
+    std::vector<TracedRay> rays;
+    bool nearRayEdge = false;      // a secondary ray's hit within the margins (NearestHit::nearEdge)
 };
 
 // The pixel (x, y) of a width x height render (settings) whose visibility

@@ -118,7 +118,8 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
     glm::dvec3 glow(readSlot(chains, m.emissionTexture, texcoords, true, "emission", read));
     switch (m.kind) {
         case MaterialKind::Coefficients:
-            p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns)};
+            p.c = {glm::dvec3(m.ka) * surface, glm::dvec3(m.kd) * surface, glm::dvec3(m.ks), double(m.ns),
+                   glm::dvec3(m.reflect), glm::dvec3(m.transmit), double(m.ior)};
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         case MaterialKind::MetallicRoughness: {
@@ -129,7 +130,7 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
                           (readSlot(chains, m.occlusionTexture, texcoords, false, "occlusion", read).r - 1.0);
             double roughness = m.roughness * (phongShading ? metallicRoughness.g : 1.0);
             p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
-                                                roughness, occlusion);
+                                                roughness, occlusion, m.transmission, m.ior);
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         }

@@ -37,9 +37,11 @@ Scene defaultScene() {
                      material({0.8f, 0.25f, 0.2f}, 0.6f, 40.0f));
     builder.addModel(single(makeSphere(64, 32), "fine sphere (64x32)"), place({1.3f, 1.0f, 0.0f}, 1.0f),
                      material({0.2f, 0.45f, 0.85f}, 0.6f, 40.0f));
-    // Two triangles, corners at +-4: the spot's highlight lands far from any vertex.
-    builder.addModel(single(makePlane(1), "floor"), place({0.0f, 0.0f, 0.0f}, 4.0f),
-                     material({0.7f, 0.7f, 0.65f}, 0.8f, 24.0f));
+    // Two triangles, corners at +-4: the spot's highlight lands far from any
+    // vertex. Polished (k_r): Whitted shows the spheres in it, the local methods ignore it.
+    Material floor = material({0.7f, 0.7f, 0.65f}, 0.8f, 24.0f);
+    floor.reflect = glm::vec3(0.3f);
+    builder.addModel(single(makePlane(1), "floor"), place({0.0f, 0.0f, 0.0f}, 4.0f), floor);
     Scene scene;
     builder.finish(scene);
     scene.camera.eye = {0.0f, 3.2f, 7.5f};
@@ -105,6 +107,50 @@ Scene shapesScene() {
     return scene;
 }
 
+// For Whitted: a polished floor before a mirror wall, a glass sphere, a gold
+// one and a few plain shapes seen in them, under three shadowing point lights.
+Scene galleryScene() {
+    SceneBuilder builder;
+    Material floor = material({0.55f, 0.55f, 0.6f}, 0.3f, 16.0f);
+    floor.reflect = glm::vec3(0.25f);
+    builder.addModel(single(makePlane(8), "floor"), place({0.0f, 0.0f, 0.0f}, 5.0f), floor);
+    Material mirror = material(glm::vec3(0.04f), 0.5f, 128.0f);
+    mirror.reflect = glm::vec3(0.85f, 0.88f, 0.9f);
+    glm::mat4 wall = glm::rotate(glm::translate(glm::mat4(1.0f), {0.0f, 1.4f, -2.5f}), glm::radians(90.0f), {1, 0, 0});
+    builder.addModel(single(makePlane(1), "mirror"), glm::scale(wall, {4.0f, 1.0f, 1.4f}), mirror);
+    Material glass = material(glm::vec3(0.0f), 0.9f, 256.0f);
+    glass.transmit = glm::vec3(0.9f);
+    glass.reflect = glm::vec3(0.08f);
+    glass.ior = 1.5f;
+    builder.addModel(single(makeSphere(64, 32), "glass sphere"), place({0.9f, 0.75f, 0.9f}, 0.75f), glass);
+    Material gold = material({0.1f, 0.07f, 0.02f}, 0.8f, 96.0f);
+    gold.reflect = {0.9f, 0.7f, 0.3f};
+    builder.addModel(single(makeSphere(64, 32), "gold sphere"), place({-1.3f, 0.75f, 0.0f}, 0.75f), gold);
+    builder.addModel(single(makeCube(), "red cube"), place({0.5f, 0.45f, -1.0f}, 0.45f), material({0.85f, 0.15f, 0.1f}, 0.4f, 24.0f));
+    builder.addModel(single(makeTorus(48, 24), "green torus"), place({2.4f, 0.35f, -0.4f}, 0.6f),
+                     material({0.2f, 0.7f, 0.3f}, 0.6f, 48.0f));
+    builder.addModel(single(makeSphere(32, 16), "blue sphere"), place({-0.2f, 0.35f, 1.9f}, 0.35f),
+                     material({0.2f, 0.35f, 0.85f}, 0.7f, 64.0f));
+    Scene scene;
+    builder.finish(scene);
+    scene.camera.eye = {0.6f, 2.4f, 6.5f};
+    scene.camera.target = {0.0f, 0.7f, -0.3f};
+    scene.camera.fovYDeg = 40.0f;
+    scene.ambient = glm::vec3(0.06f);
+    scene.background = {0.08f, 0.1f, 0.16f};
+    const glm::vec3 positions[] = {{-2.5f, 4.0f, 3.0f}, {3.0f, 3.5f, 2.0f}, {0.5f, 4.5f, -1.5f}};
+    const glm::vec3 intensities[] = {{0.9f, 0.85f, 0.8f}, {0.5f, 0.55f, 0.7f}, {0.5f, 0.45f, 0.4f}};
+    for (int i = 0; i < 3; ++i) {
+        Light l;
+        l.position = positions[i];
+        l.intensity = intensities[i];
+        l.attenuation = {1.0f, 0.0f, 0.01f};
+        l.shadows = true;
+        scene.lights.push_back(l);
+    }
+    return scene;
+}
+
 // A floor and a blocks x blocks grid of boxes (of seeded heights) each
 // carrying a sphere of `detail` segments: many lights spread fairly over a
 // large, varied surface. Triangles: 2 + blocks^2 (12 + detail^2).
@@ -148,12 +194,12 @@ Scene cityScene(int blocks, int detail) {
 
 Scene builtinScene(const std::string& name) {
     BuiltinSpec spec(name);
-    if (spec.name == "default" || spec.name == "shapes") {
+    if (spec.name == "default" || spec.name == "shapes" || spec.name == "gallery") {
         spec.finish();
-        return spec.name == "default" ? defaultScene() : shapesScene();
+        return spec.name == "default" ? defaultScene() : spec.name == "shapes" ? shapesScene() : galleryScene();
     }
     if (spec.name != "city")
-        throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes, builtin:city)");
+        throw Error(name + ": unknown built-in scene (builtin:default, builtin:shapes, builtin:gallery, builtin:city)");
     int blocks = spec.take("blocks", 12, 1, 256), detail = spec.take("detail", 16, 3, 256);
     spec.limitTriangles(uint64_t(blocks) * blocks * (12 + 2ull * detail * std::max(detail / 2, 2)) + 2);
     spec.finish();

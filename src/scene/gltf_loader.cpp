@@ -20,7 +20,8 @@ using namespace gltf;
 // Extensions illum reads (a file may require them), and optional ones it
 // does not note as ignored: they change nothing a Phong renderer shows.
 const std::set<std::string> kReadExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                               "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization"};
+                                               "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization",
+                                               "KHR_materials_transmission", "KHR_materials_ior"};
 const std::set<std::string> kIgnoredExtensions = {};
 
 // Reads a parsed file into a Model: its materials, then the nodes of one

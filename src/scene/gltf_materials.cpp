@@ -95,6 +95,17 @@ private:
         return slot;
     }
 
+    // An extension's number `key`, where the material has it; a value that is
+    // there but no number is refused.
+    const tinygltf::Value* extensionNumber(const tinygltf::Material& m, const char* extension, const char* key,
+                                           const std::string& name) const {
+        auto ext = m.extensions.find(extension);
+        if (ext == m.extensions.end() || !ext->second.Has(key)) return nullptr;
+        const tinygltf::Value& v = ext->second.Get(key);
+        if (!v.IsNumber()) fail(path_, name + " has a " + extension + " " + key + " that is not a number");
+        return &v;
+    }
+
     Material readMaterial(int index) {
         const tinygltf::Material& m = gltf_.materials[size_t(index)];
         const auto& pbr = m.pbrMetallicRoughness;
@@ -145,6 +156,16 @@ private:
             if (!std::isfinite(out.normalScale)) fail(path_, name + " has a non-finite normal scale");
         }
         if (m.extensions.count("KHR_materials_unlit")) out.kind = MaterialKind::Unlit;
+        // Whitted's rays (docs/gltf.md, "Ray tracing"): the transmission
+        // factor (its texture is not read) and the index of refraction.
+        if (const tinygltf::Value* v = extensionNumber(m, "KHR_materials_transmission", "transmissionFactor", name))
+            out.transmission = unit(v->GetNumberAsDouble(), "transmissionFactor");
+        if (const tinygltf::Value* v = extensionNumber(m, "KHR_materials_ior", "ior", name)) {
+            double ior = v->GetNumberAsDouble();
+            // 0 is the extension's own stand-in for the default.
+            if (!std::isfinite(ior) || (ior < 1.0 && ior != 0.0)) fail(path_, name + " has an ior below 1");
+            if (ior >= 1.0) out.ior = float(std::min(ior, 1e6));
+        }
         if (pbr.baseColorFactor.size() == 4) out.alpha = unit(pbr.baseColorFactor[3], "base colour alpha");
         if (m.alphaMode == "MASK") {
             out.alphaMode = AlphaMode::Mask;

@@ -142,7 +142,7 @@ Camera readCamera(const Reader& r) {
 }
 
 Material readMaterial(const Reader& r) {
-    r.allowOnly({"ka", "kd", "ks", "ns", "emission"});
+    r.allowOnly({"ka", "kd", "ks", "ns", "emission", "reflect", "transmit", "ior"});
     Material m;
     m.ka = r.nonNegative3("ka", m.ka);
     m.kd = r.nonNegative3("kd", m.kd);
@@ -150,6 +150,11 @@ Material readMaterial(const Reader& r) {
     m.ns = float(r.number("ns", m.ns));
     if (m.ns < 0.0f) r.failAt("ns", "must be >= 0");
     m.emission = r.nonNegative3("emission", m.emission);
+    // Whitted's (the local methods ignore them).
+    m.reflect = r.nonNegative3("reflect", m.reflect);
+    m.transmit = r.nonNegative3("transmit", m.transmit);
+    m.ior = float(r.number("ior", m.ior));
+    if (!(m.ior > 0.0f)) r.failAt("ior", "must be > 0");
     return m;
 }
 
