@@ -235,6 +235,43 @@ TEST(ExplainCli, APhongHighlightThatGouraudLoses) {
     EXPECT_LT(vec3Of(j["total"]["linear"]).x, 0.15);
 }
 
+// data/mirror-worked-example.json (docs/explain.md): the middle pixel's
+// reflected ray meets the sphere's pole, where N = L = V, so the pixel is
+// k_r (k_a I_a + k_d + k_s) = 0.8 (1.02, 0.51, 0.41). The ray tree's shares
+// add up to the total, and the text prints the tree.
+TEST(ExplainCli, TheWorkedMirrorShowsTheSphereTimesKr) {
+    std::string scene = std::string(ILLUM_SOURCE_DIR) + "/data/mirror-worked-example.json";
+    Outcome run = runIllum({"explain", scene, "--shading", "whitted", "--size", "101x101", "--pixel", "50,50", "--json",
+                            "--validation"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    json j = json::parse(run.out);
+    const glm::dvec3 expected(0.816, 0.408, 0.328);
+    EXPECT_LE(glm::length(vec3Of(j["total"]["linear"]) - expected), 1e-5);
+    EXPECT_LE(glm::length(vec3Of(j["total"]["gpu"]) - expected), kGpuTolerance);
+    ASSERT_EQ(j["rays"].size(), 2u);
+    const json& reflected = j["rays"][1];
+    EXPECT_EQ(reflected["kind"], "reflected");
+    EXPECT_EQ(reflected["parent"], 0);
+    EXPECT_TRUE(reflected["hit"].get<bool>());
+    EXPECT_LE(glm::length(vec3Of(reflected["direction"]) - glm::dvec3(1, 0, 0)), 1e-6);
+    EXPECT_LE(glm::length(vec3Of(reflected["local"]["intensity"]) - glm::dvec3(1.02, 0.51, 0.41)), 1e-5);
+    glm::dvec3 shares(0.0);
+    for (const json& ray : j["rays"]) shares += vec3Of(ray["share"]);
+    EXPECT_LE(glm::length(shares - vec3Of(j["total"]["linear"])), 1e-9);
+
+    // Depth 0: Phong's value, the mirror's own (black), and no tree.
+    Outcome flat = runIllum({"explain", scene, "--shading", "whitted", "--depth", "0", "--size", "101x101", "--pixel",
+                             "50,50", "--json"});
+    ASSERT_EQ(flat.status, 0) << flat.err;
+    EXPECT_LE(glm::length(vec3Of(json::parse(flat.out)["total"]["linear"])), 1e-9);
+
+    Outcome text = runIllum({"explain", scene, "--shading", "whitted", "--size", "101x101", "--pixel", "50,50"});
+    ASSERT_EQ(text.status, 0) << text.err;
+    for (const char* line : {"ray tree: 2 rays", "ray 1   reflected, depth 1, cast at ray 0's hit",
+                             "share (0.816, 0.408, 0.328)", "k_r (0.8, 0.8, 0.8)"})
+        EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+}
+
 // --json has every field the text shows, for each method, and a background
 // pixel says so.
 TEST(ExplainCli, JsonHasEveryField) {
