@@ -3,8 +3,15 @@
 # the PNGs are committed only because a README cannot show what is not there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./build/illum render builtin:default --shading flat,gouraud,phong --size 420x300 \
+./build/illum render builtin:default --shading flat,gouraud,phong,whitted --size 420x300 \
   --output docs/images/shading-methods.png
+# Whitted: the gallery of mirrors and glass, Phong beside it; two facing
+# mirrors at depths 0, 1 and 3.
+./build/illum render builtin:gallery --shading phong,whitted --size 640x360 --output docs/images/gallery.png
+for depth in 0 1 3; do
+  ./build/illum render data/facing-mirrors.json --shading whitted --depth "$depth" --size 280x210 \
+    --output "docs/images/mirrors-depth-$depth.png"
+done
 # The demo with its panel, under a private X server.
 xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:shapes --lights 16 \
   --size 1280x720 --frames 30 --screenshot docs/images/demo.png
