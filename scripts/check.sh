@@ -30,10 +30,9 @@ part_mesa25_rays() {
   # paths (Mesa 22.3 has no ray queries, so the full part took the compute
   # path only). The shadow sweep runs whole for the ray queries and sampled
   # for the compute path, whose whole sweep the full part ran on Mesa 22.3.
-  # Whitted's full-tier tests by ray queries only (the sanitize part runs
-  # its quick tier on Mesa 25, both paths).
-  scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths|Whitted.*(EveryScene|TiledCulling)' \
-    -E 'UnderEachLightInEachMethod/query|UnderEveryLight/compute|Whitted.*/compute'
+  # (Whitted's rays are the same calls: the sanitize part runs its quick
+  # tier on Mesa 25, both paths, and the full part its full tier.)
+  scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths' -E 'UnderEachLightInEachMethod/query|UnderEveryLight/compute'
 }
 part_bench_smoke() {
   mkdir -p build/bench

@@ -50,8 +50,8 @@ vec3 secondaryOrigin(vec3 P, vec3 Ng, vec3 direction) {
 
 // The refracted direction of a ray of unit direction d at a surface of
 // normal N and index of refraction ior (relative to the outside): entering
-// where d.N <= 0, leaving (N turned round, 1/eta) where d.N > 0. False at
-// total internal reflection, where no ray is cast.
+// where d.N <= 0 (eta = 1/ior, about N), leaving where d.N > 0 (eta = ior,
+// about -N). False at total internal reflection, where no ray is cast.
 bool refractedDirection(vec3 d, vec3 N, float ior, out vec3 T) {
     float c = dot(d, N);
     bool entering = c <= 0.0;

@@ -53,9 +53,9 @@ set(ILLUM_FULL_TIER_TESTS
   Faults.ALostDeviceAtAnySubmissionEndsTheRenderWithoutAHang
   SharedModels.EveryModelLoadsAndRendersInAllThreeMethods
   Rays/ShadowsTest.SphereOverAFloorMatchesTheReferenceUnderEveryLight/*
-  # Whitted: depth 0 against Phong on every scene, shadows on and off (the
-  # quick tier: one scene with shadows), and under tiled culling (each
-  # pipeline of it compiles for seconds with ray queries).
+  # Whitted: depth 0 against Phong on every scene (the quick tier: one
+  # scene), and under tiled culling (each of its pipelines compiles for
+  # seconds).
   Rays/WhittedTest.DepthZeroIsPhongOnEverySceneWithAndWithoutShadows/*
   Rays/WhittedTest.AMirrorSphereMatchesTheReferenceUnderTiledCulling/*
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick

@@ -228,14 +228,19 @@ TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {
     }
 }
 
-// A fitted camera is fitted to each panel.
+// A fitted camera is fitted to each panel. Then with more lights than one
+// uniform block holds: the frame, prepared once for all four panels, gives
+// Phong's panel its light blocks too.
 TEST_F(Demo, SplitViewShowsTheFourMethodsSideBySide) {
     const std::string fitted = fittedScene();
-    std::string shot = path("split.png"), err;
-    ASSERT_EQ(run({"demo", fitted, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
-                   "256x64", "--validation"}, &err), 0) << err;
-    EXPECT_LE(maxDifference(load(shot), reference({fitted, "--shading", "flat,gouraud,phong,whitted", "--size", "64x64"})),
-              kTolerance);
+    for (const char* lights : {"0", "1100"}) {
+        std::string shot = path(std::string("split_") + lights + ".png"), err;
+        ASSERT_EQ(run({"demo", fitted, "--split", "--frames", "3", "--screenshot", shot, "--no-ui", "--paused", "--size",
+                       "256x64", "--lights", lights, "--validation"}, &err), 0) << err;
+        EXPECT_LE(maxDifference(load(shot), reference({fitted, "--shading", "flat,gouraud,phong,whitted", "--size", "64x64",
+                                                       "--lights", lights})),
+                  kTolerance) << lights << " lights";
+    }
 }
 
 // A scene's own camera is not fitted to a split panel: it is widened, so that

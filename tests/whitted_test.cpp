@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "builtin_scenes.h"
 #include "camera.h"
 #include "errors.h"
 #include "gpu_test.h"
@@ -142,21 +143,31 @@ Scene reflectiveFloorUnderASpot() {
 }
 
 // Depth 0 renders the same image as Phong with the same shadows, and depth
-// 1 does not. `kind`: every scene with and without shadows in both layouts
-// (the full tier), or the mirrors' scene with shadows (the quick tier).
+// 1 does not. `kind`: the shading tests' scenes (the sphere over a floor
+// under either camera, builtin:default and builtin:shapes) with shadows,
+// and the mirrors' with and without, in both layouts (the full tier); or
+// the mirrors' with shadows in auto's layout (the quick tier).
 void expectDepthZeroIsPhong(const VulkanContext& context, Sweep kind) {
     std::vector<Scene> scenes = {mirrorSphereOverTwoColouredFloor()};
     if (kind == Sweep::Every) {
-        scenes.push_back(sphereOnFloor({pointLight({0.8f, 3.0f, 0.6f}, {2.0f, 2.0f, 2.0f}, {1.0f, 0.0f, 0.1f}, 12.0f),
-                                        directionalLight({-0.4f, -1.0f, -0.3f}, {0.5f, 0.5f, 0.4f})}));
-        scenes.back().materials[0].reflect = glm::vec3(0.5f);  // rays it would cast at any depth above 0
+        const std::vector<Light> lights = {pointLight({0.8f, 3.0f, 0.6f}, {2.0f, 2.0f, 2.0f}, {1.0f, 0.0f, 0.1f}, 12.0f),
+                                           directionalLight({-0.4f, -1.0f, -0.3f}, {0.5f, 0.5f, 0.4f})};
+        scenes.push_back(sphereOnFloor(lights));
+        scenes.push_back(sphereOnFloor(lights, true));
+        scenes.push_back(builtinScene("builtin:default"));  // its floor reflects
+        scenes.push_back(builtinScene("builtin:shapes"));
+        // Rays that each scene's first material would cast at any depth above 0.
+        for (Scene& scene : scenes)
+            if (scene.materials[0].reflect == glm::vec3(0.0f)) scene.materials[0].reflect = glm::vec3(0.5f);
     }
     for (Scene& scene : scenes) {
         Renderer renderer(context, scene);
         for (ShadowChoice shadows : {ShadowChoice::On, ShadowChoice::Off}) {
-            if (kind == Sweep::Sample && shadows == ShadowChoice::Off) continue;
+            // Without shadows, the mirrors' scene only: the other scenes' pipelines take seconds each.
+            if (shadows == ShadowChoice::Off && (kind == Sweep::Sample || &scene != &scenes.front())) continue;
             renderer.setLights(withShadows(scene.lights, shadows));
             for (GBuffer gbuffer : kGBufferLayouts) {
+                if (kind == Sweep::Sample && gbuffer != layoutOf(RenderSettings{}, false)) continue;  // auto's
                 SCOPED_TRACE(std::string(gbufferName(gbuffer)) + (shadows == ShadowChoice::On ? ", shadows" : ""));
                 RenderSettings phong{64, 48, Shading::Phong, Specular::Blinn, View::Shaded, Culling::None, gbuffer};
                 RenderSettings whitted = phong;

@@ -331,6 +331,10 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
 
 void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, uint32_t lightTypes) {
     for (const auto& shading : kShadingNames) {
+        // Not Whitted's: its shaders (the rays' builds) take seconds each to
+        // compile on lavapipe, which every start of the demo would pay; its
+        // first frame compiles them.
+        if (shading.value == Shading::Whitted) continue;
         RenderSettings settings;
         settings.shading = shading.value;
         settings.gbuffer = gbuffer;
@@ -339,8 +343,6 @@ void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, ui
         if (rasterInterpolatesColours(settings, materialInputs_)) this->gbuffer(layout, true);
         for (const auto& specular : kSpecularNames)
             for (const auto& view : kViewNames) {
-                // Whitted's debug views are Phong's (its rays add to the sum only): made when first shown.
-                if (shading.value == Shading::Whitted && view.value != View::Shaded) continue;
                 // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
                 // the first frame compiles the others (made here, they would slow every start).
                 ComputeKey key{shading.value, specular.value, view.value, Culling::None, layout};

@@ -83,7 +83,7 @@ public:
         bool operator<(const ComputeKey& other) const { return tied() < other.tied(); }
     };
     const Compute& compute(const ComputeKey& key);
-    // Every method, term and view now (culled ones too with `culling`), for
+    // Every polygon method, term and view now (culled ones too with `culling`), for
     // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
     // for a shader compile, for up to
     // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).

@@ -67,7 +67,7 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
         indices_ = scene.indices;
     }
     setLights(scene.lights);
-    for (const Material& m : scene.materials) raysPerHit_ = std::max(raysPerHit_, secondaryRays(m));
+    raysPerHit_ = secondaryRays(scene.materials);
     pointLighting_ = Buffer(context, pointLightingBytes(scene), kStorage, MemoryUse::DeviceLocal);
     frame_ = Buffer(context, sizeof(gpu::Frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
     probeReadback_ = Buffer(context, sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -139,8 +139,7 @@ void Renderer::checkRayBudget(uint32_t depth) const {
 
 void Renderer::setMaterials(const std::vector<Material>& materials) {
     scene_.setMaterials(context_, materials);
-    raysPerHit_ = 0;
-    for (const Material& m : materials) raysPerHit_ = std::max(raysPerHit_, secondaryRays(m));
+    raysPerHit_ = secondaryRays(materials);
 }
 
 Renderer::TileStats Renderer::tileStats() const {
@@ -295,7 +294,12 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
         if (settings.depth > kMaxDepth) throw Error("Whitted's depth is at most " + std::to_string(kMaxDepth));
         checkRayBudget(settings.depth);
     }
-    const bool blocks = shadePasses(settings) > 1;
+    // A Whitted frame is prepared for Phong's panels too (the demo's split
+    // view prepares once for all its panels): Phong's plain loop may need
+    // the light blocks, which Whitted's never reads.
+    RenderSettings phong = settings;
+    if (whitted) phong.shading = Shading::Phong;
+    const bool blocks = shadePasses(phong) > 1;
     const uint64_t listBytes =
         tileLists ? uint64_t(tilesAcross(settings.width)) * tilesAcross(settings.height) * ILLUM_TILE_CAPACITY * 4 : 0;
     if (tileLists)

@@ -69,10 +69,11 @@ public:
     // pipelines (method, term, view) may differ. passTimes() once the
     // submission has finished.
     static constexpr uint32_t kMaxPanels = 4;
-    // Makes the pipelines of every method, term and view now (culled ones
-    // too with `culling`) for `gbuffer`, `output` and the light types of
-    // now, so that no later frame waits for a shader compile (a light
-    // edited into a type no other light has does, once).
+    // Makes the pipelines of every polygon method, term and view now
+    // (culled ones too with `culling`) for `gbuffer`, `output` and the light
+    // types of now, so that no later frame waits for a shader compile (a
+    // light edited into a type no other light has does, once; Whitted's
+    // first frame does: RenderPipelines::createAll).
     void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear) {
         pipelines_.createAll(culling, gbuffer, output, lights_.types());
     }

@@ -41,4 +41,10 @@ uint32_t secondaryRays(const Material& m) {
     return 0;
 }
 
+uint32_t secondaryRays(const std::vector<Material>& materials) {
+    uint32_t most = 0;
+    for (const Material& m : materials) most = std::max(most, secondaryRays(m));
+    return most;
+}
+
 }  // namespace illum

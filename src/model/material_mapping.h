@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <vector>
 
 #include "material.h"
 #include "shared_types.h"
@@ -38,5 +39,7 @@ PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double m
 // or 2. A metallic-roughness material reflects wherever its roughness can be
 // below 1 (material_mapping.cpp, k_r), a texture's included.
 uint32_t secondaryRays(const Material& m);
+// The most that a hit on any of `materials` may cast.
+uint32_t secondaryRays(const std::vector<Material>& materials);
 
 }  // namespace illum
