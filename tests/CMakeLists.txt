@@ -56,7 +56,7 @@ set(ILLUM_FULL_TIER_TESTS
   # Whitted: depth 0 against Phong on every scene (the quick tier: one
   # scene), and under tiled culling (each of its pipelines compiles for
   # seconds).
-  Rays/WhittedTest.DepthZeroIsPhongOnEverySceneWithAndWithoutShadows/*
+  Rays/WhittedTest.DepthZeroIsPhongOnEveryScene/*
   Rays/WhittedTest.AMirrorSphereMatchesTheReferenceUnderTiledCulling/*
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.

@@ -188,7 +188,7 @@ void expectDepthZeroIsPhong(const VulkanContext& context, Sweep kind) {
 }
 
 TEST_P(WhittedTest, DepthZeroIsPhong) { expectDepthZeroIsPhong(*context_, Sweep::Sample); }
-TEST_P(WhittedTest, DepthZeroIsPhongOnEverySceneWithAndWithoutShadows) {
+TEST_P(WhittedTest, DepthZeroIsPhongOnEveryScene) {
     expectDepthZeroIsPhong(*context_, Sweep::Every);
 }
 
