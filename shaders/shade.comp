@@ -87,9 +87,25 @@ uvec2 overflowingTilePixel() {
            pixelInGroup();
 }
 
+// The Khronos PBR Neutral tone map, as colour_encoding.cpp's khronosPbrNeutral.
+vec3 khronosPbrNeutral(vec3 c) {
+    const float f90 = 0.04, ks = 0.8 - f90, kd = 0.15;
+    c = max(c, vec3(0.0));
+    float x = min(c.r, min(c.g, c.b));
+    c -= x <= 2.0 * f90 ? x - x * x / (4.0 * f90) : f90;
+    float p = max(c.r, max(c.g, c.b));
+    if (p <= ks) return c;
+    float pn = 1.0 - (1.0 - ks) * (1.0 - ks) / (p + 1.0 - 2.0 * ks);
+    float g = 1.0 / (kd * (p - pn) + 1.0);
+    return c * (pn / p) * g + vec3(pn * (1.0 - g));
+}
+
 // The pixel's value as OUTPUT asks: for a window, clamped and sRGB-encoded
-// as image_output.cpp encodes a .png, so that presenting it is a copy.
+// as image_output.cpp encodes a .png, so that presenting it is a copy. The
+// demo's tone applies first (frame.tone; 1 and clip for a render).
 void writePixel(uvec2 pixel, vec3 value) {
+    value *= frame.tone.x;
+    if (frame.tone.y != 0.0) value = khronosPbrNeutral(value);
     if (OUTPUT == ILLUM_OUTPUT_LINEAR) {
         imageStore(outputImage, ivec2(pixel), vec4(value, 1.0));
         return;

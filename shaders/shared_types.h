@@ -296,6 +296,9 @@ struct Frame {
     // Shadow rays: x how far their origin moves off the surface, along the
     // normal; y the length of a directional light's ray (past the scene).
     vec4 shadowRays;
+    // The demo's tone (RenderSettings::tone): x scales the sum (2^exposure);
+    // y is 1 for the Khronos PBR Neutral map, 0 to clip.
+    vec4 tone;
 };
 
 #ifdef __cplusplus

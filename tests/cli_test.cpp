@@ -194,6 +194,50 @@ TEST_F(Cli, PfmHoldsTheUnclampedLinearValuesAndPngEncodesThem) {
     (void)anyAboveOne;  // the shapes scene may or may not exceed 1; the PFM keeps it either way
 }
 
+// --tonemap and --exposure map a PNG's values and leave the PFM linear; a
+// glTF model is tone-mapped (neutral) unless asked otherwise, the rest clipped.
+TEST_F(Cli, ToneMapAndExposureMapThePngFromTheLinearSum) {
+    auto pngMatchesMappedPfm = [&](const std::vector<std::string>& scene, const std::vector<std::string>& tone,
+                                   const Tone& expected) {
+        std::string pfm = dir_ + "/t.pfm", png = dir_ + "/t.png";
+        std::vector<std::string> args = {"render", "--size", "40x30", "--validation"};
+        args.insert(args.end(), scene.begin(), scene.end());
+        args.insert(args.end(), tone.begin(), tone.end());
+        std::vector<std::string> toPfm = args, toPng = args;
+        toPfm.insert(toPfm.end(), {"--output", pfm});
+        toPng.insert(toPng.end(), {"--output", png});
+        Outcome a = illum(toPfm), b = illum(toPng);
+        ASSERT_EQ(a.status, 0) << a.err;
+        ASSERT_EQ(b.status, 0) << b.err;
+        uint32_t w, h;
+        std::vector<float> rgb;
+        ASSERT_TRUE(readPfm(pfm, w, h, rgb));
+        int pw, ph, pc;
+        unsigned char* p = stbi_load(png.c_str(), &pw, &ph, &pc, 3);
+        ASSERT_TRUE(p);
+        size_t mapped = 0;
+        for (size_t i = 0; i < rgb.size(); i += 3) {
+            glm::dvec3 linear(rgb[i], rgb[i + 1], rgb[i + 2]), shown = toneMapped(linear, expected);
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_EQ(p[i + size_t(c)], encodeChannel(float(shown[c]), Encoding::Srgb)) << i / 3;
+                mapped += encodeChannel(float(shown[c]), Encoding::Srgb) != encodeChannel(rgb[i + size_t(c)], Encoding::Srgb);
+            }
+        }
+        stbi_image_free(p);
+        // The mapping did something here, so the comparison above tells the tones apart.
+        if (!expected.identity()) EXPECT_GT(mapped, rgb.size() / 20) << "the tone changed too few channels to be tested";
+    };
+    pngMatchesMappedPfm({"builtin:shapes"}, {}, Tone{});
+    pngMatchesMappedPfm({"builtin:shapes"}, {"--tonemap", "neutral", "--exposure", "1.5"}, Tone{ToneMap::Neutral, 1.5});
+    pngMatchesMappedPfm({"builtin:shapes"}, {"--exposure", "-1"}, Tone{ToneMap::Clip, -1.0});
+    std::string model = writeGltf(dir_, "toned", triangleGltf());
+    pngMatchesMappedPfm({model, "--camera", "fit"}, {}, Tone{ToneMap::Neutral, 0.0});
+    pngMatchesMappedPfm({model}, {"--tonemap", "clip"}, Tone{});
+    EXPECT_EQ(illum({"render", "--tonemap", "filmic"}).status, 2);
+    EXPECT_EQ(illum({"render", "--exposure", "21"}).status, 2);
+    EXPECT_EQ(illum({"render", "--exposure", "x"}).status, 2);
+}
+
 TEST_F(Cli, SeveralMethodsAreRenderedSideBySide) {
     std::string both = dir_ + "/both.pfm", single = dir_ + "/single.pfm";
     ASSERT_EQ(illum({"render", "--shading", "flat,phong", "--size", "20x12", "--validation", "--output", both}).status, 0);
@@ -241,6 +285,28 @@ TEST_F(Cli, AnIgnoredOptionalExtensionIsNotedOnce) {
     EXPECT_EQ(run.status, 1);
     EXPECT_NE(run.err.find("requires the unsupported extension EXT_illum_test_optional"), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir_ + "/r.png"));
+}
+
+// Points and lines are not drawn, and one note line says so: nothing is
+// left out silently.
+TEST_F(Cli, PointsAndLinesAreNotedNotDroppedSilently) {
+    TriangleGltf t = triangleGltf();
+    nlohmann::json& primitives = t.json["meshes"][0]["primitives"];
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 0}});
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 0}});
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 3}});
+    std::string path = writeGltf(dir_, "modes", t);
+    Outcome run = illum({"render", path, "--size", "16x16", "--output", dir_ + "/m.png"});
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(run.err.rfind("illum: note: " + path +
+                                ": draws no points or lines (illum shades surfaces only): skips 2 POINTS, 1 "
+                                "LINE_STRIP primitive(s)\n",
+                            0),
+              0u)
+        << run.err;
+    EXPECT_EQ(illum({"render", writeGltf(dir_, "plain", triangleGltf()), "--size", "16x16", "--output", dir_ + "/p.png"})
+                  .err.find("note"),
+              std::string::npos);
 }
 
 // --samples 4 is a 2 x 2 grid per pixel, averaged in linear light: the image

@@ -106,6 +106,22 @@ TEST_F(Demo, ScreenshotMatchesTheHeadlessRender) {
     EXPECT_LE(maxDifference(demo, reference({"builtin:default", "--size", "160x90"})), kTolerance);
 }
 
+// The demo maps tones on the GPU (shade.comp), a render when it writes the
+// PNG (colour_encoding.cpp): the same frame either way.
+TEST_F(Demo, ToneMapAndExposureGiveTheHeadlessRender) {
+    std::string shot = path("toned.png"), err;
+    const std::vector<std::string> tone = {"--tonemap", "neutral", "--exposure", "1.5"};
+    std::vector<std::string> args = {"demo", "builtin:default", "--frames", "3", "--screenshot", shot, "--no-ui",
+                                     "--paused", "--size", "160x90", "--validation"};
+    args.insert(args.end(), tone.begin(), tone.end());
+    ASSERT_EQ(run(args, &err), 0) << err;
+    std::vector<std::string> scene = {"builtin:default", "--size", "160x90"};
+    Image demo = load(shot), plain = reference(scene);
+    scene.insert(scene.end(), tone.begin(), tone.end());
+    EXPECT_LE(maxDifference(demo, reference(scene)), kTolerance);
+    EXPECT_GT(maxDifference(demo, plain), 40) << "the tone made no visible difference to test";
+}
+
 // On lavapipe under Xvfb (no DRI3) the frames go through X shared memory
 // unless --shared-memory off; either way the frame is the headless render,
 // with the panel and a resize in between, and the validation layer quiet.
@@ -296,10 +312,10 @@ TEST_F(Demo, CtrlClickExplainsThePixelAsIllumExplainDoes) {
 
     const std::string fitted = fittedScene();
     Outcome split = runIllum({"demo", fitted, "--split", "--paused", "--size", "256x64", "--frames", "3", "--no-ui",
-                              "--at", "1:explain:84,40", "--validation"},
+                              "--at", "1:explain:88,32", "--validation"},
                              testing::TempDir());
     ASSERT_EQ(split.status, 0) << split.err;
-    std::string gouraud = explained({"explain", fitted, "--size", "64x64", "--pixel", "20,40", "--shading", "gouraud"});
+    std::string gouraud = explained({"explain", fitted, "--size", "64x64", "--pixel", "24,32", "--shading", "gouraud"});
     ASSERT_NE(gouraud.find("Gouraud shading"), std::string::npos) << gouraud;
     EXPECT_NE(split.out.find(gouraud), std::string::npos) << split.out << "\n--- expected:\n" << gouraud;
 }

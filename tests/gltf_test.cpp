@@ -51,6 +51,8 @@ void SharedModels::rendersInAllThreeMethods(const std::string& path) {
     Scene scene;
     ASSERT_NO_THROW(scene = loadScene(path));
     EXPECT_GT(scene.triangleCount(), size_t(0));
+    // As the commands show it: a fitted camera refitted to the view.
+    scene.camera = fittedToView(scene.camera, scene, 48, 32);
     for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         RenderSettings settings{48, 32, shading, Specular::Blinn};
         RenderResult result = render(scene, settings);
@@ -131,6 +133,41 @@ TEST_F(SharedModels, AlphaBlendModeTestReadsEveryAlphaMode) {
     }
     ASSERT_EQ(model.notes.size(), 1u);
     EXPECT_NE(model.notes[0].find("stochastic transparency"), std::string::npos) << model.notes[0];
+}
+
+// The fitted camera frames a model as glTF viewers do: from the front, the
+// model spanning at least 85% of the image's width or height (the fit aims
+// at 90%), centred, and nowhere cut off, in a wide view and a tall one.
+TEST_F(SharedModels, FittedCameraFramesEachModelInWideAndTallViews) {
+    SKIP_WITHOUT_SHARED();
+    for (const char* model : {"Fox/glTF/Fox.gltf", "Duck/glTF/Duck.gltf", "DamagedHelmet/glTF/DamagedHelmet.gltf",
+                              "Avocado/glTF/Avocado.gltf", "WaterBottle/glTF/WaterBottle.gltf"}) {
+        Scene scene = loadScene(sharedGltf() + "/" + model, {"fit", std::nullopt});
+        Renderer renderer(*context_, scene);
+        for (glm::uvec2 size : {glm::uvec2(160, 120), glm::uvec2(90, 160)}) {
+            SCOPED_TRACE(std::string(model) + " at " + std::to_string(size.x) + "x" + std::to_string(size.y));
+            renderer.setCamera(fittedToView(scene.camera, scene, size.x, size.y));
+            RenderResult result = renderer.render(RenderSettings{size.x, size.y, Shading::Flat, Specular::Blinn},
+                                                  Renderer::Readback::ColourAndTriangleIds);
+            glm::uvec2 low(size), high(0);
+            for (uint32_t y = 0; y < size.y; ++y)
+                for (uint32_t x = 0; x < size.x; ++x)
+                    if (result.triangleIds[size_t(y) * size.x + x]) {
+                        low = glm::min(low, glm::uvec2(x, y));
+                        high = glm::max(high, glm::uvec2(x, y));
+                    }
+            ASSERT_LE(low.x, high.x) << "the model is not in view";
+            glm::dvec2 span = glm::dvec2(high - low + 1u) / glm::dvec2(size);
+            EXPECT_GE(std::max(span.x, span.y), 0.85) << "spans " << span.x << " of the width, " << span.y << " of the height";
+            EXPECT_GT(low.x, 0u);
+            EXPECT_GT(low.y, 0u);
+            EXPECT_LT(high.x, size.x - 1);
+            EXPECT_LT(high.y, size.y - 1);
+            // Centred, to a pixel or two either way.
+            EXPECT_NEAR(double(low.x) + double(high.x), double(size.x - 1), 3.0);
+            EXPECT_NEAR(double(low.y) + double(high.y), double(size.y - 1), 3.0);
+        }
+    }
 }
 
 TEST_F(SharedModels, LightsPunctualGivesItsThreeLights) {
@@ -271,7 +308,7 @@ TEST(GltfLoader, CamerasAndScenesAreChosenByIndexOrName) {
     EXPECT_FLOAT_EQ(eyeZ({"1", std::nullopt}), 7.0f);
     EXPECT_FLOAT_EQ(eyeZ({"b", std::nullopt}), 7.0f);
     Scene fitted = loadScene(path, {"fit", std::nullopt});
-    EXPECT_EQ(fitted.camera.eye, fitCamera(fitted.bounds).eye);
+    EXPECT_EQ(fitted.camera.eye, fitCamera(fitted).eye);
     EXPECT_EQ(loadScene(path, {"", 1u}).camera.eye, fitted.camera.eye);  // scene 1 places no camera
 
     auto error = [&](SceneOptions options) {
@@ -296,7 +333,7 @@ TEST(GltfLoader, CamerasAndScenesAreChosenByIndexOrName) {
     EXPECT_FLOAT_EQ(loadScene(sceneFile, {"b", std::nullopt}).camera.eye.z, 7.0f);
     EXPECT_EQ(loadScene(sceneFile, {"fit", std::nullopt}).camera.eye, fitted.camera.eye);
     EXPECT_EQ(loadScene("builtin:default", {"fit", std::nullopt}).camera.eye,
-              fitCamera(loadScene("builtin:default").bounds).eye);
+              fitCamera(loadScene("builtin:default")).eye);
 }
 
 // The three quads of VertexColours-Generated (float, normalised byte and

@@ -89,35 +89,67 @@ TEST(Camera, PixelRaysMatchTheProjection) {
     }
 }
 
-// The largest |x| and |y| in normalised device coordinates of the box's
-// corners, seen by `camera` in a width x height view.
-double ndcExtent(const Camera& camera, const Bounds& box, uint32_t width, uint32_t height) {
+// The extent in normalised device coordinates of the scene's vertices seen
+// by `camera` in a width x height view: the largest |x| and the largest |y|.
+glm::dvec2 ndcExtent(const Camera& camera, const Scene& scene, uint32_t width, uint32_t height) {
     glm::dmat4 viewProjection = cameraRays(camera, width, height).viewProjection;
-    double extent = 0.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        glm::dvec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                     (corner & 4) ? box.max.z : box.min.z);
-        glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
-        extent = std::max({extent, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+    glm::dvec2 extent(0.0);
+    for (const Vertex& v : scene.vertices) {
+        glm::dvec4 clip = viewProjection * glm::dvec4(glm::dvec3(v.position), 1.0);
+        extent = glm::max(extent, glm::abs(glm::dvec2(clip) / clip.w));
     }
     return extent;
 }
 
-// A fitted camera frames the bounds in a view of any shape, tall ones
-// included, once fittedToView has refitted it to that view.
-TEST(Camera, FittedCameraFramesTheBoundsInAnyViewShape) {
-    Bounds box{{-1.0f, 0.0f, -0.5f}, {2.0f, 1.0f, 0.5f}};
-    for (uint32_t width : {30u, 50u, 100u, 178u, 300u}) {
-        SCOPED_TRACE(width);
-        Camera camera = fittedToView(fitCamera(box), box, width, 100);
-        double extent = ndcExtent(camera, box, width, 100);
-        EXPECT_LE(extent, 1.0);
-        EXPECT_GT(extent, 0.25);  // not lost in it (the fit frames the bounding sphere, not the box)
+// A scene of the eight corners of a box (the fit reads only the vertices).
+Scene boxCorners(const Bounds& box) {
+    Scene scene;
+    scene.bounds = box;
+    for (int corner = 0; corner < 8; ++corner) {
+        Vertex v;
+        v.position = {(corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                      (corner & 4) ? box.max.z : box.min.z};
+        scene.vertices.push_back(v);
     }
-    EXPECT_GT(ndcExtent(fitCamera(box), box, 30, 100), 1.0);  // fitted for a square view, cut off in a tall one
+    return scene;
+}
+
+// A fitted camera frames the vertices in a view of any shape, tall ones
+// included, once fittedToView has refitted it to that view: they span 90%
+// of the width or the height, whichever they fill first, centred.
+TEST(Camera, FittedCameraFramesTheVerticesInAnyViewShape) {
+    for (Bounds box : {Bounds{{-1.0f, 0.0f, -0.5f}, {2.0f, 1.0f, 0.5f}}, Bounds{{0.0f, -3.0f, 2.0f}, {0.5f, 3.0f, 9.0f}}}) {
+        Scene scene = boxCorners(box);
+        for (uint32_t width : {30u, 50u, 100u, 178u, 300u}) {
+            SCOPED_TRACE(std::to_string(width) + " wide, box from z " + std::to_string(box.min.z));
+            Camera camera = fittedToView(fitCamera(scene), scene, width, 100);
+            glm::dvec2 extent = ndcExtent(camera, scene, width, 100);
+            EXPECT_NEAR(std::max(extent.x, extent.y), 0.9, 1e-5);
+            EXPECT_LE(std::min(extent.x, extent.y), 0.9 + 1e-5);
+            // Centred: the vertices reach as far left as right, and as far up as down.
+            glm::dmat4 viewProjection = cameraRays(camera, width, 100).viewProjection;
+            glm::dvec2 low(HUGE_VAL), high(-HUGE_VAL);
+            for (const Vertex& v : scene.vertices) {
+                glm::dvec4 clip = viewProjection * glm::dvec4(glm::dvec3(v.position), 1.0);
+                low = glm::min(low, glm::dvec2(clip) / clip.w);
+                high = glm::max(high, glm::dvec2(clip) / clip.w);
+            }
+            EXPECT_NEAR(low.x + high.x, 0.0, 1e-5);
+            EXPECT_NEAR(low.y + high.y, 0.0, 1e-5);
+            // From the front, 10 degrees above.
+            glm::dvec3 view = glm::normalize(glm::dvec3(camera.target - camera.eye));
+            EXPECT_NEAR(view.x, 0.0, 1e-6);
+            EXPECT_NEAR(std::asin(-view.y), glm::radians(10.0), 1e-6);
+            EXPECT_GT(camera.nearPlane, 0.0f);
+        }
+    }
+    Scene scene = boxCorners({{-1.0f, 0.0f, -0.5f}, {2.0f, 1.0f, 0.5f}});
+    EXPECT_GT(ndcExtent(fitCamera(scene), scene, 30, 100).x, 1.0);  // fitted for a square view, cut off in a tall one
     Camera own;
     own.eye = {0.0f, 0.0f, 9.0f};
-    EXPECT_EQ(fittedToView(own, box, 30, 100).eye, own.eye);  // a camera that was not fitted stays
+    EXPECT_EQ(fittedToView(own, scene, 30, 100).eye, own.eye);  // a camera that was not fitted stays
+    Scene empty;
+    EXPECT_TRUE(fitCamera(empty).fitted);  // no vertices: the bounding sphere's fit
 }
 
 TEST(Meshes, BuiltinsAreClosedUnitAndFaceOutward) {
@@ -284,6 +316,57 @@ TEST(SceneFile, ProceduralLightsAreDeterministic) {
     }
 }
 
+// The Khronos PBR Neutral specification (KhronosGroup/ToneMapping, PBR_Neutral/README.md):
+// its guarantees, and values worked by hand from its equations.
+TEST(ToneMapping, KhronosPbrNeutralKeepsItsGuarantees) {
+    auto expectNear = [](glm::dvec3 got, glm::dvec3 want, const char* what) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-9) << what << " channel " << c;
+    };
+    // Every channel in [0.08, 0.8]: the colour less F90 = 0.04, exactly.
+    expectNear(khronosPbrNeutral({0.5, 0.2, 0.08}), {0.46, 0.16, 0.04}, "base colour");
+    expectNear(khronosPbrNeutral({0.8, 0.8, 0.8}), {0.76, 0.76, 0.76}, "the compression's start");
+    // Dark: f = x - x^2 / (4 F90) = 0.04 - 0.0016 / 0.16 = 0.03.
+    expectNear(khronosPbrNeutral({0.04, 0.04, 0.04}), {0.01, 0.01, 0.01}, "dark grey");
+    expectNear(khronosPbrNeutral({0.0, 0.0, 0.0}), {0.0, 0.0, 0.0}, "black");
+    // White: p = 0.96, p_n = 1 - 0.24^2 / 0.44 = 0.8690909..., and a grey maps to p_n.
+    expectNear(khronosPbrNeutral({1.0, 1.0, 1.0}), glm::dvec3(1.0 - 0.0576 / 0.44), "white");
+    // (2, 1, 0.5): f = 0.04, p = 1.96, p_n = 1 - 0.0576 / 1.44 = 0.96, g = 1 / 1.15;
+    // out = (c - f) (p_n / p) g + p_n (1 - g).
+    const double g = 1.0 / 1.15, scale = 0.96 / 1.96 * g, white = 0.96 * (1.0 - g);
+    expectNear(khronosPbrNeutral({2.0, 1.0, 0.5}), {1.96 * scale + white, 0.96 * scale + white, 0.46 * scale + white},
+               "orange");
+    // No hue shift: the result stays in the plane of the colour and white;
+    // the brightest channel stays the brightest, however strong (EmissiveStrengthTest's blue).
+    for (double strength : {1.0, 4.0, 16.0, 256.0, 1e6}) {
+        glm::dvec3 in = strength * glm::dvec3(0.1, 0.3, 1.0), out = khronosPbrNeutral(in);
+        EXPECT_NEAR(glm::dot(glm::cross(in, glm::dvec3(1.0)), out), 0.0, 1e-9 * strength) << strength;
+        EXPECT_GT(out.b, out.g) << strength;
+        EXPECT_GT(out.g, out.r) << strength;
+        EXPECT_LE(out.b, 1.0) << strength;
+        EXPECT_GE(out.r, 0.0) << strength;
+    }
+    // Monotonic and continuous along the grey axis, through both branches' joins (0.08 and 0.8).
+    double previous = -1.0;
+    for (double v = 0.0; v <= 4.0; v += 1.0 / 1024.0) {
+        double out = khronosPbrNeutral(glm::dvec3(v)).r;
+        EXPECT_GT(out, previous) << v;
+        if (previous >= 0.0) EXPECT_LT(out - previous, 1.0 / 1024.0 + 1e-12) << v;
+        previous = out;
+    }
+    // Negative and NaN channels count as 0.
+    expectNear(khronosPbrNeutral({-1.0, std::nan(""), 0.5}), khronosPbrNeutral({0.0, 0.0, 0.5}), "negative, NaN");
+}
+
+TEST(ToneMapping, ExposureScalesBeforeTheMap) {
+    EXPECT_EQ(toneMapped({0.25, 0.5, 3.0}, Tone{ToneMap::Clip, 1.0}), glm::dvec3(0.5, 1.0, 6.0));
+    EXPECT_EQ(toneMapped({0.25, 0.5, 3.0}, Tone{ToneMap::Clip, -2.0}), glm::dvec3(0.0625, 0.125, 0.75));
+    EXPECT_EQ(toneMapped({0.3, 0.6, 0.9}, Tone{ToneMap::Neutral, 1.0}), khronosPbrNeutral({0.6, 1.2, 1.8}));
+    EXPECT_TRUE(Tone{}.identity());
+    EXPECT_EQ(ToneChoice{}.resolved(true).map, ToneMap::Neutral);
+    EXPECT_EQ(ToneChoice{}.resolved(false).map, ToneMap::Clip);
+    EXPECT_EQ((ToneChoice{ToneMap::Clip, 0.5}.resolved(true).map), ToneMap::Clip);
+}
+
 TEST(ImageOutput, EncodingsAndAtomicWrite) {
     EXPECT_EQ(encodeChannel(0.5f, Encoding::Linear), 128);
     EXPECT_EQ(encodeChannel(0.5f, Encoding::Srgb), 188);  // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
@@ -298,6 +381,11 @@ TEST(ImageOutput, EncodingsAndAtomicWrite) {
     ASSERT_TRUE(readPfm(pfm, w, h, rgb));
     EXPECT_EQ(w, 1u);
     EXPECT_EQ(h, 2u);
+    EXPECT_EQ(rgb, (std::vector<float>{0.25f, 2.5f, -1.0f, 1.0f, 0.0f, 0.5f}));
+    // A PNG takes the tone; a PFM the linear sum whatever the tone.
+    std::string mapped = dir + "/illum_tone.pfm";
+    writeImage(mapped, 1, 2, rgba, Encoding::Srgb, Tone{ToneMap::Neutral, 3.0});
+    ASSERT_TRUE(readPfm(mapped, w, h, rgb));
     EXPECT_EQ(rgb, (std::vector<float>{0.25f, 2.5f, -1.0f, 1.0f, 0.0f, 0.5f}));
     EXPECT_THROW(writeImage(dir + "/x.bmp", 1, 1, rgba, Encoding::Srgb), Error);
     EXPECT_THROW(writeImage(dir + "/no/such/dir/x.png", 1, 1, rgba, Encoding::Srgb), Error);

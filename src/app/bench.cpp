@@ -44,7 +44,7 @@ std::string format(double value) {
 
 int runBench(const BenchCommand& command) {
     Scene base = loadSceneForCommand(command.scene, command.sceneOptions);
-    base.camera = fittedToView(base.camera, base.bounds, command.width, command.height);
+    base.camera = fittedToView(base.camera, base, command.width, command.height);
     base.lights.clear();  // the benchmark's own lights only
     uint32_t before = validationMessageCount();
     BenchReport report;

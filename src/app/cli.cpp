@@ -83,7 +83,8 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
         command.seed = parseInteger<uint64_t>(flag, v, 0, std::numeric_limits<uint64_t>::max());
     });
     value(app, "--camera", "fit|N|NAME",
-          "the view: fit (frame the scene's bounds, near and far from them), or a glTF camera the scene places, by "
+          "the view: fit (from the front and 10 degrees above, the scene spanning 90% of the view's width or "
+          "height, centred), or a glTF camera the scene places, by "
           "index or name (default: the scene's own camera, else fit)",
           [&](const std::string& flag, const std::string& v) {
               if (v.empty()) throw UsageError(flag + ": needs fit, a camera index or a camera name");
@@ -165,6 +166,23 @@ void addTime(CLI::App& app, Command& command) {
           [&](const std::string& flag, const std::string& v) { command.time = parseNumber(flag, v, "a number of seconds"); });
 }
 
+// --tonemap and --exposure, which `render`, `demo` and `explain` take.
+void addTone(CLI::App& app, ToneChoice& tone, const std::string& where) {
+    value(app, "--tonemap", choices(kToneMapNames),
+          "how the linear sum becomes a displayed value " + where +
+              ": clip each channel at 1, or neutral, the Khronos PBR Neutral tone mapper, which keeps colours up to "
+              "0.8 and rolls brighter ones off toward white without a hue shift (default: neutral for a glTF "
+              "model, clip for the rest)",
+          [&](const std::string& flag, const std::string& v) { tone.map = parseChoice(flag, v, kToneMapNames, "tone map"); });
+    value(app, "--exposure", "EV",
+          "scale the sum by 2^EV before --tonemap " + where + ", -20 to 20 (default 0)",
+          [&](const std::string& flag, const std::string& v) {
+              double ev = parseNumber(flag, v, "a number of stops");
+              if (!(ev >= -20.0 && ev <= 20.0)) throw UsageError(flag + ": " + v + " is not in [-20, 20]");
+              tone.exposure = ev;
+          });
+}
+
 void declareRender(CLI::App& app, RenderCommand& command) {
     app.footer(wrap("Exit status: 0 on success, 2 for a usage error, 1 for anything else. On failure no output file "
                     "is written.", kHelpWidth));
@@ -179,7 +197,8 @@ void declareRender(CLI::App& app, RenderCommand& command) {
     addView(app, command);
     addSceneView(app, command, "image size in pixels, of each panel");
     value(app, "-o,--output", "FILE",
-          ".png (8-bit) or .pfm (32-bit float, linear, unclamped) (default " + command.output + ")",
+          ".png (8-bit, as --tonemap maps it) or .pfm (32-bit float: the linear sum, unclamped, with no "
+          "--exposure or --tonemap) (default " + command.output + ")",
           [&](const std::string&, const std::string& v) {
               if (!isSupportedImagePath(v)) throw UsageError("--output: '" + v + "' must end in .png or .pfm");
               command.output = v;
@@ -189,6 +208,7 @@ void declareRender(CLI::App& app, RenderCommand& command) {
           [&](const std::string& flag, const std::string& v) {
               command.encoding = parseChoice(flag, v, kEncodingNames, "encoding");
           });
+    addTone(app, command.tone, "in a .png");
     addTime(app, command);
     value(app, "--samples", "N",
           "anti-aliasing: N samples per pixel on a regular sqrt(N) x sqrt(N) grid (the image rendered sqrt(N) "
@@ -228,6 +248,7 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
           });
     app.add_flag("--split", command.split, "flat, Gouraud, Phong and Whitted side by side");
     addView(app, command);
+    addTone(app, command.tone, "on screen");
     addSceneView(app, command, "the window's size in pixels");
     value(app, "--present", choices(kPresentModeNames),
           "presentation (default " + std::string(presentModeName(command.present)) +
@@ -302,6 +323,7 @@ void declareExplain(CLI::App& app, ExplainCommand& command) {
              if (command.rowShadings.size() > 1) command.shadingList = true;
          });
     addSceneView(app, command, "the render's size in pixels");
+    addTone(app, command.tone, "in its 8-bit value");
     addTime(app, command);
     app.add_flag("--json", command.json, wrap("with --pixel: the same explanation as JSON on stdout"));
     value(app, "--plot", "FILE.svg", "with --row: the profiles as a line chart, triangle edges marked",

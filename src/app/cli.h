@@ -27,6 +27,7 @@ struct RenderCommand {
     uint64_t seed = 1;
     std::string output = "illum.png";
     Encoding encoding = Encoding::Srgb;
+    ToneChoice tone;  // --tonemap, --exposure: the PNG's
     double time = 0.0;  // the lights as the demo's animation has them at this time
     uint32_t samples = 1;  // --samples: a square; the image is rendered sqrt(samples) times larger and box-filtered
     std::string device;

@@ -24,7 +24,7 @@ int failOnValidationMessages(bool validation, uint32_t before) {
 Scene sceneForView(const std::string& argument, const SceneOptions& options, uint32_t width, uint32_t height,
                    std::optional<uint32_t> proceduralLights, uint64_t seed, double time) {
     Scene scene = loadSceneForCommand(argument, options);
-    scene.camera = fittedToView(scene.camera, scene.bounds, width, height);
+    scene.camera = fittedToView(scene.camera, scene, width, height);
     if (proceduralLights) addProceduralLights(scene, *proceduralLights, seed);
     scene.lights = withShadows(animateLights(scene.lights, scene, kDefaultAnimationSpeed * time), options.shadows);
     return scene;
@@ -74,7 +74,8 @@ int runRender(const RenderCommand& command) {
             std::copy_n(&panel[size_t(y) * width * 4], size_t(width) * 4,
                         &image[(size_t(y) * width * panels + size_t(p) * width) * 4]);
     }
-    writeImage(command.output, width * panels, height, image, command.encoding);
+    writeImage(command.output, width * panels, height, image, command.encoding,
+               command.tone.resolved(scene.source == SceneSource::Model));
 
     std::string methods;
     for (Shading shading : command.shadings) methods += std::string(methods.empty() ? "" : ",") + shadingName(shading);

@@ -37,6 +37,7 @@ struct DemoCommand {
     SceneOptions sceneOptions;  // --camera, --scene
     RenderSettings settings{1280, 720};
     bool split = false;
+    ToneChoice tone;  // --tonemap, --exposure
     std::optional<uint32_t> proceduralLights;
     uint64_t seed = 1;
     std::string device;

@@ -34,6 +34,7 @@ int runExplain(const ExplainCommand& command) {
         pixel.x = command.pixel->x;
         pixel.y = command.pixel->y;
         pixel.settings = settings;
+        pixel.tone = command.tone.resolved(scene.source == SceneSource::Model);
         size_t i = size_t(pixel.y) * settings.width + pixel.x;
         pixel.model = reference::explainPixel(scene, reference::mipChains(scene), settings, needsMaterialInputs(scene),
                                               pixel.x, pixel.y, result.triangleIds[i], true);

@@ -29,6 +29,7 @@ struct ExplainCommand {
     std::string scene = "builtin:default";
     SceneOptions sceneOptions;  // --camera, --scene, --shadows
     RenderSettings settings;    // --pixel explains settings.shading
+    ToneChoice tone;            // --tonemap, --exposure: the 8-bit value shown
     std::vector<Shading> rowShadings = {Shading::Flat, Shading::Gouraud, Shading::Phong};  // --row's methods
     bool shadingList = false;  // --shading gave several (only --row takes them)
     std::optional<uint32_t> proceduralLights;
@@ -50,6 +51,7 @@ int runExplain(const ExplainCommand& command);
 struct ExplainedPixel {
     uint32_t x = 0, y = 0;
     RenderSettings settings;
+    Tone tone;  // how the 8-bit value shown is mapped (--tonemap, --exposure)
     reference::PixelExplanation model;
     std::optional<glm::dvec3> gpu;  // linear, read back from a render; the demo reads none
 };

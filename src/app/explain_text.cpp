@@ -97,9 +97,18 @@ size_t countUnreached(const Evaluation& e, Unreached why) {
     return size_t(std::count_if(e.terms.begin(), e.terms.end(), [&](const LightTerm& t) { return t.unreached == why; }));
 }
 
-glm::ivec3 srgb8(const glm::dvec3& linear) {
-    return {encodeChannel(float(linear.x), Encoding::Srgb), encodeChannel(float(linear.y), Encoding::Srgb),
-            encodeChannel(float(linear.z), Encoding::Srgb)};
+// The 8-bit value a .png gets: exposed and mapped as `tone` says, sRGB-encoded.
+glm::ivec3 srgb8(const glm::dvec3& linear, const Tone& tone) {
+    glm::dvec3 shown = toneMapped(linear, tone);
+    return {encodeChannel(float(shown.x), Encoding::Srgb), encodeChannel(float(shown.y), Encoding::Srgb),
+            encodeChannel(float(shown.z), Encoding::Srgb)};
+}
+
+// " (exposure +1 EV, neutral tone map)", or "" for the plain clip.
+std::string toneNote(const Tone& tone) {
+    if (tone.identity()) return "";
+    std::string note = tone.exposure != 0.0 ? printf("exposure %+g EV, ", tone.exposure) : std::string();
+    return " (" + note + nameOf(kToneMapNames, tone.map) + " tone map)";
 }
 
 std::string objectName(const Scene& scene, uint32_t triangle) {
@@ -312,8 +321,9 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
                              scene.lights.size() == 1 ? "" : "s");
     const glm::dvec3& I = p.model.value;  // the model's sum I (View::Shaded)
     auto totals = [&](std::string& text) {
-        glm::ivec3 eight = srgb8(I);
-        text += "  I         " + vec(I) + " linear; sRGB 8-bit " + printf("(%d, %d, %d)\n", eight.x, eight.y, eight.z);
+        glm::ivec3 eight = srgb8(I, p.tone);
+        text += "  I         " + vec(I) + " linear; sRGB 8-bit " + printf("(%d, %d, %d)", eight.x, eight.y, eight.z) +
+                toneNote(p.tone) + "\n";
         if (!p.gpu) return;
         glm::dvec3 difference = *p.gpu - I;
         double worst = std::max({std::abs(difference.x), std::abs(difference.y), std::abs(difference.z)});
@@ -401,8 +411,11 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
                           {"lights", scene.lights.size()},
                           {"background", px.background}};
     const glm::dvec3& I = p.model.value;  // the model's sum I (View::Shaded)
-    glm::ivec3 eight = srgb8(I);
-    nlohmann::json totalJson = {{"linear", arr(I)}, {"srgb8", {eight.x, eight.y, eight.z}}};
+    glm::ivec3 eight = srgb8(I, p.tone);
+    nlohmann::json totalJson = {{"linear", arr(I)},
+                                {"srgb8", {eight.x, eight.y, eight.z}},
+                                {"tonemap", nameOf(kToneMapNames, p.tone.map)},
+                                {"exposure", p.tone.exposure}};
     if (p.gpu) {
         totalJson["gpu"] = arr(*p.gpu);
         totalJson["difference"] = arr(*p.gpu - I);

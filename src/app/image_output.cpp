@@ -67,14 +67,16 @@ void writeTextFile(const std::string& path, const std::string& text) {
 }
 
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
-                Encoding encoding) {
+                Encoding encoding, const Tone& tone) {
     std::string ext = lowerExtension(path);
     std::vector<unsigned char> bytes;
     size_t pixels = size_t(width) * height;
     if (ext == ".png") {
         std::vector<uint8_t> rgba8(pixels * 4);
         for (size_t i = 0; i < pixels; ++i) {
-            for (int c = 0; c < 3; ++c) rgba8[4 * i + c] = encodeChannel(rgba[4 * i + c], encoding);
+            const float* p = &rgba[4 * i];
+            const glm::dvec3 shown = toneMapped({p[0], p[1], p[2]}, tone);
+            for (int c = 0; c < 3; ++c) rgba8[4 * i + c] = encodeChannel(float(shown[c]), encoding);
             rgba8[4 * i + 3] = 255;
         }
         writePng(path, width, height, rgba8);

@@ -1,9 +1,10 @@
 // Writes a render to a file, all or nothing: the bytes go to a temporary file
 // beside the target, which is renamed over it only when complete.
-//   .png  8-bit RGBA: the linear value clamped to [0, 1], sRGB-encoded unless
-//         `encoding` is Linear
-//   .pfm  32-bit float RGB, linear and unclamped (rows stored bottom to top,
-//         as the format wants)
+//   .png  8-bit RGBA: the linear value exposed and mapped as `tone` says
+//         (clamped to [0, 1] by default), sRGB-encoded unless `encoding` is
+//         Linear
+//   .pfm  32-bit float RGB, the linear sum, unclamped, with no exposure or
+//         tone mapping (rows stored bottom to top, as the format wants)
 #pragma once
 
 #include <cstdint>
@@ -16,7 +17,7 @@ namespace illum {
 
 // Throws Error naming the file for an unknown extension or a failed write.
 void writeImage(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
-                Encoding encoding);
+                Encoding encoding, const Tone& tone = {});
 
 // Writes `bytes` to `path` through a temporary file renamed over it.
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);

@@ -61,6 +61,7 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     state_.depth = command.settings.depth;
     state_.specular = command.settings.specular;
     state_.view = command.settings.view;
+    state_.tone = command.tone.resolved(scene_.source == SceneSource::Model);
     state_.split = command.split;
     state_.shadows = command.sceneOptions.shadows;
     state_.showUi = command.ui;
@@ -175,7 +176,7 @@ void Demo::update() {
     // A fitted camera frames the bounds in each panel's shape; the scene's own
     // camera shows each panel what it shows across the views' whole width.
     const VkExtent2D shaded = shadedSize();
-    camera_.restart(widenedForPanels(fittedToView(scene_.camera, scene_.bounds, shaded.width, shaded.height),
+    camera_.restart(widenedForPanels(fittedToView(scene_.camera, scene_, shaded.width, shaded.height),
                                      panels()));
     renderer_.setCamera(camera_.camera());
     renderer_.setAmbient(state_.ambient);

@@ -64,6 +64,7 @@ bool Demo::drawFrame(const std::string& screenshot) {
     RenderSettings settings{shaded.width,  shaded.height,  state_.split ? Shading::Whitted : state_.shading,
                             state_.specular, state_.view, state_.culling, command_.settings.gbuffer, frameOutput()};
     settings.depth = state_.depth;
+    settings.tone = state_.tone;
     state_.shadedWidth = shaded.width;
     state_.shadedHeight = shaded.height;
     renderer_.prepareFrame(settings);

@@ -106,6 +106,7 @@ void Demo::explain(uint32_t x, uint32_t y) {
     pixel.x = px;
     pixel.y = py;
     pixel.settings = settings;
+    pixel.tone = state_.tone;
     pixel.model = reference::explainPixel(shown, *textureChains_, settings, renderer_.materialInputs(), px, py,
                                           renderer_.triangleAt(px, py), true);
     DemoState::Explained explained;

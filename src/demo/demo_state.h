@@ -21,6 +21,7 @@ struct DemoState {
     uint32_t depth = kDefaultDepth;  // Whitted's (--depth, or the panel)
     Specular specular = Specular::Blinn;
     View view = View::Shaded;
+    Tone tone;  // --tonemap and --exposure, or the panel
     Culling culling = Culling::None;  // C, or the panel: tiled culling (changes no pixel; docs/benchmarks.md)
     bool split = false;  // the four methods side by side (kSplitMethods)
     ShadowChoice shadows = ShadowChoice::Scene;  // H, or the panel: which lights cast shadows

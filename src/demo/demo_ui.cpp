@@ -230,6 +230,9 @@ void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
         ImGui::SameLine();
         ImGui::TextUnformatted("(B)");
         comboOf("view (V)", s.view, kViewNames);
+        comboOf("tone map", s.tone.map, kToneMapNames);
+        float exposure = float(s.tone.exposure);
+        if (ImGui::SliderFloat("exposure EV", &exposure, -5.0f, 5.0f, "%+.1f")) s.tone.exposure = exposure;
         int depth = int(s.depth);
         if (ImGui::SliderInt("Whitted's depth", &depth, 0, int(kMaxDepth))) s.depth = uint32_t(depth);
         ImGui::Checkbox("split: flat | Gouraud | Phong | Whitted (S)", &s.split);

@@ -1,6 +1,7 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -342,6 +343,8 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     // Shadow rays start this far off the surface, scaled to the scene (docs/design.md, "Shadows").
     float diagonal = std::max(glm::length(bounds_.max - bounds_.min), 1e-6f);
     frame.shadowRays = glm::vec4(float(ILLUM_SHADOW_RAY_OFFSET) * diagonal, 2.0f * diagonal, 0.0f, 0.0f);
+    frame.tone = glm::vec4(float(std::exp2(settings.tone.exposure)), settings.tone.map == ToneMap::Neutral ? 1.0f : 0.0f,
+                           0.0f, 0.0f);
     lights_.describe(frame);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
     viewProjection_ = frame.viewProjection;

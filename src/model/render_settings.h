@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "colour_encoding.h"
 #include "named_values.h"
 
 namespace illum {
@@ -88,6 +89,10 @@ struct RenderSettings {
     // Whitted only: a hit at depth k (the pixel's own is 0) casts its
     // reflected and refracted rays only if k < depth; 0 is Phong.
     uint32_t depth = kDefaultDepth;
+    // Applied by the shading pass to the sum it writes: the demo's
+    // --exposure and --tonemap. `render` leaves it as is and maps the linear
+    // sum when it writes a PNG (writeImage), so that a PFM stays linear.
+    Tone tone;
 };
 
 // The layout a frame of `settings` rasterises, for a scene where some

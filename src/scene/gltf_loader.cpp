@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "gltf_reading.h"
@@ -46,6 +47,7 @@ public:
             notes_.push_back(path_ + ": blended materials are drawn by stochastic transparency (docs/gltf.md, \"Alpha\"); "
                                      "--samples 16 smooths their grain");
         walkNodes(model);
+        noteSkippedPrimitives();
         model.textures = std::move(materials.textures);
         model.notes = std::move(notes_);
         return model;
@@ -56,7 +58,10 @@ private:
     // limit, and placed by its node's matrix.
     void addPrimitive(const tinygltf::Primitive& prim, const glm::mat4& world, Model& model) {
         std::optional<MeshPart> part = readPrimitive(*this, prim, model.materials);
-        if (!part) return;
+        if (!part) {  // points or lines
+            ++skippedByMode_[prim.mode];
+            return;
+        }
         totalVertices_ += part->positions.size();
         if (totalVertices_ > kMaxVertices) fail(path_, "more than " + std::to_string(kMaxVertices) + " vertices");
         transformPart(*part, world);
@@ -209,6 +214,22 @@ private:
     GltfOptions options_;
     std::vector<std::string> notes_;
     uint64_t totalVertices_ = 0;
+    std::map<int, size_t> skippedByMode_;  // primitives of a mode without a surface, as placed by the nodes
+
+    // One note for every point and line primitive the scene places, so that
+    // nothing it has is left out silently.
+    void noteSkippedPrimitives() {
+        if (skippedByMode_.empty()) return;
+        static const std::map<int, const char*> kModeNames = {{TINYGLTF_MODE_POINTS, "POINTS"},
+                                                               {TINYGLTF_MODE_LINE, "LINES"},
+                                                               {TINYGLTF_MODE_LINE_LOOP, "LINE_LOOP"},
+                                                               {TINYGLTF_MODE_LINE_STRIP, "LINE_STRIP"}};
+        std::string list;
+        for (const auto& [mode, count] : skippedByMode_)
+            list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + kModeNames.at(mode);
+        notes_.push_back(path_ + ": draws no points or lines (illum shades surfaces only): skips " + list +
+                         " primitive(s)");
+    }
 };
 
 }  // namespace

@@ -66,7 +66,12 @@ struct SceneObject {
     uint32_t firstTriangle = 0;
 };
 
+// What SCENE named. A glTF model gets the defaults its format's viewers
+// use (the Khronos PBR Neutral tone map); the rest keep illum's own.
+enum class SceneSource { Builtin, SceneFile, Model };
+
 struct Scene {
+    SceneSource source = SceneSource::SceneFile;
     Camera camera;
     glm::vec3 ambient{0.1f};
     glm::vec3 background{0.0f};

@@ -87,9 +87,9 @@ void SceneBuilder::finish(Scene& scene) {
 }
 
 std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<ModelCamera>& cameras,
-                                   const Bounds& bounds) {
+                                   const Scene& scene) {
     if (choice.empty()) return std::nullopt;
-    if (choice == "fit") return fitCamera(bounds);
+    if (choice == "fit") return fitCamera(scene);
     std::string flag = "--camera " + choice + ": ";
     if (cameras.empty()) throw Error(flag + "the scene places no camera to choose (use fit, or leave --camera out)");
     bool isIndex = std::all_of(choice.begin(), choice.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -111,37 +111,114 @@ Scene sceneFromModel(const Model& model, const std::string& cameraChoice) {
     Scene scene;
     builder.finish(scene);
     const std::vector<ModelCamera>& cameras = builder.modelCameras();
-    if (std::optional<Camera> chosen = chosenCamera(cameraChoice, cameras, scene.bounds))
+    if (std::optional<Camera> chosen = chosenCamera(cameraChoice, cameras, scene))
         scene.camera = *chosen;
     else
-        scene.camera = cameras.empty() ? fitCamera(scene.bounds) : cameras.front().camera;
+        scene.camera = cameras.empty() ? fitCamera(scene) : cameras.front().camera;
     scene.lights = builder.modelLights();
     if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
     return scene;
 }
 
-Camera fitCamera(const Bounds& bounds, float aspect) {
+namespace {
+
+// The fitted camera's view: from the front (+z, toward -z, glTF's "front")
+// and this far above the horizontal, so that a floor or any flat, level
+// part is seen from above rather than edge-on (docs/design.md, "The fitted
+// camera").
+constexpr double kFitElevationDeg = 10.0;
+// The fraction of the view's width or height the model spans, whichever it
+// fills first.
+constexpr double kFitFill = 0.9;
+
+// The camera that frames the whole of `bounds` by its bounding sphere: for
+// a scene with no vertices.
+Camera sphereFit(const Bounds& bounds, float aspect, const glm::dvec3& back) {
     Camera camera;
     camera.fitted = true;
     float radius = std::max(bounds.radius(), 1e-3f);
-    camera.fovYDeg = 45.0f;
     camera.target = bounds.centre();
-    // Far enough that the bounding sphere fits the narrower field of view:
-    // the vertical one, or in a view taller than wide the horizontal one.
     float halfY = glm::radians(camera.fovYDeg) * 0.5f;
     float halfX = std::atan(std::tan(halfY) * std::max(aspect, 1e-3f));
     float distance = radius / std::sin(std::min(halfX, halfY)) * 1.05f;
-    glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.35f, 1.0f));
-    camera.eye = camera.target + direction * distance;
-    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    camera.eye = camera.target + glm::vec3(back) * distance;
     camera.nearPlane = std::max(distance - radius * 1.5f, distance * 1e-3f);
     camera.farPlane = distance + radius * 1.5f;
     return camera;
 }
 
-Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, uint32_t height) {
+}  // namespace
+
+Camera fitCamera(const Scene& scene, float aspect) {
+    const double elevation = glm::radians(kFitElevationDeg);
+    const glm::dvec3 back(0.0, std::sin(elevation), std::cos(elevation));  // from the model toward the eye
+    if (scene.vertices.empty()) return sphereFit(scene.bounds, aspect, back);
+    Camera camera;
+    camera.fitted = true;
+    camera.fovYDeg = 45.0f;
+    const glm::dvec3 forward = -back, right(1.0, 0.0, 0.0), up = glm::cross(right, forward);
+    // In the camera's axes a vertex (x, y, z) is inside the view, `kFitFill`
+    // of the way to its edges, when |x - ex| <= a (z - ez) and |y - ey| <=
+    // b (z - ez), for the eye (ex, ey, ez). The nearest eye that keeps every
+    // vertex inside is, for each axis alone, where its two bounds on ez
+    // meet: ez <= min(z - x / a) + ex / a and ez <= min(z + x / a) - ex / a.
+    // The tighter axis then sets ez, and the model spans kFitFill of it,
+    // centred; the other axis has room to spare, centred too.
+    const double tanY = std::tan(glm::radians(double(camera.fovYDeg)) * 0.5);
+    const double a = kFitFill * tanY * std::max(double(aspect), 1e-3), b = kFitFill * tanY;
+    double x1 = HUGE_VAL, x2 = HUGE_VAL, y1 = HUGE_VAL, y2 = HUGE_VAL;
+    for (const Vertex& v : scene.vertices) {
+        glm::dvec3 p(v.position);
+        double x = glm::dot(p, right), y = glm::dot(p, up), z = glm::dot(p, forward);
+        x1 = std::min(x1, z - x / a);
+        x2 = std::min(x2, z + x / a);
+        y1 = std::min(y1, z - y / b);
+        y2 = std::min(y2, z + y / b);
+    }
+    double ex = a * (x2 - x1) * 0.5, ey = b * (y2 - y1) * 0.5;
+    const double radius = std::max(double(scene.bounds.radius()), 1e-3);
+    double ez = std::min(x1 + x2, y1 + y2) * 0.5;
+    // Keep the nearest vertex a little in front of the eye (a model that is
+    // one point, or one line along the view, would otherwise put it there).
+    double nearest = HUGE_VAL, farthest = -HUGE_VAL;
+    for (const Vertex& v : scene.vertices) {
+        double z = glm::dot(glm::dvec3(v.position), forward);
+        nearest = std::min(nearest, z);
+        farthest = std::max(farthest, z);
+    }
+    ez = std::min(ez, nearest - 0.05 * radius);
+    // Nearer than an axis's own meeting point would put the eye, that
+    // axis's projection is centred by (ex or ey) where its far sides balance.
+    auto centred = [&](const glm::dvec3& axis, double guess) {
+        double low = guess - 4.0 * radius, high = guess + 4.0 * radius;
+        for (int step = 0; step < 48; ++step) {
+            double at = (low + high) * 0.5, most = -HUGE_VAL, least = HUGE_VAL;
+            for (const Vertex& v : scene.vertices) {
+                glm::dvec3 p(v.position);
+                double s = (glm::dot(p, axis) - at) / (glm::dot(p, forward) - ez);
+                most = std::max(most, s);
+                least = std::min(least, s);
+            }
+            (most + least > 0.0 ? low : high) = at;
+        }
+        return (low + high) * 0.5;
+    };
+    if (ez < (x1 + x2) * 0.5) ex = centred(right, ex);
+    if (ez < (y1 + y2) * 0.5) ey = centred(up, ey);
+    const glm::dvec3 eye = ex * right + ey * up + ez * forward;
+    const glm::dvec3 centre(scene.bounds.centre());
+    camera.eye = glm::vec3(eye);
+    // The target at the model's middle depth, where the demo orbits.
+    camera.target = glm::vec3(eye + forward * glm::dot(centre - eye, forward));
+    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    camera.nearPlane = float((nearest - ez) * 0.5);
+    camera.farPlane = float((farthest - ez) * 1.5 + radius);
+    return camera;
+}
+
+Camera fittedToView(const Camera& camera, const Scene& scene, uint32_t width, uint32_t height) {
     if (!camera.fitted || width == 0 || height == 0) return camera;
-    return fitCamera(bounds, float(width) / float(height));
+    return fitCamera(scene, float(width) / float(height));
 }
 
 Camera widenedForPanels(const Camera& camera, uint32_t panels) {

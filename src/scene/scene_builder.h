@@ -40,18 +40,20 @@ private:
 // for "" (the caller's default); throws Error "--camera X: why" for one that
 // is not there.
 std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<ModelCamera>& cameras,
-                                   const Bounds& bounds);
+                                   const Scene& scene);
 
 // A scene of one model as it is: its own camera (or the one `cameraChoice`
 // names, as chosenCamera) and lights, or fitted ones.
 Scene sceneFromModel(const Model& model, const std::string& cameraChoice = "");
 
-// A perspective camera that sees the whole of `bounds`, from the front and a
-// little above, in a view `aspect` (width / height) wide: Camera::fitted.
-Camera fitCamera(const Bounds& bounds, float aspect = 1.0f);
+// A perspective camera that frames the scene's vertices, from the front and
+// a little above, in a view `aspect` (width / height) wide: the model spans
+// 90% of the view's width or height, whichever it fills first, centred.
+// Near and far come from the vertices' depths. Camera::fitted.
+Camera fitCamera(const Scene& scene, float aspect = 1.0f);
 
 // A fitted camera fitted again for a width x height view; any other camera as it is.
-Camera fittedToView(const Camera& camera, const Bounds& bounds, uint32_t width, uint32_t height);
+Camera fittedToView(const Camera& camera, const Scene& scene, uint32_t width, uint32_t height);
 
 // A scene's own camera for one of `panels` views side by side, each 1/panels
 // of the width the camera would otherwise fill: it sees as wide as it does

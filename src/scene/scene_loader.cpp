@@ -298,7 +298,7 @@ Scene sceneFromJson(const std::string& text, const std::string& path, const std:
 
     std::optional<Camera> chosen;
     try {
-        chosen = chosenCamera(cameraChoice, builder.modelCameras(), scene.bounds);
+        chosen = chosenCamera(cameraChoice, builder.modelCameras(), scene);
     } catch (const Error& e) {
         throw Error(path + ": " + e.what());
     }
@@ -307,7 +307,7 @@ Scene sceneFromJson(const std::string& text, const std::string& path, const std:
     else if (root.has("camera"))
         scene.camera = readCamera(root.child("camera"));
     else
-        scene.camera = builder.modelCameras().empty() ? fitCamera(scene.bounds) : builder.modelCameras().front().camera;
+        scene.camera = builder.modelCameras().empty() ? fitCamera(scene) : builder.modelCameras().front().camera;
 
     if (root.has("lights")) {
         if (!root.raw("lights").is_array()) root.fail("'lights' must be an array");
@@ -326,7 +326,7 @@ Scene sceneFromJson(const std::string& text, const std::string& path, const std:
 Scene builtinSceneWithCamera(const std::string& argument, const SceneOptions& options) {
     Scene scene = builtinScene(argument);
     try {
-        if (std::optional<Camera> chosen = chosenCamera(options.camera, {}, scene.bounds)) scene.camera = *chosen;
+        if (std::optional<Camera> chosen = chosenCamera(options.camera, {}, scene)) scene.camera = *chosen;
     } catch (const Error& e) {
         throw Error(argument + ": " + e.what());
     }
@@ -368,6 +368,7 @@ Scene loadScene(const std::string& argument, const SceneOptions& options) {
     Scene scene = builtin ? builtinSceneWithCamera(argument, options)
                   : gltf  ? gltfScene(argument, options)
                           : sceneFileScene(argument, options);
+    scene.source = builtin ? SceneSource::Builtin : gltf ? SceneSource::Model : SceneSource::SceneFile;
     checkScene(scene, argument);
     return scene;
 }
