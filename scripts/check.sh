@@ -30,10 +30,15 @@ part_mesa25_rays() {
   # paths (Mesa 22.3 has no ray queries, so the full part took the compute
   # path only). The shadow sweep runs whole for the ray queries and sampled
   # for the compute path, whose whole sweep the full part ran on Mesa 22.3.
-  # (Whitted's rays are the same calls: the sanitize part runs its quick
-  # tier on Mesa 25, both paths, and the full part its full tier.)
+  # Whitted's quick tests on the ray queries run here too, plain, rather
+  # than under the sanitizers, to keep CI within its 30 minutes: their C++
+  # is the compute path's, which the sanitize part runs.
   scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths' -E 'UnderEachLightInEachMethod/query|UnderEveryLight/compute'
+  scripts/mesa25.sh ctest --preset default -R "$whitted_queries" -E Shadow  # the first ran the shadowing one
 }
+# The quick tier's Whitted tests on the ray-query path (mesa25-rays runs them; sanitize leaves them out).
+whitted_queries='^Rays/WhittedTest\..*/query$'
+
 part_bench_smoke() {
   mkdir -p build/bench
   LP_NUM_THREADS=2 ./build/illum bench builtin:city --lights 16,256,1024 --shading gouraud,phong --size 320x180 \
@@ -46,7 +51,7 @@ part_sanitize() {
   bash scripts/install-packages.sh clang libclang-rt-dev
   cmake --preset sanitize
   cmake --build --preset sanitize
-  ctest --preset sanitize
+  ctest --preset sanitize -E "$whitted_queries"
 }
 part_fuzz() { tests/fuzz/run.sh 60; }
 
