@@ -37,7 +37,7 @@ part_mesa25_rays() {
   scripts/mesa25.sh ctest --preset default -R "$whitted_queries" -E Shadow  # the first ran the shadowing one
 }
 # The quick tier's Whitted tests on the ray-query path (mesa25-rays runs them; sanitize leaves them out).
-whitted_queries='^Rays/WhittedTest\..*/query$'
+whitted_queries='^Rays/WhittedTest\..*/query( |$)'  # ctest's names go on with " # GetParam() = ..."
 
 part_bench_smoke() {
   mkdir -p build/bench
