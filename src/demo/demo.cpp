@@ -176,8 +176,11 @@ void Demo::update() {
     // A fitted camera frames the bounds in each panel's shape; the scene's own
     // camera shows each panel what it shows across the views' whole width.
     const VkExtent2D shaded = shadedSize();
-    camera_.restart(widenedForPanels(fittedToView(scene_.camera, scene_, shaded.width, shaded.height),
-                                     panels()));
+    if (shaded.width != fittedFor_.width || shaded.height != fittedFor_.height) {
+        fittedCamera_ = fittedToView(scene_.camera, scene_, shaded.width, shaded.height);
+        fittedFor_ = shaded;
+    }
+    camera_.restart(widenedForPanels(fittedCamera_, panels()));
     renderer_.setCamera(camera_.camera());
     renderer_.setAmbient(state_.ambient);
     placeExplainedLight();

@@ -135,6 +135,10 @@ private:
     Renderer renderer_;
     Swapchain swapchain_;
     OrbitCamera camera_;
+    // The scene's camera fitted to the last shaded size (fitCamera reads
+    // every vertex, too slow to repeat each frame for a large model).
+    Camera fittedCamera_;
+    VkExtent2D fittedFor_{0, 0};
     FrameSync sync_;
     std::unique_ptr<DemoUi> ui_;
     std::unique_ptr<Buffer> readback_;
