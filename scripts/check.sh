@@ -51,7 +51,9 @@ part_sanitize() {
   bash scripts/install-packages.sh clang libclang-rt-dev
   cmake --preset sanitize
   cmake --build --preset sanitize
-  ctest --preset sanitize -E "$whitted_queries"
+  # The ray-query tests that mesa25-rays runs plain are left out here: Whitted's
+  # quick ones, and the shadow sweep's sample, whose whole sweep it runs.
+  ctest --preset sanitize -E "$whitted_queries|UnderEachLightInEachMethod/query"
 }
 part_fuzz() { tests/fuzz/run.sh 60; }
 
