@@ -166,7 +166,7 @@ Camera fitCamera(const Scene& scene, float aspect) {
     // centred; the other axis has room to spare, centred too.
     const double tanY = std::tan(glm::radians(double(camera.fovYDeg)) * 0.5);
     const double a = kFitFill * tanY * std::max(double(aspect), 1e-3), b = kFitFill * tanY;
-    double x1 = HUGE_VAL, x2 = HUGE_VAL, y1 = HUGE_VAL, y2 = HUGE_VAL;
+    double x1 = HUGE_VAL, x2 = HUGE_VAL, y1 = HUGE_VAL, y2 = HUGE_VAL, nearest = HUGE_VAL, farthest = -HUGE_VAL;
     for (const Vertex& v : scene.vertices) {
         glm::dvec3 p(v.position);
         double x = glm::dot(p, right), y = glm::dot(p, up), z = glm::dot(p, forward);
@@ -174,19 +174,14 @@ Camera fitCamera(const Scene& scene, float aspect) {
         x2 = std::min(x2, z + x / a);
         y1 = std::min(y1, z - y / b);
         y2 = std::min(y2, z + y / b);
-    }
-    double ex = a * (x2 - x1) * 0.5, ey = b * (y2 - y1) * 0.5;
-    const double radius = std::max(double(scene.bounds.radius()), 1e-3);
-    double ez = std::min(x1 + x2, y1 + y2) * 0.5;
-    // Keep the nearest vertex a little in front of the eye (a model that is
-    // one point, or one line along the view, would otherwise put it there).
-    double nearest = HUGE_VAL, farthest = -HUGE_VAL;
-    for (const Vertex& v : scene.vertices) {
-        double z = glm::dot(glm::dvec3(v.position), forward);
         nearest = std::min(nearest, z);
         farthest = std::max(farthest, z);
     }
-    ez = std::min(ez, nearest - 0.05 * radius);
+    double ex = a * (x2 - x1) * 0.5, ey = b * (y2 - y1) * 0.5;
+    const double radius = std::max(double(scene.bounds.radius()), 1e-3);
+    // Keep the nearest vertex a little in front of the eye (a model that is
+    // one point, or one line along the view, would otherwise put it there).
+    double ez = std::min(std::min(x1 + x2, y1 + y2) * 0.5, nearest - 0.05 * radius);
     // Nearer than an axis's own meeting point would put the eye, that
     // axis's projection is centred by (ex or ey) where its far sides balance.
     auto centred = [&](const glm::dvec3& axis, double guess) {
