@@ -42,6 +42,8 @@ layout(std430, set = 0, binding = ILLUM_BINDING_PARTIAL_SUMS) buffer PartialSums
 layout(push_constant) uniform LightPassBlock { uvec4 lightPass; };
 // Whitted's rays, counted (shared_types.h, ILLUM_BINDING_RAY_COUNTS).
 layout(std430, set = 0, binding = ILLUM_BINDING_RAY_COUNTS) buffer RayCounts { uvec4 rayCounts; };
+// The environment's prefiltered ladder (shared_types.h, ILLUM_BINDING_ENVIRONMENT; environment.glsl).
+layout(set = 0, binding = ILLUM_BINDING_ENVIRONMENT) uniform samplerBuffer environmentTexels;
 
 // Light `index` of binding 4 (shared_types.h, ILLUM_BINDING_LIGHTS).
 Light texelLight(uint index) {

@@ -95,9 +95,10 @@ void addLightOfType(int knownType, Light light, vec3 P, vec3 N, vec3 V, float ns
 }
 
 // The sum of the model, unclamped (clamping happens only at 8-bit output),
-// or the one part of it that the debug view (VIEW) shows.
-vec3 viewedColour(Coefficients c, LightSums sums) {
-    vec3 ambient = c.ka * frame.ambient.rgb;
+// or the one part of it that the debug view (VIEW) shows. `ambientLight`:
+// the scene's I_a, or the environment's E(N) (environment.glsl).
+vec3 viewedColour(Coefficients c, LightSums sums, vec3 ambientLight) {
+    vec3 ambient = c.ka * ambientLight;
     vec3 diffuse = c.kd * sums.diffuse;
     vec3 specular = c.ks * sums.specular;
     return VIEW == ILLUM_VIEW_AMBIENT    ? ambient

@@ -32,6 +32,8 @@ layout(constant_id = ILLUM_CONST_CULLING) const bool CULLING = false;  // only t
 // As shade.comp's: whether textures or vertex colours scale the coefficients per pixel, and the debug view.
 layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;
 layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
+// True: the scene has an environment, whose light replaces the constant ambient and adds a specular term (environment.glsl).
+layout(constant_id = ILLUM_CONST_ENVIRONMENT) const bool ENVIRONMENT = false;
 layout(local_size_x = ILLUM_POINTS_GROUP) in;
 
 #include "bindings.glsl"
@@ -40,6 +42,7 @@ layout(local_size_x = ILLUM_POINTS_GROUP) in;
 #include "shadows.glsl"
 #include "illumination.glsl"
 #include "light_loops.glsl"
+#include "environment.glsl"
 
 void main() {
     // Large meshes are dispatched as a 2-D grid of groups (maxComputeWorkGroupCount).
@@ -66,10 +69,13 @@ void main() {
     }
     float ns = m.ksShininess.w;
     LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
+    // The environment's specular sum at the point, as the lights'; its
+    // irradiance is the shading pass's, which has the material's k_a.
+    addEnvironmentSpecular(sums, N, viewVector(P), ns);
     if (MATERIAL_INPUTS) {
         pointLighting[slot] = vec4(sums.diffuse, 0.0);
         pointLighting[slot + 1u] = vec4(sums.specular, 0.0);
     } else {
-        pointLighting[slot] = vec4(viewedColour(materialCoefficients(m), sums), 0.0);
+        pointLighting[slot] = vec4(viewedColour(materialCoefficients(m), sums, ambientLight(N)), 0.0);
     }
 }

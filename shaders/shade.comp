@@ -27,6 +27,8 @@ layout(constant_id = ILLUM_CONST_LIGHT_TYPES) const int LIGHT_TYPES = ILLUM_LIGH
 layout(constant_id = ILLUM_CONST_MATERIAL_INPUTS) const bool MATERIAL_INPUTS = true;
 // ILLUM_VIEW_*: the model's sum, or one part of it (debug views).
 layout(constant_id = ILLUM_CONST_VIEW) const int VIEW = ILLUM_VIEW_SHADED;
+// True: the scene has an environment, whose light replaces the constant ambient and adds a specular term (environment.glsl).
+layout(constant_id = ILLUM_CONST_ENVIRONMENT) const bool ENVIRONMENT = false;
 // ILLUM_OUTPUT_*: linear floats into outputImage, or sRGB bytes into displayImage (writePixel).
 layout(constant_id = ILLUM_CONST_OUTPUT) const int OUTPUT = ILLUM_OUTPUT_LINEAR;
 // True: loop over the pixel's tile's light list (cull.comp ran before); Phong only.
@@ -43,6 +45,7 @@ layout(local_size_x = ILLUM_SHADE_GROUP_X, local_size_y = ILLUM_SHADE_GROUP_Y) i
 #include "shadows.glsl"
 #include "illumination.glsl"
 #include "light_loops.glsl"
+#include "environment.glsl"
 #include "whitted.glsl"
 
 // Phong and Whitted evaluate the lights at the pixel's own point.
@@ -120,8 +123,12 @@ void writePixel(uvec2 pixel, vec3 value) {
 // tile to the dispatch over those (OVERFLOWING_TILES).
 bool shadePixel(uvec2 pixel, out vec3 colour) {
     uint id = imageLoad(visibility, ivec2(pixel)).r;
-    colour = frame.background.rgb;
-    if (id == 0u) return true;
+    if (id == 0u) {
+        vec3 origin, direction;
+        cameraRay(pixel, origin, direction);
+        colour = backgroundAlong(direction);
+        return true;
+    }
     if (RASTER_COLOURS) {
         colour = imageLoad(positions, ivec2(pixel)).rgb;
         return true;
@@ -216,7 +223,19 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
     } else {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
-    colour = viewedColour(c, sums);
+    // The ambient light where the method evaluates the model: Phong's at the
+    // pixel, flat's at the face, Gouraud's interpolated from its vertices.
+    // (Flat and Gouraud added the environment's specular sum where they
+    // summed the lights, light_points.comp.)
+    vec3 ambient;
+    if (SHADING == ILLUM_SHADING_GOURAUD) {
+        ambient = vec3(0.0);
+        for (int k = 0; k < 3; ++k) ambient += b[k] * ambientLight((back ? -1.0 : 1.0) * vertices[t.index[k]].normal.xyz);
+    } else {
+        ambient = ambientLight(N);
+    }
+    if (PER_PIXEL) addEnvironmentSpecular(sums, N, viewVector(P), c.ns);
+    colour = viewedColour(c, sums, ambient);
 #if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
     // The primary ray's direction from the eye to P, under either camera.
     if (SHADING == ILLUM_SHADING_WHITTED && VIEW == ILLUM_VIEW_SHADED && frame.counts2.w > 0u)

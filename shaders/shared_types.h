@@ -90,7 +90,11 @@ using mat4 = glm::mat4;
 // What a Whitted frame's shading pass traced (shade.comp, countRays): x the
 // reflected and refracted rays, y the shadow rays; zw unused.
 #define ILLUM_BINDING_RAY_COUNTS 24
-#define ILLUM_BINDING_COUNT 25
+// The environment's prefiltered ladder (environment.glsl), a uniform texel
+// buffer of RGBA32F: every level's texels, as Frame::environmentLevels
+// places them. One texel, never read, where the scene has no environment.
+#define ILLUM_BINDING_ENVIRONMENT 25
+#define ILLUM_BINDING_COUNT 26
 
 // The specialization constants' ids (shade.comp, light_points.comp, render_pipelines.cpp).
 #define ILLUM_CONST_SHADING 0
@@ -107,6 +111,10 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 #define ILLUM_CONST_OVERFLOWING_TILES 12  // shade.comp: the dispatch over the overflowing tiles
 #define ILLUM_CONST_OPAQUE_OCCLUDERS 13   // shadows.glsl: no material's alpha lets a shadow ray through
+#define ILLUM_CONST_ENVIRONMENT 14        // shade.comp and light_points.comp: the scene has an environment (environment.glsl)
+
+// The environment's ladder of prefiltered levels (src/model/environment.h, kEnvironmentLevels).
+#define ILLUM_ENVIRONMENT_LEVELS 8
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose
@@ -299,6 +307,12 @@ struct Frame {
     // The demo's tone (RenderSettings::tone): x scales the sum (2^exposure);
     // y is 1 for the Khronos PBR Neutral map, 0 to clip.
     vec4 tone;
+    // The environment (environment.glsl): rgb E's nine coefficients; each
+    // level's (first texel, width, height, 0) in ILLUM_BINDING_ENVIRONMENT;
+    // x 1 where the background shows it, y the background's level.
+    vec4 irradiance[9];
+    uvec4 environmentLevels[ILLUM_ENVIRONMENT_LEVELS];
+    vec4 environment;
 };
 
 #ifdef __cplusplus

@@ -5,7 +5,7 @@
 // src/reference/reference_rays.cpp is the same ray tree in C++ (double
 // precision). Only the SPIR-V with rays has it (shadows.glsl). Needs
 // bindings.glsl, material.glsl, surface.glsl, shadows.glsl,
-// illumination.glsl and light_loops.glsl before inclusion, and the
+// illumination.glsl, light_loops.glsl and environment.glsl before inclusion, and the
 // constants CULLING and MATERIAL_INPUTS declared.
 #ifndef ILLUM_WHITTED_GLSL
 #define ILLUM_WHITTED_GLSL
@@ -105,8 +105,9 @@ LightSums hitLightSums(vec3 P, vec3 N, vec3 V, float ns) {
 
 // What the rays of the primary hit at P bring back: the sum over the ray
 // tree below it of each hit's weight times its local model, with the
-// background for a ray that meets nothing. `d` the primary ray's direction,
-// from the eye to P; `Ng` the hit triangle's geometric normal.
+// environment's L(d) (or without one the background colour) for a ray that
+// meets nothing. `d` the primary ray's direction, from the eye to P; `Ng`
+// the hit triangle's geometric normal.
 vec3 tracedLight(vec3 P, vec3 N, vec3 Ng, vec3 d, Coefficients c) {
     const uint depthLimit = frame.counts2.w;
     int pending = 0;
@@ -118,7 +119,7 @@ vec3 tracedLight(vec3 P, vec3 N, vec3 Ng, vec3 d, Coefficients c) {
         uint triangle;
         vec2 hit;
         if (!nearestHit(ray.origin, ray.direction, frame.shadowRays.y, triangle, hit)) {
-            sum += ray.weight * frame.background.rgb;
+            sum += ray.weight * (ENVIRONMENT ? environmentRadiance(ray.direction) : frame.background.rgb);
             continue;
         }
         Triangle t = loadTriangle(triangle);
@@ -140,7 +141,9 @@ vec3 tracedLight(vec3 P, vec3 N, vec3 Ng, vec3 d, Coefficients c) {
             hitC = pixelCoefficients(m, texcoords, colour, true);
         }
         if (SHADOWS) shadowLift = liftToSmoothSurface(t, b, hitP, 1.0);
-        sum += ray.weight * viewedColour(hitC, hitLightSums(hitP, hitN, -ray.direction, hitC.ns));
+        LightSums hitSums = hitLightSums(hitP, hitN, -ray.direction, hitC.ns);
+        addEnvironmentSpecular(hitSums, hitN, -ray.direction, hitC.ns);
+        sum += ray.weight * viewedColour(hitC, hitSums, ambientLight(hitN));
         if (ray.depth < depthLimit)
             castSecondaryRays(hitP, hitN, geometricNormal(t), ray.direction, hitC, ray.weight, ray.depth + 1u, pending);
     }

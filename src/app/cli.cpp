@@ -74,8 +74,8 @@ const char* const kDepthHelp =
     "whitted's bounces: a hit at depth k (the pixel's own is 0) casts its reflected and refracted rays only if "
     "k < D, so 0 is phong with the same shadows";
 
-// SCENE, --seed, --camera, --scene, --shadows, --rays, --device and --validation, which every command that
-// renders takes.
+// SCENE, --seed, --camera, --scene, --shadows, --environment, --background, --background-blur, --rays,
+// --device and --validation, which every command that renders takes.
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_option("SCENE", command.scene, wrap(sceneHelp + " (default " + command.scene + ")"));
@@ -99,6 +99,27 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
           "(scene, the default; glTF and procedural lights cast none). Any device casts them (--rays)",
           [&](const std::string& flag, const std::string& v) {
               command.sceneOptions.shadows = parseChoice(flag, v, kShadowChoiceNames, "shadow choice");
+          });
+    value(app, "--environment", "none|room|FILE.hdr",
+          "light from the surroundings: room, a studio built in; an equirectangular Radiance .hdr; or none, the "
+          "scene's constant ambient. It lights every method (ambient k_a E(N) and a specular term) but casts no "
+          "shadows (default: the scene file's \"environment\", else room for a glTF model and none for the rest)",
+          [&](const std::string& flag, const std::string& v) {
+              if (v.empty()) throw UsageError(flag + ": needs none, room or a .hdr file");
+              command.sceneOptions.environment = v;
+          });
+    value(app, "--background", choices(kBackgroundNames),
+          "what shows where no surface is: the environment, or the scene's colour (default: environment where "
+          "there is one)",
+          [&](const std::string& flag, const std::string& v) {
+              command.sceneOptions.background = parseChoice(flag, v, kBackgroundNames, "background");
+          });
+    value(app, "--background-blur", "B",
+          "blur the environment behind the scene, from 0 (sharp, the default) to 1 (its widest lobe)",
+          [&](const std::string& flag, const std::string& v) {
+              double blur = parseNumber(flag, v, "a number");
+              if (!(blur >= 0.0 && blur <= 1.0)) throw UsageError(flag + ": " + v + " is not in [0, 1]");
+              command.sceneOptions.backgroundBlur = blur;
           });
     value(app, "--rays", choices(kRayPathNames),
           "how shadow rays are cast: query, by the device's ray queries (VK_KHR_ray_query); compute, through the "

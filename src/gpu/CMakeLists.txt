@@ -3,7 +3,7 @@
 # structures and the BVH's buffers (the two ray paths), driver quirks and
 # the fault injection the tests sweep.
 illum_layer(illum_gpu
-  SOURCES acceleration_structure.cpp bvh_buffers.cpp device_report.cpp driver_quirks.cpp fault_injection.cpp gpu_barriers.cpp
+  SOURCES acceleration_structure.cpp bvh_buffers.cpp device_report.cpp driver_quirks.cpp environment_buffers.cpp fault_injection.cpp gpu_barriers.cpp
           gpu_resources.cpp gpu_types.cpp light_buffers.cpp light_grid.cpp render_pipelines.cpp renderer.cpp
           renderer_passes.cpp scene_buffers.cpp shader_modules.cpp vk_check.cpp vulkan_context.cpp
   LINKS illum_scene Vulkan::Vulkan)

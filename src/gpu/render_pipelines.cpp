@@ -48,6 +48,7 @@ constexpr std::array<BindingSlot, ILLUM_BINDING_COUNT> kBindings = {{
     {ILLUM_BINDING_BVH_NODES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
     {ILLUM_BINDING_BVH_TRIANGLES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
     {ILLUM_BINDING_RAY_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {ILLUM_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
 }};
 
 // Every binding number below ILLUM_BINDING_COUNT is in the table exactly once.
@@ -87,8 +88,12 @@ static_assert(int(Output::Linear) == ILLUM_OUTPUT_LINEAR && int(Output::SrgbRgba
 }  // namespace
 
 RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces,
-                                 bool opaqueOccluders)
-    : context_(context), materialInputs_(materialInputs), opaqueOccluders_(opaqueOccluders), faces_(faces) {
+                                 bool opaqueOccluders, bool environment)
+    : context_(context),
+      materialInputs_(materialInputs),
+      opaqueOccluders_(opaqueOccluders),
+      environment_(environment),
+      faces_(faces) {
     createLayouts();
 }
 
@@ -281,10 +286,12 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         VkBool32 rasterColours;
         VkBool32 overflowingTiles;
         VkBool32 opaqueOccluders;
+        VkBool32 environment;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
                 shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
-                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE, opaqueOccluders_ ? VK_TRUE : VK_FALSE};
+                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE, opaqueOccluders_ ? VK_TRUE : VK_FALSE,
+                environment_ ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -297,7 +304,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
                                           {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)},
                                           {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)},
                                           {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)},
-                                          {ILLUM_CONST_OPAQUE_OCCLUDERS, offsetof(Constants, opaqueOccluders), sizeof(VkBool32)}};
+                                          {ILLUM_CONST_OPAQUE_OCCLUDERS, offsetof(Constants, opaqueOccluders), sizeof(VkBool32)},
+                                          {ILLUM_CONST_ENVIRONMENT, offsetof(Constants, environment), sizeof(VkBool32)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 

@@ -59,7 +59,9 @@ public:
     // `faces`: how the G-buffer pass culls and tests its fragments (faceRules).
     // `opaqueOccluders`: no material's alpha can let a shadow ray through
     // (a specialization constant: the BVH's rays then test no alpha).
-    RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces, bool opaqueOccluders);
+    // `environment`: the scene has one (ENVIRONMENT, environment.glsl).
+    RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces, bool opaqueOccluders,
+                    bool environment);
 
     struct Compute {
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
@@ -111,6 +113,7 @@ private:
     const VulkanContext& context_;
     bool materialInputs_;
     bool opaqueOccluders_;
+    bool environment_;
     FaceRules faces_;
     OwnedDescriptorSetLayout setLayout_;
     OwnedDescriptorPool descriptorPool_;

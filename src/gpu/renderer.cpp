@@ -57,10 +57,13 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       backFaceSums_(anyDoubleSided(scene)),
       opaqueOccluders_(std::none_of(scene.materials.begin(), scene.materials.end(),
                                     [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; })),
-      pipelines_(context, needsMaterialInputs(scene), faceRules(scene), opaqueOccluders_),
+      environmentBackground_(scene.environmentBackground),
+      backgroundBlur_(scene.backgroundBlur),
+      pipelines_(context, needsMaterialInputs(scene), faceRules(scene), opaqueOccluders_, scene.environment != nullptr),
       lights_(context),
       scene_(context, scene),
-      bvh_(context) {
+      bvh_(context),
+      environment_(context, scene.environment) {
     // The compute path's BVH is built from these when a light first casts shadows.
     if (!context.rayQueries) {
         positions_.reserve(scene.vertices.size());
@@ -250,6 +253,7 @@ void Renderer::writeDescriptors() {
     contents.image(ILLUM_BINDING_DISPLAY, target_.display);
     lights_.describe(contents);
     bvh_.describe(contents);
+    environment_.describe(contents);
     if (shadowScene_) contents.shadowScene = shadowScene_->topLevel();
     pipelines_.writeDescriptorSet(contents);
     descriptorsStale_ = false;
@@ -346,6 +350,7 @@ void Renderer::prepareFrame(const RenderSettings& settings) {
     frame.tone = glm::vec4(float(std::exp2(settings.tone.exposure)), settings.tone.map == ToneMap::Neutral ? 1.0f : 0.0f,
                            0.0f, 0.0f);
     lights_.describe(frame);
+    environment_.describe(frame, environmentBackground_, backgroundBlur_);
     std::memcpy(frame_.mapped(), &frame, sizeof(frame));
     viewProjection_ = frame.viewProjection;
 }

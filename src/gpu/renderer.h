@@ -12,6 +12,7 @@
 
 #include "acceleration_structure.h"
 #include "bvh_buffers.h"
+#include "environment_buffers.h"
 #include "gpu_resources.h"
 #include "gpu_types.h"
 #include "light_buffers.h"
@@ -168,6 +169,8 @@ private:
     // The most rays a hit on one of the scene's materials casts (0, 1 or 2:
     // secondaryRays), which bounds a Whitted frame's ray tree.
     uint32_t raysPerHit_ = 0;
+    bool environmentBackground_;  // Scene::environmentBackground and backgroundBlur
+    float backgroundBlur_;
 
     RenderPipelines pipelines_;
     LightBuffers lights_;
@@ -176,6 +179,7 @@ private:
     // Made when a light first casts shadows or a frame is first Whitted's (ray queries).
     std::unique_ptr<SceneAccelerationStructure> shadowScene_;
     BvhBuffers bvh_;  // likewise for the compute path; until then one node that no ray enters
+    EnvironmentBuffers environment_;
     // The compute path's input for the BVH, kept until it is built.
     std::vector<glm::vec3> positions_;
     std::vector<uint32_t> indices_;

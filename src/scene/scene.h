@@ -6,10 +6,12 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "environment.h"
 #include "light.h"
 #include "material.h"
 #include "named_values.h"
@@ -75,6 +77,17 @@ struct Scene {
     Camera camera;
     glm::vec3 ambient{0.1f};
     glm::vec3 background{0.0f};
+    // Light from the surroundings (--environment; docs/design.md,
+    // "Environment light"): nullptr for none, the constant ambient alone.
+    std::shared_ptr<const Environment> environment;
+    // What a scene file's "environment" names ("none", "room" or a .hdr's
+    // path, made relative to the working directory), "" where it names none.
+    std::string environmentChoice;
+    // The background: the environment (where there is one), blurred by
+    // this much, from 0 (sharp) to 1 (its widest lobe); or without one, or
+    // with --background colour, `background`.
+    bool environmentBackground = true;
+    float backgroundBlur = 0.0f;
     std::vector<Light> lights;
     std::vector<Material> materials;
     std::vector<Texture> textures;

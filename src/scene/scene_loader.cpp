@@ -11,6 +11,7 @@
 
 #include "builtin_meshes.h"
 #include "builtin_scenes.h"
+#include "environment_sources.h"
 #include "errors.h"
 #include "gltf_loader.h"
 #include "input_file.h"
@@ -257,13 +258,21 @@ Scene sceneFromJson(const std::string& text, const std::string& path, const std:
         throw Error(path + ": malformed JSON: " + what.substr(what.find(']') + 2));
     }
     Reader root(document, path, "");
-    root.allowOnly({"camera", "ambient", "background", "objects", "lights"});
+    root.allowOnly({"camera", "ambient", "background", "environment", "objects", "lights"});
 
     Scene scene;
     scene.ambient = root.nonNegative3("ambient", scene.ambient);
     scene.background = root.nonNegative3("background", scene.background);
 
     std::filesystem::path sceneDir = std::filesystem::path(path).parent_path();
+    if (root.has("environment")) {
+        // "none", "room", or a .hdr's path relative to the scene file.
+        scene.environmentChoice = root.string("environment");
+        if (scene.environmentChoice.empty()) root.fail("'environment' must be none, room or a .hdr file's path");
+        std::filesystem::path hdr(scene.environmentChoice);
+        if (scene.environmentChoice != "none" && scene.environmentChoice != "room" && hdr.is_relative())
+            scene.environmentChoice = (sceneDir / hdr).string();
+    }
     SceneBuilder builder;
     if (!root.has("objects") || !root.raw("objects").is_array())
         root.fail("'objects' must be an array of objects");
@@ -349,6 +358,25 @@ Scene sceneFileScene(const std::string& argument, const SceneOptions& options) {
     return sceneFromJson(std::string(bytes.begin(), bytes.end()), argument, options.camera);
 }
 
+// The environment: --environment's, else the scene file's, else room for
+// a glTF model and none for the rest (whose images stay as they were); and
+// the background --background and --background-blur ask for.
+void withEnvironment(Scene& scene, const std::string& argument, const SceneOptions& options) {
+    std::string choice = options.environment ? *options.environment
+                         : !scene.environmentChoice.empty() ? scene.environmentChoice
+                         : scene.source == SceneSource::Model ? "room"
+                                                              : "none";
+    try {
+        scene.environment = loadEnvironment(choice);
+    } catch (const Error& e) {
+        // A file --environment names carries its own name; one a scene file names, the scene's too.
+        if (options.environment) throw;
+        throw Error(argument + ": environment: " + e.what());
+    }
+    if (options.background) scene.environmentBackground = *options.background == BackgroundChoice::Environment;
+    scene.backgroundBlur = float(options.backgroundBlur);
+}
+
 }  // namespace
 
 Scene parseSceneJson(const std::string& text, const std::string& path, const std::string& cameraChoice) {
@@ -370,6 +398,7 @@ Scene loadScene(const std::string& argument, const SceneOptions& options) {
                           : sceneFileScene(argument, options);
     scene.source = builtin ? SceneSource::Builtin : gltf ? SceneSource::Model : SceneSource::SceneFile;
     checkScene(scene, argument);
+    withEnvironment(scene, argument, options);
     return scene;
 }
 

@@ -14,10 +14,18 @@
 namespace illum {
 
 // What a command asks of the scene it loads.
+// --background: the environment behind the scene, or the scene's colour.
+enum class BackgroundChoice { Environment, Colour };
+inline constexpr NameTable<BackgroundChoice, 2> kBackgroundNames{
+    {{BackgroundChoice::Environment, "environment"}, {BackgroundChoice::Colour, "colour"}}};
+
 struct SceneOptions {
     std::string camera;             // --camera: "", "fit", or a glTF camera's index or name (chosenCamera)
     std::optional<uint32_t> scene;  // --scene: which scene of a glTF file
     ShadowChoice shadows = ShadowChoice::Scene;  // --shadows (withShadows)
+    std::optional<std::string> environment;      // --environment: none, room or a .hdr's path
+    std::optional<BackgroundChoice> background;  // --background (default: the environment, where there is one)
+    double backgroundBlur = 0.0;                 // --background-blur, 0 to 1
 };
 
 // A scene file, a glTF file or a built-in scene (SCENE of every command).
