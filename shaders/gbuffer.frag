@@ -35,6 +35,8 @@ layout(location = 5) in vec3 frontColour;
 layout(location = 6) in vec3 backColour;
 #endif
 
+// material.glsl's k_a reads it; this pass tests alpha and sides only, and reads no k_a.
+const bool ENVIRONMENT = false;
 #include "material_bindings.glsl"
 #include "material.glsl"
 

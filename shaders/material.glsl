@@ -2,6 +2,7 @@
 // textures and the vertex colour, or for a glTF metallic-roughness material
 // derived from them (src/model/material_mapping.cpp is the same mapping in C++, and
 // docs/gltf.md derives it). tests/reference_render.cpp is this file in C++.
+// Needs the specialization constant ENVIRONMENT declared before inclusion.
 #ifndef ILLUM_MATERIAL_GLSL
 #define ILLUM_MATERIAL_GLSL
 
@@ -32,6 +33,9 @@ Coefficients materialCoefficients(Material m) {
     if (int(m.kd.w) == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
         vec3 f0 = mix(vec3(ILLUM_DIELECTRIC_F0), m.baseColor.rgb, m.baseColor.w);
         metallicRoughnessRays(m, m.baseColor.rgb, f0, m.emission.w, c);
+        // The host's k_a keeps F0's share (gpu_types.cpp), which an
+        // environment's specular term reflects itself (material_mapping.cpp).
+        if (ENVIRONMENT) c.ka = c.kd * (1.0 - f0);
     }
     return c;
 }
@@ -99,7 +103,7 @@ Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertex
         c.kd = base * (1.0 - metallic);
         c.ns = textureRoughness ? shininessForRoughness(roughness) : m.ksShininess.w;
         c.ks = f0 * ((c.ns + 2.0) / 8.0);
-        c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+        c.ka = (c.kd * (1.0 - f0) + (ENVIRONMENT ? vec3(0.0) : f0)) * occlusion;
         metallicRoughnessRays(m, base, f0, roughness, c);
     } else {  // unlit: the base colour, emitted
         c.emission = m.baseColor.rgb * surface;

@@ -165,6 +165,24 @@ void textLights(std::string& out, const Scene& scene, const ExplainedPixel& p, c
         out += indent + printf("... and %zu more lights, adding %s (--json lists every light)\n",
                                parts.size() - kTextLights, vec(rest).c_str());
     }
+    if (!scene.environment) return;
+    const bool phongTerm = !blinn(p);
+    const double ns = c.ns, exponent = specularLobeExponent(ns, phongTerm), energy = specularEnergy(ns, phongTerm);
+    out += indent + "environment " + scene.environment->name + " (lights every point; casts no shadows)\n";
+    out += indent + "  E(N) " + vec(e.ambientLight) + "  (its irradiance about N: I_a's place)\n";
+    out += indent + "  R " + vec(e.R) + "  (V mirrored about N); the lobe (R.w)^" + num(exponent) + " at level " +
+           num(lobeLevel(exponent)) + "\n";
+    out += indent + "  specular sum = " + num(energy) + " (the lobe's energy) x L_ns(R) " +
+           vec(energy > 0.0 ? e.environmentSpecular / energy : glm::dvec3(0.0)) + " = " + vec(e.environmentSpecular) +
+           "\n";
+    out += indent + "  I_spec = k_s x that = " + vec(c.ks * e.environmentSpecular) + "\n";
+}
+
+// The environment's specular sum as the method combines it at the pixel (Gouraud: interpolated).
+glm::dvec3 environmentSpecularAtPixel(const PixelExplanation& px) {
+    glm::dvec3 sum(0.0);
+    for (const Evaluation& e : px.evaluations) sum += e.weight * e.environmentSpecular;
+    return sum;
 }
 
 std::string coefficientsText(const reference::PixelMaterial& m, bool rays) {
@@ -195,7 +213,8 @@ void textRays(std::string& out, const Scene& scene, const ExplainedPixel& p) {
         out += "\n    origin " + vec(ray.origin) + ", direction " + vec(ray.direction) + "\n";
         out += "    weight " + vec(ray.weight) + "\n";
         if (!ray.hit) {
-            out += "    miss: background " + vec(glm::dvec3(scene.background)) + "; share " + vec(ray.share) + "\n";
+            out += std::string("    miss: ") + (scene.environment ? "the environment L(d) " : "background ") +
+                   vec(reference::environmentOrBackground(scene, ray.direction)) + "; share " + vec(ray.share) + "\n";
             continue;
         }
         out += printf("    hits %s, triangle %u, barycentrics ", objectName(scene, ray.triangle).c_str(), ray.triangle) +
@@ -253,6 +272,10 @@ nlohmann::json evaluationJson(const Scene& scene, const ExplainedPixel& p, const
         evaluation["vertex"] = e.vertex;
         evaluation["weight"] = e.weight;
     }
+    if (scene.environment)
+        evaluation["environment"] = {{"E", arr(e.ambientLight)},
+                                     {"R", arr(e.R)},
+                                     {"specular_sum", arr(e.environmentSpecular)}};
     return evaluation;
 }
 
@@ -294,7 +317,7 @@ nlohmann::json raysJson(const Scene& scene, const ExplainedPixel& p) {
             entry["material"] = materialJson(scene, ray.material, ray.coefficients, true);
             entry["local"] = evaluationJson(scene, p, ray.coefficients.c, ray.local);
         } else {
-            entry["background"] = arr(glm::dvec3(scene.background));
+            entry["background"] = arr(reference::environmentOrBackground(scene, ray.direction));
         }
         rays.push_back(entry);
     }
@@ -331,7 +354,11 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
                 ", at most " + num(worst) + "\n";
     };
     if (px.background) {
-        out += "background: no triangle covers the pixel's centre, so it shows the scene's background\n";
+        out += std::string("background: no triangle covers the pixel's centre, so it shows ") +
+               (scene.environment && scene.environmentBackground ? "the environment " + scene.environment->name +
+                                                                       " behind the scene"
+                                                                 : std::string("the scene's background colour")) +
+               "\n";
         totals(out);
         return out;
     }
@@ -392,11 +419,18 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
         }
     }
     out += "total\n";
-    out += "  ambient   k_a I_a = " + vec(px.ambient) + "\n";
+    out += std::string("  ambient   ") + (scene.environment ? "k_a E(N)" : "k_a I_a") + " = " + vec(px.ambient) + "\n";
     out += "  emission  I_e = " + vec(px.coefficients.emission) + "\n";
     out += "  diffuse   k_d sum = " + vec(c.kd * px.sums.diffuse) + "\n";
     out += "  specular  k_s sum = " + vec(c.ks * px.sums.specular) + "\n";
     if (!px.rays.empty()) out += "  rays      the reflected and refracted rays' shares = " + vec(raysShare(px)) + "\n";
+    if (scene.environment) {
+        const glm::dvec3 share = px.ambient + c.ks * environmentSpecularAtPixel(px);
+        const double total = px.value.x + px.value.y + px.value.z;
+        out += "  of which the environment's: k_a E(N) + k_s x its specular sum = " + vec(share) +
+               (total > 0.0 ? printf(", %.1f%% of I", 100.0 * (share.x + share.y + share.z) / total) : std::string()) +
+               "\n";
+    }
     totals(out);
     return out;
 }
@@ -452,6 +486,13 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
         totalJson["rays"] = arr(raysShare(px));
     }
     totalJson["ambient"] = arr(px.ambient);
+    if (scene.environment) {
+        const glm::dvec3 specular = environmentSpecularAtPixel(px);
+        totalJson["environment"] = {{"name", scene.environment->name},
+                                    {"ambient", arr(px.ambient)},
+                                    {"specular", arr(c.ks * specular)},
+                                    {"share", arr(px.ambient + c.ks * specular)}};
+    }
     totalJson["emission"] = arr(px.coefficients.emission);
     totalJson["diffuse"] = arr(c.kd * px.sums.diffuse);
     totalJson["specular"] = arr(c.ks * px.sums.specular);

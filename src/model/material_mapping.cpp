@@ -10,7 +10,7 @@ double shininessForRoughness(double roughness) {
 }
 
 PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double metallic, double roughness,
-                                                double occlusion, double transmission, double ior) {
+                                                double occlusion, double transmission, double ior, bool environment) {
     PhongCoefficients c;
     glm::dvec3 f0 = glm::mix(glm::dvec3(kDielectricF0), base, metallic);
     c.kd = base * (1.0 - metallic);
@@ -19,8 +19,9 @@ PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double m
     // I k_s (N.H)^n_s then has glTF's peak, pi f_specular (N.L) at N.H = 1.
     c.ks = f0 * ((c.ns + 2.0) / 8.0);
     // A uniform ambient light is reflected as diffuse where the Fresnel term
-    // lets light in, and as specular (F0) where it does not.
-    c.ka = (c.kd * (1.0 - f0) + f0) * occlusion;
+    // lets light in, and as specular (F0) where it does not. An environment's
+    // specular term reflects that F0 share itself, lobe and all.
+    c.ka = (c.kd * (1.0 - f0) + (environment ? glm::dvec3(0.0) : f0)) * occlusion;
     // Whitted's mirror term: F0, the specular colour, where the surface is
     // smooth, fading as the lobe widens (docs/gltf.md, "Ray tracing").
     c.kr = f0 * ((1.0 - roughness) * (1.0 - roughness));

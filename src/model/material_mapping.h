@@ -32,8 +32,11 @@ struct PhongCoefficients {
 // `base` the base colour (factor x texture x vertex colour), `occlusion` the
 // occlusion texture's value after its strength (1: none), `transmission`
 // KHR_materials_transmission's factor (0: none), `ior` KHR_materials_ior's.
+// `environment`: the scene has one, whose specular term reflects F0's share
+// of the surroundings, so k_a keeps only the diffuse share (docs/gltf.md).
 PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double metallic, double roughness,
-                                                double occlusion, double transmission = 0.0, double ior = 1.5);
+                                                double occlusion, double transmission = 0.0, double ior = 1.5,
+                                                bool environment = false);
 
 // How many rays (reflected, refracted) a Whitted hit on `m` may cast: 0, 1
 // or 2. A metallic-roughness material reflects wherever its roughness can be

@@ -4,6 +4,22 @@ namespace illum::reference {
 
 SpecularTerm specularTerm(Specular s) { return s == Specular::Phong ? SpecularTerm::Phong : SpecularTerm::Blinn; }
 
+glm::dvec3 ambientLight(const Scene& scene, const glm::dvec3& N) {
+    return scene.environment ? environmentIrradiance(*scene.environment, N) : glm::dvec3(scene.ambient);
+}
+
+glm::dvec3 environmentOrBackground(const Scene& scene, const glm::dvec3& direction) {
+    if (!scene.environment) return glm::dvec3(scene.background);
+    return sampleEnvironment(*scene.environment, direction, kEnvironmentLevels - 1);
+}
+
+glm::dvec3 backgroundAlong(const Scene& scene, const glm::dvec3& direction) {
+    if (!scene.environment || !scene.environmentBackground) return glm::dvec3(scene.background);
+    // The level in float, as the frame uniform carries it (EnvironmentBuffers::describe).
+    const float level = float(kEnvironmentLevels - 1) * (1.0f - scene.backgroundBlur);
+    return sampleEnvironment(*scene.environment, direction, level);
+}
+
 Evaluation evaluateModel(const Scene& scene, Specular specular, const PixelMaterial& material, Evaluation::At at,
                          const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& V, ShadowTracer& shadows,
                          bool keepTerms) {
@@ -17,7 +33,14 @@ Evaluation evaluateModel(const Scene& scene, Specular specular, const PixelMater
                            return shadows.visible(p, n, l, d);
                        },
                        keepTerms ? &e.terms : nullptr);
-    e.intensity = intensity(material.c, material.emission, glm::dvec3(scene.ambient), e.sums);
+    e.ambientLight = ambientLight(scene, N);
+    if (scene.environment) {
+        e.R = 2.0 * glm::dot(N, V) * N - V;
+        e.environmentSpecular =
+            environmentSpecular(*scene.environment, e.R, material.c.ns, specular == Specular::Phong);
+        e.sums.specular += e.environmentSpecular;
+    }
+    e.intensity = intensity(material.c, material.emission, e.ambientLight, e.sums);
     return e;
 }
 

@@ -26,9 +26,27 @@ struct Evaluation {
     double weight = 1.0;  // At::Vertex: its barycentric weight at the pixel
     glm::dvec3 P{0.0}, N{0.0}, V{0.0};
     std::vector<LightTerm> terms;  // one per scene light, in order (kept only when explaining)
-    LightSums sums;
+    LightSums sums;  // with an environment, its specular sum is in sums.specular too
+    // With an environment (Scene::environment): E(N), which stands for I_a;
+    // the mirror direction R of V about N; and the environment's specular
+    // sum around it (environment.h, environmentSpecular). Else I_a and 0.
+    glm::dvec3 ambientLight{0.0};
+    glm::dvec3 R{0.0};
+    glm::dvec3 environmentSpecular{0.0};
     glm::dvec3 intensity{0.0};  // I_e + k_a I_a + k_d diffuse + k_s specular, with the pixel's material
 };
+
+// The ambient light at normal N: the environment's E(N), or the scene's I_a.
+glm::dvec3 ambientLight(const Scene& scene, const glm::dvec3& N);
+
+// What a ray that meets nothing finds: the environment's L(d), else the
+// background colour (Whitted's secondary rays).
+glm::dvec3 environmentOrBackground(const Scene& scene, const glm::dvec3& direction);
+
+// What a pixel whose ray (unit direction) meets nothing shows: the
+// environment at the background's blur, or the background colour
+// (Scene::environmentBackground, backgroundBlur).
+glm::dvec3 backgroundAlong(const Scene& scene, const glm::dvec3& direction);
 
 // The model at P (normal N, V towards where the view comes from) with
 // `material`, its shadow rays cast by `shadows`. `keepTerms`: keep each light's.

@@ -96,7 +96,10 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
                               bool materialInputs, uint32_t x, uint32_t y, uint32_t triangleId, bool keepTerms) {
     PixelExplanation px;
     if (triangleId == 0) {
-        px.value = glm::dvec3(scene.background);
+        glm::dvec3 origin, direction;
+        pixelRay(cameraRays(scene.camera, settings.width, settings.height), settings.width, settings.height, x, y,
+                 origin, direction);
+        px.value = backgroundAlong(scene, direction);
         return px;
     }
     px.background = false;
@@ -110,7 +113,7 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     const glm::dvec3& b = px.barycentrics = surface.b;
     const bool phong = perPixel(settings.shading);
     px.coefficients = pixelMaterial(chains, m, surface.texcoords, glm::dvec3(surface.colour), phong,
-                                    keepTerms ? &px.textures : nullptr);
+                                    scene.environment != nullptr, keepTerms ? &px.textures : nullptr);
 
     // The attributes layout's P and N are the rasteriser's, interpolated at
     // the pixel centre, which its snapping covers up to 1/256 pixel outside
@@ -144,7 +147,6 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
             shadows.lift -= b[k] * std::min(0.0, glm::dot(px.P - position(scene, idx[k]), px.vertexNormals[k])) *
                             px.vertexNormals[k];
     const PhongCoefficients& c = px.coefficients.c;
-    px.ambient = c.ka * glm::dvec3(scene.ambient);
     if (settings.view == View::Normals) {
         px.value = (settings.shading == Shading::Flat ? px.faceNormal : px.N) * 0.5 + 0.5;
         return px;
@@ -162,6 +164,7 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
             px.evaluations.push_back(evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Centroid,
                                                    centroid, px.faceNormal, towardEye(centroid), shadows, keepTerms));
             px.sums = px.evaluations[0].sums;
+            px.ambientLight = px.evaluations[0].ambientLight;
             break;
         }
         case Shading::Gouraud: {
@@ -177,6 +180,7 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
                 e.weight = weights[k];
                 px.sums.diffuse += weights[k] * e.sums.diffuse;
                 px.sums.specular += weights[k] * e.sums.specular;
+                px.ambientLight += weights[k] * e.ambientLight;
                 px.evaluations.push_back(std::move(e));
             }
             break;
@@ -186,15 +190,17 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
             px.evaluations.push_back(evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Pixel,
                                                    px.P, px.N, px.V, shadows, keepTerms));
             px.sums = px.evaluations[0].sums;
+            px.ambientLight = px.evaluations[0].ambientLight;
             break;
     }
+    px.ambient = c.ka * px.ambientLight;
     px.nearShadowEdge = shadows.nearEdge;
     // The debug views keep one term of the sum.
     switch (settings.view) {
         case View::Ambient: px.value = px.ambient; break;
         case View::Diffuse: px.value = c.kd * px.sums.diffuse; break;
         case View::Specular: px.value = c.ks * px.sums.specular; break;
-        default: px.value = intensity(c, px.coefficients.emission, glm::dvec3(scene.ambient), px.sums);
+        default: px.value = intensity(c, px.coefficients.emission, px.ambientLight, px.sums);
     }
     // Whitted's rays add to the model's sum (its debug views are Phong's).
     if (settings.shading == Shading::Whitted && settings.view == View::Shaded) {

@@ -37,7 +37,7 @@ double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSett
 
 // Everything the pixel's value is made of.
 struct PixelExplanation {
-    bool background = true;  // no triangle: the value is the scene's background
+    bool background = true;  // no triangle: the value is the scene's background (reference_evaluation.h, backgroundAlong)
     uint32_t triangle = 0;
     uint32_t vertices[3] = {0, 0, 0};
     glm::dvec3 barycentrics{0.0};  // of the pixel centre's ray, clamped to the triangle
@@ -52,7 +52,8 @@ struct PixelExplanation {
     glm::dvec3 V{0.0};             // from P to the eye
     std::vector<Evaluation> evaluations;  // Phong 1 (pixel), Gouraud 3 (vertices), flat 1 (centroid)
     LightSums sums;                // as the method combines them (Gouraud: interpolated)
-    glm::dvec3 ambient{0.0};       // k_a I_a
+    glm::dvec3 ambientLight{0.0};  // I_a, or with an environment E(N) where the method evaluates it (Gouraud: interpolated)
+    glm::dvec3 ambient{0.0};       // k_a times that
     glm::dvec3 value{0.0};         // what the view shows; with View::Shaded the model's sum I
     bool nearShadowEdge = false;   // a shadow ray passed within the margins (shadow_tracer.h)
     // Whitted: the ray tree, the pixel's own ray first, each ray after the

@@ -51,7 +51,7 @@ struct RayTree {
         NearestHit hit = nearestHit(scene, ray.origin, direction, 2.0 * sceneDiagonal(scene));
         nearEdge |= hit.nearEdge;
         if (!hit.found) {
-            ray.share = weight * glm::dvec3(scene.background);
+            ray.share = weight * environmentOrBackground(scene, direction);
             rays.push_back(std::move(ray));
             return;
         }
@@ -72,7 +72,8 @@ struct RayTree {
             texcoords.at[1] += b * glm::dvec2(v.texcoord1);
         }
         N = glm::normalize(N);  // never flipped toward the ray
-        ray.coefficients = pixelMaterial(chains, scene.materials[ray.material], texcoords, colour, true);
+        ray.coefficients = pixelMaterial(chains, scene.materials[ray.material], texcoords, colour, true,
+                                          scene.environment != nullptr);
         ShadowTracer shadows{scene, chains};
         // As the pixel's: the shadow rays start from the smooth surface (shadows.glsl, liftToSmoothSurface).
         for (int k = 0; k < 3; ++k) {

@@ -111,7 +111,8 @@ glm::dvec3 mappedNormal(const MipChains& chains, const Material& m, const Texcoo
 }
 
 PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
-                            const glm::dvec3& vertexColour, bool phongShading, std::vector<TextureValue>* read) {
+                            const glm::dvec3& vertexColour, bool phongShading, bool environment,
+                            std::vector<TextureValue>* read) {
     PixelMaterial p;
     glm::dvec3 surface =
         glm::dvec3(readSlot(chains, m.baseColorTexture, texcoords, true, "base colour", read)) * vertexColour;
@@ -130,7 +131,7 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
                           (readSlot(chains, m.occlusionTexture, texcoords, false, "occlusion", read).r - 1.0);
             double roughness = m.roughness * (phongShading ? metallicRoughness.g : 1.0);
             p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
-                                                roughness, occlusion, m.transmission, m.ior);
+                                                roughness, occlusion, m.transmission, m.ior, environment);
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         }

@@ -47,8 +47,9 @@ struct PixelMaterial {
 // `phongShading`: the roughness texture and the normal map are read (as on
 // the GPU, only Phong shading reads them). `read`, if given, gets each
 // texture value used.
+// `environment`: the scene has one (metallicRoughnessCoefficients).
 PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
-                            const glm::dvec3& vertexColour, bool phongShading,
+                            const glm::dvec3& vertexColour, bool phongShading, bool environment,
                             std::vector<TextureValue>* read = nullptr);
 
 }  // namespace illum::reference

@@ -25,11 +25,11 @@ struct Panel {
     double radiance;
 };
 constexpr Panel kPanels[] = {
-    {1, +1.0, {-0.7, -0.8}, {-0.35, 0.8}, 5.0},  // two strips on the ceiling, along z
-    {1, +1.0, {0.35, -0.8}, {0.7, 0.8}, 5.0},
-    {0, -1.0, {-0.2, -0.7}, {0.5, 0.2}, 4.0},   // the left wall's
-    {0, +1.0, {-0.1, -0.2}, {0.4, 0.6}, 2.5},   // the right wall's, dimmer
-    {2, +1.0, {-0.6, 0.0}, {0.6, 0.55}, 3.0},   // behind the default view (+z): what a surface facing it reflects
+    {1, +1.0, {-0.7, -0.8}, {-0.35, 0.8}, 8.0},  // two strips on the ceiling, along z
+    {1, +1.0, {0.35, -0.8}, {0.7, 0.8}, 8.0},
+    {0, -1.0, {-0.2, -0.7}, {0.5, 0.2}, 6.0},   // the left wall's
+    {0, +1.0, {-0.1, -0.2}, {0.4, 0.6}, 4.0},   // the right wall's, dimmer
+    {2, +1.0, {-0.9, -0.3}, {0.9, 0.6}, 7.0},   // behind the default view (+z): what a surface facing it reflects
 };
 
 double smoothstep(double edge0, double edge1, double x) {
@@ -49,7 +49,7 @@ glm::dvec3 roomRadiance(const glm::dvec3& d) {
     const glm::dvec3 p = nearest * d;
     const double side = d[axis] > 0.0 ? 1.0 : -1.0;
     // The floor darker, the ceiling lighter than the walls; a faint warmth to the floor.
-    glm::dvec3 radiance = axis == 1 ? (side > 0 ? glm::dvec3(0.7) : glm::dvec3(0.3, 0.27, 0.24)) : glm::dvec3(0.5);
+    glm::dvec3 radiance = axis == 1 ? (side > 0 ? glm::dvec3(1.0) : glm::dvec3(0.45, 0.41, 0.37)) : glm::dvec3(0.8);
     const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
     for (const Panel& panel : kPanels) {
         if (panel.axis != axis || panel.side != side) continue;
