@@ -30,7 +30,7 @@ vec3 sampleEnvironmentLevel(uvec4 level, vec2 uv) {
 vec3 sampleEnvironment(vec3 d, float level) {
     level = clamp(level, 0.0, float(ILLUM_ENVIRONMENT_LEVELS - 1));
     int lower = min(int(floor(level)), ILLUM_ENVIRONMENT_LEVELS - 2);
-    vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), acos(clamp(d.y, -1.0, 1.0)) / kPi);
+    vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), atan(length(d.xz), d.y) / kPi);
     return mix(sampleEnvironmentLevel(frame.environmentLevels[lower], uv),
                sampleEnvironmentLevel(frame.environmentLevels[lower + 1], uv), level - float(lower));
 }

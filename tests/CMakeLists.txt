@@ -4,6 +4,7 @@ add_executable(illum_tests
   bvh_test.cpp
   cli_test.cpp
   driver_quirks_test.cpp
+  environment_test.cpp
   explain_test.cpp
   faces_test.cpp
   fault_test.cpp

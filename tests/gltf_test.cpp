@@ -103,6 +103,7 @@ TEST_F(SharedModels, ModelWithoutNormalsGetsAveragedFaceNormals) {
 
     // It shades like the original Duck (which has authored normals), not like flat.
     Scene original = loadScene(sharedGltf() + "/Duck/glTF/Duck.gltf");
+    original.environment = nullptr;  // as sceneFromModel leaves `scene`: the room is loadScene's default
     RenderSettings settings{96, 72, Shading::Phong, Specular::Blinn};
     RenderResult a = render(scene, settings), b = render(original, settings);
     double difference = 0.0;

@@ -9,8 +9,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Each level's width (its height is half); the last is the map's own, up to kSharpestWidth.
-constexpr std::array<uint32_t, kEnvironmentLevels - 1> kLevelWidths = {16, 32, 32, 64, 128, 256, 256};
+// Each prefiltered level's width (its height is half): about 1.3 texels
+// or more across its lobe's standard deviation, 1 / sqrt(e) radians. The
+// last level is the map's own, up to kSharpestWidth.
+constexpr std::array<uint32_t, kEnvironmentLevels - 1> kLevelWidths = {16, 32, 32, 64, 64, 128, 256};
 
 // A level's texel at (x, y): x wraps around, y clamps at the poles.
 glm::dvec3 texelAt(const EnvironmentLevel& level, int x, int y) {
@@ -72,9 +74,19 @@ EnvironmentLevel halved(const EnvironmentLevel& level) {
 EnvironmentLevel prefiltered(const EnvironmentLevel& source, uint32_t width, double exponent) {
     EnvironmentLevel out{width, width / 2, std::vector<glm::vec4>(size_t(width) * (width / 2))};
     const uint32_t W = source.width, H = source.height;
-    // Past this angle the lobe is below 1e-6 of its peak and is left out.
-    const double cosCutoff = exponent >= 1.0 ? std::exp(std::log(1e-6) / exponent) : 0.0;
+    // Past this angle the lobe is below 1e-4 of its peak and is left out.
+    const double cosCutoff = exponent >= 1.0 ? std::exp(std::log(1e-4) / exponent) : 0.0;
     const double reach = std::acos(cosCutoff);
+    // The ladder's exponents are 0 and powers of 4: squarings, not pow().
+    int squarings = 0;
+    while (squarings < 64 && std::exp2(squarings) < exponent) ++squarings;
+    const bool byPow = exponent != 0.0 && std::exp2(squarings) != exponent;
+    auto lobe = [&](double c) {
+        if (exponent == 0.0) return 1.0;
+        if (byPow) return std::pow(c, exponent);
+        for (int i = 0; i < squarings; ++i) c *= c;
+        return c;
+    };
     std::vector<glm::dvec3> directions(size_t(W) * H);
     std::vector<double> solidAngles(H);
     for (uint32_t y = 0; y < H; ++y) {
@@ -106,7 +118,7 @@ EnvironmentLevel prefiltered(const EnvironmentLevel& source, uint32_t width, dou
                     const size_t at = size_t(y) * W + size_t(((x % int(W)) + int(W)) % int(W));
                     const double c = glm::dot(R, directions[at]);
                     if (c <= 0.0) continue;
-                    const double w = (exponent == 0.0 ? 1.0 : std::pow(c, exponent)) * solidAngles[y];
+                    const double w = lobe(c) * solidAngles[y];
                     sum += w * glm::dvec3(source.texels[at]);
                     weights += w;
                 }
@@ -120,13 +132,15 @@ EnvironmentLevel prefiltered(const EnvironmentLevel& source, uint32_t width, dou
 }  // namespace
 
 glm::dvec2 equirectCoordinates(const glm::dvec3& d) {
-    return {0.5 + std::atan2(d.x, -d.z) / (2.0 * kPi), std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi};
+    return {0.5 + std::atan2(d.x, -d.z) / (2.0 * kPi), std::atan2(std::hypot(d.x, d.z), d.y) / kPi};
 }
 
 glm::dvec3 equirectDirection(uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
     const double azimuth = 2.0 * kPi * ((x + 0.5) / width - 0.5), polar = kPi * (y + 0.5) / height;
     return {std::sin(polar) * std::sin(azimuth), std::cos(polar), -std::sin(polar) * std::cos(azimuth)};
 }
+
+uint32_t levelWidth(int level) { return kLevelWidths[size_t(std::clamp(level, 0, kEnvironmentLevels - 2))]; }
 
 double levelExponent(int level) {
     if (level >= kEnvironmentLevels - 1) return std::numeric_limits<double>::infinity();
@@ -160,15 +174,16 @@ std::shared_ptr<const Environment> prefilterEnvironment(std::string name, const 
         return chain.back();
     };
     environment->levels.back() = chain.front();
-    // Each lobe from a source twice its level's width, where there is one.
+    // Each lobe from the chain's level of its own width: finer sources cost
+    // four times as much for a blur of a fraction of the lobe's.
     for (int k = 0; k < kEnvironmentLevels - 1; ++k)
-        environment->levels[size_t(k)] = prefiltered(chainLevel(2 * kLevelWidths[size_t(k)]), kLevelWidths[size_t(k)],
-                                                     levelExponent(k));
+        environment->levels[size_t(k)] =
+            prefiltered(chainLevel(levelWidth(k)), levelWidth(k), levelExponent(k));
 
     // E's coefficients: the projection, weighted by solid angle (scaled so
     // that the weights sum to 4 pi exactly), then the clamped cosine's
     // convolution per band, A_l / pi = 1, 2/3, 1/4.
-    const EnvironmentLevel& source = chainLevel(128);
+    const EnvironmentLevel& source = chain.front();
     std::array<glm::dvec3, 9> projection{};
     double total = 0.0;
     for (uint32_t y = 0; y < source.height; ++y) {

@@ -37,6 +37,9 @@ glm::dvec3 equirectDirection(uint32_t x, uint32_t y, uint32_t width, uint32_t he
 inline constexpr int kEnvironmentLevels = 8;
 inline constexpr uint32_t kSharpestWidth = 512;
 double levelExponent(int level);  // +infinity for the last
+// A prefiltered level's width, and that of the chain's level it is filtered
+// from (the last level's is the map's own).
+uint32_t levelWidth(int level);
 
 struct EnvironmentLevel {
     uint32_t width = 0, height = 0;

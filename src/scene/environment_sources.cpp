@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "errors.h"
 #include "input_file.h"
@@ -63,6 +64,41 @@ glm::dvec3 roomRadiance(const glm::dvec3& d) {
     return radiance;
 }
 
+// Whether the pixel data after the header holds every scanline: stb_image
+// reads past the end of a truncated file as zeros, without a word. The
+// scanlines are as stb_image decodes them: flat RGBE (width below 8 or over
+// 32767, or from a scanline that does not start 2, 2, as on), or each
+// channel run-length encoded apart.
+bool hdrDataComplete(const std::vector<unsigned char>& bytes, uint32_t width, uint32_t height) {
+    const std::string text(bytes.begin(), bytes.end());
+    size_t at = text.find("\n\n");
+    if (at == std::string::npos) return false;
+    at = text.find('\n', at + 2);  // the end of the resolution line
+    if (at == std::string::npos) return false;
+    ++at;
+    const uint64_t pixels = uint64_t(width) * height;
+    auto flatFrom = [&](uint64_t pixel) { return bytes.size() - at >= (pixels - pixel) * 4; };
+    if (width < 8 || width > 0x7fff) return flatFrom(0);
+    for (uint32_t row = 0; row < height; ++row) {
+        if (bytes.size() - at < 4) return false;
+        if (bytes[at] != 2 || bytes[at + 1] != 2 || (bytes[at + 2] & 0x80)) return flatFrom(uint64_t(row) * width);
+        at += 4;
+        for (int channel = 0; channel < 4; ++channel)
+            for (uint32_t filled = 0; filled < width;) {
+                if (at >= bytes.size()) return false;
+                uint32_t count = bytes[at++];
+                if (count == 0) return true;  // bad data, which stb_image itself refuses
+                const bool run = count > 128;
+                if (run) count -= 128;
+                const uint64_t need = run ? 1 : count;
+                if (bytes.size() - at < need) return false;
+                at += size_t(need);
+                filled += count;
+            }
+    }
+    return true;
+}
+
 }  // namespace
 
 EquirectMap roomMap() {
@@ -96,6 +132,9 @@ EquirectMap readHdrMap(const std::string& path) {
     if (uint32_t(w) > kMaxHdrWidth || uint32_t(h) > kMaxHdrHeight)
         throw Error(path + ": " + std::to_string(w) + " x " + std::to_string(h) + " is larger than illum takes (" +
                     std::to_string(kMaxHdrWidth) + " x " + std::to_string(kMaxHdrHeight) + ")");
+    if (!hdrDataComplete(bytes, uint32_t(w), uint32_t(h)))
+        throw Error(path + ": truncated: its " + std::to_string(w) + " x " + std::to_string(h) +
+                    " pixels end before the last scanline");
     float* pixels = stbi_loadf_from_memory(bytes.data(), size, &w, &h, &channels, 3);
     if (!pixels) throw Error(path + ": could not be decoded: " + stbi_failure_reason());
     EquirectMap map{uint32_t(w), uint32_t(h), {}};
