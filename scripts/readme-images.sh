@@ -12,6 +12,16 @@ for depth in 0 1 3; do
   ./build/illum render data/facing-mirrors.json --shading whitted --depth "$depth" --size 280x210 \
     --output "docs/images/mirrors-depth-$depth.png"
 done
+# Environment light: two CC0 models from ../shared, without and with the room.
+shared=../shared/gltf
+if [ -d "$shared" ]; then
+  for environment in none room; do
+    ./build/illum render "$shared/MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf" \
+      --environment "$environment" --size 320x240 --output "docs/images/spheres-environment-$environment.png"
+    ./build/illum render "$shared/WaterBottle/glTF/WaterBottle.gltf" \
+      --environment "$environment" --size 320x240 --output "docs/images/bottle-environment-$environment.png"
+  done
+fi
 # The demo with its panel, under a private X server.
 xvfb-run -a -s "-screen 0 1600x1000x24" ./build/illum demo builtin:shapes --lights 16 \
   --size 1280x720 --frames 30 --screenshot docs/images/demo.png
