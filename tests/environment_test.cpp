@@ -293,5 +293,32 @@ TEST_F(EnvironmentTest, TheBackgroundIsTheEnvironmentOrTheColour) {
     expectRenderMatchesReference(renderer, scene, settings, 500, kTolerance);
 }
 
+// Whitted's rays that meet nothing bring back L(d), the sharp level, not
+// the background colour: a mirror sphere shows the room around it.
+TEST_F(EnvironmentTest, WhittedRaysThatMeetNothingBringTheEnvironment) {
+    Scene scene = environmentScene(loadEnvironment("room"));
+    scene.materials[0].reflect = glm::vec3(0.8f);
+    scene.environmentBackground = false;  // so that only the rays can show the room
+    RenderSettings settings{72, 48, Shading::Whitted};
+    settings.depth = 2;
+    Renderer renderer(*context_, scene);
+    expectRenderMatchesReference(renderer, scene, settings, 1000, kTolerance);
+    RenderResult withRoom = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);
+    Scene dark = scene;
+    dark.environment = nullptr;
+    RenderResult without = render(dark, settings);
+    // On the sphere, the room's reflection adds more than its ambient and specular terms' share alone
+    // could: a reflected ray upward from the sphere's top meets nothing but the room's ceiling.
+    double brighter = 0.0;
+    size_t sphere = 0;
+    for (size_t i = 0; i < withRoom.triangleIds.size(); ++i)
+        if (withRoom.triangleIds[i] != 0 && scene.vertices[scene.indices[3 * (withRoom.triangleIds[i] - 1)]].material == 0) {
+            ++sphere;
+            brighter += withRoom.rgba[4 * i + 1] - without.rgba[4 * i + 1];
+        }
+    ASSERT_GT(sphere, size_t(100));
+    EXPECT_GT(brighter / double(sphere), 0.3);
+}
+
 }  // namespace
 }  // namespace illum::test

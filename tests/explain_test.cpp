@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -269,6 +270,42 @@ TEST(ExplainCli, TheWorkedMirrorShowsTheSphereTimesKr) {
     ASSERT_EQ(text.status, 0) << text.err;
     for (const char* line : {"ray tree: 2 rays", "ray 1   reflected, depth 1, cast at ray 0's hit",
                              "share (0.816, 0.408, 0.328)", "k_r (0.8, 0.8, 0.8)"})
+        EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+}
+
+// Under a constant environment of 0.5 (exact in RGBE), worked by hand: the
+// mirror's reflected ray finds the sphere, whose ambient is now k_a E = k_a
+// 0.5, and whose specular sum gains 0.5 times Blinn's lobe energy at n_s 20,
+// 8 (1 - 2^-11) / 22. So its local value is (1.02, 0.51, 0.41) + k_a (0.5 -
+// 0.2) + 0.3 x 0.5 x 0.363458807, and the pixel 0.8 times that.
+TEST(ExplainCli, TheWorkedMirrorUnderAConstantEnvironment) {
+    const std::string dir = freshTestDirectory("explainenv_");
+    {
+        std::ofstream hdr(dir + "/half.hdr", std::ios::binary);
+        hdr << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
+        for (int i = 0; i < 16 * 8; ++i) hdr << char(128) << char(128) << char(128) << char(128);
+    }
+    std::string scene = std::string(ILLUM_SOURCE_DIR) + "/data/mirror-worked-example.json";
+    Outcome run = runIllum({"explain", scene, "--shading", "whitted", "--size", "101x101", "--pixel", "50,50", "--json",
+                            "--environment", dir + "/half.hdr", "--validation"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    json j = json::parse(run.out);
+    const double specular = 0.3 * 0.5 * 8.0 * (1.0 - std::exp2(-11.0)) / 22.0;
+    const glm::dvec3 local = glm::dvec3(1.02, 0.51, 0.41) + glm::dvec3(0.1, 0.05, 0.05) * 0.3 + glm::dvec3(specular);
+    EXPECT_LE(glm::length(vec3Of(j["total"]["linear"]) - 0.8 * local), 1e-5) << j["total"].dump();
+    EXPECT_LE(glm::length(vec3Of(j["total"]["gpu"]) - 0.8 * local), kGpuTolerance);
+    const json& hit = j["rays"][1]["local"];
+    // E to the nine coefficients' discretisation (the SH of a constant, summed on a 256 x 128 grid).
+    EXPECT_LE(glm::length(vec3Of(hit["environment"]["E"]) - glm::dvec3(0.5)), 5e-5);
+    EXPECT_LE(glm::length(vec3Of(hit["environment"]["specular_sum"]) - glm::dvec3(specular / 0.3)), 1e-6);
+    // The mirror itself (k_a, k_s 0) takes nothing from the environment.
+    EXPECT_LE(glm::length(vec3Of(j["total"]["environment"]["share"])), 1e-9);
+
+    Outcome text = runIllum({"explain", scene, "--size", "101x101", "--pixel", "50,50", "--environment",
+                             dir + "/half.hdr"});
+    ASSERT_EQ(text.status, 0) << text.err;
+    for (const char* line : {"half.hdr (lights every point; casts no shadows)", "E(N) (", "the lobe's energy",
+                             "k_a E(N) = ", "of which the environment's"})
         EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
 }
 
