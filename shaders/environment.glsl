@@ -8,43 +8,67 @@
 
 const float kPi = 3.14159265358979;
 
-// Texel (x, y) of a level (Frame::environmentLevels): x wraps around, y clamps at the poles.
-vec3 environmentTexel(uvec4 level, int x, int y) {
-    int w = int(level.y), h = int(level.z);
-    x = ((x % w) + w) % w;
-    y = clamp(y, 0, h - 1);
-    return texelFetch(environmentTexels, int(level.x) + y * w + x).rgb;
+// Where level k of the ladder lies in ILLUM_BINDING_ENVIRONMENT: (first
+// texel, width); its height is half. The widths are fixed
+// (ILLUM_ENVIRONMENT_WIDTH_*) but the last, the map's own
+// (Frame::environment.z), so the place is arithmetic: an array in the frame
+// uniform indexed per lane cost lavapipe a gather for each use.
+ivec2 levelPlace(int k) {
+    const int w0 = ILLUM_ENVIRONMENT_WIDTH_0, w1 = ILLUM_ENVIRONMENT_WIDTH_1, w2 = ILLUM_ENVIRONMENT_WIDTH_2,
+              w3 = ILLUM_ENVIRONMENT_WIDTH_3, w4 = ILLUM_ENVIRONMENT_WIDTH_4, w5 = ILLUM_ENVIRONMENT_WIDTH_5,
+              w6 = ILLUM_ENVIRONMENT_WIDTH_6;
+    int first = (k > 0 ? w0 * w0 / 2 : 0) + (k > 1 ? w1 * w1 / 2 : 0) + (k > 2 ? w2 * w2 / 2 : 0) +
+                (k > 3 ? w3 * w3 / 2 : 0) + (k > 4 ? w4 * w4 / 2 : 0) + (k > 5 ? w5 * w5 / 2 : 0) +
+                (k > 6 ? w6 * w6 / 2 : 0);
+    int width = k == 0 ? w0 : k == 1 ? w1 : k == 2 ? w2 : k == 3 ? w3 : k == 4 ? w4 : k == 5 ? w5 : k == 6 ? w6
+                                                                                                   : int(frame.environment.z);
+    return ivec2(first, width);
 }
 
-vec3 sampleEnvironmentLevel(uvec4 level, vec2 uv) {
-    vec2 coord = uv * vec2(level.yz) - 0.5;
+// Where unit direction d falls on the equirectangular levels (environment.h,
+// equirectCoordinates). The polar angle by atan: lavapipe's acos is coarse
+// enough to move a sharp level's sample visibly.
+vec2 equirectCoordinates(vec3 d) { return vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), atan(length(d.xz), d.y) / kPi); }
+
+// Level k bilinearly at uv: x wraps around, y clamps at the poles. uv is in
+// [0, 1], so a tap is at most one texel off either edge, and a select wraps
+// it where % would cost lavapipe an integer division per lane.
+vec3 sampleLevel(int k, vec2 uv) {
+    ivec2 place = levelPlace(k);
+    int w = place.y, h = place.y / 2;
+    vec2 coord = uv * vec2(w, h) - 0.5;
     vec2 base = floor(coord);
     vec2 f = coord - base;
-    int x = int(base.x), y = int(base.y);
-    vec3 top = mix(environmentTexel(level, x, y), environmentTexel(level, x + 1, y), f.x);
-    vec3 bottom = mix(environmentTexel(level, x, y + 1), environmentTexel(level, x + 1, y + 1), f.x);
+    int x0 = int(base.x), y0 = int(base.y);
+    int x1 = x0 + 1;
+    x0 = x0 < 0 ? x0 + w : x0;
+    x1 = x1 >= w ? x1 - w : x1;
+    int row0 = place.x + clamp(y0, 0, h - 1) * w, row1 = place.x + clamp(y0 + 1, 0, h - 1) * w;
+    vec3 top = mix(texelFetch(environmentTexels, row0 + x0).rgb, texelFetch(environmentTexels, row0 + x1).rgb, f.x);
+    vec3 bottom = mix(texelFetch(environmentTexels, row1 + x0).rgb, texelFetch(environmentTexels, row1 + x1).rgb, f.x);
     return mix(top, bottom, f.y);
 }
 
-// The ladder along unit direction d at a fractional level (environment.h, sampleEnvironment).
+// The ladder along unit direction d at a fractional level, two levels
+// blended (environment.h, sampleEnvironment).
 vec3 sampleEnvironment(vec3 d, float level) {
     level = clamp(level, 0.0, float(ILLUM_ENVIRONMENT_LEVELS - 1));
     int lower = min(int(floor(level)), ILLUM_ENVIRONMENT_LEVELS - 2);
-    vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), atan(length(d.xz), d.y) / kPi);
-    return mix(sampleEnvironmentLevel(frame.environmentLevels[lower], uv),
-               sampleEnvironmentLevel(frame.environmentLevels[lower + 1], uv), level - float(lower));
+    vec2 uv = equirectCoordinates(d);
+    return mix(sampleLevel(lower, uv), sampleLevel(lower + 1, uv), level - float(lower));
 }
 
 // The radiance L(d) itself: the ladder's last level (Whitted's rays that meet nothing).
-vec3 environmentRadiance(vec3 d) { return sampleEnvironment(d, float(ILLUM_ENVIRONMENT_LEVELS - 1)); }
+vec3 environmentRadiance(vec3 d) { return sampleLevel(ILLUM_ENVIRONMENT_LEVELS - 1, equirectCoordinates(d)); }
 
-// E(N), never negative.
+// E(N), never negative. Frame::irradiance holds the coefficients already
+// times their harmonics' constants (EnvironmentBuffers::describe), so that
+// each pixel's nine terms are a product and an add each.
 vec3 environmentIrradiance(vec3 N) {
-    float Y[9] = float[9](0.282095, 0.488603 * N.y, 0.488603 * N.z, 0.488603 * N.x, 1.092548 * N.x * N.y,
-                          1.092548 * N.y * N.z, 0.315392 * (3.0 * N.z * N.z - 1.0), 1.092548 * N.x * N.z,
-                          0.546274 * (N.x * N.x - N.y * N.y));
-    vec3 E = vec3(0.0);
-    for (int i = 0; i < 9; ++i) E += Y[i] * frame.irradiance[i].rgb;
+    vec3 E = frame.irradiance[0].rgb + N.y * frame.irradiance[1].rgb + N.z * frame.irradiance[2].rgb +
+             N.x * frame.irradiance[3].rgb + (N.x * N.y) * frame.irradiance[4].rgb +
+             (N.y * N.z) * frame.irradiance[5].rgb + (3.0 * N.z * N.z - 1.0) * frame.irradiance[6].rgb +
+             (N.x * N.z) * frame.irradiance[7].rgb + (N.x * N.x - N.y * N.y) * frame.irradiance[8].rgb;
     return max(E, vec3(0.0));
 }
 
@@ -73,10 +97,10 @@ void addEnvironmentSpecular(inout LightSums sums, vec3 N, vec3 V, float ns) {
 }
 
 // What a pixel whose ray meets nothing shows: the environment at the
-// background's blur (Frame::environment), or the scene's colour.
+// background's level, a whole one (Frame::environment), or the scene's colour.
 vec3 backgroundAlong(vec3 d) {
     if (!ENVIRONMENT || frame.environment.x == 0.0) return frame.background.rgb;
-    return sampleEnvironment(d, frame.environment.y);
+    return sampleLevel(int(frame.environment.y), equirectCoordinates(d));
 }
 
 #endif

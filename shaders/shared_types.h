@@ -113,8 +113,18 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_OPAQUE_OCCLUDERS 13   // shadows.glsl: no material's alpha lets a shadow ray through
 #define ILLUM_CONST_ENVIRONMENT 14        // shade.comp and light_points.comp: the scene has an environment (environment.glsl)
 
-// The environment's ladder of prefiltered levels (src/model/environment.h, kEnvironmentLevels).
+// The environment's ladder of prefiltered levels (src/model/environment.h,
+// kEnvironmentLevels), and the widths of all but the last (the map's own),
+// whose heights are half: fixed, so that a shader finds a level's texels by
+// arithmetic (environment.glsl, levelPlace).
 #define ILLUM_ENVIRONMENT_LEVELS 8
+#define ILLUM_ENVIRONMENT_WIDTH_0 16
+#define ILLUM_ENVIRONMENT_WIDTH_1 32
+#define ILLUM_ENVIRONMENT_WIDTH_2 32
+#define ILLUM_ENVIRONMENT_WIDTH_3 64
+#define ILLUM_ENVIRONMENT_WIDTH_4 64
+#define ILLUM_ENVIRONMENT_WIDTH_5 128
+#define ILLUM_ENVIRONMENT_WIDTH_6 256
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose
@@ -307,11 +317,10 @@ struct Frame {
     // The demo's tone (RenderSettings::tone): x scales the sum (2^exposure);
     // y is 1 for the Khronos PBR Neutral map, 0 to clip.
     vec4 tone;
-    // The environment (environment.glsl): rgb E's nine coefficients; each
-    // level's (first texel, width, height, 0) in ILLUM_BINDING_ENVIRONMENT;
-    // x 1 where the background shows it, y the background's level.
+    // The environment (environment.glsl): rgb E's nine coefficients; x 1
+    // where the background shows it, y the background's level (a whole
+    // one), z the last level's width.
     vec4 irradiance[9];
-    uvec4 environmentLevels[ILLUM_ENVIRONMENT_LEVELS];
     vec4 environment;
 };
 

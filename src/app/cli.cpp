@@ -115,7 +115,8 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
               command.sceneOptions.background = parseChoice(flag, v, kBackgroundNames, "background");
           });
     value(app, "--background-blur", "B",
-          "blur the environment behind the scene, from 0 (sharp, the default) to 1 (its widest lobe)",
+          "blur the environment behind the scene, from 0 (sharp, the default) to 1 (its widest lobe), in the "
+          "prefiltered ladder's 8 steps",
           [&](const std::string& flag, const std::string& v) {
               double blur = parseNumber(flag, v, "a number");
               if (!(blur >= 0.0 && blur <= 1.0)) throw UsageError(flag + ": " + v + " is not in [0, 1]");

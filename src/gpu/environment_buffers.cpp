@@ -4,17 +4,13 @@
 
 namespace illum {
 
-static_assert(ILLUM_ENVIRONMENT_LEVELS == kEnvironmentLevels, "the shaders' ladder is the model's");
-
 EnvironmentBuffers::EnvironmentBuffers(const VulkanContext& context, std::shared_ptr<const Environment> environment)
     : environment_(std::move(environment)) {
     std::vector<glm::vec4> texels;
     if (environment_) {
-        for (size_t k = 0; k < environment_->levels.size(); ++k) {
-            const EnvironmentLevel& level = environment_->levels[k];
-            levels_[k] = glm::uvec4(uint32_t(texels.size()), level.width, level.height, 0);
+        // One after the other, as environment.glsl's levelPlace finds them.
+        for (const EnvironmentLevel& level : environment_->levels)
             texels.insert(texels.end(), level.texels.begin(), level.texels.end());
-        }
     } else {
         texels.push_back(glm::vec4(0.0f));
     }
@@ -29,9 +25,12 @@ void EnvironmentBuffers::describe(DescriptorContents& contents) const {
 
 void EnvironmentBuffers::describe(gpu::Frame& frame, bool background, float blur) const {
     if (!environment_) return;
-    for (size_t i = 0; i < 9; ++i) frame.irradiance[i] = glm::vec4(environment_->irradiance[i], 0.0f);
-    for (size_t k = 0; k < levels_.size(); ++k) frame.environmentLevels[k] = levels_[k];
-    frame.environment = glm::vec4(background ? 1.0f : 0.0f, float(kEnvironmentLevels - 1) * (1.0f - blur), 0.0f, 0.0f);
+    // Each coefficient times its harmonic's constant, which environment.glsl leaves out.
+    for (size_t i = 0; i < 9; ++i)
+        frame.irradiance[i] =
+            glm::vec4(glm::vec3(glm::dvec3(environment_->irradiance[i]) * kHarmonicScales[i]), 0.0f);
+    frame.environment = glm::vec4(background ? 1.0f : 0.0f, float(backgroundLevel(blur)),
+                                  float(environment_->levels.back().width), 0.0f);
 }
 
 }  // namespace illum

@@ -29,7 +29,6 @@ public:
 
 private:
     std::shared_ptr<const Environment> environment_;
-    std::array<glm::uvec4, kEnvironmentLevels> levels_{};
     Buffer texels_;
     OwnedBufferView view_;  // destroyed before the buffer
 };

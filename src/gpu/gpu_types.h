@@ -13,7 +13,7 @@ static_assert(sizeof(gpu::Vertex) == 80);
 static_assert(sizeof(gpu::Light) == 64);
 static_assert(sizeof(gpu::Material) == ILLUM_MATERIAL_TEXELS * 16);
 static_assert(sizeof(gpu::TextureInfo) == 16);
-static_assert(sizeof(gpu::Frame) == 64 + 16 * (16 + 9 + ILLUM_ENVIRONMENT_LEVELS + 1));
+static_assert(sizeof(gpu::Frame) == 64 + 16 * (16 + 9 + 1));
 static_assert(ILLUM_SHADE_GROUP_X % 4 == 0 && ILLUM_SHADE_GROUP_Y % 2 == 0, "shade.comp's pixelInGroup");
 
 std::vector<gpu::Vertex> gpuVertices(const Scene& scene);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "shared_types.h"
+
 namespace illum {
 namespace {
 
@@ -12,7 +14,10 @@ constexpr double kPi = 3.14159265358979323846;
 // Each prefiltered level's width (its height is half): about 1.3 texels
 // or more across its lobe's standard deviation, 1 / sqrt(e) radians. The
 // last level is the map's own, up to kSharpestWidth.
-constexpr std::array<uint32_t, kEnvironmentLevels - 1> kLevelWidths = {16, 32, 32, 64, 64, 128, 256};
+constexpr std::array<uint32_t, kEnvironmentLevels - 1> kLevelWidths = {
+    ILLUM_ENVIRONMENT_WIDTH_0, ILLUM_ENVIRONMENT_WIDTH_1, ILLUM_ENVIRONMENT_WIDTH_2, ILLUM_ENVIRONMENT_WIDTH_3,
+    ILLUM_ENVIRONMENT_WIDTH_4, ILLUM_ENVIRONMENT_WIDTH_5, ILLUM_ENVIRONMENT_WIDTH_6};
+static_assert(kEnvironmentLevels == ILLUM_ENVIRONMENT_LEVELS, "the shaders' ladder is the model's");
 
 // A level's texel at (x, y): x wraps around, y clamps at the poles.
 glm::dvec3 texelAt(const EnvironmentLevel& level, int x, int y) {
@@ -148,15 +153,11 @@ double levelExponent(int level) {
 }
 
 std::array<double, 9> sphericalHarmonics(const glm::dvec3& d) {
-    return {0.282095,
-            0.488603 * d.y,
-            0.488603 * d.z,
-            0.488603 * d.x,
-            1.092548 * d.x * d.y,
-            1.092548 * d.y * d.z,
-            0.315392 * (3.0 * d.z * d.z - 1.0),
-            1.092548 * d.x * d.z,
-            0.546274 * (d.x * d.x - d.y * d.y)};
+    const std::array<double, 9> terms = {1.0,       d.y,       d.z, d.x, d.x * d.y, d.y * d.z, 3.0 * d.z * d.z - 1.0,
+                                         d.x * d.z, d.x * d.x - d.y * d.y};
+    std::array<double, 9> Y;
+    for (size_t i = 0; i < 9; ++i) Y[i] = kHarmonicScales[i] * terms[i];
+    return Y;
 }
 
 std::shared_ptr<const Environment> prefilterEnvironment(std::string name, const EquirectMap& map) {
@@ -214,6 +215,10 @@ glm::dvec3 sampleEnvironment(const Environment& environment, const glm::dvec3& d
     const glm::dvec2 uv = equirectCoordinates(direction);
     return glm::mix(bilinear(environment.levels[size_t(lower)], uv), bilinear(environment.levels[size_t(lower + 1)], uv),
                     level - lower);
+}
+
+int backgroundLevel(double blur) {
+    return int(std::lround((kEnvironmentLevels - 1) * (1.0 - std::clamp(blur, 0.0, 1.0))));
 }
 
 double lobeLevel(double exponent) {

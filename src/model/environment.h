@@ -59,7 +59,11 @@ struct Environment {
 // size: the ladder's levels are box-filtered down from it).
 std::shared_ptr<const Environment> prefilterEnvironment(std::string name, const EquirectMap& map);
 
-// The nine real spherical harmonics at a unit direction, in the order of Environment::irradiance.
+// The nine real spherical harmonics at a unit direction, in the order of
+// Environment::irradiance: each a constant (kHarmonicScales) times 1, y,
+// z, x, xy, yz, 3z^2 - 1, xz, x^2 - y^2.
+inline constexpr std::array<double, 9> kHarmonicScales = {0.282095, 0.488603, 0.488603, 0.488603, 1.092548,
+                                                          1.092548, 0.315392, 1.092548, 0.546274};
 std::array<double, 9> sphericalHarmonics(const glm::dvec3& d);
 
 // E(N), never negative (nine coefficients can ring below 0 around a small bright source).
@@ -68,6 +72,10 @@ glm::dvec3 environmentIrradiance(const Environment& environment, const glm::dvec
 // The ladder bilinearly sampled at a direction (u wrapping, v clamped), at a
 // fractional level: two levels blended, as the shaders do.
 glm::dvec3 sampleEnvironment(const Environment& environment, const glm::dvec3& direction, double level);
+
+// The level the background shows at a blur from 0 (sharp: the map
+// itself) to 1 (level 0), in the ladder's whole steps.
+int backgroundLevel(double blur);
 
 // Where the lobe of a Phong exponent e falls on the ladder: e itself below
 // 1 (between levels 0 and 1), 1 + log4(e) up to 1024, and from there

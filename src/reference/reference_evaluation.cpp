@@ -15,9 +15,7 @@ glm::dvec3 environmentOrBackground(const Scene& scene, const glm::dvec3& directi
 
 glm::dvec3 backgroundAlong(const Scene& scene, const glm::dvec3& direction) {
     if (!scene.environment || !scene.environmentBackground) return glm::dvec3(scene.background);
-    // The level in float, as the frame uniform carries it (EnvironmentBuffers::describe).
-    const float level = float(kEnvironmentLevels - 1) * (1.0f - scene.backgroundBlur);
-    return sampleEnvironment(*scene.environment, direction, level);
+    return sampleEnvironment(*scene.environment, direction, backgroundLevel(scene.backgroundBlur));
 }
 
 Evaluation evaluateModel(const Scene& scene, Specular specular, const PixelMaterial& material, Evaluation::At at,
