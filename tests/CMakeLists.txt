@@ -66,7 +66,8 @@ set(ILLUM_FULL_TIER_TESTS
   # same on smaller meshes.
   Bvh.AMillionTrianglesBuildWithinTheDepthAndHitAsABruteForceLoopDoes)
 set(ILLUM_FULL_TIER_DEMO_TESTS
-  Demo.EveryAllocationCanFailCleanly
+  Demo.EveryAllocationCanFailCleanlyFirstHalf
+  Demo.EveryAllocationCanFailCleanlySecondHalf
   Demo.ALostDeviceAtAnySubmissionEndsItCleanly
   Demo.TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet
   # Each starts the demo (some 60 pipelines compiled up front: 7 s on
@@ -96,7 +97,8 @@ function(illum_discover target filter label cost)
 endfunction()
 list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
 list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
-set(longest Demo.EveryAllocationCanFailCleanly)  # about 5 minutes alone
+# The demo's allocation sweep, in halves that start first, one on each core: about 2.5 minutes each.
+set(longest "Demo.EveryAllocationCanFailCleanlyFirstHalf:Demo.EveryAllocationCanFailCleanlySecondHalf")
 # Each compiles pipelines with rays: about 3 s apiece on Mesa 25 (the
 # ray-query path skips on Mesa 22.3).
 set(shadows "Rays/ShadowsTest.*:RayPaths.*")

@@ -500,7 +500,8 @@ std::vector<std::string> demoSweepCommand(const std::string& shot, const char* s
 
 // Each sweep's `Every` form is in the full tier, its `Sample` form in the
 // quick one (tests/README.md, "Tiers").
-void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
+// `part` of `parts`: SweepSampling's.
+void demoAllocationsFailCleanly(Sweep kind, const std::string& dir, int part = 0, int parts = 1) {
     std::string shot = dir + "/shot.png";
     // The swapchain's path, the one with more objects of its own (the shared-memory
     // path's one image is an Image like the renderer's, which this sweep fails too).
@@ -509,22 +510,35 @@ void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
     // buffers, whose sites the render sweeps' samples fail, and a failure
     // in the frame loop unwinds as the lost-device sample's does.
     SweepResult allocations = sweepFaults(kind, "ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir,
-                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8, true});
+                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8, true, part, parts});
     EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
+    // The window's own objects are among the points (each run checks that its failure names its call).
     for (const char* call : {"vkCreateSwapchainKHR", "vkCreateSemaphore", "vkCreateFence", "vkCreateFramebuffer",
-                             "vkAllocateCommandBuffers", "vkCreateRenderPass"})
-        EXPECT_TRUE(anyContains(allocations.errors, std::string(call) + " returned")) << call;
+                             "vkAllocateCommandBuffers", "vkCreateRenderPass"}) {
+        EXPECT_TRUE(allocations.calls.count(call)) << call;
+        if (parts == 1) {
+            EXPECT_TRUE(anyContains(allocations.errors, std::string(call) + " returned")) << call;
+        }
+    }
     std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
 }
 
-TEST_F(Demo, EveryAllocationCanFailCleanly) {
+// The exhaustive sweep in two halves, every other point each, which ctest
+// runs side by side: whole, it took 5 minutes, most of CI's full part. (116
+// runs, 38 of them after compiling some 60 pipelines. Under the sanitizers
+// each demo start takes twice as long, and their preset runs the sample.)
+TEST_F(Demo, EveryAllocationCanFailCleanlyFirstHalf) {
 #ifdef ILLUM_SANITIZE
-    // 116 runs, 38 of them after compiling some 60 pipelines: 5 minutes in
-    // the default build, whose full tier CI runs, and each demo start takes
-    // twice as long under the sanitizers (whose preset runs the sample).
     GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
 #endif
-    demoAllocationsFailCleanly(Sweep::Every, dir_);
+    demoAllocationsFailCleanly(Sweep::Every, dir_, 0, 2);
+}
+
+TEST_F(Demo, EveryAllocationCanFailCleanlySecondHalf) {
+#ifdef ILLUM_SANITIZE
+    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
+#endif
+    demoAllocationsFailCleanly(Sweep::Every, dir_, 1, 2);
 }
 
 TEST_F(Demo, SampledAllocationsFailCleanly) { demoAllocationsFailCleanly(Sweep::Sample, dir_); }

@@ -40,6 +40,7 @@ struct SweepResult {
     int faultPoints = 0;  // how many calls could be made to fail (the census)
     int runs = 0;         // how many of them were tried
     std::vector<std::string> errors;
+    std::set<std::string> calls;  // every call the census lists
 };
 
 // Where an exhaustive sweep may still skip: a run of consecutive points at
@@ -48,10 +49,13 @@ struct SweepResult {
 // last point. With `sampleEndsAtCalls`, a sample ends at the first point at
 // one of `calls`: for a command whose later points are all at call sites
 // that other samples fail, behind a costly step (the demo's compile).
+// With `parts` over 1, the sweep tries only every parts-th of its points,
+// from the `part`-th: a long sweep split into tests that ctest runs side by side.
 struct SweepSampling {
     std::vector<std::string> calls;
     int stride = 1;
     bool sampleEndsAtCalls = false;
+    int part = 0, parts = 1;
 };
 
 // How far apart a sample's evenly spaced points are.
@@ -122,12 +126,20 @@ inline SweepResult sweepFaults(Sweep kind, const std::string& variable, const st
     std::vector<FaultPoint> points = faultCensus(variable, command, output, dir);
     result.faultPoints = int(points.size());
     if (testing::Test::HasFailure()) return result;
+    for (const FaultPoint& p : points) result.calls.insert(p.call);
     std::vector<int> chosen = pointsToTry(points, kind, sampling);
+    if (sampling.parts > 1) {
+        std::vector<int> part;
+        for (size_t i = size_t(sampling.part); i < chosen.size(); i += size_t(sampling.parts)) part.push_back(chosen[i]);
+        chosen = std::move(part);
+    }
     std::string how = kind == Sweep::Every ? "every one"
                                            : "each call site's first, every " + std::to_string(kSampleEvery) +
                                                  "th from seed " + std::to_string(sweepSeed());
     if (kind == Sweep::Every && sampling.stride > 1) how += ", runs of like calls every " + std::to_string(sampling.stride) + "th";
     if (kind == Sweep::Sample && sampling.sampleEndsAtCalls) how += ", up to the first " + sampling.calls.front();
+    if (sampling.parts > 1)
+        how += ", part " + std::to_string(sampling.part + 1) + " of " + std::to_string(sampling.parts) + " of them";
     std::printf("sweep: %s, %zu fault points, trying %zu: %s; up to point %d\n", variable.c_str(), points.size(),
                 chosen.size(), how.c_str(), chosen.empty() ? 0 : chosen.back());
     for (int n : chosen) {
