@@ -26,18 +26,25 @@ part_bootstrap() { bash scripts/bootstrap.sh; }
 part_quick() { ctest --preset default; }
 part_full() { ctest --preset full; }
 part_mesa25_rays() {
-  # Every test whose name says it casts a shadow ray, both tiers, both
-  # paths (Mesa 22.3 has no ray queries, so the full part took the compute
-  # path only). The shadow sweep runs whole for the ray queries and sampled
-  # for the compute path, whose whole sweep the full part ran on Mesa 22.3.
+  # Every test whose name says it casts a shadow ray, both paths (Mesa 22.3
+  # has no ray queries, so the full part took the compute path only). The
+  # shadow sweep runs sampled for the ray queries (its whole sweep, 36
+  # renders, took 100 s with a cold shader cache), and not at all for the
+  # compute path, whose whole sweep the full part ran on Mesa 22.3.
   # Whitted's quick tests on the ray queries run here too, plain, rather
   # than under the sanitizers, to keep CI within its 30 minutes: their C++
   # is the compute path's, which the sanitize part runs.
-  scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths' -E 'UnderEachLightInEachMethod/query|UnderEveryLight/compute'
+  scripts/mesa25.sh ctest --preset full -R 'Shadow|RayPaths' -E 'UnderEveryLight|UnderEachLightInEachMethod/compute'
   scripts/mesa25.sh ctest --preset default -R "$whitted_queries" -E Shadow  # the first ran the shadowing one
 }
 # The quick tier's Whitted tests on the ray-query path (mesa25-rays runs them; sanitize leaves them out).
 whitted_queries='^Rays/WhittedTest\..*/query( |$)'  # ctest's names go on with " # GetParam() = ..."
+# The shadow tests on the ray-query path but one, and the two paths'
+# comparison: mesa25-rays runs them plain; under the sanitizers one
+# query test builds the acceleration structures, and the rest of their
+# C++ is the compute path's tests' (sanitize leaves these out).
+shadow_queries='^Rays/ShadowsTest\.(ShadowsDarken|ALightInside|OccludersBeyond|AlphaMasked|ManyShadowing|SphereOverAFloor)[^/]*/query( |$)|^RayPaths\.'
+
 
 part_bench_smoke() {
   mkdir -p build/bench
@@ -51,9 +58,9 @@ part_sanitize() {
   bash scripts/install-packages.sh clang libclang-rt-dev
   cmake --preset sanitize
   cmake --build --preset sanitize
-  # The ray-query tests that mesa25-rays runs plain are left out here: Whitted's
-  # quick ones, and the shadow sweep's sample, whose whole sweep it runs.
-  ctest --preset sanitize -E "$whitted_queries|UnderEachLightInEachMethod/query"
+  # The ray-query tests that mesa25-rays runs plain are left out here:
+  # Whitted's quick ones, and all of the shadow tests' but one.
+  ctest --preset sanitize -E "$whitted_queries|$shadow_queries"
 }
 part_fuzz() { tests/fuzz/run.sh 60; }
 

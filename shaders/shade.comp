@@ -224,11 +224,12 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
         sums = lightSums(P, N, viewVector(P), c.ns);
     }
     // The ambient light where the method evaluates the model: Phong's at the
-    // pixel, flat's at the face, Gouraud's interpolated from its vertices.
+    // pixel, flat's at the face, Gouraud's interpolated from its vertices
+    // (without an environment, I_a itself, which the weights would round).
     // (Flat and Gouraud added the environment's specular sum where they
     // summed the lights, light_points.comp.)
     vec3 ambient;
-    if (SHADING == ILLUM_SHADING_GOURAUD) {
+    if (ENVIRONMENT && SHADING == ILLUM_SHADING_GOURAUD) {
         ambient = vec3(0.0);
         for (int k = 0; k < 3; ++k) ambient += b[k] * ambientLight((back ? -1.0 : 1.0) * vertices[t.index[k]].normal.xyz);
     } else {

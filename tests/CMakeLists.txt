@@ -26,7 +26,8 @@ target_compile_definitions(illum_tests PRIVATE
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ILLUM_SHADER_BUILD_DIR="${ILLUM_SHADER_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
-  ILLUM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+  ILLUM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  $<$<BOOL:${ILLUM_SANITIZE}>:ILLUM_SANITIZE>)
 add_dependencies(illum_tests illum)
 # The tests' own shaders (bvh_shader_test.cpp), beside the tests, not with illum's.
 illum_add_shaders(

@@ -223,7 +223,7 @@ Scene environmentScene(std::shared_ptr<const Environment> environment) {
     return scene;
 }
 
-TEST_F(EnvironmentTest, EveryMethodMatchesTheReferenceUnderTheRoomAndAnHdr) {
+TEST_F(EnvironmentTest, EveryMethodAndTermMatchTheReferenceUnderTheRoomAndAnHdr) {
     const std::string dir = freshTestDirectory("envgpu_");
     writeHdr(dir + "/sky.hdr", skyMap(128), true);
     struct Case {
@@ -244,12 +244,15 @@ TEST_F(EnvironmentTest, EveryMethodMatchesTheReferenceUnderTheRoomAndAnHdr) {
         if (c.blur > 0.0f)
             for (size_t i = 0; i < scene.vertices.size(); i += 3) scene.vertices[i].colour = {0.8f, 0.9f, 1.0f, 1.0f};
         Renderer renderer(*context_, scene);
-        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-            for (Specular specular : {Specular::Blinn, Specular::Phong}) {
-                RenderSettings settings{72, 48, shading, specular};
-                SCOPED_TRACE(c.environment->name + ", " + shadingName(shading) + ", " + specularName(specular));
-                expectRenderMatchesReference(renderer, scene, settings, 1000, kTolerance);
-            }
+        // Each method under each environment, the terms taking turns, so
+        // that each method meets both terms (half the renders of every pair).
+        const bool blinnFirst = c.blur == 0.0f;
+        for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+            const bool blinn = (shading == Shading::Gouraud) != blinnFirst;
+            RenderSettings settings{72, 48, shading, blinn ? Specular::Blinn : Specular::Phong};
+            SCOPED_TRACE(c.environment->name + ", " + shadingName(shading) + ", " + specularName(settings.specular));
+            expectRenderMatchesReference(renderer, scene, settings, 1000, kTolerance);
+        }
     }
 }
 

@@ -77,6 +77,7 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     state_.seed = command.seed;
     state_.materials = scene_.materials;
     state_.ambient = scene_.ambient;
+    state_.environment = scene_.environment ? scene_.environment->name : "";
 
     connectInput();
     // Switching later never waits for a compile (culling's made on first use, and the

@@ -42,6 +42,9 @@ struct DemoState {
     int selectedMaterial = 0;    // the first object's, until one is clicked
     bool materialPicked = false;  // a click chose it: the panel opens its section
     glm::vec3 ambient{0.1f};
+    // The scene's environment's name ("room", a .hdr's path), or "" where it
+    // has none: its E(N) then stands for the ambient, which the panel does not edit.
+    std::string environment;
 
     // Ctrl+click: the model's sum at one pixel, as 'illum explain' prints it.
     struct Explained {

@@ -305,7 +305,11 @@ void DemoUi::build(DemoState& s, const char* deviceName, bool docked) {
     }
 
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::ColorEdit3("ambient", &s.ambient.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        if (s.environment.empty())
+            ImGui::ColorEdit3("ambient", &s.ambient.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        else
+            ImGui::TextWrapped("environment %s: its E(N) is the ambient (--environment none for a colour)",
+                               s.environment.c_str());
         int removed = -1;
         for (size_t i = 0; i < s.lights.size(); ++i) {
             Light& l = s.lights[i];

@@ -81,7 +81,7 @@ struct Scene {
     // "Environment light"): nullptr for none, the constant ambient alone.
     std::shared_ptr<const Environment> environment;
     // What a scene file's "environment" names ("none", "room" or a .hdr's
-    // path, made relative to the working directory), "" where it names none.
+    // path, a relative one joined to the scene file's folder), "" where it names none.
     std::string environmentChoice;
     // The background: the environment (where there is one), blurred by
     // this much, from 0 (sharp) to 1 (its widest lobe); or without one, or
