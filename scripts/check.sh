@@ -24,7 +24,15 @@ cd "$(dirname "$0")/.."
 
 part_bootstrap() { bash scripts/bootstrap.sh; }
 part_quick() { ctest --preset default; }
-part_full() { ctest --preset full; }
+# The quick tier's samples of the sweeps whose whole sweep the full tier
+# runs: each tries a subset of its twin's points, so CI's full part leaves
+# them out (the sanitize part runs them). `ctest --preset full` itself runs both.
+sampled_twins='^Faults\.(SampledAllocationsOfARenderFailCleanly|SampledAllocationsOfASplitViewRenderWithLightPassesFailCleanly|ALostDeviceAtSampledSubmissionsEndsTheRenderWithoutAHang)$'
+sampled_twins+='|^Demo\.(SampledAllocationsFailCleanly|ALostDeviceAtSampledSubmissionsEndsItCleanly|FourHundredFramesWithResizesKeepMemoryFlatAndValidationQuiet)$'
+sampled_twins+='|^SharedModels\.SampledModelsLoadAndRenderInAllThreeMethods$'
+sampled_twins+='|^Rays/ShadowsTest\.SphereOverAFloorMatchesTheReferenceUnderEachLightInEachMethod/compute( |$)'
+sampled_twins+='|^Rays/WhittedTest\.DepthZeroIsPhong/compute( |$)'
+part_full() { ctest --preset full -E "$sampled_twins"; }
 part_mesa25_rays() {
   # Every test whose name says it casts a shadow ray, both paths (Mesa 22.3
   # has no ray queries, so the full part took the compute path only). The
