@@ -188,6 +188,9 @@ using mat4 = glm::mat4;
 #define ILLUM_MIP_NEAREST 1u
 #define ILLUM_MIP_LINEAR 2u
 #define ILLUM_MIP_SHIFT 6
+// The most taps that a mipmapped texture takes along its footprint's longer
+// side (shaders/textures.glsl, sampleTexture).
+#define ILLUM_ANISOTROPIC_TAPS 16
 
 // Material::normalScale.w, as float: the alpha mode and the sides.
 #define ILLUM_ALPHA_MASK 1u

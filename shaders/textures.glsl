@@ -42,25 +42,44 @@ vec4 sampleLevel(TextureInfo info, vec2 uv, bool nearest, uint samplerMode, bool
 }
 
 // The texture at `uv`, filtered as `samplerMode` says (Material::samplers).
-// `dx`, `dy`: how uv changes to the next pixel right and down. Their longer
-// side, in level-0 texels, is the footprint: its log2 is the level of detail
-// (0 or less: magnified, level 0 with the magnification filter). Minified,
-// the levels are level 0 (no mipmaps), the nearest level, or the two
-// nearest blended (trilinear). Always two samples, for the same reason as above.
+// `dx`, `dy`: how uv changes to the next pixel right and down, the sides of
+// the pixel's footprint. Magnified (the longer side at most one level-0
+// texel), level 0 with the magnification filter. Minified without mipmaps,
+// level 0. Minified with mipmaps, the footprint is anisotropic: N taps
+// spaced evenly along its longer side, N = ceil(longer / shorter) up to
+// ILLUM_ANISOTROPIC_TAPS, each at the level of detail log2(max(shorter,
+// longer / N)), so the taps tile the footprint. Each tap is the nearest level
+// or the two nearest blended (trilinear). A tap is always two samples, for
+// the same reason as above. src/reference/reference_textures.cpp is this in
+// C++, and docs/design.md, "Texture filtering", says why.
 vec4 sampleTexture(uint firstLevel, vec2 uv, vec2 dx, vec2 dy, uint samplerMode, bool srgb) {
     if (firstLevel == ILLUM_NO_TEXTURE) return vec4(1.0);
     TextureInfo info = textures[firstLevel];
     vec2 size = vec2(info.offsetSize.yz);
     vec2 a = dx * size, b = dy * size;
-    float lod = 0.5 * log2(max(max(dot(a, a), dot(b, b)), 1e-30));
+    float longer = max(dot(a, a), dot(b, b)), shorter = min(dot(a, a), dot(b, b));
+    float lod = 0.5 * log2(max(longer, 1e-30));
     bool magnified = !(lod > 0.0);
     uint mip = magnified ? ILLUM_MIP_NONE : (samplerMode >> ILLUM_MIP_SHIFT) & 3u;
     bool nearest = (samplerMode & (magnified ? ILLUM_SAMPLER_MAGNIFY_NEAREST : ILLUM_SAMPLER_MINIFY_NEAREST)) != 0u;
+    uint taps = 1u;
+    vec2 axis = vec2(0.0);
+    if (mip != ILLUM_MIP_NONE) {
+        float ratio = sqrt(longer / max(shorter, 1e-30));
+        taps = uint(min(ceil(ratio), float(ILLUM_ANISOTROPIC_TAPS)));
+        lod = max(0.5 * log2(max(shorter, 1e-30)), lod - log2(float(taps)));
+        axis = dot(a, a) >= dot(b, b) ? dx : dy;
+    }
     float top = float(info.offsetSize.w - 1u);
-    float level = mip == ILLUM_MIP_NONE ? 0.0 : mip == ILLUM_MIP_NEAREST ? min(floor(lod + 0.5), top) : min(lod, top);
+    float level = mip == ILLUM_MIP_NONE ? 0.0 : mip == ILLUM_MIP_NEAREST ? clamp(floor(lod + 0.5), 0.0, top) : clamp(lod, 0.0, top);
     uint lower = uint(floor(level)), upper = min(lower + 1u, uint(top));
-    return mix(sampleLevel(textures[firstLevel + lower], uv, nearest, samplerMode, srgb),
-               sampleLevel(textures[firstLevel + upper], uv, nearest, samplerMode, srgb), level - float(lower));
+    vec4 sum = vec4(0.0);
+    for (uint i = 0u; i < taps; ++i) {
+        vec2 at = uv + axis * ((float(i) + 0.5) / float(taps) - 0.5);
+        sum += mix(sampleLevel(textures[firstLevel + lower], at, nearest, samplerMode, srgb),
+                   sampleLevel(textures[firstLevel + upper], at, nearest, samplerMode, srgb), level - float(lower));
+    }
+    return sum / float(taps);
 }
 
 #endif

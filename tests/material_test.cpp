@@ -7,11 +7,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "camera.h"
+#include "colour_encoding.h"
 #include "gpu_test.h"
 #include "material_mapping.h"
 #include "mipmaps.h"
@@ -258,6 +260,61 @@ TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
     EXPECT_LT(spread[2], spread[0] / 3.0) << "trilinear " << spread[2] << ", level 0 only " << spread[0];
     std::printf("[ moire    ] far rows' mean deviation: level 0 only %.3f, nearest level %.3f, trilinear %.3f\n",
                 spread[0], spread[1], spread[2]);
+}
+
+// A one-texel checker floor to the horizon, at 1 sample, against its own
+// render at 8 x 8 samples (box-filtered in linear light): the trilinear
+// default sampler with anisotropic taps (shaders/textures.glsl) must score
+// at least 32 dB over the pixels the floor covers in both, in 8-bit sRGB.
+// Isotropic trilinear, one tap at the longer side's level (as with
+// ILLUM_ANISOTROPIC_TAPS 1), scores under it (30.9 dB, against 33.6): it
+// blurs the far rows to grey where the checker's columns still show.
+TEST_F(MaterialTest, AnisotropicFilteringMatchesTheSupersampledCheckerPlane) {
+    Texture checker{64, 64, {}};
+    for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x) checker.texels.push_back(((x + y) % 2) ? 0xffffffffu : 0xff000000u);
+    Model model = modelOf(makePlane(1));
+    for (glm::vec2& uv : model.parts[0].texcoords) uv *= 20.0f;
+    model.textures.push_back(checker);
+    Material m = testMaterial({1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 0.0f, 0.0f});
+    m.baseColorTexture.index = 0;
+    model.materials.push_back(m);
+    model.parts[0].material = 0;
+    Scene scene = sceneOf(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)));
+    scene.camera.eye = {0.0f, 0.8f, 20.0f};
+    scene.camera.target = {0.0f, 0.0f, 8.0f};
+    scene.camera.farPlane = 100.0f;
+    scene.ambient = glm::vec3(0.0f);
+    scene.lights = {directionalLight({0, -1, 0}, {1, 1, 1})};
+    const uint32_t width = 160, height = 120, factor = 8;
+    RenderResult plain = render(scene, RenderSettings{width, height, Shading::Phong, Specular::Blinn});
+    RenderResult fine = render(scene, RenderSettings{width * factor, height * factor, Shading::Phong, Specular::Blinn});
+    double squares = 0.0;
+    size_t channels = 0;
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            if (!plain.triangleIds[size_t(y) * width + x]) continue;
+            glm::dvec3 sum(0.0);
+            bool covered = true;
+            for (uint32_t j = 0; j < factor; ++j)
+                for (uint32_t i = 0; i < factor; ++i) {
+                    size_t at = size_t(y * factor + j) * fine.width + x * factor + i;
+                    covered = covered && fine.triangleIds[at];
+                    sum += glm::dvec3(fine.rgba[4 * at], fine.rgba[4 * at + 1], fine.rgba[4 * at + 2]);
+                }
+            if (!covered) continue;
+            sum /= double(factor * factor);
+            for (int k = 0; k < 3; ++k) {
+                double d = double(encodeChannel(plain.rgba[4 * (size_t(y) * width + x) + k], Encoding::Srgb)) -
+                           double(encodeChannel(float(sum[k]), Encoding::Srgb));
+                squares += d * d;
+                ++channels;
+            }
+        }
+    ASSERT_GT(channels, size_t(3 * width * height / 3));
+    double psnr = 10.0 * std::log10(255.0 * 255.0 / std::max(squares / double(channels), 1e-12));
+    std::printf("[ checker  ] 1 sample against 8 x 8: %.2f dB over %zu pixels\n", psnr, channels / 3);
+    EXPECT_GE(psnr, 32.0);
 }
 
 Texture texture4x4(uint32_t a, uint32_t b) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mipmaps.h"
+#include "shared_types.h"
 
 namespace illum::reference {
 namespace {
@@ -43,28 +44,34 @@ glm::dvec4 sampleLevel(const Texture& t, glm::dvec2 uv, bool nearest, const Text
     return glm::mix(top, bottom, f.y);
 }
 
-// As shaders/textures.glsl: the footprint's longer side in level-0 texels
-// gives the level of detail; magnified, minified within level 0, the
-// nearest level, or a blend of the two nearest.
+// As shaders/textures.glsl: magnified, level 0 with the magnification
+// filter; minified without mipmaps, level 0; minified with mipmaps, N taps
+// along the footprint's longer side, each the nearest level or a blend of
+// the two nearest at the level of detail log2(max(shorter, longer / N)).
 glm::dvec4 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::dvec2 uv, glm::dvec2 dx, glm::dvec2 dy,
                          bool srgb) {
     if (slot.index < 0) return glm::dvec4(1.0);
     const std::vector<Texture>& chain = chains[size_t(slot.index)];
     glm::dvec2 size(chain[0].width, chain[0].height);
     glm::dvec2 a = dx * size, b = dy * size;
-    double lod = 0.5 * std::log2(std::max(std::max(glm::dot(a, a), glm::dot(b, b)), 1e-30));
+    double longer = std::max(glm::dot(a, a), glm::dot(b, b)), shorter = std::min(glm::dot(a, a), glm::dot(b, b));
+    double lod = 0.5 * std::log2(std::max(longer, 1e-30));
     if (!(lod > 0.0)) return sampleLevel(chain[0], uv, slot.magnifyNearest, slot, srgb);
+    if (slot.mipmaps == MipFilter::None) return sampleLevel(chain[0], uv, slot.minifyNearest, slot, srgb);
+    double ratio = std::sqrt(longer / std::max(shorter, 1e-30));
+    int taps = int(std::min(std::ceil(ratio), double(ILLUM_ANISOTROPIC_TAPS)));
+    lod = std::max(0.5 * std::log2(std::max(shorter, 1e-30)), lod - std::log2(double(taps)));
+    glm::dvec2 axis = glm::dot(a, a) >= glm::dot(b, b) ? dx : dy;
     double top = double(chain.size() - 1);
-    switch (slot.mipmaps) {
-        case MipFilter::None: return sampleLevel(chain[0], uv, slot.minifyNearest, slot, srgb);
-        case MipFilter::Nearest:
-            return sampleLevel(chain[size_t(std::min(std::floor(lod + 0.5), top))], uv, slot.minifyNearest, slot, srgb);
-        case MipFilter::Linear: break;
-    }
-    double level = std::min(lod, top);
+    double level = std::clamp(slot.mipmaps == MipFilter::Nearest ? std::floor(lod + 0.5) : lod, 0.0, top);
     size_t lower = size_t(std::floor(level)), upper = std::min(lower + 1, chain.size() - 1);
-    return glm::mix(sampleLevel(chain[lower], uv, slot.minifyNearest, slot, srgb),
-                    sampleLevel(chain[upper], uv, slot.minifyNearest, slot, srgb), level - double(lower));
+    glm::dvec4 sum(0.0);
+    for (int i = 0; i < taps; ++i) {
+        glm::dvec2 at = uv + axis * ((i + 0.5) / taps - 0.5);
+        sum += glm::mix(sampleLevel(chain[lower], at, slot.minifyNearest, slot, srgb),
+                        sampleLevel(chain[upper], at, slot.minifyNearest, slot, srgb), level - double(lower));
+    }
+    return sum / double(taps);
 }
 
 }  // namespace
