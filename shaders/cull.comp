@@ -69,7 +69,7 @@ void main() {
         uvec2 pixel = gl_WorkGroupID.xy * ILLUM_TILE_SIZE + gl_LocalInvocationID.xy * 4u + uvec2(q & 3u, q >> 2u);
         if (any(greaterThanEqual(pixel, frame.counts.xy))) continue;
         uint id = imageLoad(visibility, ivec2(pixel)).r;
-        if (id == 0u) continue;
+        if (id == 0u || isStroke(id)) continue;  // no surface to light
         vec3 P = recoverSurface(pixel, id, false).P;  // the point shade.comp shades
         low = min(low, P);
         high = max(high, P);

@@ -129,6 +129,10 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
         colour = backgroundAlong(direction);
         return true;
     }
+    if (isStroke(id)) {
+        colour = strokeColour(pixel, id);
+        return true;
+    }
     if (RASTER_COLOURS) {
         colour = imageLoad(positions, ivec2(pixel)).rgb;
         return true;

@@ -36,6 +36,12 @@ using mat4 = glm::mat4;
 // its colour and the material: gbuffer.frag's ILLUM_WRITE_COLOURS).
 #define ILLUM_GBUFFER_VISIBILITY 0
 #define ILLUM_GBUFFER_ATTRIBUTES 1
+// The visibility buffer's id where a point or a line is nearest
+// (strokes.frag): one of these bits, and the vertex (Scene::points, Scene::lines;
+// a segment's first) in the bits below them. A triangle's id is below both.
+#define ILLUM_ID_POINT 0x80000000u
+#define ILLUM_ID_LINE 0x40000000u
+#define ILLUM_ID_VERTEX_MASK 0x3fffffffu
 
 // The one descriptor set of the compute passes: each binding's number, here
 // only (bindings.glsl declares them; render_pipelines.cpp makes the layout

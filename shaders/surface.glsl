@@ -151,4 +151,24 @@ Surface recoverSurface(uvec2 pixel, uint id, bool withTriangle) {
     return s;
 }
 
+// Whether the visibility buffer's id is a point's or a line's (strokes.frag).
+bool isStroke(uint id) { return (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) != 0u; }
+
+// The colour of the point or line a pixel shows, unlit (docs/gltf.md,
+// "Points and lines"): its vertex's; along a segment, its two ends' mixed
+// at the segment's point nearest the pixel's camera ray, which makes the
+// blend perspective-correct. reference_pixel.cpp's strokeColour is this in C++.
+vec3 strokeColour(uvec2 pixel, uint id) {
+    uint first = id & ILLUM_ID_VERTEX_MASK;
+    vec3 c0 = vertices[first].colour.rgb;
+    if ((id & ILLUM_ID_LINE) == 0u) return c0;
+    vec3 origin, direction;
+    cameraRay(pixel, origin, direction);
+    vec3 p0 = vertices[first].position.xyz, e = vertices[first + 1u].position.xyz - p0, w = p0 - origin;
+    float a = dot(e, e), b = dot(e, direction), c = dot(direction, direction);
+    float denominator = a * c - b * b;
+    float t = denominator > 1e-12 * a * c ? clamp((b * dot(direction, w) - c * dot(e, w)) / denominator, 0.0, 1.0) : 0.0;
+    return mix(c0, vertices[first + 1u].colour.rgb, t);
+}
+
 #endif

@@ -15,6 +15,7 @@ add_executable(illum_tests
   reference_render.cpp
   shading_test.cpp
   shadows_test.cpp
+  strokes_test.cpp
   timing_test.cpp
   whitted_test.cpp)
 target_link_libraries(illum_tests PRIVATE illum_demo GTest::gtest_main)

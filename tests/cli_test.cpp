@@ -287,26 +287,16 @@ TEST_F(Cli, AnIgnoredOptionalExtensionIsNotedOnce) {
     EXPECT_FALSE(fs::exists(dir_ + "/r.png"));
 }
 
-// Points and lines are not drawn, and one note line says so: nothing is
-// left out silently.
-TEST_F(Cli, PointsAndLinesAreNotedNotDroppedSilently) {
+// Points and lines are drawn (StrokesTest): no note says otherwise.
+TEST_F(Cli, PointsAndLinesRenderWithoutANote) {
     TriangleGltf t = triangleGltf();
     nlohmann::json& primitives = t.json["meshes"][0]["primitives"];
     primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 0}});
-    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 0}});
     primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 3}});
-    std::string path = writeGltf(dir_, "modes", t);
-    Outcome run = illum({"render", path, "--size", "16x16", "--output", dir_ + "/m.png"});
+    Outcome run = illum({"render", writeGltf(dir_, "modes", t), "--size", "16x16", "--output", dir_ + "/m.png"});
     EXPECT_EQ(run.status, 0) << run.err;
-    EXPECT_EQ(run.err.rfind("illum: note: " + path +
-                                ": draws no points or lines (illum shades surfaces only): skips 2 POINTS, 1 "
-                                "LINE_STRIP primitive(s)\n",
-                            0),
-              0u)
-        << run.err;
-    EXPECT_EQ(illum({"render", writeGltf(dir_, "plain", triangleGltf()), "--size", "16x16", "--output", dir_ + "/p.png"})
-                  .err.find("note"),
-              std::string::npos);
+    EXPECT_EQ(run.err.find("note"), std::string::npos) << run.err;
+    EXPECT_TRUE(fs::exists(dir_ + "/m.png"));
 }
 
 // --samples 4 is a 2 x 2 grid per pixel, averaged in linear light: the image

@@ -6,14 +6,17 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 
 #include "errors.h"
 #include "gltf_files.h"
 #include "gltf_loader.h"
 #include "gpu_test.h"
+#include "material_mapping.h"
 #include "reference_render.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
+#include "shared_types.h"
 #include "test_tiers.h"
 
 namespace illum::test {
@@ -134,6 +137,32 @@ TEST_F(SharedModels, AlphaBlendModeTestReadsEveryAlphaMode) {
     }
     ASSERT_EQ(model.notes.size(), 1u);
     EXPECT_NE(model.notes[0].find("stochastic transparency"), std::string::npos) << model.notes[0];
+}
+
+// MeshPrimitiveModes draws one shape in each of glTF's seven modes: all
+// seven points, every segment of its LINES, LINE_LOOP and LINE_STRIP, and
+// each of its three triangle shapes show in the fitted view.
+TEST_F(SharedModels, MeshPrimitiveModesShowsItsSevenShapes) {
+    SKIP_WITHOUT_SHARED();
+    Scene scene = loadScene(sharedGltf() + "/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf");
+    EXPECT_EQ(scene.points.size(), 7u);
+    EXPECT_EQ(scene.lines.size(), 6u + 7u + 6u);  // LINES' 12 indices, the loop's 7 closed, the strip's 7
+    for (const std::string& note : scene.notes) EXPECT_EQ(note.find("points"), std::string::npos) << note;
+    RenderSettings settings{320, 240, Shading::Phong, Specular::Blinn};
+    scene.camera = fittedToView(scene.camera, scene, settings.width, settings.height);
+    RenderResult result = render(scene, settings);
+    std::set<uint32_t> points, lines, triangleShapes;
+    for (uint32_t id : result.triangleIds) {
+        if (id & ILLUM_ID_POINT) points.insert(id);
+        else if (id & ILLUM_ID_LINE) lines.insert(id);
+        else if (id) triangleShapes.insert(uint32_t(scene.vertices[scene.indices[3 * size_t(id - 1)]].position.x + 3.0f) / 2);
+    }
+    EXPECT_EQ(points.size(), 7u);
+    EXPECT_EQ(lines.size(), 19u);
+    EXPECT_EQ(triangleShapes, (std::set<uint32_t>{0, 1, 2}));  // x near -2, 0 and 2
+    Comparison c = compareWithReference(scene, settings, result);
+    EXPECT_EQ(c.badIds, 0u) << c.describe();
+    EXPECT_LE(c.maxError, 1e-3) << c.describe();
 }
 
 // The fitted camera frames a model as glTF viewers do: from the front, the
@@ -291,6 +320,44 @@ TEST(GltfLoader, ReadsEveryAttributeEncodingAndMaterialExtension) {
 
 // --camera and --scene: a file with two scenes, the first placing cameras
 // 'a' (index 0, at z = 5) and 'b' (index 1, at z = 7), the second none.
+// Points and lines become strokes: loops closed, strips chained, in the
+// node's place, in glTF's default material (white) where they name none;
+// a material with textures gets a note that they are not read.
+TEST(GltfLoader, PointsAndLinesBecomeStrokes) {
+    TriangleGltf t = triangleGltf();
+    nlohmann::json& primitives = t.json["meshes"][0]["primitives"];
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 0}});
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 2}, {"material", 0}});
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 3}, {"indices", 1}});
+    t.json["nodes"][0]["translation"] = {0.0, 0.0, 2.0};
+    t.json["materials"] = nlohmann::json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    t.json["textures"] = nlohmann::json::array({{{"source", 0}}});
+    t.json["images"] = nlohmann::json::array({{{"uri", std::string("data:image/png;base64,") + kOnePixelPng}}});
+    std::string dir = testing::TempDir() + "/gltf_strokes";
+    fs::create_directories(dir);
+    std::string path = writeGltf(dir, "strokes", t);
+    Model model = loadGltf(path);
+    ASSERT_EQ(model.parts.size(), 1u);
+    ASSERT_EQ(model.strokes.size(), 3u);
+    EXPECT_EQ(model.strokes[0].kind, StrokeKind::Points);
+    EXPECT_EQ(model.strokes[0].indices, (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(model.strokes[1].kind, StrokeKind::Lines);
+    EXPECT_EQ(model.strokes[1].indices, (std::vector<uint32_t>{0, 1, 1, 2, 2, 0}));
+    EXPECT_EQ(model.strokes[2].indices, (std::vector<uint32_t>{0, 1, 1, 2}));
+    EXPECT_EQ(model.strokes[0].positions[1], glm::vec3(1.0f, 0.0f, 2.0f));
+    EXPECT_EQ(model.strokes[1].material, 0);
+    ASSERT_EQ(model.strokes[0].material, 1);  // glTF's default material, made for them
+    EXPECT_EQ(strokeColour(model.materials[1]), glm::vec3(1.0f));
+    ASSERT_EQ(model.notes.size(), 1u);
+    EXPECT_EQ(model.notes[0], path + ": draws points and lines in their material's factors and COLOR_0, without its textures");
+
+    Scene scene = sceneFromModel(model);
+    EXPECT_EQ(scene.points.size(), 3u);
+    EXPECT_EQ(scene.lines.size(), 5u);
+    EXPECT_EQ(scene.vertices.size(), 3u + 3u + 2u * 5u);  // each point and segment end a vertex of its own
+    EXPECT_EQ(scene.vertices[scene.lines[0] + 1].position, glm::vec3(1.0f, 0.0f, 2.0f));
+}
+
 TEST(GltfLoader, CamerasAndScenesAreChosenByIndexOrName) {
     using nlohmann::json;
     TriangleGltf t = triangleGltf();

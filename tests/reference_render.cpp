@@ -45,6 +45,22 @@ double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, u
     return inside;
 }
 
+// How far the pixel's centre is from the point or segment under a stroke's
+// id, in pixels (0 where an end is behind the eye: clipped, not checked here).
+double pixelOffStroke(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t id) {
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    const uint32_t first = id & ILLUM_ID_VERTEX_MASK;
+    glm::dvec2 screen[2];
+    for (uint32_t k = 0; k < 2; ++k) {
+        glm::dvec4 clip = camera.viewProjection * glm::dvec4(position(scene, first + ((id & ILLUM_ID_LINE) ? k : 0)), 1.0);
+        if (clip.w <= 0.0) return 0.0;
+        screen[k] = {(clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height};
+    }
+    glm::dvec2 p(x + 0.5, y + 0.5), e = screen[1] - screen[0];
+    double t = glm::dot(e, e) > 0.0 ? std::clamp(glm::dot(p - screen[0], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+    return glm::length(p - (screen[0] + t * e));
+}
+
 glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                           uint32_t triangleId) {
     return reference::explainPixel(scene, reference::mipChains(scene), settings, needsMaterialInputs(scene), x, y,
@@ -83,7 +99,12 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
                 c.covered += id != 0;
                 continue;
             }
-            if (id != 0) {
+            if (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) {
+                ++c.covered;
+                ++c.strokes;
+                // A point covers the pixel it falls in, a line those it passes within a pixel of.
+                if (pixelOffStroke(scene, settings, x, y, id) > ((id & ILLUM_ID_POINT) ? 0.75 : 1.0)) ++c.badIds;
+            } else if (id != 0) {
                 ++c.covered;
                 uint32_t triangle = id - 1;
                 const Material& m = scene.materials[scene.vertices[scene.indices[3 * size_t(triangle)]].material];

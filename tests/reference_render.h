@@ -40,10 +40,12 @@ struct Comparison {
     double maxError = 0.0;   // max over pixels and channels of |gpu - ref| / max(1, |ref|)
     uint32_t worstX = 0, worstY = 0;
     glm::dvec3 worstGpu{0.0}, worstReference{0.0};
-    size_t covered = 0;      // pixels with a triangle
+    size_t covered = 0;      // pixels with a triangle, a point or a line
+    size_t strokes = 0;      // of those, with a point or a line
     // Pixels whose id the G-buffer pass should not have given: more than 0.01
     // pixel outside their triangle, a single-sided triangle seen from behind,
-    // or one whose alpha fails its test by more than kAlphaSlack.
+    // or one whose alpha fails its test by more than kAlphaSlack; a point
+    // more than 0.75 pixel from the pixel's centre, or a line more than 1.
     size_t badIds = 0;
     static constexpr double kAlphaSlack = reference::kAlphaMargin;
     size_t pixelsOff = 0;    // pixels with some channel's error over kPixelOff

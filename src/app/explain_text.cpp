@@ -362,6 +362,16 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
         totals(out);
         return out;
     }
+    if (px.stroke) {
+        out += *px.stroke == StrokeKind::Points
+                   ? printf("point: vertex %u, unlit: its material's base colour times COLOR_0, plus its emission\n",
+                            px.vertices[0])
+                   : printf("line: vertices %u to %u, %s of the way along, unlit: their colours (their material's base "
+                            "colour times COLOR_0, plus its emission) mixed there\n",
+                            px.vertices[0], px.vertices[1], num(px.barycentrics.x).c_str());
+        totals(out);
+        return out;
+    }
     const Material& m = scene.materials[px.material];
     const PhongCoefficients& c = px.coefficients.c;
     out += "surface\n";
@@ -456,6 +466,15 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
     }
     if (px.background) {
         doc["why"] = "no triangle covers the pixel's centre";
+        doc["total"] = totalJson;
+        return doc;
+    }
+    if (px.stroke) {
+        const bool line = *px.stroke == StrokeKind::Lines;
+        doc["stroke"] = {{"kind", line ? "line" : "point"},
+                         {"vertices", line ? nlohmann::json{px.vertices[0], px.vertices[1]} : nlohmann::json{px.vertices[0]}},
+                         {"along", line ? px.barycentrics.x : 0.0},
+                         {"material", px.material}};
         doc["total"] = totalJson;
         return doc;
     }

@@ -90,8 +90,9 @@ std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
 
 bool needsMaterialInputs(const Scene& scene) {
     if (!scene.textures.empty()) return true;
-    return std::any_of(scene.vertices.begin(), scene.vertices.end(),
-                       [](const Vertex& v) { return glm::vec3(v.colour) != glm::vec3(1.0f); });
+    // The triangles' vertices: a point's or a line's colour is its own (Scene::points).
+    return std::any_of(scene.indices.begin(), scene.indices.end(),
+                       [&](uint32_t i) { return glm::vec3(scene.vertices[i].colour) != glm::vec3(1.0f); });
 }
 
 namespace {

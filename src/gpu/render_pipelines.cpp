@@ -101,7 +101,14 @@ VkPipeline RenderPipelines::gbuffer(GBuffer layout, bool rasterColours) {
     if (layout == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     if (rasterColours && layout != GBuffer::Attributes) throw Error("RenderPipelines: colours are rasterised in the attributes layout only");
     OwnedPipeline& pipeline = gbuffer_[rasterColours ? 2 : size_t(layout)];
-    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours);
+    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, std::nullopt);
+    return pipeline;
+}
+
+VkPipeline RenderPipelines::strokes(StrokeKind kind, GBuffer layout, bool rasterColours) {
+    gbuffer(layout, rasterColours);  // the same checks
+    OwnedPipeline& pipeline = (kind == StrokeKind::Points ? points_ : lines_)[rasterColours ? 2 : size_t(layout)];
+    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, kind);
     return pipeline;
 }
 
@@ -162,10 +169,12 @@ void RenderPipelines::createLayouts() {
     gbufferLayout_ = OwnedPipelineLayout(device, layout);
 }
 
-OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool rasterColours) const {
+OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool rasterColours,
+                                                    std::optional<StrokeKind> strokes) const {
     // The raster pass's three builds (shaders/CMakeLists.txt): the id alone, with the attributes, with Gouraud's colours.
     const bool attributes = layout == GBuffer::Attributes && !rasterColours;
-    const std::string build = rasterColours ? "gbuffer_colours" : attributes ? "gbuffer_attributes" : "gbuffer";
+    const std::string build = std::string(strokes ? "strokes" : "gbuffer") +
+                              (rasterColours ? "_colours" : attributes ? "_attributes" : "");
     OwnedShaderModule vert = loadShaderModule(context_.device, build + ".vert");
     OwnedShaderModule frag = loadShaderModule(context_.device, build + ".frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
@@ -187,10 +196,13 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool raster
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = uint32_t(std::size(vertexAttributes)) - (attributes ? 0 : 1);
+    // strokes.vert reads the position alone.
+    vertexInput.vertexAttributeDescriptionCount = strokes ? 1 : uint32_t(std::size(vertexAttributes)) - (attributes ? 0 : 1);
     vertexInput.pVertexAttributeDescriptions = vertexAttributes;
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    assembly.topology = !strokes                         ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
+                        : *strokes == StrokeKind::Points ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                                         : VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
@@ -200,7 +212,7 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool raster
     // material the fragment shader culls (FACE_TESTS). Front faces run
     // counter-clockwise as seen: the projection's flipped y (camera.cpp)
     // keeps the image upright in Vulkan's framebuffer, and so the winding.
-    raster.cullMode = faces_.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+    raster.cullMode = faces_.cullBackFaces && !strokes ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};

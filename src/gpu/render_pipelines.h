@@ -8,12 +8,14 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <vector>
 
 #include "gpu_resources.h"
 #include "gpu_types.h"
 #include "render_settings.h"
+#include "scene.h"
 #include "vk_handle.h"
 
 namespace illum {
@@ -36,7 +38,9 @@ struct GbufferPushConstants {
     // Where pointLighting's colours for the faces seen from behind start
     // (ILLUM_WRITE_COLOURS), in vec4s; 0 where no material is double-sided.
     uint32_t backColours = 0;
-    uint32_t unused[3] = {};
+    // strokes.vert's: the id bit of the points or lines drawn (ILLUM_ID_POINT, ILLUM_ID_LINE).
+    uint32_t strokeId = 0;
+    uint32_t unused[2] = {};
 };
 
 // What each binding of the set holds, by its number (ILLUM_BINDING_*).
@@ -100,6 +104,8 @@ public:
     // `rasterColours` (attributes only), Gouraud's interpolated colours in
     // the position's place and no normals (rasterInterpolatesColours).
     VkPipeline gbuffer(GBuffer layout, bool rasterColours = false);
+    // The same pass's pipeline for the scene's points or lines (strokes.vert), for the same targets.
+    VkPipeline strokes(StrokeKind kind, GBuffer layout, bool rasterColours = false);
     VkPipelineLayout gbufferLayout() const { return gbufferLayout_; }
     bool materialInputs() const { return materialInputs_; }
     VkPipelineLayout computeLayout() const { return computeLayout_; }
@@ -107,7 +113,8 @@ public:
 
 private:
     void createLayouts();
-    OwnedPipeline createGbufferPipeline(GBuffer layout, bool rasterColours) const;
+    // Triangles (std::nullopt) or strokes.
+    OwnedPipeline createGbufferPipeline(GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes) const;
     VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
 
     const VulkanContext& context_;
@@ -119,7 +126,8 @@ private:
     OwnedDescriptorPool descriptorPool_;
     VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;  // freed with its pool
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
-    std::array<OwnedPipeline, 3> gbuffer_;  // by GBuffer, then the attributes with rasterised colours
+    // By GBuffer, then the attributes with rasterised colours: the triangles', the points', the lines'.
+    std::array<OwnedPipeline, 3> gbuffer_, points_, lines_;
     std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
     std::map<ComputeKey, Compute> byKey_;
     std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key

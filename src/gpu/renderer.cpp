@@ -54,6 +54,8 @@ Renderer::Renderer(const VulkanContext& context, const Scene& scene)
       bounds_(scene.bounds),
       vertexCount_(uint32_t(scene.vertices.size())),
       indexCount_(uint32_t(scene.indices.size())),
+      pointCount_(uint32_t(scene.points.size())),
+      lineCount_(uint32_t(scene.lines.size())),
       backFaceSums_(anyDoubleSided(scene)),
       opaqueOccluders_(std::none_of(scene.materials.begin(), scene.materials.end(),
                                     [](const Material& m) { return m.alphaMode != AlphaMode::Opaque; })),

@@ -149,8 +149,9 @@ private:
 
     // The passes of recordFrame, in order.
     void timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint32_t panel, Timestamp which) const;
+    // `strokes`: the points' and the lines' pipelines (null where there are none).
     void recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline,
-                           uint32_t targets) const;
+                           const std::array<VkPipeline, 2>& strokes, uint32_t targets) const;
     void recordLightPointsPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline) const;
     void recordCullPass(VkCommandBuffer cmd, VkPipeline pipeline) const;
     void recordShadePasses(VkCommandBuffer cmd, const RenderSettings& settings, const RenderPipelines::Compute& pipelines) const;
@@ -162,6 +163,7 @@ private:
     Bounds bounds_;
     glm::mat4 viewProjection_{1.0f};
     uint32_t vertexCount_ = 0, indexCount_ = 0;
+    uint32_t pointCount_ = 0, lineCount_ = 0;  // Scene::points, Scene::lines: after the triangles in scene_.indices
     bool backFaceSums_ = false;  // some material is double-sided: Gouraud sums the flipped normals too
     bool opaqueOccluders_ = true;  // no material's alpha lets a shadow ray through
     bool shadows_ = false;         // some light casts shadows

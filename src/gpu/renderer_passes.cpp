@@ -59,7 +59,11 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     timestamp(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, panel, kAfterLightPoints);
 
     const uint32_t targets = gbufferTargets(layout, rasterColours);
-    recordGbufferPass(cmd, settings, gbuffer, targets);
+    // The points' and the lines' pipelines, where the scene has them.
+    const std::array<VkPipeline, 2> strokes = {
+        pointCount_ ? pipelines_.strokes(StrokeKind::Points, layout, rasterColours) : VK_NULL_HANDLE,
+        lineCount_ ? pipelines_.strokes(StrokeKind::Lines, layout, rasterColours) : VK_NULL_HANDLE};
+    recordGbufferPass(cmd, settings, gbuffer, strokes, targets);
 
     const std::array<const Image*, 3> images = target_.gbufferImages();
     for (uint32_t i = 0; i < images.size(); ++i) {
@@ -109,7 +113,7 @@ void Renderer::timestamp(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, uint3
 // The nearest triangle's id per pixel; under the attributes layout, also its
 // position and normal, or Gouraud's colour (gbufferTargets).
 void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& settings, VkPipeline pipeline,
-                                 uint32_t targets) const {
+                                 const std::array<VkPipeline, 2>& strokes, uint32_t targets) const {
     const uint32_t width = settings.width, height = settings.height;
     const std::array<const Image*, 3> images = target_.gbufferImages();
     std::array<VkRenderingAttachmentInfo, 3> colour{};
@@ -142,7 +146,7 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
     rendering.pColorAttachments = colour.data();
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
-    if (indexCount_ > 0) {
+    if (indexCount_ + pointCount_ + lineCount_ > 0) {
         VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
         VkRect2D scissor{{0, 0}, {width, height}};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -161,7 +165,19 @@ void Renderer::recordGbufferPass(VkCommandBuffer cmd, const RenderSettings& sett
         VkBuffer vertexBuffer = scene_.vertices.handle();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
         vkCmdBindIndexBuffer(cmd, scene_.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+        if (indexCount_ > 0) vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+        // The points, then the lines, after the triangles in the index buffer (scene_buffers.cpp).
+        uint32_t first = indexCount_;
+        for (StrokeKind kind : {StrokeKind::Points, StrokeKind::Lines}) {
+            const bool points = kind == StrokeKind::Points;
+            const uint32_t count = points ? pointCount_ : 2 * lineCount_;
+            if (count == 0) continue;
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, strokes[points ? 0 : 1]);
+            push.strokeId = points ? ILLUM_ID_POINT : ILLUM_ID_LINE;
+            vkCmdPushConstants(cmd, pipelines_.gbufferLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+            vkCmdDrawIndexed(cmd, count, 1, first, 0, 0);
+            first += count;
+        }
     }
     vkCmdEndRendering(cmd);
 }

@@ -17,8 +17,13 @@ Buffer vertexBuffer(const VulkanContext& context, const Scene& scene) {
     return uploadBuffer(context, gpuVertices(scene), geometryUsage(context, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
 }
 
+// The triangles, then the points, then the lines' two ends each: the
+// G-buffer pass draws each range with its own pipeline.
 Buffer indexBuffer(const VulkanContext& context, const Scene& scene) {
-    return uploadBuffer(context, scene.indices, geometryUsage(context, VK_BUFFER_USAGE_INDEX_BUFFER_BIT));
+    std::vector<uint32_t> indices = scene.indices;
+    indices.insert(indices.end(), scene.points.begin(), scene.points.end());
+    for (uint32_t first : scene.lines) indices.insert(indices.end(), {first, first + 1});
+    return uploadBuffer(context, indices, geometryUsage(context, VK_BUFFER_USAGE_INDEX_BUFFER_BIT));
 }
 
 Buffer materialBuffer(const VulkanContext& context, const std::vector<Material>& materials,

@@ -30,6 +30,10 @@ PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double m
     return c;
 }
 
+glm::vec3 strokeColour(const Material& m) {
+    return (m.kind == MaterialKind::Coefficients ? m.kd : m.baseColor) + m.emission;
+}
+
 uint32_t secondaryRays(const Material& m) {
     auto nonZero = [](const glm::vec3& v) { return v != glm::vec3(0.0f); };
     switch (m.kind) {

@@ -38,6 +38,13 @@ PhongCoefficients metallicRoughnessCoefficients(const glm::dvec3& base, double m
                                                 double occlusion, double transmission = 0.0, double ior = 1.5,
                                                 bool environment = false);
 
+// The colour that points and lines of `m` are drawn in, unlit, before their
+// vertex colour scales it (docs/gltf.md, "Points and lines"): the base
+// colour (k_d for a material of coefficients) plus the emission. Their
+// textures are not read (the loader notes it where a file's points or
+// lines have any).
+glm::vec3 strokeColour(const Material& m);
+
 // How many rays (reflected, refracted) a Whitted hit on `m` may cast: 0, 1
 // or 2. A metallic-roughness material reflects wherever its roughness can be
 // below 1 (material_mapping.cpp, k_r), a texture's included.

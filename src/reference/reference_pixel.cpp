@@ -92,14 +92,48 @@ double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSett
     return alpha - blendThreshold(x, y, triangle);
 }
 
+namespace {
+
+// As surface.glsl's strokeColour: a point's vertex colour; a segment's two
+// ends' mixed at its point nearest the pixel's camera ray.
+void explainStroke(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& direction, uint32_t id,
+                   PixelExplanation& px) {
+    const uint32_t first = id & ILLUM_ID_VERTEX_MASK;
+    px.vertices[0] = first;
+    px.material = scene.vertices[first].material;
+    const glm::dvec3 c0(scene.vertices[first].colour);
+    if (!(id & ILLUM_ID_LINE)) {
+        px.stroke = StrokeKind::Points;
+        px.value = c0;
+        return;
+    }
+    px.stroke = StrokeKind::Lines;
+    px.vertices[1] = first + 1;
+    const glm::dvec3 p0 = position(scene, first), e = position(scene, first + 1) - p0, w = p0 - origin;
+    const double a = glm::dot(e, e), b = glm::dot(e, direction), c = glm::dot(direction, direction);
+    const double denominator = a * c - b * b;
+    const double t = denominator > 1e-12 * a * c
+                         ? std::clamp((b * glm::dot(direction, w) - c * glm::dot(e, w)) / denominator, 0.0, 1.0)
+                         : 0.0;
+    px.barycentrics = glm::dvec3(t, 0.0, 0.0);
+    px.value = glm::mix(c0, glm::dvec3(scene.vertices[first + 1].colour), t);
+}
+
+}  // namespace
+
 PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const RenderSettings& settings,
                               bool materialInputs, uint32_t x, uint32_t y, uint32_t triangleId, bool keepTerms) {
     PixelExplanation px;
-    if (triangleId == 0) {
+    if (triangleId == 0 || (triangleId & (ILLUM_ID_POINT | ILLUM_ID_LINE))) {
         glm::dvec3 origin, direction;
         pixelRay(cameraRays(scene.camera, settings.width, settings.height), settings.width, settings.height, x, y,
                  origin, direction);
-        px.value = backgroundAlong(scene, direction);
+        if (triangleId == 0) {
+            px.value = backgroundAlong(scene, direction);
+        } else {
+            px.background = false;
+            explainStroke(scene, origin, direction, triangleId, px);
+        }
         return px;
     }
     px.background = false;

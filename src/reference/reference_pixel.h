@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "reference_model.h"
@@ -38,6 +39,10 @@ double alphaMargin(const Scene& scene, const MipChains& chains, const RenderSett
 // Everything the pixel's value is made of.
 struct PixelExplanation {
     bool background = true;  // no triangle: the value is the scene's background (reference_evaluation.h, backgroundAlong)
+    // A point or a line (Scene::points, Scene::lines), unlit: `value` is its
+    // colour (strokeColour), `vertices` its vertex, or a segment's two, and
+    // `barycentrics`' x how far along the segment the pixel is; nothing else is set.
+    std::optional<StrokeKind> stroke;
     uint32_t triangle = 0;
     uint32_t vertices[3] = {0, 0, 0};
     glm::dvec3 barycentrics{0.0};  // of the pixel centre's ray, clamped to the triangle
@@ -63,7 +68,8 @@ struct PixelExplanation {
 };
 
 // The pixel (x, y) of a width x height render (settings) whose visibility
-// buffer holds `triangleId` there (0: background, else triangle + 1).
+// buffer holds `triangleId` there (0: background, a point's or a line's id
+// (ILLUM_ID_POINT, ILLUM_ID_LINE), else triangle + 1).
 // `materialInputs`: needsMaterialInputs(scene), which picks the layout the
 // GPU rasterised (layoutOf); the caller finds it once, since it reads every
 // vertex. `keepTerms`: keep each light's terms (Evaluation::terms) and the

@@ -231,16 +231,54 @@ public:
         return out;
     }
 
+    // Segment lists from LINES, LINE_LOOP and LINE_STRIP; POINTS as they are.
+    std::vector<uint32_t> strokes(std::vector<uint32_t> in, int mode) const {
+        if (mode == TINYGLTF_MODE_POINTS) return in;
+        if (mode == TINYGLTF_MODE_LINE) {
+            if (in.size() % 2) fail(path_, "a LINES primitive has " + std::to_string(in.size()) + " indices (not a multiple of 2)");
+            return in;
+        }
+        std::vector<uint32_t> out;
+        for (size_t i = 1; i < in.size(); ++i) out.insert(out.end(), {in[i - 1], in[i]});
+        if (mode == TINYGLTF_MODE_LINE_LOOP && in.size() > 1) out.insert(out.end(), {in.back(), in.front()});
+        return out;
+    }
+
+    // The primitive's index list, or 0, 1, 2, ... where it has none.
+    std::vector<uint32_t> primitiveIndices(const tinygltf::Primitive& prim, size_t vertexCount) const {
+        if (prim.indices >= 0 || prim.indices < -1) return readIndices(prim.indices, vertexCount);
+        std::vector<uint32_t> indices(vertexCount);
+        for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint32_t(i);
+        return indices;
+    }
+
+    std::vector<glm::vec3> primitivePositions(const tinygltf::Primitive& prim) const {
+        auto position = prim.attributes.find("POSITION");
+        if (position == prim.attributes.end()) fail(path_, "a primitive has no POSITION");
+        return readPositions(position->second);
+    }
+
+    StrokePart readStrokePrimitive(const tinygltf::Primitive& prim) const {
+        StrokePart part;
+        part.kind = prim.mode == TINYGLTF_MODE_POINTS ? StrokeKind::Points : StrokeKind::Lines;
+        part.positions = primitivePositions(prim);
+        auto colour = prim.attributes.find("COLOR_0");
+        if (colour != prim.attributes.end()) {
+            part.colours = readColours(colour->second);
+            if (part.colours.size() != part.positions.size()) fail(path_, "COLOR_0 and POSITION counts differ");
+        }
+        if (prim.material >= 0 || prim.material < -1) checkIndex(prim.material, gltf_.materials, "material");
+        part.material = prim.material;
+        part.indices = strokes(primitiveIndices(prim, part.positions.size()), prim.mode);
+        return part;
+    }
+
     std::optional<MeshPart> readPrimitive(const tinygltf::Primitive& prim, const std::vector<Material>& materials) const {
         int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
         if (mode < 0 || mode > 6) fail(path_, "primitive mode " + std::to_string(prim.mode) + " is not valid");
-        if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
-            mode == TINYGLTF_MODE_LINE_STRIP)
-            return std::nullopt;  // points and lines have no surface to shade
-        auto position = prim.attributes.find("POSITION");
-        if (position == prim.attributes.end()) fail(path_, "a primitive has no POSITION");
+        if (strokeMode(mode)) return std::nullopt;  // readStrokePrimitive's
         MeshPart part;
-        part.positions = readPositions(position->second);
+        part.positions = primitivePositions(prim);
         size_t count = part.positions.size();
         auto attribute = [&](const char* name) {
             auto it = prim.attributes.find(name);
@@ -275,14 +313,7 @@ public:
         }
         if (prim.material >= 0 || prim.material < -1) checkIndex(prim.material, gltf_.materials, "material");
         part.material = prim.material;
-        std::vector<uint32_t> indices;
-        if (prim.indices >= 0 || prim.indices < -1) {
-            indices = readIndices(prim.indices, part.positions.size());
-        } else {
-            indices.resize(part.positions.size());
-            for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint32_t(i);
-        }
-        part.indices = triangles(std::move(indices), mode);
+        part.indices = triangles(primitiveIndices(prim, part.positions.size()), mode);
         // A normal map needs tangents: generated where the file has none, as glTF asks.
         const TextureSlot* normalMap = part.material >= 0 ? &materials[size_t(part.material)].normalTexture : nullptr;
         if (normalMap && normalMap->index >= 0 && part.tangents.empty()) {
@@ -302,6 +333,10 @@ void checkBufferViews(const FileReader& file) { AccessorReader(file.path_, file.
 std::optional<MeshPart> readPrimitive(const FileReader& file, const tinygltf::Primitive& primitive,
                                       const std::vector<Material>& materials) {
     return AccessorReader(file.path_, file.gltf_).readPrimitive(primitive, materials);
+}
+
+StrokePart readStrokePrimitive(const FileReader& file, const tinygltf::Primitive& primitive) {
+    return AccessorReader(file.path_, file.gltf_).readStrokePrimitive(primitive);
 }
 
 }  // namespace illum::gltf

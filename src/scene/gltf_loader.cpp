@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <set>
 
 #include "gltf_reading.h"
@@ -47,7 +46,6 @@ public:
             notes_.push_back(path_ + ": blended materials are drawn by stochastic transparency (docs/gltf.md, \"Alpha\"); "
                                      "--samples 16 smooths their grain");
         walkNodes(model);
-        noteSkippedPrimitives();
         model.textures = std::move(materials.textures);
         model.notes = std::move(notes_);
         return model;
@@ -58,14 +56,47 @@ private:
     // limit, and placed by its node's matrix.
     void addPrimitive(const tinygltf::Primitive& prim, const glm::mat4& world, Model& model) {
         std::optional<MeshPart> part = readPrimitive(*this, prim, model.materials);
-        if (!part) {  // points or lines
-            ++skippedByMode_[prim.mode];
+        if (!part) {
+            addStrokes(readStrokePrimitive(*this, prim), world, model);
             return;
         }
-        totalVertices_ += part->positions.size();
-        if (totalVertices_ > kMaxVertices) fail(path_, "more than " + std::to_string(kMaxVertices) + " vertices");
+        countVertices(part->positions.size());
         transformPart(*part, world);
         model.parts.push_back(std::move(*part));
+    }
+
+    void addStrokes(StrokePart strokes, const glm::mat4& world, Model& model) {
+        // Drawn as points and segments, each end a vertex of its own (SceneBuilder).
+        countVertices(strokes.indices.size());
+        for (glm::vec3& p : strokes.positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
+        if (strokes.material < 0) strokes.material = defaultMaterial(model);
+        if (strokes.material >= 0 && !texturedStrokesNoted_) {
+            const Material& m = model.materials[size_t(strokes.material)];
+            if (m.baseColorTexture.index >= 0 || m.emissionTexture.index >= 0) {
+                notes_.push_back(path_ + ": draws points and lines in their material's factors and COLOR_0, "
+                                         "without its textures");
+                texturedStrokesNoted_ = true;
+            }
+        }
+        model.strokes.push_back(std::move(strokes));
+    }
+
+    // glTF's default material, for the points and lines that name none, which
+    // are drawn in its base colour: white. (Triangles without one keep illum's
+    // default coefficients, SceneBuilder's.)
+    int defaultMaterial(Model& model) {
+        if (defaultMaterial_ < 0) {
+            Material m;
+            m.kind = MaterialKind::MetallicRoughness;
+            defaultMaterial_ = int(model.materials.size());
+            model.materials.push_back(m);
+        }
+        return defaultMaterial_;
+    }
+
+    void countVertices(size_t count) {
+        totalVertices_ += count;
+        if (totalVertices_ > kMaxVertices) fail(path_, "more than " + std::to_string(kMaxVertices) + " vertices");
     }
 
     glm::mat4 localMatrix(const tinygltf::Node& node, int index) const {
@@ -214,22 +245,8 @@ private:
     GltfOptions options_;
     std::vector<std::string> notes_;
     uint64_t totalVertices_ = 0;
-    std::map<int, size_t> skippedByMode_;  // primitives of a mode without a surface, as placed by the nodes
-
-    // One note for every point and line primitive the scene places, so that
-    // nothing it has is left out silently.
-    void noteSkippedPrimitives() {
-        if (skippedByMode_.empty()) return;
-        static const std::map<int, const char*> kModeNames = {{TINYGLTF_MODE_POINTS, "POINTS"},
-                                                               {TINYGLTF_MODE_LINE, "LINES"},
-                                                               {TINYGLTF_MODE_LINE_LOOP, "LINE_LOOP"},
-                                                               {TINYGLTF_MODE_LINE_STRIP, "LINE_STRIP"}};
-        std::string list;
-        for (const auto& [mode, count] : skippedByMode_)
-            list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + kModeNames.at(mode);
-        notes_.push_back(path_ + ": draws no points or lines (illum shades surfaces only): skips " + list +
-                         " primitive(s)");
-    }
+    bool texturedStrokesNoted_ = false;
+    int defaultMaterial_ = -1;  // defaultMaterial's index in Model::materials, once made
 };
 
 }  // namespace

@@ -51,11 +51,22 @@ tinygltf::Model parseFile(const std::vector<unsigned char>& bytes, const std::st
 // Every buffer view inside its buffer (gltf_geometry.cpp).
 void checkBufferViews(const FileReader& file);
 
+// Whether a primitive mode (glTF's, a valid one) draws points or lines.
+inline bool strokeMode(int mode) {
+    return mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+           mode == TINYGLTF_MODE_LINE_STRIP;
+}
+
 // One primitive's triangles and attributes, checked and decoded, in model
-// space; nullopt for points and lines, which have no surface. Tangents are
-// generated where its material has a normal map and the file none.
+// space; nullopt for points and lines (strokeMode), which
+// readStrokePrimitive reads. Tangents are generated where its material has
+// a normal map and the file none.
 std::optional<MeshPart> readPrimitive(const FileReader& file, const tinygltf::Primitive& primitive,
                                       const std::vector<Material>& materials);
+
+// A POINTS, LINES, LINE_LOOP or LINE_STRIP primitive's positions, COLOR_0
+// and material, checked, in model space, its loops and strips made lists.
+StrokePart readStrokePrimitive(const FileReader& file, const tinygltf::Primitive& primitive);
 
 // Every material of the file, and the textures they read, each image
 // decoded once (with a size cap) by stb_image.

@@ -23,6 +23,17 @@ struct MeshPart {
     int material = -1;                 // into Model::materials; -1: the default material
 };
 
+// glTF's POINTS, LINES, LINE_LOOP and LINE_STRIP: drawn unlit, a pixel
+// wide, in their material's base colour times COLOR_0, plus its emission
+// (docs/gltf.md, "Points and lines").
+struct StrokePart {
+    StrokeKind kind = StrokeKind::Points;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec4> colours;  // COLOR_0; empty: all (1, 1, 1, 1)
+    std::vector<uint32_t> indices;   // Points: one per point; Lines: two per segment (loops and strips as lists)
+    int material = -1;               // into Model::materials; -1: the default material
+};
+
 // A camera that a file places (glTF: a node with a camera), in model space.
 struct ModelCamera {
     int index = 0;     // glTF's camera index
@@ -33,6 +44,7 @@ struct ModelCamera {
 struct Model {
     std::string name;  // how explanations name it (SceneObject): a file name, a built-in mesh, a scene object
     std::vector<MeshPart> parts;
+    std::vector<StrokePart> strokes;
     std::vector<Material> materials;
     std::vector<Texture> textures;    // the materials' texture indices index these
     std::vector<Light> lights;        // KHR_lights_punctual, in model space

@@ -54,6 +54,9 @@ struct Vertex {
     uint32_t material = 0;
 };
 
+// What a stroke is: glTF's points, or its lines (LINES, LINE_LOOP, LINE_STRIP).
+enum class StrokeKind { Points, Lines };
+
 struct Bounds {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
@@ -93,6 +96,11 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Vertex> vertices;   // world space
     std::vector<uint32_t> indices;  // triangle list
+    // glTF's points and lines (StrokePart, model.h), drawn unlit: each of
+    // their vertices has the colour drawn there in Vertex::colour's rgb
+    // (strokeColour, material_mapping.h), and no triangle uses it.
+    std::vector<uint32_t> points;  // a vertex per point
+    std::vector<uint32_t> lines;   // a segment's first vertex; the vertex after it is its other end
     Bounds bounds;                  // of the vertices
     std::vector<SceneObject> objects;  // in triangle order
     std::vector<std::string> notes; // one line each: what a model has that illum ignores (Model::notes)

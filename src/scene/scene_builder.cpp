@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "errors.h"
+#include "material_mapping.h"
 #include "scene_checks.h"
 
 namespace illum {
@@ -15,6 +16,7 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, cons
         vertices += part.positions.size();
         indices += part.indices.size();
     }
+    for (const StrokePart& part : model.strokes) vertices += part.indices.size();
     if (vertices > kMaxSceneVertices || indices / 3 > kMaxSceneTriangles)
         throw Error("the scene would have " + std::to_string(vertices) + " vertices and " + std::to_string(indices / 3) +
                     " triangles, over the limit of " + std::to_string(kMaxSceneVertices) + " of each");
@@ -59,6 +61,23 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, cons
         }
         for (uint32_t index : part.indices) geometry_.indices.push_back(base + index);
     }
+    // Each point, and each end of each segment, a vertex of its own, in the colour drawn there.
+    for (const StrokePart& part : model.strokes) {
+        uint32_t material = (override || part.material < 0) ? defaultMaterial : materialBase + uint32_t(part.material);
+        glm::vec3 colour = strokeColour(geometry_.materials[material]);
+        for (size_t i = 0; i < part.indices.size(); ++i) {
+            uint32_t index = part.indices[i];
+            Vertex v;
+            v.position = glm::vec3(transform * glm::vec4(part.positions[index], 1.0f));
+            glm::vec3 vertexColour = part.colours.empty() || override ? glm::vec3(1.0f) : glm::vec3(part.colours[index]);
+            v.colour = glm::vec4(colour * vertexColour, 1.0f);
+            v.material = material;
+            uint32_t at = uint32_t(geometry_.vertices.size());
+            geometry_.vertices.push_back(v);
+            if (part.kind == StrokeKind::Points) geometry_.points.push_back(at);
+            else if (i % 2 == 0) geometry_.lines.push_back(at);
+        }
+    }
     geometry_.notes.insert(geometry_.notes.end(), model.notes.begin(), model.notes.end());
     for (const Light& light : model.lights) modelLights_.push_back(transformLight(light, transform));
     for (ModelCamera placed : model.cameras) {
@@ -70,6 +89,8 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, cons
 void SceneBuilder::finish(Scene& scene) {
     scene.vertices = std::move(geometry_.vertices);
     scene.indices = std::move(geometry_.indices);
+    scene.points = std::move(geometry_.points);
+    scene.lines = std::move(geometry_.lines);
     scene.materials = std::move(geometry_.materials);
     scene.textures = std::move(geometry_.textures);
     scene.notes = std::move(geometry_.notes);

@@ -113,6 +113,10 @@ public:
         for (size_t i = 0; i < scene.indices.size(); ++i)
             if (scene.indices[i] >= scene.vertices.size())
                 fail("index " + std::to_string(i), "past the vertex count " + std::to_string(scene.vertices.size()));
+        for (uint32_t v : scene.points)
+            if (v >= scene.vertices.size()) fail("point " + std::to_string(v), "past the vertex count");
+        for (uint32_t v : scene.lines)
+            if (uint64_t(v) + 1 >= scene.vertices.size()) fail("line from vertex " + std::to_string(v), "past the vertex count");
     }
 
 private:
