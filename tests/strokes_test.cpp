@@ -157,6 +157,14 @@ TEST_F(StrokesTest, ExplainNamesAPointOrALineAndItsColour) {
             EXPECT_NEAR(doc["total"]["linear"][k].get<double>(), result.rgba[4 * i + k], 1e-4) << doc.dump();
         if (isLine) EXPECT_NEAR(doc["stroke"]["along"].get<double>(), 0.5, 0.02) << doc.dump();
     }
+    // explain --row's CSV names the line where the row crosses it.
+    const uint32_t row = uint32_t(middle.y);
+    std::vector<uint32_t> ids(result.triangleIds.begin() + ptrdiff_t(row * settings.width),
+                              result.triangleIds.begin() + ptrdiff_t((row + 1) * settings.width));
+    std::string csv = rowProfileCsv(rowProfile(scene, settings, {Shading::Phong}, row, ids));
+    EXPECT_NE(csv.find(std::to_string(uint32_t(middle.x)) + "," + std::to_string(row) + ",line " + std::to_string(line) + ","),
+              std::string::npos)
+        << csv;
 }
 
 }  // namespace

@@ -81,7 +81,11 @@ std::string rowProfileCsv(const RowProfile& p) {
     out << '\n';
     for (size_t x = 0; x < p.triangleIds.size(); ++x) {
         out << x << ',' << p.row << ',';
-        if (p.triangleIds[x] != 0) out << p.triangleIds[x] - 1;  // empty: background
+        // Empty: background. A point or a line: its kind and its (first) vertex.
+        const uint32_t id = p.triangleIds[x];
+        if (id & ILLUM_ID_POINT) out << "point " << (id & ILLUM_ID_VERTEX_MASK);
+        else if (id & ILLUM_ID_LINE) out << "line " << (id & ILLUM_ID_VERTEX_MASK);
+        else if (id != 0) out << id - 1;
         out << ',' << (edgeBefore(p, x) ? 1 : 0);
         for (const std::vector<glm::dvec3>& values : p.values) {
             const glm::dvec3& v = values[x];
