@@ -30,6 +30,7 @@ part_quick() { ctest --preset default; }
 sampled_twins='^Faults\.(SampledAllocationsOfARenderFailCleanly|SampledAllocationsOfASplitViewRenderWithLightPassesFailCleanly|ALostDeviceAtSampledSubmissionsEndsTheRenderWithoutAHang)$'
 sampled_twins+='|^Demo\.(SampledAllocationsFailCleanly|ALostDeviceAtSampledSubmissionsEndsItCleanly|FourHundredFramesWithResizesKeepMemoryFlatAndValidationQuiet)$'
 sampled_twins+='|^SharedModels\.SampledModelsLoadAndRenderInAllThreeMethods$'
+sampled_twins+='|^MaterialTest\.PerPixelInputsMatchTheReferenceInEveryMethod$'
 sampled_twins+='|^Rays/ShadowsTest\.SphereOverAFloorMatchesTheReferenceUnderEachLightInEachMethod/compute( |$)'
 sampled_twins+='|^Rays/WhittedTest\.DepthZeroIsPhong/compute( |$)'
 part_full() { ctest --preset full -E "$sampled_twins"; }
@@ -51,6 +52,7 @@ whitted_queries='^Rays/WhittedTest\..*/query( |$)'  # ctest's names go on with "
 # comparison: mesa25-rays runs them plain; under the sanitizers one
 # query test builds the acceleration structures, and the rest of their
 # C++ is the compute path's tests' (sanitize leaves these out).
+split_view='^Demo\.SplitViewShowsTheFourMethodsSideBySide$'
 shadow_queries='^Rays/ShadowsTest\.(ShadowsDarken|ALightInside|OccludersBeyond|AlphaMasked|ManyShadowing|SphereOverAFloor)[^/]*/query( |$)|^RayPaths\.'
 
 
@@ -67,8 +69,10 @@ part_sanitize() {
   cmake --preset sanitize
   cmake --build --preset sanitize
   # The ray-query tests that mesa25-rays runs plain are left out here:
-  # Whitted's quick ones, and all of the shadow tests' but one.
-  ctest --preset sanitize -E "$whitted_queries|$shadow_queries"
+  # Whitted's quick ones, and all of the shadow tests' but one. So is the
+  # demo's split-view test (about 60 s here): under the sanitizers the
+  # debug views' test drives the split view too, and the full part runs it.
+  ctest --preset sanitize -E "$whitted_queries|$shadow_queries|$split_view"
 }
 part_fuzz() { tests/fuzz/run.sh 60; }
 

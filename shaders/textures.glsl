@@ -46,7 +46,8 @@ vec4 sampleLevel(TextureInfo info, vec2 uv, bool nearest, uint samplerMode, bool
 // the pixel's footprint. Magnified (the longer side at most one level-0
 // texel), level 0 with the magnification filter. Minified without mipmaps,
 // level 0. Minified with mipmaps, the footprint is anisotropic: N taps
-// spaced evenly along its longer side, N = ceil(longer / shorter) up to
+// spaced evenly along its longer side, N = longer / shorter rounded (a
+// footprint less than 1.5 times as long as it is wide takes one), up to
 // ILLUM_ANISOTROPIC_TAPS, each at the level of detail log2(max(shorter,
 // longer / N)), so the taps tile the footprint. Each tap is the nearest level
 // or the two nearest blended (trilinear). A tap is always two samples, for
@@ -66,7 +67,7 @@ vec4 sampleTexture(uint firstLevel, vec2 uv, vec2 dx, vec2 dy, uint samplerMode,
     vec2 axis = vec2(0.0);
     if (mip != ILLUM_MIP_NONE) {
         float ratio = sqrt(longer / max(shorter, 1e-30));
-        taps = uint(min(ceil(ratio), float(ILLUM_ANISOTROPIC_TAPS)));
+        taps = uint(min(floor(ratio + 0.5), float(ILLUM_ANISOTROPIC_TAPS)));
         lod = max(0.5 * log2(max(shorter, 1e-30)), lod - log2(float(taps)));
         axis = dot(a, a) >= dot(b, b) ? dx : dy;
     }

@@ -64,6 +64,9 @@ set(ILLUM_FULL_TIER_TESTS
   # bench's G-buffer layouts (18 s: it compiles every pipeline); the quick
   # tier's bench test runs a sweep of its own.
   Bench.MeasuresEachGBufferLayout
+  # The textured planes in every method, term, view and layout (48 renders;
+  # the quick tier: 12).
+  MaterialTest.PerPixelInputsMatchTheReferenceInEveryMethodTermViewAndLayout
   # 2^20 triangles built and checked; the quick tier's BVH tests check the
   # same on smaller meshes.
   Bvh.AMillionTrianglesBuildWithinTheDepthAndHitAsABruteForceLoopDoes)

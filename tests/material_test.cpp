@@ -20,11 +20,15 @@
 #include "model.h"
 #include "reference_render.h"
 #include "test_scenes.h"
+#include "test_tiers.h"
 
 namespace illum::test {
 namespace {
 
-class MaterialTest : public GpuTest {};
+class MaterialTest : public GpuTest {
+protected:
+    static void perPixelInputsMatchTheReference(Sweep kind);
+};
 
 // glTF 2.0's BRDF (its Appendix B, the implementation it gives): Lambert
 // diffuse and a GGX lobe with the height-correlated Smith term, mixed by
@@ -267,7 +271,7 @@ TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
 // default sampler with anisotropic taps (shaders/textures.glsl) must score
 // at least 32 dB over the pixels the floor covers in both, in 8-bit sRGB.
 // Isotropic trilinear, one tap at the longer side's level (as with
-// ILLUM_ANISOTROPIC_TAPS 1), scores under it (30.9 dB, against 33.6): it
+// ILLUM_ANISOTROPIC_TAPS 1), scores under it (30.9 dB, against 33.3): it
 // blurs the far rows to grey where the checker's columns still show.
 TEST_F(MaterialTest, AnisotropicFilteringMatchesTheSupersampledCheckerPlane) {
     Texture checker{64, 64, {}};
@@ -370,22 +374,39 @@ Scene texturedPlanes() {
     return scene;
 }
 
-TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethod) {
+// The textured planes against the reference in every method, both terms,
+// four views and both G-buffer layouts: `Sweep::Every` (the full tier)
+// renders all 48 combinations; `Sweep::Sample` (the quick tier) each view
+// in each method once, 12, the term and the layout taking turns so that
+// each method meets every pair of them.
+void MaterialTest::perPixelInputsMatchTheReference(Sweep kind) {
     Scene scene = texturedPlanes();
-    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-        for (Specular specular : {Specular::Blinn, Specular::Phong})
-            for (View view : {View::Shaded, View::Ambient, View::Specular, View::Normals})
-            for (GBuffer gbuffer : kGBufferLayouts) {
-                RenderSettings settings{96, 64, shading, specular, view, Culling::None, gbuffer};
-                SCOPED_TRACE(std::string(nameOf(kShadingNames, shading)) + " " +
-                             std::string(nameOf(kSpecularNames, specular)) + " " + std::string(nameOf(kViewNames, view)) +
-                             " " + gbufferName(gbuffer));
-                RenderResult result = render(scene, settings);
-                Comparison c = compareWithReference(scene, settings, result);
-                EXPECT_GT(c.covered, size_t(1500));
-                EXPECT_LE(c.maxError, 2e-3) << c.describe();
-            }
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        int combination = 0;
+        for (View view : {View::Shaded, View::Ambient, View::Specular, View::Normals}) {
+            for (Specular specular : {Specular::Blinn, Specular::Phong})
+                for (GBuffer gbuffer : kGBufferLayouts) {
+                    bool sampled = (specular == Specular::Phong) == (combination % 2 == 1) &&
+                                   (gbuffer == kGBufferLayouts[1]) == (combination / 2 % 2 == 1);
+                    if (kind == Sweep::Sample && !sampled) continue;
+                    RenderSettings settings{96, 64, shading, specular, view, Culling::None, gbuffer};
+                    SCOPED_TRACE(std::string(nameOf(kShadingNames, shading)) + " " +
+                                 std::string(nameOf(kSpecularNames, specular)) + " " +
+                                 std::string(nameOf(kViewNames, view)) + " " + gbufferName(gbuffer));
+                    RenderResult result = render(scene, settings);
+                    Comparison c = compareWithReference(scene, settings, result);
+                    EXPECT_GT(c.covered, size_t(1500));
+                    EXPECT_LE(c.maxError, 2e-3) << c.describe();
+                }
+            ++combination;
+        }
+    }
 }
+
+TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethodTermViewAndLayout) {
+    perPixelInputsMatchTheReference(Sweep::Every);
+}
+TEST_F(MaterialTest, PerPixelInputsMatchTheReferenceInEveryMethod) { perPixelInputsMatchTheReference(Sweep::Sample); }
 
 // Each input changes the image, so the comparison above cannot pass with one ignored.
 TEST_F(MaterialTest, EveryInputChangesThePicture) {

@@ -59,7 +59,7 @@ glm::dvec4 sampleTexture(const MipChains& chains, const TextureSlot& slot, glm::
     if (!(lod > 0.0)) return sampleLevel(chain[0], uv, slot.magnifyNearest, slot, srgb);
     if (slot.mipmaps == MipFilter::None) return sampleLevel(chain[0], uv, slot.minifyNearest, slot, srgb);
     double ratio = std::sqrt(longer / std::max(shorter, 1e-30));
-    int taps = int(std::min(std::ceil(ratio), double(ILLUM_ANISOTROPIC_TAPS)));
+    int taps = int(std::min(std::floor(ratio + 0.5), double(ILLUM_ANISOTROPIC_TAPS)));
     lod = std::max(0.5 * std::log2(std::max(shorter, 1e-30)), lod - std::log2(double(taps)));
     glm::dvec2 axis = glm::dot(a, a) >= glm::dot(b, b) ? dx : dy;
     double top = double(chain.size() - 1);
