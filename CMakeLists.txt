@@ -32,6 +32,7 @@ include(IllumShaders)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
+include(IllumPackage)
 
 if(ILLUM_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,10 @@
 #                 ray paths (scripts/mesa25.sh: Debian 12 only; its own has no
 #                 ray queries)
 #   bench-smoke   a small benchmark sweep; its files stay in build/bench/
+#   install       cmake --install to a temporary prefix, the build folder
+#                 moved away, and a render from there equal to the build's
+#   package       the .deb (scripts/package.sh) installed with apt-get, and
+#                 a render from another folder equal to the build's
 #   sanitize      clang's AddressSanitizer and UndefinedBehaviorSanitizer
 #                 build, and the quick tier and the fuzz corpora under it
 #   fuzz          each loader's fuzzer for 60 s, the three at once
@@ -61,6 +65,33 @@ part_bench_smoke() {
   LP_NUM_THREADS=2 ./build/illum bench builtin:city --lights 16,256,1024 --shading gouraud,phong --size 320x180 \
     --frames 3 --warmup 1 --csv build/bench/smoke.csv --json build/bench/smoke.json --plot build/bench/smoke.svg \
     2>/dev/null | tee build/bench/smoke.txt
+}
+# The render both install checks compare, byte for byte, with the build tree's.
+installed_render_args=(render builtin:default --size 320x180 --shading flat,gouraud,phong,whitted)
+part_install() {
+  local prefix status=0
+  prefix="$(mktemp -d /tmp/illum-prefix.XXXXXX)"
+  cmake --install build --prefix "$prefix" >/dev/null
+  ./build/illum "${installed_render_args[@]}" --output "$prefix/tree.png" 2>/dev/null
+  # Only the installed shaders can be found while the build folder is away.
+  mv build build.away
+  (cd "$prefix" && ILLUM_SHADER_DIR='' ./bin/illum "${installed_render_args[@]}" --output "$prefix/installed.png") ||
+    status=$?
+  mv build.away build
+  [ "$status" -eq 0 ]
+  cmp "$prefix/tree.png" "$prefix/installed.png"
+  rm -rf "$prefix"
+}
+part_package() {
+  bash scripts/package.sh
+  local as_root=() out
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --reinstall ./build/illum_*.deb
+  out="$(mktemp -d /tmp/illum-package.XXXXXX)"
+  (cd "$out" && illum --version && illum "${installed_render_args[@]}" --output "$out/installed.png")
+  ./build/illum "${installed_render_args[@]}" --output "$out/tree.png" 2>/dev/null
+  cmp "$out/tree.png" "$out/installed.png"
+  rm -rf "$out"
 }
 part_sanitize() {
   # The sanitizers and libFuzzer come with clang (README.md, "Dependencies");

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "demo.h"
 #include "errors.h"
+#include "version.h"
 
 int main(int argc, char** argv) {
     using namespace illum;
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
             [](const auto& command) -> int {
                 using T = std::decay_t<decltype(command)>;
                 if constexpr (std::is_same_v<T, HelpRequest>) return std::fputs(command.text.c_str(), stdout), 0;
+                else if constexpr (std::is_same_v<T, VersionRequest>) return std::puts(versionLine().c_str()), 0;
                 else if constexpr (std::is_same_v<T, RenderCommand>) return runRender(command);
                 else if constexpr (std::is_same_v<T, DemoCommand>) return runDemo(command);
                 else if constexpr (std::is_same_v<T, BenchCommand>) return runBench(command);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <unistd.h>
@@ -297,6 +298,46 @@ TEST_F(Cli, PointsAndLinesRenderWithoutANote) {
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(run.err.find("note"), std::string::npos) << run.err;
     EXPECT_TRUE(fs::exists(dir_ + "/m.png"));
+}
+
+// --version: one line with the version, the commit, the loader's Vulkan
+// version and the device render would use; nothing may follow it.
+TEST_F(Cli, VersionIsOneLineNamingTheBuildTheLoaderAndTheDevice) {
+    Outcome run = illum({"--version"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+    std::regex line(R"(illum [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]+(-dirty)?|unknown)\), Vulkan loader [0-9]+\.[0-9]+\.[0-9]+, )"
+                    R"(device: .+ \(driver .+\)\n)");
+    EXPECT_TRUE(std::regex_match(run.out, line)) << run.out;
+    EXPECT_EQ(illum({"--version", "render"}).status, 2);
+    EXPECT_EQ(illum({"--version", "extra"}).status, 2);
+}
+
+// Installed (cmake --install, the .deb), illum finds its shaders in
+// ../share/illum/shaders beside its executable before the build tree's:
+// a copy of it there with none says so, naming that folder, and with them
+// renders what the build does.
+TEST_F(Cli, AnInstalledCopyFindsItsShadersBesideItself) {
+    const std::string prefix = dir_ + "/prefix", shaders = prefix + "/share/illum/shaders";
+    fs::create_directories(prefix + "/bin");
+    fs::create_directories(shaders);
+    fs::copy_file(ILLUM_EXECUTABLE, prefix + "/bin/illum");
+    auto runCopy = [&](const std::string& output) {
+        std::string command = "cd " + shellQuote(dir_) + " && env -u ILLUM_SHADER_DIR " + shellQuote(prefix + "/bin/illum") +
+                              " render --size 32x24 --output " + shellQuote(output) + " 2>" + shellQuote(dir_ + "/copy.err");
+        int raw = std::system(command.c_str());
+        return std::pair<int, std::string>{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ + "/copy.err")};
+    };
+    auto [status, err] = runCopy(dir_ + "/none.png");
+    EXPECT_EQ(status, 1) << err;
+    EXPECT_NE(err.find(fs::path(shaders).lexically_normal().string() + "/"), std::string::npos) << err;
+    EXPECT_NE(err.find("shader not found"), std::string::npos) << err;
+    for (const auto& entry : fs::directory_iterator(fs::path(ILLUM_SHADER_BUILD_DIR)))
+        if (entry.path().extension() == ".spv") fs::copy_file(entry.path(), shaders + "/" + entry.path().filename().string());
+    std::tie(status, err) = runCopy(dir_ + "/installed.png");
+    ASSERT_EQ(status, 0) << err;
+    ASSERT_EQ(illum({"render", "--size", "32x24", "--output", dir_ + "/tree.png"}).status, 0);
+    EXPECT_EQ(slurp(dir_ + "/installed.png"), slurp(dir_ + "/tree.png"));
 }
 
 // --samples 4 is a 2 x 2 grid per pixel, averaged in linear light: the image

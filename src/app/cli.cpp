@@ -441,6 +441,7 @@ struct CommandLine {
     BenchCommand bench;
     ExplainCommand explain;
     DevicesCommand devices;
+    bool version = false;
     CLI::App* renderApp;
     CLI::App* demoApp;
     CLI::App* benchApp;
@@ -451,6 +452,9 @@ struct CommandLine {
         app.footer("'illum <command> --help' describes each command.");
         app.require_subcommand(0, 1);
         app.allow_extras();
+        app.add_flag("--version", version,
+                     wrap("print illum's version and commit, the Vulkan loader's version, and the device and driver "
+                          "that 'illum render' would use"));
         renderApp = &subcommand(app, "render", "render a scene to an image file (headless)");
         declareRender(*renderApp, render);
         demoApp = &subcommand(app, "demo", "show a scene in a window and change it live");
@@ -489,8 +493,10 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     } catch (const CLI::ParseError& e) {
         throw translate(e);
     }
-    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp})
+    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp}) {
+        if (sub->parsed() && line.version) throw UsageError("--version: takes no command (got '" + sub->get_name() + "')");
         if (sub->parsed()) refuseLeftover(*sub, sub->remaining());
+    }
     if (line.renderApp->parsed()) return line.render;
     if (line.demoApp->parsed()) {
         if (!line.demo.screenshot.empty() && line.demo.frames == 0)
@@ -504,6 +510,10 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     }
     if (line.devicesApp->parsed()) return line.devices;
     std::vector<std::string> leftover = line.app.remaining();
+    if (line.version) {
+        if (!leftover.empty()) throw UsageError("--version: takes nothing after it (got '" + leftover.front() + "')");
+        return VersionRequest{};
+    }
     std::string command = leftover.empty() ? "" : leftover.front();
     std::string suggestion;
     for (const char* known : {"render", "demo", "bench", "explain", "devices"})

@@ -44,7 +44,11 @@ struct HelpRequest {
     std::string text;
 };
 
-using Command = std::variant<HelpRequest, RenderCommand, DemoCommand, BenchCommand, ExplainCommand, DevicesCommand>;
+// `illum --version` (version.h).
+struct VersionRequest {};
+
+using Command =
+    std::variant<HelpRequest, VersionRequest, RenderCommand, DemoCommand, BenchCommand, ExplainCommand, DevicesCommand>;
 
 // The arguments after the program's name. Throws UsageError, one line that
 // names the flag, for anything it cannot take.

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -36,13 +37,36 @@ void checkSpirvStructure(const std::string& path, const std::vector<uint32_t>& c
     if (lastOpcode != kOpFunctionEnd) corrupt("it ends inside a function");
 }
 
+// Where an installed illum keeps its shaders: ../share/illum/shaders from
+// the folder of the running executable (the prefix's bin/), or "" where
+// the executable's path cannot be read.
+std::string installedShaderFolder() {
+    std::error_code error;
+    std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error || executable.empty()) return "";
+    return (executable.parent_path() / ".." / "share" / "illum" / "shaders").lexically_normal().string();
+}
+
 }  // namespace
 
-OwnedShaderModule loadShaderModule(VkDevice device, const std::string& name) {
+std::string shaderFolder() {
     const char* overrideDir = std::getenv("ILLUM_SHADER_DIR");
-    return loadShaderModuleFile(device, std::string(overrideDir && *overrideDir ? overrideDir : ILLUM_DEFAULT_SHADER_DIR) +
-                                            "/" + name + ".spv");
+    if (overrideDir && *overrideDir) return overrideDir;  // as set, even where it is wrong: the error says so
+    std::vector<std::string> places = {installedShaderFolder(), ILLUM_DEFAULT_SHADER_DIR};
+    std::string looked;
+    for (const std::string& place : places) {
+        if (place.empty()) continue;
+        std::error_code error;
+        if (std::filesystem::is_directory(place, error)) return place;
+        looked += (looked.empty() ? "" : ", ") + place;
+    }
+    throw Error("no shader folder: looked in " + looked + " (build illum, install it, or set ILLUM_SHADER_DIR)");
 }
+
+OwnedShaderModule loadShaderModule(VkDevice device, const std::string& name) {
+    return loadShaderModuleFile(device, shaderFolder() + "/" + name + ".spv");
+}
+
 
 OwnedShaderModule loadShaderModuleFile(VkDevice device, const std::string& path) {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
