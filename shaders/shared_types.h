@@ -118,6 +118,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_OVERFLOWING_TILES 12  // shade.comp: the dispatch over the overflowing tiles
 #define ILLUM_CONST_OPAQUE_OCCLUDERS 13   // shadows.glsl: no material's alpha lets a shadow ray through
 #define ILLUM_CONST_ENVIRONMENT 14        // shade.comp and light_points.comp: the scene has an environment (environment.glsl)
+#define ILLUM_CONST_STROKES 15            // shade.comp and cull.comp (surface.glsl): the scene has points or lines
 
 // The environment's ladder of prefiltered levels (src/model/environment.h,
 // kEnvironmentLevels), and the widths of all but the last (the map's own),

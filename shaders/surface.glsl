@@ -151,8 +151,13 @@ Surface recoverSurface(uvec2 pixel, uint id, bool withTriangle) {
     return s;
 }
 
+// The scene has points or lines (Scene::points, Scene::lines): without,
+// their branch compiles out, which lavapipe would otherwise run for every
+// pixel (it runs both sides of a branch).
+layout(constant_id = ILLUM_CONST_STROKES) const bool STROKES = false;
+
 // Whether the visibility buffer's id is a point's or a line's (strokes.frag).
-bool isStroke(uint id) { return (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) != 0u; }
+bool isStroke(uint id) { return STROKES && (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) != 0u; }
 
 // The colour of the point or line a pixel shows, unlit (docs/gltf.md,
 // "Points and lines"): its vertex's; along a segment, its two ends' mixed

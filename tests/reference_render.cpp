@@ -97,6 +97,7 @@ Comparison compareWithReference(const Scene& scene, const RenderSettings& settin
             // Under the sanitizers, every other pixel (kSanitizedPixels).
             if (kSanitizedPixels && (x + y) % 2 == 1) {
                 c.covered += id != 0;
+                c.strokes += (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) != 0;
                 continue;
             }
             if (id & (ILLUM_ID_POINT | ILLUM_ID_LINE)) {

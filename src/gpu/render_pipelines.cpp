@@ -88,11 +88,12 @@ static_assert(int(Output::Linear) == ILLUM_OUTPUT_LINEAR && int(Output::SrgbRgba
 }  // namespace
 
 RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces,
-                                 bool opaqueOccluders, bool environment)
+                                 bool opaqueOccluders, bool environment, bool strokes)
     : context_(context),
       materialInputs_(materialInputs),
       opaqueOccluders_(opaqueOccluders),
       environment_(environment),
+      strokes_(strokes),
       faces_(faces) {
     createLayouts();
 }
@@ -299,11 +300,12 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
         VkBool32 overflowingTiles;
         VkBool32 opaqueOccluders;
         VkBool32 environment;
+        VkBool32 strokes;
     } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
                 int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
                 shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
                 rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE, opaqueOccluders_ ? VK_TRUE : VK_FALSE,
-                environment_ ? VK_TRUE : VK_FALSE};
+                environment_ ? VK_TRUE : VK_FALSE, strokes_ ? VK_TRUE : VK_FALSE};
     VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
                                           {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
                                           {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
@@ -317,7 +319,8 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
                                           {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)},
                                           {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)},
                                           {ILLUM_CONST_OPAQUE_OCCLUDERS, offsetof(Constants, opaqueOccluders), sizeof(VkBool32)},
-                                          {ILLUM_CONST_ENVIRONMENT, offsetof(Constants, environment), sizeof(VkBool32)}};
+                                          {ILLUM_CONST_ENVIRONMENT, offsetof(Constants, environment), sizeof(VkBool32)},
+                                          {ILLUM_CONST_STROKES, offsetof(Constants, strokes), sizeof(VkBool32)}};
     // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
     VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
 

@@ -64,8 +64,9 @@ public:
     // `opaqueOccluders`: no material's alpha can let a shadow ray through
     // (a specialization constant: the BVH's rays then test no alpha).
     // `environment`: the scene has one (ENVIRONMENT, environment.glsl).
+    // `strokes`: the scene has points or lines (STROKES, surface.glsl).
     RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces, bool opaqueOccluders,
-                    bool environment);
+                    bool environment, bool strokes);
 
     struct Compute {
         VkPipeline lightPoints = VK_NULL_HANDLE;  // flat and Gouraud only
@@ -121,6 +122,7 @@ private:
     bool materialInputs_;
     bool opaqueOccluders_;
     bool environment_;
+    bool strokes_;
     FaceRules faces_;
     OwnedDescriptorSetLayout setLayout_;
     OwnedDescriptorPool descriptorPool_;
