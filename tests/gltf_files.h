@@ -230,7 +230,8 @@ inline std::vector<BrokenGltf> brokenGltfFiles(const std::string& dir) {
              float nan = std::numeric_limits<float>::quiet_NaN();
              std::memcpy(&t.bin[4], &nan, 4);
          }), "POSITION 0 is not finite"},
-        {"missing_bin", variant("nobin", [](auto& t) { t.json["buffers"][0]["uri"] = "absent.bin"; }), "absent.bin"},
+        {"missing_bin", variant("nobin", [](auto& t) { t.json["buffers"][0]["uri"] = "absent.bin"; }),
+         "'absent.bin' is missing beside the model"},
         {"buffer_outside_folder", variant("outside", [](auto& t) { t.json["buffers"][0]["uri"] = "../triangle.bin"; }),
          "outside the model's folder"},
         {"zero_byte_length", variant("zerolen", [](auto& t) { t.json["buffers"][0]["byteLength"] = 0; }),

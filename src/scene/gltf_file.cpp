@@ -9,6 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gltf_reading.h"
 #include "json_depth.h"
@@ -135,6 +139,37 @@ bool fileExists(const std::string& file, void*) {
 
 std::string expandFilePath(const std::string& file, void*) { return file; }
 
+// tinygltf's error text in illum's form: its lines joined by "; ", the
+// ones about a file it could not read said as illum says them ("'a.bin'
+// is missing beside the model", not "File not found : a.bin"), the rest as
+// they are, less their trailing punctuation.
+std::string inIllumsWords(const std::string& err) {
+    static const std::vector<std::pair<std::string, std::string>> kFileProblems = {
+        {"File not found : ", "is missing beside the model"},
+        {"File open error : ", "cannot be opened"},
+        {"File read error : ", "cannot be read"},
+        {"Failed to read file: ", "cannot be read"},
+        {"File is empty : ", "is empty"},
+        {"Invalid file size : ", "has the wrong size"},
+        {"File size mismatch : ", "has the wrong size"}};
+    std::string out;
+    std::istringstream lines(err);
+    for (std::string line; std::getline(lines, line);) {
+        while (!line.empty() && (line.back() == ' ' || line.back() == ';' || line.back() == '.' || line.back() == '\r'))
+            line.pop_back();
+        if (line.empty()) continue;
+        for (const auto& [prefix, problem] : kFileProblems)
+            if (line.rfind(prefix, 0) == 0) {
+                std::string file = line.substr(prefix.size());
+                file = file.substr(0, file.find(','));  // "a.bin, requestedBytes ...": the name
+                line = "'" + file + "' " + problem;
+                break;
+            }
+        if (out.find(line) == std::string::npos) out += (out.empty() ? "" : "; ") + line;
+    }
+    return out.empty() ? "could not be loaded" : out;
+}
+
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
     const FileAccess& access = *static_cast<FileAccess*>(user);
     fs::path resolved;
@@ -206,12 +241,7 @@ tinygltf::Model parseFile(const std::vector<unsigned char>& bytes, const std::st
     } catch (const std::exception& e) {
         fail(path, std::string("tinygltf failed: ") + e.what());
     }
-    if (!ok) {
-        for (char& c : err)
-            if (c == '\n') c = ' ';
-        while (!err.empty() && (err.back() == ' ' || err.back() == ';')) err.pop_back();
-        fail(path, err.empty() ? "could not be loaded" : err);
-    }
+    if (!ok) fail(path, inIllumsWords(err));
     return gltf;
 }
 
