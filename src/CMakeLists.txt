@@ -38,3 +38,24 @@ add_executable(illum main.cpp)
 target_compile_options(illum PRIVATE ${ILLUM_WARNINGS})
 target_link_libraries(illum PRIVATE illum_app illum_demo)
 set_target_properties(illum PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The man page and bash's completion, made at build time by programs that
+# print them from the command line's declarations (src/tools/, cli.h's
+# describeCommandLine), so that neither can drift from --help. Installed
+# with illum (third_party_cmake/IllumPackage.cmake).
+foreach(tool man_page bash_completion)
+  add_executable(illum_${tool} tools/${tool}.cpp)
+  target_compile_options(illum_${tool} PRIVATE ${ILLUM_WARNINGS})
+  target_link_libraries(illum_${tool} PRIVATE illum_app)
+endforeach()
+set(ILLUM_MAN_PAGE ${CMAKE_BINARY_DIR}/illum.1 CACHE INTERNAL "illum(1), generated")
+set(ILLUM_BASH_COMPLETION ${CMAKE_BINARY_DIR}/illum.bash CACHE INTERNAL "bash's completion for illum, generated")
+add_custom_command(OUTPUT ${ILLUM_MAN_PAGE}
+  COMMAND illum_man_page > ${ILLUM_MAN_PAGE}
+  DEPENDS illum_man_page
+  COMMENT "illum(1) from the command line's declarations")
+add_custom_command(OUTPUT ${ILLUM_BASH_COMPLETION}
+  COMMAND illum_bash_completion > ${ILLUM_BASH_COMPLETION}
+  DEPENDS illum_bash_completion
+  COMMENT "bash completion from the command line's declarations")
+add_custom_target(illum_help_files ALL DEPENDS ${ILLUM_MAN_PAGE} ${ILLUM_BASH_COMPLETION})

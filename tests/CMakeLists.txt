@@ -9,6 +9,7 @@ add_executable(illum_tests
   faces_test.cpp
   fault_test.cpp
   gltf_test.cpp
+  help_files_test.cpp
   material_test.cpp
   malformed_input_test.cpp
   model_test.cpp
@@ -27,9 +28,11 @@ target_compile_definitions(illum_tests PRIVATE
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ILLUM_SHADER_BUILD_DIR="${ILLUM_SHADER_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
+  ILLUM_MAN_PAGE="${ILLUM_MAN_PAGE}"
+  ILLUM_BASH_COMPLETION="${ILLUM_BASH_COMPLETION}"
   ILLUM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders"
   $<$<BOOL:${ILLUM_SANITIZE}>:ILLUM_SANITIZE>)
-add_dependencies(illum_tests illum)
+add_dependencies(illum_tests illum illum_help_files)
 # The tests' own shaders (bvh_shader_test.cpp), beside the tests, not with illum's.
 illum_add_shaders(
   TARGET illum_test_shaders

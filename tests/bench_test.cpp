@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include <unistd.h>
@@ -45,10 +47,12 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
     std::string dir = testing::TempDir() + "/bench_" + std::to_string(::getpid());
     fs::create_directories(dir);
     std::string command = std::string("'") + ILLUM_EXECUTABLE + "' bench builtin:city?blocks=3\\&detail=8 --lights 4,64 " +
-                          "--shading gouraud,phong --culling none,tiled --size 64x48 --frames 3 --warmup 1 --validation " +
+                          "--shading gouraud,phong --culling none,tiled --size 64x48 --frames 3 --warmup 1 --validation --quiet " +
                           "--csv " + dir + "/b.csv --json " + dir + "/b.json --plot " + dir + "/b.svg >" + dir +
                           "/out.txt 2>" + dir + "/err.txt";
     ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir + "/err.txt");
+    EXPECT_EQ(slurp(dir + "/err.txt"), "") << "--quiet: no progress";
+    EXPECT_EQ(slurp(dir + "/out.txt").find("--warmup 0"), std::string::npos) << "the note is --warmup 0's only";
 
     // CSV: the documented header, then one row per combination and pass.
     auto rows = parseCsv(slurp(dir + "/b.csv"));
@@ -104,6 +108,63 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
     std::string table = slurp(dir + "/out.txt");
     EXPECT_NE(table.find("lights/px"), std::string::npos);
     EXPECT_NE(table.find("note: gouraud"), std::string::npos);
+}
+
+// The chart reads at a glance: both axes titled, the x axis over the
+// counts measured only, a tick at each, and a title inside the view box
+// that names a glTF file by its name, however long its path.
+TEST(Bench, TheChartHasAxisTitlesTheDatasRangeAndATitleThatFits) {
+    for (const std::string& scene :
+         {std::string("builtin:city"),
+          std::string("/a/rather/long/folder/of/models/that/goes/on/and/on/") + std::string(60, 'x') + "/DamagedHelmet.gltf"}) {
+        SCOPED_TRACE(scene);
+        BenchReport report;
+        report.device = "llvmpipe (LLVM 15.0.6, 256 bits)";
+        report.scene = scene;
+        report.width = 1280;
+        report.height = 720;
+        for (uint32_t lights : {1u, 16u, 256u, 1024u})
+            for (Culling culling : {Culling::None, Culling::Tiled})
+                report.rows.push_back({Shading::Phong, culling, GBuffer::Attributes, lights, "total", 5,
+                                       10.0 + lights * (culling == Culling::Tiled ? 0.01 : 0.1), 9.0, 11.0, 1.0, 1, 12.0});
+        std::string svg = benchSvg(report);
+        EXPECT_NE(svg.find(">GPU time per frame, ms (log scale)</text>"), std::string::npos);
+        EXPECT_NE(svg.find(">lights (log scale"), std::string::npos);
+        // The x ticks: the counts measured, and no decade past them.
+        std::set<std::string> ticks;
+        std::regex tick(R"(text-anchor="middle">([0-9]+)</text>)");
+        for (auto m = std::sregex_iterator(svg.begin(), svg.end(), tick); m != std::sregex_iterator(); ++m)
+            ticks.insert((*m)[1]);
+        EXPECT_EQ(ticks, (std::set<std::string>{"1", "16", "256", "1024"}));
+        // The title, and under it the subtitle: within the width at its widest
+        // characters, with the file's name in it.
+        EXPECT_NE(svg.find(">GPU time per frame against lights</text>"), std::string::npos);
+        std::smatch title;
+        ASSERT_TRUE(std::regex_search(svg, title, std::regex(R"(class="subtitle"[^>]*>([^<]*)</text>)")));
+        EXPECT_LE(10.0 + double(title[1].length()) * kSubtitleCharacterWidth, 820.0) << title[1];
+        EXPECT_NE(title[1].str().find(scene.rfind("builtin:", 0) == 0 ? scene : "DamagedHelmet.gltf"), std::string::npos)
+            << title[1];
+        EXPECT_EQ(title[1].str().find("/a/rather"), std::string::npos) << title[1];
+        EXPECT_NE(svg.find(">phong, tiled culling</text>"), std::string::npos);
+        EXPECT_NE(svg.find(">phong, no culling</text>"), std::string::npos);
+    }
+}
+
+// Progress, piped: a line per finished combination and no carriage
+// returns; --warmup 0 gets its note. (--quiet's silence: the test above.)
+TEST(Bench, ProgressIsALinePerCombinationWherePiped) {
+    std::string dir = testing::TempDir() + "/bench_progress_" + std::to_string(::getpid());
+    fs::create_directories(dir);
+    std::string command = std::string("'") + ILLUM_EXECUTABLE + "' bench builtin:city?blocks=2\\&detail=6 --lights 2,8 " +
+                          "--culling none --size 32x24 --frames 2 --warmup 0 --light-range 1 >" + dir + "/out.txt 2>" +
+                          dir + "/err.txt";
+    ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir + "/err.txt");
+    std::string out = slurp(dir + "/out.txt"), err = slurp(dir + "/err.txt");
+    EXPECT_EQ(err.find('\r'), std::string::npos) << err;
+    EXPECT_NE(err.find("bench 1/2"), std::string::npos) << err;
+    EXPECT_NE(err.find("bench 2/2"), std::string::npos) << err;
+    EXPECT_NE(err.find("ms a frame"), std::string::npos) << err;
+    EXPECT_NE(out.find("note: --warmup 0: each combination's first timed frame"), std::string::npos) << out;
 }
 
 // --gbuffer measures each layout: a row per layout, named in the gbuffer column and the table.

@@ -7,6 +7,9 @@ install(TARGETS illum RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # src/gpu/shader_modules.cpp finds them from the executable: ../share/illum/shaders.
 install(DIRECTORY ${ILLUM_SHADER_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/illum/shaders
         FILES_MATCHING PATTERN "*.spv" PATTERN "CMakeFiles" EXCLUDE)
+install(FILES ${ILLUM_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Where bash-completion loads a command's completion from when it is first completed.
+install(FILES ${ILLUM_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME illum)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.json")

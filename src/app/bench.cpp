@@ -6,9 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "errors.h"
 #include "image_output.h"
@@ -40,6 +43,49 @@ std::string format(double value) {
     return buffer;
 }
 
+// What bench says on stderr as it goes: on a terminal, one line rewritten
+// in place (combinations done of all, what runs, the time so far and an
+// estimate of what is left); piped or redirected, a line per finished
+// combination and per light range chosen, and no carriage returns; with
+// --quiet, nothing.
+class Progress {
+public:
+    Progress(size_t total, bool quiet)
+        : total_(total), quiet_(quiet), terminal_(!quiet && isatty(fileno(stderr))),
+          start_(std::chrono::steady_clock::now()) {}
+    ~Progress() {
+        if (terminal_ && shown_) std::fputc('\n', stderr);
+    }
+    // Under way: the terminal's line only.
+    void working(const std::string& what) {
+        if (!terminal_) return;
+        std::fprintf(stderr, "\r\033[K%s", line(what).c_str());  // ESC [ K: the rest of the old line cleared
+        shown_ = true;
+    }
+    // A step's result: in the terminal's line, or a line of its own.
+    void finished(const std::string& what, bool combination) {
+        done_ += combination ? 1 : 0;
+        if (terminal_) working(what);
+        else if (!quiet_) std::fprintf(stderr, "%s\n", line(what).c_str());
+    }
+
+private:
+    std::string line(const std::string& what) const {
+        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        char text[160];
+        if (done_ > 0 && done_ < total_)
+            std::snprintf(text, sizeof(text), "bench %zu/%zu, %.0f s, about %.0f s left: ", done_, total_, elapsed,
+                          elapsed / double(done_) * double(total_ - done_));
+        else
+            std::snprintf(text, sizeof(text), "bench %zu/%zu, %.0f s: ", done_, total_, elapsed);
+        return text + what;
+    }
+
+    size_t total_, done_ = 0;
+    bool quiet_, terminal_, shown_ = false;
+    std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 int runBench(const BenchCommand& command) {
@@ -55,6 +101,10 @@ int runBench(const BenchCommand& command) {
     report.gbuffers = command.gbuffers.size();
     // The benchmark's lights are procedural: --shadows scene gives them none.
     report.shadows = command.sceneOptions.shadows == ShadowChoice::On;
+    if (command.warmup == 0)
+        report.notes.push_back("--warmup 0: each combination's first timed frame includes the costs of a first use "
+                               "(on lavapipe, compiling its pipelines' shaders for the CPU), which the median hides "
+                               "only where more than half of the --frames are timed after it");
     for (Shading s : command.shadings)
         if (!perPixel(s) && std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled))
             report.notes.push_back(std::string(shadingName(s)) + ": tiled culling takes each " +
@@ -73,7 +123,7 @@ int runBench(const BenchCommand& command) {
                                         gbuffer);
         size_t combinations =
             command.shadings.size() * command.cullings.size() * command.gbuffers.size() * command.lights.size();
-        size_t done = 0;
+        Progress progress(combinations, command.quiet);
         std::vector<float> ranges;
 
         for (uint32_t count : command.lights) {
@@ -97,8 +147,10 @@ int runBench(const BenchCommand& command) {
                 for (int step = 0; step < 14; ++step) {
                     double mid = 0.5 * (lo + hi);
                     double mean = measure(float(std::exp(mid))).meanLightsPerPixel;
-                    std::fprintf(stderr, "\rbench: choosing the range for %u lights (%.1f per pixel at %.4g)   ", count,
-                                 mean, std::exp(mid));
+                    char text[96];
+                    std::snprintf(text, sizeof(text), "choosing the range for %u lights (%.1f per pixel at %.4g)", count,
+                                  mean, std::exp(mid));
+                    progress.working(text);
                     if (std::abs(mean - command.lightsPerPixel) < 0.05 * command.lightsPerPixel) {
                         lo = hi = mid;
                         break;
@@ -109,20 +161,25 @@ int runBench(const BenchCommand& command) {
             }
             Renderer::TileStats stats = measure(range);
             ranges.push_back(range);
+            char chosen[96];
+            std::snprintf(chosen, sizeof(chosen), "%u lights: range %.4g (%.1f per pixel)", count, range,
+                          stats.meanLightsPerPixel);
+            progress.finished(chosen, false);
 
             for (Shading shading : command.shadings)
                 for (Culling culling : command.cullings)
                 for (GBuffer gbuffer : command.gbuffers) {
-                    ++done;
                     RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling,
                                             gbuffer};
                     settings.depth = command.depth;
                     std::map<std::string, std::vector<double>> times;
                     std::vector<double> cpu;
                     for (uint32_t f = 0; f < command.warmup + command.frames; ++f) {
-                        std::fprintf(stderr, "\rbench %zu/%zu: %s, %s culling, %s, %u lights, frame %u/%u   ",
-                                     done, combinations, shadingName(shading), cullingName(culling),
-                                     gbufferName(gbuffer), count, f + 1, command.warmup + command.frames);
+                        char text[128];
+                        std::snprintf(text, sizeof(text), "%s, %s culling, %s, %u lights, frame %u/%u",
+                                      shadingName(shading), cullingName(culling), gbufferName(gbuffer), count, f + 1,
+                                      command.warmup + command.frames);
+                        progress.working(text);
                         auto start = std::chrono::steady_clock::now();
                         renderer.prepareFrame(settings);
                         context.submitAndWait([&](VkCommandBuffer cmd) { renderer.recordFrame(cmd, settings, 0); });
@@ -136,6 +193,11 @@ int runBench(const BenchCommand& command) {
                         cpu.push_back(wall);
                     }
                     double cpuMedian = summarise(cpu).median;
+                    char text[128];
+                    std::snprintf(text, sizeof(text), "%s, %s culling, %s, %u lights: %.3f ms a frame (median)",
+                                  shadingName(shading), cullingName(culling), gbufferName(gbuffer), count,
+                                  summarise(times["total"]).median);
+                    progress.finished(text, true);
                     // Every frame traces the same rays: the last one's count.
                     const Renderer::RayCounts rays = renderer.rayCounts();
                     const double traced = double(rays.secondary + rays.shadow);
@@ -149,7 +211,6 @@ int runBench(const BenchCommand& command) {
                     }
                 }
         }
-        std::fprintf(stderr, "\n");
         report.ranges = ranges;
     }
     uint32_t messages = validationMessageCount() - before;
@@ -234,14 +295,40 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
     return doc.dump(2) + "\n";
 }
 
+namespace {
+
+// What a chart's title names: a file by its name, not its path; a built-in as it is.
+std::string sceneName(const std::string& scene) {
+    if (scene.rfind("builtin:", 0) == 0) return scene;
+    return std::filesystem::path(scene).filename().string();
+}
+
+// `text` cut to `characters`, an ellipsis marking the cut.
+std::string fitted(const std::string& text, size_t characters) {
+    return text.size() <= characters ? text : text.substr(0, characters > 3 ? characters - 3 : 0) + "...";
+}
+
+std::string escapedXml(const std::string& text) {
+    std::string out;
+    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return out;
+}
+
+}  // namespace
+
 std::string benchSvg(const BenchReport& report) {
     // Log-log: total GPU time against the light count, one line per (method, culling, and layout if several).
     std::map<std::string, std::vector<std::pair<double, double>>> series;
+    std::vector<double> counts;  // every light count measured: the x axis' ticks
     for (const BenchRow& r : report.rows)
-        if (r.pass == "total" && r.medianMs > 0.0)
-            series[std::string(shadingName(r.shading)) + ", " + cullingName(r.culling) +
+        if (r.pass == "total" && r.medianMs > 0.0) {
+            series[std::string(shadingName(r.shading)) + ", " +
+                   (r.culling == Culling::Tiled ? "tiled culling" : "no culling") +
                    (report.gbuffers > 1 ? std::string(", ") + gbufferName(r.gbuffer) : "")]
                 .push_back({r.lights, r.medianMs});
+            if (std::find(counts.begin(), counts.end(), double(r.lights)) == counts.end()) counts.push_back(r.lights);
+        }
+    std::sort(counts.begin(), counts.end());
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const auto& [_, points] : series)
         for (auto [x, y] : points) {
@@ -249,24 +336,37 @@ std::string benchSvg(const BenchReport& report) {
             y0 = std::min(y0, std::log10(y)), y1 = std::max(y1, std::log10(y));
         }
     if (series.empty()) x0 = y0 = 0.0, x1 = y1 = 1.0;
-    x0 = std::floor(x0), x1 = std::max(std::ceil(x1), x0 + 1), y0 = std::floor(y0), y1 = std::max(std::ceil(y1), y0 + 1);
-    const double W = 740, H = 440, left = 90, right = 200, top = 40, bottom = 50;
-    auto px = [&](double x) { return left + (std::log10(x) - x0) / (x1 - x0) * (W - left - right); };
+    // x: the data's own range (half a decade each way for a single count);
+    // y: whole decades around it, each a gridline.
+    if (!(x1 > x0)) x0 -= 0.5, x1 += 0.5;
+    y0 = std::floor(y0), y1 = std::max(std::ceil(y1), y0 + 1);
+    const double W = 820, H = 470, left = 100, right = 250, top = 54, bottom = 56;
+    const double plotLeft = left + 12, plotRight = W - right - 12;  // the end points off the frame
+    auto px = [&](double x) { return plotLeft + (std::log10(x) - x0) / (x1 - x0) * (plotRight - plotLeft); };
     auto py = [&](double y) { return H - bottom - (std::log10(y) - y0) / (y1 - y0) * (H - top - bottom); };
     std::ostringstream svg;
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-        << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    svg << "<text x=\"" << left << "\" y=\"20\" font-size=\"14\">GPU time per frame against lights: "
-        << report.device << ", " << report.scene << ", " << report.width << "x" << report.height << "</text>\n";
-    for (double e = x0; e <= x1; ++e)
-        svg << "<line x1=\"" << px(std::pow(10, e)) << "\" y1=\"" << top << "\" x2=\"" << px(std::pow(10, e)) << "\" y2=\""
-            << H - bottom << "\" stroke=\"#ddd\"/><text x=\"" << px(std::pow(10, e)) << "\" y=\"" << H - bottom + 16
-            << "\" text-anchor=\"middle\">" << std::pow(10, e) << "</text>\n";
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+        << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    // The title on two lines: what is measured, then on what (the device, the
+    // scene by its file's name, the size), cut to fit the width at the widest
+    // a character of the subtitle's size may be.
+    const std::string subtitle = report.device + ", " + sceneName(report.scene) + ", " + std::to_string(report.width) +
+                                 "x" + std::to_string(report.height);
+    svg << "<text class=\"title\" x=\"10\" y=\"20\" font-size=\"14\">GPU time per frame against lights</text>\n";
+    svg << "<text class=\"subtitle\" x=\"10\" y=\"36\">"
+        << escapedXml(fitted(subtitle, size_t((W - 20) / kSubtitleCharacterWidth))) << "</text>\n";
+    for (double count : counts)
+        svg << "<line x1=\"" << px(count) << "\" y1=\"" << top << "\" x2=\"" << px(count) << "\" y2=\"" << H - bottom
+            << "\" stroke=\"#ddd\"/><text x=\"" << px(count) << "\" y=\"" << H - bottom + 16
+            << "\" text-anchor=\"middle\">" << count << "</text>\n";
     for (double e = y0; e <= y1; ++e)
         svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << W - right << "\" y2=\""
             << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
-            << "\" text-anchor=\"end\">" << std::pow(10, e) << " ms</text>\n";
-    svg << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 10 << "\" text-anchor=\"middle\">lights</text>\n";
+            << "\" text-anchor=\"end\">" << std::pow(10, e) << "</text>\n";
+    svg << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 14
+        << "\" text-anchor=\"middle\">lights (log scale; a tick at each count measured)</text>\n";
+    svg << "<text transform=\"translate(24," << (top + H - bottom) / 2
+        << ") rotate(-90)\" text-anchor=\"middle\">GPU time per frame, ms (log scale)</text>\n";
     const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
     int i = 0;
     for (const auto& [name, points] : series) {

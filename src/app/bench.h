@@ -30,6 +30,7 @@ struct BenchCommand {
     std::string device;
     RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
+    bool quiet = false;  // --quiet: no progress on stderr
 };
 
 // One benchmark row: a combination and one pass.
@@ -67,5 +68,8 @@ int runBench(const BenchCommand& command);
 std::string benchCsv(const BenchReport& report);
 std::string benchJson(const BenchReport& report, const BenchCommand& command);
 std::string benchSvg(const BenchReport& report);
+// How wide benchSvg takes a character of its subtitle to be, in pixels: at
+// 12 px, sans-serif's widest run of mixed text (DejaVu Sans: about 7.5).
+inline constexpr double kSubtitleCharacterWidth = 7.5;
 
 }  // namespace illum

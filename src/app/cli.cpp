@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -419,6 +420,9 @@ void declareBench(CLI::App& app, BenchCommand& command) {
           [&](const std::string&, const std::string& v) { command.json = v; });
     value(app, "--plot", "FILE.svg", "total time against lights, log-log",
           [&](const std::string& flag, const std::string& v) { command.plot = requireSuffix(flag, v, ".svg"); });
+    app.add_flag("--quiet", command.quiet,
+                 wrap("no progress on stderr (else a progress line where stderr is a terminal, and a line per "
+                      "finished combination where it is not)"));
     addDepth(app, command.depth);
     addCommon(app, command, "as for 'illum render'; its own lights are dropped");
 }
@@ -464,8 +468,9 @@ struct CommandLine {
                               "method and culling mode: W warm-up frames, then K timed frames, reported as median, "
                               "min and max (timestamp queries), and CPU wall time per frame. The lights are seeded "
                               "point lights spread over the scene, each with a range (beyond it a light contributes "
-                              "exactly nothing, so culling changes no pixel). A progress line goes to stderr and a "
-                              "table to stdout.",
+                              "exactly nothing, so culling changes no pixel). Progress goes to stderr (on a terminal "
+                              "one line kept up to date; else a line per finished combination; none with --quiet), "
+                              "the table to stdout.",
                               kHelpWidth));
         declareBench(*benchApp, bench);
         explainApp = &subcommand(app, "explain", "the model's sum at one pixel, term by term; intensity along a row");
@@ -480,6 +485,52 @@ struct CommandLine {
 }  // namespace
 
 std::string mainHelp() { return CommandLine().app.help(); }
+
+namespace {
+
+CommandDescription describe(const CLI::App& app, const std::string& name) {
+    CommandDescription d{name, app.get_description(), app.get_footer(), {}, {}};
+    for (const CLI::Option* option : app.get_options()) {
+        FlagDescription flag{{}, option->get_type_size() == 0 ? "" : option->get_type_name(), option->get_description()};
+        for (const std::string& s : option->get_snames()) flag.names.push_back("-" + s);
+        for (const std::string& l : option->get_lnames()) flag.names.push_back("--" + l);
+        if (flag.names.empty()) {
+            flag.names.push_back(option->get_name());
+            d.positionals.push_back(std::move(flag));
+        } else {
+            d.flags.push_back(std::move(flag));
+        }
+    }
+    return d;
+}
+
+}  // namespace
+
+std::vector<CommandDescription> describeCommandLine() {
+    CommandLine line;
+    std::vector<CommandDescription> commands = {describe(line.app, "illum")};
+    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp}) {
+        commands.push_back(describe(*sub, sub->get_name()));
+        commands.back().description = line.app.get_subcommand(sub->get_name())->get_description();
+    }
+    return commands;
+}
+
+std::vector<std::string> valueChoices(const std::string& typeName) {
+    std::string words = typeName.substr(0, typeName.find(' '));  // "a|b|c ...": a list of them
+    std::vector<std::string> choices;
+    if (words.find('|') == std::string::npos) return choices;
+    size_t start = 0;
+    while (start <= words.size()) {
+        size_t end = words.find('|', start);
+        std::string word = words.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        if (!word.empty() && std::none_of(word.begin(), word.end(), [](char c) { return c >= 'A' && c <= 'Z'; }))
+            choices.push_back(word);
+        if (end == std::string::npos) break;
+        start = end + 1;
+    }
+    return choices;
+}
 
 Command parseCommandLine(const std::vector<std::string>& args) {
     CommandLine line;

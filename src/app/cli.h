@@ -57,4 +57,25 @@ Command parseCommandLine(const std::vector<std::string>& args);
 // What `illum` with no arguments prints (to stderr, exit status 2).
 std::string mainHelp();
 
+// The command line as --help declares it, for what is generated from the
+// same declarations (src/tools/: the man page, bash's completion), so that
+// none of them can drift from --help.
+struct FlagDescription {
+    std::vector<std::string> names;  // "-h", "--help"; a positional: its name ("SCENE")
+    std::string value;               // the value's type name ("flat|gouraud|phong|whitted ...", "WxH"); "" for a switch
+    std::string help;                // as --help prints it, wrapped
+};
+struct CommandDescription {
+    std::string name;         // "illum" itself first, then "render", "demo", ...
+    std::string description;  // its one line in illum's --help
+    std::string footer;       // what its --help adds at the end
+    std::vector<FlagDescription> positionals, flags;
+};
+std::vector<CommandDescription> describeCommandLine();
+
+// The words a value's type name offers as the choices, where it names some:
+// "flat|gouraud|phong|whitted ..." gives flat, gouraud, phong and whitted.
+// Placeholders (words with capitals: FILE.hdr, N, WxH) are no choices.
+std::vector<std::string> valueChoices(const std::string& typeName);
+
 }  // namespace illum

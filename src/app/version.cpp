@@ -35,6 +35,8 @@ std::string deviceText() {
 
 }  // namespace
 
+std::string versionNumber() { return ILLUM_VERSION; }
+
 std::string versionLine() {
     uint32_t loader = VK_API_VERSION_1_0;
     vkEnumerateInstanceVersion(&loader);

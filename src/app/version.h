@@ -11,4 +11,7 @@ namespace illum {
 // driver, or why there is none. Asks the loader, and creates no device.
 std::string versionLine();
 
+// The version alone, as CMake's project() has it ("0.1.0").
+std::string versionNumber();
+
 }  // namespace illum
