@@ -509,10 +509,8 @@ CommandDescription describe(const CLI::App& app, const std::string& name) {
 std::vector<CommandDescription> describeCommandLine() {
     CommandLine line;
     std::vector<CommandDescription> commands = {describe(line.app, "illum")};
-    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp}) {
+    for (CLI::App* sub : {line.renderApp, line.demoApp, line.benchApp, line.explainApp, line.devicesApp})
         commands.push_back(describe(*sub, sub->get_name()));
-        commands.back().description = line.app.get_subcommand(sub->get_name())->get_description();
-    }
     return commands;
 }
 
