@@ -208,26 +208,35 @@ TEST(Mipmaps, LevelsAverageInLinearLightForColour) {
     EXPECT_EQ(chain[1].texels[0], 0xff000080u);  // texels 0 and 1: R (255 + 0) / 2, rounded
 }
 
-// A checker floor seen towards the horizon, every filter: against the
-// reference in all three methods, and, with mipmaps, the far rows are near
-// the checker's mean rather than moire.
-TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
+// A black and white checker of 64 x 64 texels, `cell` texels a square,
+// repeated `repeats` times across a 40 x 40 floor, white (k_d 1, no k_a or
+// k_s) under a light from straight above, seen from `eye`.
+Scene checkerFloor(uint32_t cell, float repeats, glm::vec3 eye, glm::vec3 target) {
     Texture checker{64, 64, {}};
     for (uint32_t y = 0; y < 64; ++y)
-        for (uint32_t x = 0; x < 64; ++x) checker.texels.push_back(((x / 4 + y / 4) % 2) ? 0xffffffffu : 0xff000000u);
+        for (uint32_t x = 0; x < 64; ++x)
+            checker.texels.push_back(((x / cell + y / cell) % 2) ? 0xffffffffu : 0xff000000u);
     Model model = modelOf(makePlane(1));
-    for (glm::vec2& uv : model.parts[0].texcoords) uv *= 8.0f;
+    for (glm::vec2& uv : model.parts[0].texcoords) uv *= repeats;
     model.textures.push_back(checker);
     Material m = testMaterial({1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 0.0f, 0.0f});
     m.baseColorTexture.index = 0;
     model.materials.push_back(m);
     model.parts[0].material = 0;
     Scene scene = sceneOf(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)));
-    scene.camera.eye = {0.0f, 1.0f, 20.0f};
-    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.eye = eye;
+    scene.camera.target = target;
     scene.camera.farPlane = 100.0f;
     scene.ambient = glm::vec3(0.0f);
     scene.lights = {directionalLight({0, -1, 0}, {1, 1, 1})};
+    return scene;
+}
+
+// A checker floor seen towards the horizon, every filter: against the
+// reference in all three methods, and, with mipmaps, the far rows are near
+// the checker's mean rather than moire.
+TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
+    Scene scene = checkerFloor(4, 8.0f, {0.0f, 1.0f, 20.0f}, {0.0f, 0.0f, 0.0f});
     auto farRowSpread = [](const RenderResult& r) {  // mean absolute deviation of the top covered rows
         std::vector<float> values;
         for (uint32_t y = 0; y < r.height / 2; ++y)
@@ -274,22 +283,7 @@ TEST_F(MaterialTest, MipmapsFollowTheFootprintAndRemoveMoire) {
 // ILLUM_ANISOTROPIC_TAPS 1), scores under it (30.9 dB, against 33.3): it
 // blurs the far rows to grey where the checker's columns still show.
 TEST_F(MaterialTest, AnisotropicFilteringMatchesTheSupersampledCheckerPlane) {
-    Texture checker{64, 64, {}};
-    for (uint32_t y = 0; y < 64; ++y)
-        for (uint32_t x = 0; x < 64; ++x) checker.texels.push_back(((x + y) % 2) ? 0xffffffffu : 0xff000000u);
-    Model model = modelOf(makePlane(1));
-    for (glm::vec2& uv : model.parts[0].texcoords) uv *= 20.0f;
-    model.textures.push_back(checker);
-    Material m = testMaterial({1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 0.0f, 0.0f});
-    m.baseColorTexture.index = 0;
-    model.materials.push_back(m);
-    model.parts[0].material = 0;
-    Scene scene = sceneOf(model, glm::scale(glm::mat4(1.0f), glm::vec3(20.0f)));
-    scene.camera.eye = {0.0f, 0.8f, 20.0f};
-    scene.camera.target = {0.0f, 0.0f, 8.0f};
-    scene.camera.farPlane = 100.0f;
-    scene.ambient = glm::vec3(0.0f);
-    scene.lights = {directionalLight({0, -1, 0}, {1, 1, 1})};
+    Scene scene = checkerFloor(1, 20.0f, {0.0f, 0.8f, 20.0f}, {0.0f, 0.0f, 8.0f});
     const uint32_t width = 160, height = 120, factor = 8;
     RenderResult plain = render(scene, RenderSettings{width, height, Shading::Phong, Specular::Blinn});
     RenderResult fine = render(scene, RenderSettings{width * factor, height * factor, Shading::Phong, Specular::Blinn});

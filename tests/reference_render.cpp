@@ -23,14 +23,20 @@ glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, u
     return reference::rayBarycentrics(scene, settings, x, y, triangle);
 }
 
+std::optional<glm::dvec2> imagePosition(const Scene& scene, const RenderSettings& settings, const glm::dvec3& p) {
+    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
+    glm::dvec4 clip = camera.viewProjection * glm::dvec4(p, 1.0);
+    if (clip.w <= 0.0) return std::nullopt;
+    return glm::dvec2((clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height);
+}
+
 double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                            uint32_t triangle) {
-    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
     glm::dvec2 screen[3];
     for (int k = 0; k < 3; ++k) {
-        glm::dvec4 clip = camera.viewProjection * glm::dvec4(position(scene, scene.indices[3 * size_t(triangle) + k]), 1.0);
-        if (clip.w <= 0.0) return 0.0;  // behind the eye: clipped, not checked here
-        screen[k] = {(clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height};
+        std::optional<glm::dvec2> at = imagePosition(scene, settings, position(scene, scene.indices[3 * size_t(triangle) + k]));
+        if (!at) return 0.0;  // behind the eye: clipped, not checked here
+        screen[k] = *at;
     }
     glm::dvec2 p(x + 0.5, y + 0.5);
     double area = (screen[1].x - screen[0].x) * (screen[2].y - screen[0].y) -
@@ -48,13 +54,12 @@ double pixelInsideTriangle(const Scene& scene, const RenderSettings& settings, u
 // How far the pixel's centre is from the point or segment under a stroke's
 // id, in pixels (0 where an end is behind the eye: clipped, not checked here).
 double pixelOffStroke(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y, uint32_t id) {
-    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
     const uint32_t first = id & ILLUM_ID_VERTEX_MASK;
     glm::dvec2 screen[2];
     for (uint32_t k = 0; k < 2; ++k) {
-        glm::dvec4 clip = camera.viewProjection * glm::dvec4(position(scene, first + ((id & ILLUM_ID_LINE) ? k : 0)), 1.0);
-        if (clip.w <= 0.0) return 0.0;
-        screen[k] = {(clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height};
+        std::optional<glm::dvec2> at = imagePosition(scene, settings, position(scene, first + ((id & ILLUM_ID_LINE) ? k : 0)));
+        if (!at) return 0.0;
+        screen[k] = *at;
     }
     glm::dvec2 p(x + 0.5, y + 0.5), e = screen[1] - screen[0];
     double t = glm::dot(e, e) > 0.0 ? std::clamp(glm::dot(p - screen[0], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;

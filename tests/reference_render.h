@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ glm::dvec3 referencePixel(const Scene& scene, const RenderSettings& settings, ui
 // Unclamped barycentrics of the pixel's ray on that triangle (double precision).
 glm::dvec3 rayBarycentrics(const Scene& scene, const RenderSettings& settings, uint32_t x, uint32_t y,
                            uint32_t triangle);
+
+// Where `p` falls on the image, in pixels from its top-left corner (pixel
+// centres at +0.5), as the G-buffer pass projects it; nullopt behind the eye.
+std::optional<glm::dvec2> imagePosition(const Scene& scene, const RenderSettings& settings, const glm::dvec3& p);
 
 // How far inside the triangle's screen projection the pixel centre is, in
 // pixels (negative: outside). The rasteriser only covers centres inside, up

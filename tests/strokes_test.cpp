@@ -10,7 +10,6 @@
 #include <cmath>
 #include <set>
 
-#include "camera.h"
 #include "explain.h"
 #include "gpu_test.h"
 #include "material_mapping.h"
@@ -60,10 +59,9 @@ Scene strokeScene() {
     return scene;
 }
 
+// Every stroke of strokeScene is in front of the eye.
 glm::dvec2 projected(const Scene& scene, const RenderSettings& settings, const glm::vec3& p) {
-    CameraRays camera = cameraRays(scene.camera, settings.width, settings.height);
-    glm::dvec4 clip = camera.viewProjection * glm::dvec4(glm::dvec3(p), 1.0);
-    return {(clip.x / clip.w * 0.5 + 0.5) * settings.width, (clip.y / clip.w * 0.5 + 0.5) * settings.height};
+    return imagePosition(scene, settings, glm::dvec3(p)).value();
 }
 
 // Every method, both G-buffer layouts (and so Gouraud's rasterised colours):

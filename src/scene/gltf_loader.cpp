@@ -70,7 +70,7 @@ private:
         countVertices(strokes.indices.size());
         for (glm::vec3& p : strokes.positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
         if (strokes.material < 0) strokes.material = defaultMaterial(model);
-        if (strokes.material >= 0 && !texturedStrokesNoted_) {
+        if (!texturedStrokesNoted_) {
             const Material& m = model.materials[size_t(strokes.material)];
             if (m.baseColorTexture.index >= 0 || m.emissionTexture.index >= 0) {
                 notes_.push_back(path_ + ": draws points and lines in their material's factors and COLOR_0, "
