@@ -103,7 +103,7 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
     EXPECT_NE(svg.find("</svg>"), std::string::npos);
     size_t lines = 0;
     for (size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++lines;
-    EXPECT_EQ(lines, 4u);  // one per method and culling mode
+    EXPECT_EQ(lines, 8u);  // one per method and culling mode in each of the two panels
 
     std::string table = slurp(dir + "/out.txt");
     EXPECT_NE(table.find("lights/px"), std::string::npos);
@@ -113,7 +113,7 @@ TEST(Bench, SmallSweepWritesWellFormedCsvJsonAndSvg) {
 // The chart reads at a glance: both axes titled, the x axis over the
 // counts measured only, a tick at each, and a title inside the view box
 // that names a glTF file by its name, however long its path.
-TEST(Bench, TheChartHasAxisTitlesTheDatasRangeAndATitleThatFits) {
+TEST(Bench, TheChartHasAxisTitlesTheDatasRangeATitleThatFitsAndAPerLightPanel) {
     for (const std::string& scene :
          {std::string("builtin:city"),
           std::string("/a/rather/long/folder/of/models/that/goes/on/and/on/") + std::string(60, 'x') + "/DamagedHelmet.gltf"}) {
@@ -124,9 +124,12 @@ TEST(Bench, TheChartHasAxisTitlesTheDatasRangeAndATitleThatFits) {
         report.width = 1280;
         report.height = 720;
         for (uint32_t lights : {1u, 16u, 256u, 1024u})
-            for (Culling culling : {Culling::None, Culling::Tiled})
-                report.rows.push_back({Shading::Phong, culling, GBuffer::Attributes, lights, "total", 5,
-                                       10.0 + lights * (culling == Culling::Tiled ? 0.01 : 0.1), 9.0, 11.0, 1.0, 1, 12.0});
+            for (Culling culling : {Culling::None, Culling::Tiled}) {
+                double shadeMs = lights * (culling == Culling::Tiled ? 0.01 : 0.1), cullMs = culling == Culling::Tiled ? 1.0 : 0.0;
+                for (auto [pass, ms] : {std::pair<const char*, double>{"gbuffer", 10.0}, {"cull", cullMs}, {"shade", shadeMs},
+                                        {"total", 10.0 + cullMs + shadeMs}})
+                    report.rows.push_back({Shading::Phong, culling, GBuffer::Attributes, lights, pass, 5, ms, ms, ms, 1.0, 1, 12.0});
+            }
         std::string svg = benchSvg(report);
         EXPECT_NE(svg.find(">GPU time per frame, ms (log scale)</text>"), std::string::npos);
         EXPECT_NE(svg.find(">lights (log scale"), std::string::npos);
@@ -147,6 +150,13 @@ TEST(Bench, TheChartHasAxisTitlesTheDatasRangeAndATitleThatFits) {
         EXPECT_EQ(title[1].str().find("/a/rather"), std::string::npos) << title[1];
         EXPECT_NE(svg.find(">phong, tiled culling</text>"), std::string::npos);
         EXPECT_NE(svg.find(">phong, no culling</text>"), std::string::npos);
+        // The second panel: cull + shade per pixel of the 1280x720 image and
+        // light, which is 0.1 ms / 921,600 = 0.1085 ns for the plain loop at
+        // every count, and (1 + 0.01 N) ms / (921,600 N) for the tiled one.
+        EXPECT_NE(svg.find(">cull + shade, ns per pixel-light (log scale)</text>"), std::string::npos);
+        EXPECT_NE(svg.find("<title>phong, no culling, 1024 lights: 0.108507 ns per pixel-light</title>"), std::string::npos);
+        EXPECT_NE(svg.find("<title>phong, tiled culling, 16 lights: 0.0786675 ns per pixel-light</title>"), std::string::npos);
+        EXPECT_NE(svg.find("<title>phong, tiled culling, 16 lights: 11.16 ms</title>"), std::string::npos);
     }
 }
 

@@ -314,21 +314,24 @@ std::string escapedXml(const std::string& text) {
     return out;
 }
 
-}  // namespace
+// A chart's lines: per name, (lights, value) in the order measured.
+using ChartSeries = std::map<std::string, std::vector<std::pair<double, double>>>;
 
-std::string benchSvg(const BenchReport& report) {
-    // Log-log: total GPU time against the light count, one line per (method, culling, and layout if several).
-    std::map<std::string, std::vector<std::pair<double, double>>> series;
-    std::vector<double> counts;  // every light count measured: the x axis' ticks
-    for (const BenchRow& r : report.rows)
-        if (r.pass == "total" && r.medianMs > 0.0) {
-            series[std::string(shadingName(r.shading)) + ", " +
-                   (r.culling == Culling::Tiled ? "tiled culling" : "no culling") +
-                   (report.gbuffers > 1 ? std::string(", ") + gbufferName(r.gbuffer) : "")]
-                .push_back({r.lights, r.medianMs});
-            if (std::find(counts.begin(), counts.end(), double(r.lights)) == counts.end()) counts.push_back(r.lights);
-        }
-    std::sort(counts.begin(), counts.end());
+// A line's name: the method and the culling, and the layout if several were measured.
+std::string seriesName(const BenchReport& report, const BenchRow& r) {
+    return std::string(shadingName(r.shading)) + ", " + (r.culling == Culling::Tiled ? "tiled culling" : "no culling") +
+           (report.gbuffers > 1 ? std::string(", ") + gbufferName(r.gbuffer) : "");
+}
+
+// The chart area's size in the SVG, and the margins of each panel within it.
+constexpr double kChartWidth = 820, kPanelHeight = 430, kHeadingHeight = 40;
+constexpr double kLeft = 100, kRight = 250, kPanelTop = 14, kPanelBottom = 56;
+
+// One log-log panel below `top`: its heading, `series` against the light
+// counts (a gridline and tick at each), whole decades up the y axis, a
+// legend, and on each point a tooltip of its value in `unit`.
+void drawLogLogPanel(std::ostringstream& svg, double top, const std::string& heading, const std::string& yTitle,
+                     const std::string& unit, const ChartSeries& series, const std::vector<double>& counts) {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const auto& [_, points] : series)
         for (auto [x, y] : points) {
@@ -340,10 +343,67 @@ std::string benchSvg(const BenchReport& report) {
     // y: whole decades around it, each a gridline.
     if (!(x1 > x0)) x0 -= 0.5, x1 += 0.5;
     y0 = std::floor(y0), y1 = std::max(std::ceil(y1), y0 + 1);
-    const double W = 820, H = 470, left = 100, right = 250, top = 54, bottom = 56;
-    const double plotLeft = left + 12, plotRight = W - right - 12;  // the end points off the frame
+    const double W = kChartWidth, frameTop = top + kHeadingHeight + kPanelTop, frameBottom = top + kPanelHeight - kPanelBottom;
+    const double plotLeft = kLeft + 12, plotRight = W - kRight - 12;  // the end points off the frame
     auto px = [&](double x) { return plotLeft + (std::log10(x) - x0) / (x1 - x0) * (plotRight - plotLeft); };
-    auto py = [&](double y) { return H - bottom - (std::log10(y) - y0) / (y1 - y0) * (H - top - bottom); };
+    auto py = [&](double y) { return frameBottom - (std::log10(y) - y0) / (y1 - y0) * (frameBottom - frameTop); };
+    svg << "<text class=\"heading\" x=\"10\" y=\"" << top + 26 << "\" font-size=\"14\">" << escapedXml(heading)
+        << "</text>\n";
+    for (double count : counts)
+        svg << "<line x1=\"" << px(count) << "\" y1=\"" << frameTop << "\" x2=\"" << px(count) << "\" y2=\"" << frameBottom
+            << "\" stroke=\"#ddd\"/><text x=\"" << px(count) << "\" y=\"" << frameBottom + 16
+            << "\" text-anchor=\"middle\">" << count << "</text>\n";
+    for (double e = y0; e <= y1; ++e)
+        svg << "<line x1=\"" << kLeft << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << W - kRight << "\" y2=\""
+            << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
+            << "\" text-anchor=\"end\">" << std::pow(10, e) << "</text>\n";
+    svg << "<text x=\"" << (kLeft + W - kRight) / 2 << "\" y=\"" << frameBottom + 42
+        << "\" text-anchor=\"middle\">lights (log scale; a tick at each count measured)</text>\n";
+    svg << "<text transform=\"translate(24," << (frameTop + frameBottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+        << escapedXml(yTitle) << "</text>\n";
+    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+    int i = 0;
+    for (const auto& [name, points] : series) {
+        const char* colour = colours[i % 6];
+        svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+        for (auto [x, y] : points) svg << px(x) << ',' << py(y) << ' ';
+        svg << "\"/>\n";
+        for (auto [x, y] : points)
+            svg << "<circle cx=\"" << px(x) << "\" cy=\"" << py(y) << "\" r=\"3\" fill=\"" << colour << "\"><title>"
+                << escapedXml(name) << ", " << x << " lights: " << y << " " << unit << "</title></circle>\n";
+        svg << "<text x=\"" << W - kRight + 10 << "\" y=\"" << frameTop + 18 * i + 10 << "\" fill=\"" << colour << "\">"
+            << escapedXml(name) << "</text>\n";
+        ++i;
+    }
+}
+
+}  // namespace
+
+std::string benchSvg(const BenchReport& report) {
+    // Two log-log panels against the light count, a line per method and
+    // culling: the total GPU time per frame; and the shading passes' time
+    // (cull and shade) per pixel of the image and light, where the plain
+    // loop's line stays level and the tiled one's falls as its share of
+    // lights that reach a pixel does.
+    ChartSeries totals, perLight;
+    std::map<std::pair<std::string, uint32_t>, double> shadingMs;  // cull + shade, per line and count
+    std::vector<double> counts;  // every light count measured: the x axis' ticks
+    for (const BenchRow& r : report.rows) {
+        if (r.medianMs <= 0.0) continue;
+        std::string name = seriesName(report, r);
+        if (r.pass == "total") {
+            totals[name].push_back({r.lights, r.medianMs});
+            if (std::find(counts.begin(), counts.end(), double(r.lights)) == counts.end()) counts.push_back(r.lights);
+        }
+        if (r.pass == "shade" || r.pass == "cull") shadingMs[{name, r.lights}] += r.medianMs;
+    }
+    std::sort(counts.begin(), counts.end());
+    const double pixels = double(report.width) * report.height;
+    for (const auto& [key, ms] : shadingMs)
+        if (pixels > 0.0 && key.second > 0) perLight[key.first].push_back({key.second, ms * 1e6 / (pixels * key.second)});
+    for (auto& [_, points] : perLight) std::sort(points.begin(), points.end());
+
+    const double W = kChartWidth, H = 2 * kPanelHeight + kHeadingHeight;
     std::ostringstream svg;
     svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
         << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
@@ -352,33 +412,13 @@ std::string benchSvg(const BenchReport& report) {
     // a character of the subtitle's size may be.
     const std::string subtitle = report.device + ", " + sceneName(report.scene) + ", " + std::to_string(report.width) +
                                  "x" + std::to_string(report.height);
-    svg << "<text class=\"title\" x=\"10\" y=\"20\" font-size=\"14\">GPU time per frame against lights</text>\n";
+    svg << "<text class=\"title\" x=\"10\" y=\"20\" font-size=\"16\">Shading cost against lights</text>\n";
     svg << "<text class=\"subtitle\" x=\"10\" y=\"36\">"
         << escapedXml(fitted(subtitle, size_t((W - 20) / kSubtitleCharacterWidth))) << "</text>\n";
-    for (double count : counts)
-        svg << "<line x1=\"" << px(count) << "\" y1=\"" << top << "\" x2=\"" << px(count) << "\" y2=\"" << H - bottom
-            << "\" stroke=\"#ddd\"/><text x=\"" << px(count) << "\" y=\"" << H - bottom + 16
-            << "\" text-anchor=\"middle\">" << count << "</text>\n";
-    for (double e = y0; e <= y1; ++e)
-        svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << W - right << "\" y2=\""
-            << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
-            << "\" text-anchor=\"end\">" << std::pow(10, e) << "</text>\n";
-    svg << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 14
-        << "\" text-anchor=\"middle\">lights (log scale; a tick at each count measured)</text>\n";
-    svg << "<text transform=\"translate(24," << (top + H - bottom) / 2
-        << ") rotate(-90)\" text-anchor=\"middle\">GPU time per frame, ms (log scale)</text>\n";
-    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
-    int i = 0;
-    for (const auto& [name, points] : series) {
-        const char* colour = colours[i % 6];
-        svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
-        for (auto [x, y] : points) svg << px(x) << ',' << py(y) << ' ';
-        svg << "\"/>\n";
-        for (auto [x, y] : points) svg << "<circle cx=\"" << px(x) << "\" cy=\"" << py(y) << "\" r=\"3\" fill=\"" << colour << "\"/>\n";
-        svg << "<text x=\"" << W - right + 10 << "\" y=\"" << top + 18 * i + 10 << "\" fill=\"" << colour << "\">" << name
-            << "</text>\n";
-        ++i;
-    }
+    drawLogLogPanel(svg, kHeadingHeight, "GPU time per frame against lights", "GPU time per frame, ms (log scale)", "ms",
+                    totals, counts);
+    drawLogLogPanel(svg, kHeadingHeight + kPanelHeight, "Shading time per pixel and light: the plain loop against the tiled one",
+                    "cull + shade, ns per pixel-light (log scale)", "ns per pixel-light", perLight, counts);
     svg << "</svg>\n";
     return svg.str();
 }

@@ -418,7 +418,9 @@ void declareBench(CLI::App& app, BenchCommand& command) {
           [&](const std::string&, const std::string& v) { command.csv = v; });
     value(app, "--json", "FILE", "the same rows, the device and the settings",
           [&](const std::string&, const std::string& v) { command.json = v; });
-    value(app, "--plot", "FILE.svg", "total time against lights, log-log",
+    value(app, "--plot", "FILE.svg",
+          "two log-log charts against lights: the total time per frame, and cull + shade in ns per "
+          "pixel-light (the plain and tiled loops compared directly)",
           [&](const std::string& flag, const std::string& v) { command.plot = requireSuffix(flag, v, ".svg"); });
     app.add_flag("--quiet", command.quiet,
                  wrap("no progress on stderr (else a progress line where stderr is a terminal, and a line per "
