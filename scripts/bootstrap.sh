@@ -27,7 +27,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   libglfw3-dev libx11-dev libxext-dev libimgui-dev
-  libgtest-dev xvfb xauth
+  libgtest-dev xvfb xauth python3-jsonschema
 )
 
 bash scripts/install-packages.sh "${packages[@]}"

@@ -14,6 +14,7 @@ add_executable(illum_tests
   malformed_input_test.cpp
   model_test.cpp
   reference_render.cpp
+  scene_schema_test.cpp
   shading_test.cpp
   shadows_test.cpp
   strokes_test.cpp

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "bad_scenes.h"
 #include "gltf_files.h"
 #include "run_illum.h"
 #include "gpu_test.h"
@@ -49,8 +50,6 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
     };
     std::vector<Case> cases = {
         {{"render", dir_ + "/missing.json"}, 1, "missing.json: no such file"},
-        {{"render", file("malformed.json", "{\"objects\": [")}, 1, "malformed.json: malformed JSON"},
-        {{"render", file("unknown.json", R"({"objects": [], "lights": [], "shadows": true})")}, 1, "unknown.json: unknown key 'shadows'"},
         {{"render", dir_ + "/absent.gltf"}, 1, "absent.gltf: no such file"},
         {{"render", "builtin:nothing"}, 1, "builtin:nothing: unknown built-in scene"},
         {{"render", "--shading", "toon"}, 2, "--shading: unknown method 'toon'"},
@@ -70,31 +69,7 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"render", "--view", "depth"}, 2, "--view: unknown view 'depth'"},
         {{"render", "--shadows", "maybe"}, 2, "--shadows: unknown shadow choice 'maybe'"},
         {{"render", "--rays", "fast"}, 2, "--rays: unknown ray path 'fast'"},
-        {{"render", file("shadows.json", R"({"objects": [], "lights": [{"type": "point", "shadows": 1}]})")}, 1,
-         "shadows.json: lights[0].shadows: must be true or false"},
-        {{"render", file("inline1.json", R"({"objects": [{"mesh": {"normals": []}}]})")}, 1,
-         "inline1.json: objects[0].mesh: missing 'positions'"},
-        {{"render", file("inline2.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0]]}}]})")}, 1,
-         "inline2.json: objects[0].mesh.positions: must give whole triangles"},
-        {{"render", file("inline3.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1]]}}]})")}, 1,
-         "inline3.json: objects[0].mesh.positions[2]: must be an array of 3 numbers"},
-        {{"render", file("inline4.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "indices": [0,1,3]}}]})")},
-         1, "inline4.json: objects[0].mesh.indices: must hold whole numbers below the number of positions (3)"},
-        {{"render", file("inline5.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "normals": [[0,0,1]]}}]})")},
-         1, "inline5.json: objects[0].mesh.normals: must have one normal per position (3)"},
-        {{"render", file("inline6.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "normals": [[0,0,1],[0,0,0],[0,0,1]]}}]})")},
-         1, "inline6.json: objects[0].mesh.normals: [1] must not be a zero vector"},
-        {{"render", file("inline7.json", R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "uvs": []}}]})")},
-         1, "inline7.json: objects[0].mesh: unknown key 'uvs'"},
-        // Whitted's material keys and --depth.
-        {{"render", file("reflect.json", R"({"objects": [{"mesh": "builtin:cube", "material": {"reflect": [-1, 0, 0]}}]})")},
-         1, "reflect.json: objects[0].material.reflect: must not be negative"},
-        {{"render", file("transmit.json", R"({"objects": [{"mesh": "builtin:cube", "material": {"transmit": 0.5}}]})")},
-         1, "transmit.json: objects[0].material.transmit: must be an array of 3 numbers"},
-        {{"render", file("ior.json", R"({"objects": [{"mesh": "builtin:cube", "material": {"ior": 0}}]})")}, 1,
-         "ior.json: objects[0].material.ior: must be > 0"},
-        {{"render", file("ior2.json", R"({"objects": [{"mesh": "builtin:cube", "material": {"ior": "glass"}}]})")}, 1,
-         "ior2.json: objects[0].material.ior: must be a number"},
+        // --depth.
         {{"render", "--depth", "17"}, 2, "--depth: 17 is out of range [0, 16]"},
         {{"render", "--depth", "-1"}, 2, "--depth: -1 is out of range"},
         {{"explain", "--depth", "deep"}, 2, "--depth: 'deep' is not a whole number"},
@@ -119,6 +94,9 @@ TEST_F(Cli, BadInputGivesOneLineAnExitStatusAndNoFile) {
         {{"explain", "--row", "1", "--plot", "p.png"}, 2, "--plot: 'p.png' must end in .svg"},
         {{"explain", "--row", "1", "--channel", "alpha"}, 2, "--channel: unknown channel 'alpha'"},
     };
+    // Every bad scene file of the schema test's table (bad_scenes.h).
+    for (const BadScene& bad : badSceneFiles())
+        cases.push_back({{"render", file(bad.name, bad.text)}, 1, bad.name + ": " + bad.expected});
     // Every broken glTF of the loader's own table, through the command line.
     // (The loader's test checks that each message starts with the file's name.)
     for (const BrokenGltf& broken : brokenGltfFiles(dir_ + "/gltf"))
@@ -226,7 +204,9 @@ TEST_F(Cli, ToneMapAndExposureMapThePngFromTheLinearSum) {
         }
         stbi_image_free(p);
         // The mapping did something here, so the comparison above tells the tones apart.
-        if (!expected.identity()) EXPECT_GT(mapped, rgb.size() / 20) << "the tone changed too few channels to be tested";
+        if (!expected.identity()) {
+            EXPECT_GT(mapped, rgb.size() / 20) << "the tone changed too few channels to be tested";
+        }
     };
     pngMatchesMappedPfm({"builtin:shapes"}, {}, Tone{});
     pngMatchesMappedPfm({"builtin:shapes"}, {"--tonemap", "neutral", "--exposure", "1.5"}, Tone{ToneMap::Neutral, 1.5});

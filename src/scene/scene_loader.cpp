@@ -258,7 +258,9 @@ Scene sceneFromJson(const std::string& text, const std::string& path, const std:
         throw Error(path + ": malformed JSON: " + what.substr(what.find(']') + 2));
     }
     Reader root(document, path, "");
-    root.allowOnly({"camera", "ambient", "background", "environment", "objects", "lights"});
+    // "$schema" names docs/scene.schema.json for an editor; illum reads nothing from it.
+    root.allowOnly({"$schema", "camera", "ambient", "background", "environment", "objects", "lights"});
+    if (root.has("$schema")) root.string("$schema");
 
     Scene scene;
     scene.ambient = root.nonNegative3("ambient", scene.ambient);
