@@ -50,31 +50,41 @@ void main() {
     vec3 P, N;
     uint slot = 2u * i;
     Material m;
+    // The point's texture coordinates and footprint (docs/design.md,
+    // "Textures at the points"): a face's centroid over its two edges from
+    // the first corner; a vertex over the square of its fan's width.
+    PixelTexcoords texcoords;
     if (SHADING == ILLUM_SHADING_FLAT) {
         if (i >= frame.counts.w) return;
         Triangle t = loadTriangle(i);
         P = (t.position[0] + t.position[1] + t.position[2]) / 3.0;
         m = materialAt(triangleMaterial(t));
         N = doubleSided(m) && seenFromBehind(t) ? -faceNormal(t) : faceNormal(t);
+        vec4 uv0 = vertices[t.index[0]].texcoord, uv1 = vertices[t.index[1]].texcoord, uv2 = vertices[t.index[2]].texcoord;
+        texcoords = PixelTexcoords((uv0 + uv1 + uv2) / 3.0, uv1 - uv0, uv2 - uv0);
     } else {
         if (i >= frame.counts2.x) return;
         P = vertices[i].position.xyz;
         N = vertices[i].normal.xyz;
         m = materialAt(uint(vertices[i].normal.w));
+        float width = vertices[i].position.w;
+        texcoords = PixelTexcoords(vertices[i].texcoord, vec4(width, 0.0, width, 0.0), vec4(0.0, width, 0.0, width));
         if ((lightPass.z & ILLUM_PASS_BACK_FACES) != 0u) {
             if (!doubleSided(m)) return;
             N = -N;
             slot = 2u * (frame.counts2.x + i);
         }
     }
-    float ns = m.ksShininess.w;
+    // Without textures or vertex colours (MATERIAL_INPUTS false) no material reads a roughness texture.
+    PointShininess shininess = MATERIAL_INPUTS ? pointShininess(m, texcoords) : PointShininess(m.ksShininess.w, 1.0);
+    float ns = shininess.ns;
     LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
     // The environment's specular sum at the point, as the lights'; its
     // irradiance is the shading pass's, which has the material's k_a.
     addEnvironmentSpecular(sums, N, viewVector(P), ns);
     if (MATERIAL_INPUTS) {
         pointLighting[slot] = vec4(sums.diffuse, 0.0);
-        pointLighting[slot + 1u] = vec4(sums.specular, 0.0);
+        pointLighting[slot + 1u] = vec4(sums.specular * shininess.specularScale, 0.0);
     } else {
         pointLighting[slot] = vec4(viewedColour(materialCoefficients(m), sums, ambientLight(N)), 0.0);
     }

@@ -61,12 +61,14 @@ vec4 sampleSlot(Material m, int slot, PixelTexcoords uv, bool srgb) {
                          m.samplers[slot / 4][slot % 4], srgb);
 }
 
+bool hasTexture(Material m, int slot) { return m.textures[slot / 4][slot % 4] != ILLUM_NO_TEXTURE; }
+
 // The normal under a normal map, for Phong shading (flat and Gouraud sum the
 // lights at the face or vertex, before any pixel's map is known): the map's
 // tangent-space normal, x and y times the scale, in the frame of the
 // interpolated normal N and tangent (bitangent = cross(N, T) times the sign).
 vec3 mappedNormal(Material m, PixelTexcoords texcoords, vec3 N, vec4 tangent) {
-    if (m.textures[ILLUM_SLOT_NORMAL / 4][ILLUM_SLOT_NORMAL % 4] == ILLUM_NO_TEXTURE) return N;
+    if (!hasTexture(m, ILLUM_SLOT_NORMAL)) return N;
     vec3 t = sampleSlot(m, ILLUM_SLOT_NORMAL, texcoords, false).rgb * 2.0 - 1.0;
     t.xy *= m.normalScale.x;
     vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
@@ -82,9 +84,30 @@ float shininessForRoughness(float roughness) {
     return clamp(2.0 / max(alpha * alpha, 1e-8) - 2.0, 1.0, 2048.0);
 }
 
-// `textureRoughness`: false for
-// flat and Gouraud, whose sums were made at the vertex or face with the
-// material's n_s, so roughness there is the factor alone.
+// What flat and Gouraud take from the textures where they evaluate the
+// model, at a face's centroid or a vertex (docs/design.md, "Textures at the
+// points"): the inputs that enter it nonlinearly. For a metallic-roughness
+// material with a roughness texture, n_s from the roughness there, and the
+// part of k_s that follows n_s, (n_s + 2) / 8, which scales the point's
+// specular sum (pixelCoefficients then leaves k_s at F0). Otherwise the
+// material's own n_s, and 1.
+struct PointShininess {
+    float ns;
+    float specularScale;
+};
+
+PointShininess pointShininess(Material m, PixelTexcoords texcoords) {
+    if (int(m.kd.w) != ILLUM_MATERIAL_METALLIC_ROUGHNESS || !hasTexture(m, ILLUM_SLOT_METALLIC_ROUGHNESS))
+        return PointShininess(m.ksShininess.w, 1.0);
+    float roughness = m.emission.w * sampleSlot(m, ILLUM_SLOT_METALLIC_ROUGHNESS, texcoords, false).g;
+    float ns = shininessForRoughness(roughness);
+    return PointShininess(ns, (ns + 2.0) / 8.0);
+}
+
+// `textureRoughness`: false for flat and Gouraud, whose sums were made at
+// the face or vertex with that point's n_s (pointShininess); roughness here
+// is then the factor alone, and where a texture gave the points their n_s,
+// k_s is F0 alone.
 Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertexColour, bool textureRoughness) {
     Coefficients c = materialCoefficients(m);
     vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true).rgb * vertexColour;
@@ -102,7 +125,8 @@ Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertex
         vec3 f0 = mix(vec3(ILLUM_DIELECTRIC_F0), base, metallic);
         c.kd = base * (1.0 - metallic);
         c.ns = textureRoughness ? shininessForRoughness(roughness) : m.ksShininess.w;
-        c.ks = f0 * ((c.ns + 2.0) / 8.0);
+        bool scaledAtPoints = !textureRoughness && hasTexture(m, ILLUM_SLOT_METALLIC_ROUGHNESS);
+        c.ks = scaledAtPoints ? f0 : f0 * ((c.ns + 2.0) / 8.0);
         c.ka = (c.kd * (1.0 - f0) + (ENVIRONMENT ? vec3(0.0) : f0)) * occlusion;
         metallicRoughnessRays(m, base, f0, roughness, c);
     } else {  // unlit: the base colour, emitted

@@ -258,7 +258,7 @@ using mat4 = glm::mat4;
 
 // One vertex, in world space (the loader applies the object transforms).
 struct Vertex {
-    vec4 position;  // xyz; w unused (1)
+    vec4 position;  // xyz; w: the fan's footprint in texture coordinates (scene.h, Vertex::texcoordFootprint)
     vec4 normal;    // xyz unit normal; w: material index (as float, exact below 2^24)
     vec4 texcoord;  // xy TEXCOORD_0; zw TEXCOORD_1
     vec4 colour;    // COLOR_0 (1 without): rgb, and w the alpha

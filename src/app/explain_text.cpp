@@ -193,6 +193,16 @@ std::string coefficientsText(const reference::PixelMaterial& m, bool rays) {
     return out;
 }
 
+// What flat's or Gouraud's point took from the roughness texture, if it
+// read one (reference::pointMaterial); `footprint` names the area it
+// filtered over.
+std::string pointMaterialText(const Evaluation& e, const char* footprint, const std::string& indent) {
+    if (!e.texel) return "";
+    return indent + printf("n_s %s from texture %d's roughness, which reads ", num(e.material.c.ns).c_str(), e.texel->texture) +
+           vec(e.texel->value) + " here over " + footprint + "; k_s = F0 x (n_s + 2) / 8 = F0 x " + num(e.specularScale) +
+           " = " + vec(e.material.c.ks) + "\n";
+}
+
 // The secondary rays' shares, all together: what Whitted adds to Phong.
 glm::dvec3 raysShare(const PixelExplanation& px) {
     glm::dvec3 sum(0.0);
@@ -272,6 +282,13 @@ nlohmann::json evaluationJson(const Scene& scene, const ExplainedPixel& p, const
         evaluation["vertex"] = e.vertex;
         evaluation["weight"] = e.weight;
     }
+    if (e.at != Evaluation::At::Pixel) {
+        // What the point took from the textures (pointMaterial): n_s, and the part of k_s that follows it.
+        evaluation["ns"] = c.ns;
+        evaluation["ks"] = arr(c.ks);
+        evaluation["specular_scale"] = e.specularScale;
+        if (e.texel) evaluation["texel"] = {{"slot", e.texel->slot}, {"texture", e.texel->texture}, {"value", arr(e.texel->value)}};
+    }
     if (scene.environment)
         evaluation["environment"] = {{"E", arr(e.ambientLight)},
                                      {"R", arr(e.R)},
@@ -329,7 +346,7 @@ nlohmann::json raysJson(const Scene& scene, const ExplainedPixel& p) {
 int strongestLight(const Scene& scene, const PixelExplanation& px) {
     std::vector<double> added(scene.lights.size(), 0.0);
     for (const Evaluation& e : px.evaluations)
-        for (const LightPart& part : contributing(scene, px.coefficients.c, e)) added[part.index] += e.weight * luminance(part.contribution);
+        for (const LightPart& part : contributing(scene, e.material.c, e)) added[part.index] += e.weight * luminance(part.contribution);
     auto most = std::max_element(added.begin(), added.end());
     return most == added.end() || !(*most > 0.0) ? -1 : int(most - added.begin());
 }
@@ -408,7 +425,8 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
             out += "flat shading: the model evaluated once, at the face's centroid " + vec(e.P) +
                    " with the face normal; the whole face gets " + vec(e.intensity) + "\n";
             out += "  V         " + vec(e.V) + "  (from the centroid)\n";
-            textLights(out, scene, p, px.coefficients.c, e, "  ");
+            out += pointMaterialText(e, "the face", "  ");
+            textLights(out, scene, p, e.material.c, e, "  ");
             break;
         }
         case Shading::Gouraud: {
@@ -417,7 +435,8 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
                 const Evaluation& e = px.evaluations[k];
                 out += printf("  V%zu: vertex %u at ", k + 1, e.vertex) + vec(e.P) + ", N " + vec(e.N) + ", V " +
                        vec(e.V) + "\n";
-                textLights(out, scene, p, px.coefficients.c, e, "    ");
+                out += pointMaterialText(e, "its fan", "    ");
+                textLights(out, scene, p, e.material.c, e, "    ");
                 out += printf("    I%zu = ", k + 1) + vec(e.intensity) + "\n";
             }
             const glm::dvec3& b = px.barycentrics;
@@ -497,7 +516,7 @@ nlohmann::json explanationJson(const Scene& scene, const ExplainedPixel& p) {
         {"face_normal", arr(px.faceNormal)},
         {"V", arr(px.V)}};
     nlohmann::json evaluations = nlohmann::json::array();
-    for (const Evaluation& e : px.evaluations) evaluations.push_back(evaluationJson(scene, p, c, e));
+    for (const Evaluation& e : px.evaluations) evaluations.push_back(evaluationJson(scene, p, e.material.c, e));
     doc["evaluations"] = evaluations;
     if (s.shading == Shading::Whitted) {
         doc["depth"] = s.depth;

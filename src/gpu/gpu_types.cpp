@@ -12,7 +12,7 @@ std::vector<gpu::Vertex> gpuVertices(const Scene& scene) {
     std::vector<gpu::Vertex> out;
     out.reserve(scene.vertices.size());
     for (const Vertex& v : scene.vertices)
-        out.push_back({glm::vec4(v.position, 1.0f), glm::vec4(v.normal, float(v.material)),
+        out.push_back({glm::vec4(v.position, v.texcoordFootprint), glm::vec4(v.normal, float(v.material)),
                        glm::vec4(v.texcoord, v.texcoord1), v.colour, v.tangent});
     return out;
 }

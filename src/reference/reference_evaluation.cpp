@@ -23,6 +23,7 @@ Evaluation evaluateModel(const Scene& scene, Specular specular, const PixelMater
                          bool keepTerms) {
     Evaluation e;
     e.at = at;
+    e.material = material;
     e.P = P;
     e.N = N;
     e.V = V;

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "reference_model.h"
@@ -33,7 +34,13 @@ struct Evaluation {
     glm::dvec3 ambientLight{0.0};
     glm::dvec3 R{0.0};
     glm::dvec3 environmentSpecular{0.0};
-    glm::dvec3 intensity{0.0};  // I_e + k_a I_a + k_d diffuse + k_s specular, with the pixel's material
+    glm::dvec3 intensity{0.0};  // I_e + k_a I_a + k_d diffuse + k_s specular, with `material`
+    // The material there: the pixel's, but at flat's and Gouraud's points
+    // n_s and k_s from the roughness texture at the point (pointMaterial),
+    // whose (n_s + 2) / 8 is `specularScale` and whose read is `texel`.
+    PixelMaterial material;
+    double specularScale = 1.0;
+    std::optional<TextureValue> texel;
 };
 
 // The ambient light at normal N: the environment's E(N), or the scene's I_a.

@@ -195,10 +195,14 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
     switch (settings.shading) {
         case Shading::Flat: {
             const glm::dvec3 centroid = (p0 + p1 + p2) / 3.0;
-            px.evaluations.push_back(evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Centroid,
-                                                   centroid, px.faceNormal, towardEye(centroid), shadows, keepTerms));
-            px.sums = px.evaluations[0].sums;
-            px.ambientLight = px.evaluations[0].ambientLight;
+            PointMaterial point = pointMaterial(chains, m, px.coefficients, centroidTexcoords(scene, idx));
+            Evaluation e = evaluateModel(scene, settings.specular, point.material, Evaluation::At::Centroid, centroid,
+                                         px.faceNormal, towardEye(centroid), shadows, keepTerms);
+            e.specularScale = point.specularScale;
+            e.texel = point.texel;
+            px.sums = {e.sums.diffuse, point.specularScale * e.sums.specular};
+            px.ambientLight = e.ambientLight;
+            px.evaluations.push_back(std::move(e));
             break;
         }
         case Shading::Gouraud: {
@@ -208,12 +212,15 @@ PixelExplanation explainPixel(const Scene& scene, const MipChains& chains, const
                 rasterInterpolatesColours(settings, materialInputs) ? surface.unclamped : b;
             for (int k = 0; k < 3; ++k) {
                 const glm::dvec3 corner = position(scene, idx[k]);
-                Evaluation e = evaluateModel(scene, settings.specular, px.coefficients, Evaluation::At::Vertex, corner,
+                PointMaterial point = pointMaterial(chains, m, px.coefficients, vertexTexcoords(scene, idx[k]));
+                Evaluation e = evaluateModel(scene, settings.specular, point.material, Evaluation::At::Vertex, corner,
                                              px.vertexNormals[k], towardEye(corner), shadows, keepTerms);
                 e.vertex = idx[k];
                 e.weight = weights[k];
+                e.specularScale = point.specularScale;
+                e.texel = point.texel;
                 px.sums.diffuse += weights[k] * e.sums.diffuse;
-                px.sums.specular += weights[k] * e.sums.specular;
+                px.sums.specular += weights[k] * point.specularScale * e.sums.specular;
                 px.ambientLight += weights[k] * e.ambientLight;
                 px.evaluations.push_back(std::move(e));
             }

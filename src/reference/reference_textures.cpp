@@ -137,8 +137,13 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
                 1.0 + m.occlusionStrength *
                           (readSlot(chains, m.occlusionTexture, texcoords, false, "occlusion", read).r - 1.0);
             double roughness = m.roughness * (phongShading ? metallicRoughness.g : 1.0);
-            p.c = metallicRoughnessCoefficients(glm::dvec3(m.baseColor) * surface, m.metallic * metallicRoughness.b,
-                                                roughness, occlusion, m.transmission, m.ior, environment);
+            glm::dvec3 base = glm::dvec3(m.baseColor) * surface;
+            double metallic = m.metallic * metallicRoughness.b;
+            p.c = metallicRoughnessCoefficients(base, metallic, roughness, occlusion, m.transmission, m.ior, environment);
+            // Flat's and Gouraud's points took n_s from the roughness texture
+            // and scaled their specular sums by (n_s + 2) / 8 (pointMaterial).
+            if (!phongShading && m.metallicRoughnessTexture.index >= 0)
+                p.c.ks = glm::mix(glm::dvec3(kDielectricF0), base, metallic);
             p.emission = glm::dvec3(m.emission) * glow;
             break;
         }
@@ -147,6 +152,42 @@ PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Te
     if (read && m.normalTexture.index >= 0 && phongShading)
         read->push_back({"normal", m.normalTexture.index, sampleSlot(chains, m.normalTexture, texcoords, false)});
     return p;
+}
+
+PointMaterial pointMaterial(const MipChains& chains, const Material& m, const PixelMaterial& pixel, const Texcoords& at) {
+    PointMaterial point{pixel};
+    if (m.kind != MaterialKind::MetallicRoughness || m.metallicRoughnessTexture.index < 0) return point;
+    glm::dvec4 texel = sampleSlot(chains, m.metallicRoughnessTexture, at, false);
+    point.texel = TextureValue{"metallic-roughness", m.metallicRoughnessTexture.index, texel};
+    point.material.c.ns = shininessForRoughness(m.roughness * texel.g);
+    point.specularScale = (point.material.c.ns + 2.0) / 8.0;
+    point.material.c.ks = pixel.c.ks * point.specularScale;
+    return point;
+}
+
+Texcoords centroidTexcoords(const Scene& scene, const uint32_t* corners) {
+    Texcoords t{};
+    for (int set = 0; set < 2; ++set) {
+        glm::dvec2 uv[3];
+        for (int k = 0; k < 3; ++k) {
+            const Vertex& v = scene.vertices[corners[k]];
+            uv[k] = glm::dvec2(set == 1 ? v.texcoord1 : v.texcoord);
+        }
+        t.at[set] = (uv[0] + uv[1] + uv[2]) / 3.0;
+        t.dx[set] = uv[1] - uv[0];
+        t.dy[set] = uv[2] - uv[0];
+    }
+    return t;
+}
+
+Texcoords vertexTexcoords(const Scene& scene, uint32_t v) {
+    const Vertex& vertex = scene.vertices[v];
+    const double width = vertex.texcoordFootprint;
+    Texcoords t{};
+    t.at[0] = glm::dvec2(vertex.texcoord);
+    t.at[1] = glm::dvec2(vertex.texcoord1);
+    for (int set = 0; set < 2; ++set) t.dx[set] = {width, 0.0}, t.dy[set] = {0.0, width};
+    return t;
 }
 
 }  // namespace illum::reference

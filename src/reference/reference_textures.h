@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <vector>
 
 #include "material_mapping.h"
@@ -51,5 +52,25 @@ struct PixelMaterial {
 PixelMaterial pixelMaterial(const MipChains& chains, const Material& m, const Texcoords& texcoords,
                             const glm::dvec3& vertexColour, bool phongShading, bool environment,
                             std::vector<TextureValue>* read = nullptr);
+
+// Flat's and Gouraud's material where they evaluate the model, a face's
+// centroid or a vertex (shaders/material.glsl, pointShininess; docs/design.md,
+// "Textures at the points"): `pixel` (pixelMaterial without Phong shading)
+// with, for a metallic-roughness material with a roughness texture, n_s
+// from that texture at `at` and k_s times (n_s + 2) / 8; `specularScale`
+// is that factor (1 otherwise), which the pixel's F0 times the point's
+// scaled specular sum makes whole.
+struct PointMaterial {
+    PixelMaterial material;
+    double specularScale = 1.0;
+    std::optional<TextureValue> texel;  // what the roughness texture read there
+};
+PointMaterial pointMaterial(const MipChains& chains, const Material& m, const PixelMaterial& pixel, const Texcoords& at);
+
+// The texture coordinates and footprint of flat's point, the centroid of
+// triangle `corners` over its two edges from the first corner, and of
+// Gouraud's, vertex `v` over a square of its fan's width.
+Texcoords centroidTexcoords(const Scene& scene, const uint32_t* corners);
+Texcoords vertexTexcoords(const Scene& scene, uint32_t v);
 
 }  // namespace illum::reference

@@ -52,6 +52,12 @@ struct Vertex {
     glm::vec4 colour{1.0f};     // COLOR_0: rgb scales the base colour (k_a and k_d), a the alpha
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz unit tangent, w bitangent sign (normal maps)
     uint32_t material = 0;
+    // How wide the fan of triangles around the vertex is in texture
+    // coordinates, sqrt(2 x their mean area there), in the set its
+    // material's metallic-roughness texture reads; 0 where it has none.
+    // Gouraud reads that texture at the vertex over this footprint
+    // (docs/design.md, "Textures at the points"). SceneBuilder::finish sets it.
+    float texcoordFootprint = 0.0f;
 };
 
 // What a stroke is: glTF's points, or its lines (LINES, LINE_LOOP, LINE_STRIP).

@@ -86,6 +86,33 @@ void SceneBuilder::addModel(const Model& model, const glm::mat4& transform, cons
     }
 }
 
+namespace {
+
+// Vertex::texcoordFootprint for every vertex of a triangle whose material
+// reads a metallic-roughness texture: the mean area of its fan in that
+// texture's coordinate set, as the width of a square of twice that area
+// (the footprint a face's two edges span, textures.glsl).
+void setTexcoordFootprints(Scene& scene) {
+    std::vector<double> area(scene.vertices.size(), 0.0);
+    std::vector<uint32_t> faces(scene.vertices.size(), 0);
+    for (size_t t = 0; t + 2 < scene.indices.size(); t += 3) {
+        const uint32_t* idx = &scene.indices[t];
+        const Material& m = scene.materials[scene.vertices[idx[0]].material];
+        if (m.kind != MaterialKind::MetallicRoughness || m.metallicRoughnessTexture.index < 0) continue;
+        auto uv = [&](int k) {
+            const Vertex& v = scene.vertices[idx[k]];
+            return glm::dvec2(m.metallicRoughnessTexture.texCoord == 1 ? v.texcoord1 : v.texcoord);
+        };
+        glm::dvec2 e1 = uv(1) - uv(0), e2 = uv(2) - uv(0);
+        double faceArea = 0.5 * std::abs(e1.x * e2.y - e1.y * e2.x);
+        for (int k = 0; k < 3; ++k) area[idx[k]] += faceArea, ++faces[idx[k]];
+    }
+    for (size_t i = 0; i < scene.vertices.size(); ++i)
+        scene.vertices[i].texcoordFootprint = faces[i] ? float(std::sqrt(2.0 * area[i] / faces[i])) : 0.0f;
+}
+
+}  // namespace
+
 void SceneBuilder::finish(Scene& scene) {
     scene.vertices = std::move(geometry_.vertices);
     scene.indices = std::move(geometry_.indices);
@@ -96,6 +123,7 @@ void SceneBuilder::finish(Scene& scene) {
     scene.notes = std::move(geometry_.notes);
     scene.objects = std::move(geometry_.objects);
     if (scene.materials.empty()) scene.materials.push_back(Material{});
+    setTexcoordFootprints(scene);
     Bounds bounds;
     if (!scene.vertices.empty()) {
         bounds.min = bounds.max = scene.vertices.front().position;
