@@ -398,6 +398,9 @@ std::string explanationText(const Scene& scene, const ExplainedPixel& p) {
     if (px.flipped) out += "            double-sided, seen from behind: every normal flipped toward the viewer\n";
     out += printf("  material  %u (%s): ", px.material, materialKindName(m.kind)) +
            coefficientsText(px.coefficients, s.shading == Shading::Whitted) + "\n";
+    if (std::any_of(px.evaluations.begin(), px.evaluations.end(), [](const Evaluation& e) { return e.texel.has_value(); }))
+        out += "            k_s is F0 alone, n_s the factor's: each point below takes its n_s from the roughness "
+               "texture, and k_s = F0 (n_s + 2) / 8\n";
     for (const reference::TextureValue& t : px.textures)
         out += printf("  texture   %s: texture %d reads ", t.slot, t.texture) + vec(t.value) + "\n";
     out += "  P         " + vec(px.P) + "\n";
