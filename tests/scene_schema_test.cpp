@@ -104,8 +104,9 @@ TEST(SceneSchema, AcceptsEverySceneFileOfTheProject) {
 
 TEST(SceneSchema, RejectsEachBadSceneFileThatOneValueMakesBad) {
     std::string dir = freshTestDirectory("scene_schema_bad_");
+    const std::vector<BadScene> cases = badSceneFiles();
     std::vector<std::string> files;
-    for (const BadScene& bad : badSceneFiles()) {
+    for (const BadScene& bad : cases) {
         std::string path = writeFile(dir + "/" + bad.name, bad.text);
         files.push_back(path);
         // The loader refuses each (the command-line test checks its one line and exit status).
@@ -118,7 +119,7 @@ TEST(SceneSchema, RejectsEachBadSceneFileThatOneValueMakesBad) {
     }
     std::map<std::string, Verdict> verdicts = validated(files);
     for (size_t i = 0; i < files.size(); ++i) {
-        const BadScene& bad = badSceneFiles()[i];
+        const BadScene& bad = cases[i];
         const Verdict& verdict = verdicts[files[i]];
         if (bad.schemaCannot.empty())
             EXPECT_EQ(verdict.result, "invalid") << bad.name << " (the loader: " << bad.expected << ")";
