@@ -51,8 +51,8 @@ void main() {
     uint slot = 2u * i;
     Material m;
     // The point's texture coordinates and footprint (docs/design.md,
-    // "Textures at the points"): a face's centroid over its two edges from
-    // the first corner; a vertex over the square of its fan's width.
+    // "Textures at the points"): a square of the face's width, or of the
+    // vertex's fan's, sqrt(2 x area) in each texture coordinate set.
     PixelTexcoords texcoords;
     if (SHADING == ILLUM_SHADING_FLAT) {
         if (i >= frame.counts.w) return;
@@ -61,7 +61,9 @@ void main() {
         m = materialAt(triangleMaterial(t));
         N = doubleSided(m) && seenFromBehind(t) ? -faceNormal(t) : faceNormal(t);
         vec4 uv0 = vertices[t.index[0]].texcoord, uv1 = vertices[t.index[1]].texcoord, uv2 = vertices[t.index[2]].texcoord;
-        texcoords = PixelTexcoords((uv0 + uv1 + uv2) / 3.0, uv1 - uv0, uv2 - uv0);
+        vec4 e1 = uv1 - uv0, e2 = uv2 - uv0;
+        float width0 = sqrt(abs(e1.x * e2.y - e1.y * e2.x)), width1 = sqrt(abs(e1.z * e2.w - e1.w * e2.z));
+        texcoords = PixelTexcoords((uv0 + uv1 + uv2) / 3.0, vec4(width0, 0.0, width1, 0.0), vec4(0.0, width0, 0.0, width1));
     } else {
         if (i >= frame.counts2.x) return;
         P = vertices[i].position.xyz;

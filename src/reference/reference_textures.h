@@ -68,8 +68,9 @@ struct PointMaterial {
 PointMaterial pointMaterial(const MipChains& chains, const Material& m, const PixelMaterial& pixel, const Texcoords& at);
 
 // The texture coordinates and footprint of flat's point, the centroid of
-// triangle `corners` over its two edges from the first corner, and of
-// Gouraud's, vertex `v` over a square of its fan's width.
+// triangle `corners` over a square of the face's width (sqrt(2 x its area)
+// in each set), and of Gouraud's, vertex `v` over a square of its fan's
+// width (Vertex::texcoordFootprint).
 Texcoords centroidTexcoords(const Scene& scene, const uint32_t* corners);
 Texcoords vertexTexcoords(const Scene& scene, uint32_t v);
 

@@ -91,7 +91,7 @@ namespace {
 // Vertex::texcoordFootprint for every vertex of a triangle whose material
 // reads a metallic-roughness texture: the mean area of its fan in that
 // texture's coordinate set, as the width of a square of twice that area
-// (the footprint a face's two edges span, textures.glsl).
+// (flat's footprint for a face of that area, light_points.comp).
 void setTexcoordFootprints(Scene& scene) {
     std::vector<double> area(scene.vertices.size(), 0.0);
     std::vector<uint32_t> faces(scene.vertices.size(), 0);
