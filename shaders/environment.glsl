@@ -8,6 +8,23 @@
 
 const float kPi = 3.14159265358979;
 
+// The frame's environment values (Frame::irradiance, Frame::environment),
+// which readEnvironmentFrame() copies here at the top of main(). Read where
+// they are used, inside the shading's branches, lavapipe 22.3 loaded each
+// per lane, a gather for every one of E's 27 numbers (docs/benchmarks.md,
+// "Environment light").
+struct EnvironmentFrame {
+    vec3 irradiance[9];
+    vec4 settings;
+};
+EnvironmentFrame environmentFrame;
+
+void readEnvironmentFrame() {
+    if (!ENVIRONMENT) return;
+    for (int i = 0; i < 9; ++i) environmentFrame.irradiance[i] = frame.irradiance[i].rgb;
+    environmentFrame.settings = frame.environment;
+}
+
 // Where level k of the ladder lies in ILLUM_BINDING_ENVIRONMENT: (first
 // texel, width); its height is half. The widths are fixed
 // (ILLUM_ENVIRONMENT_WIDTH_*) but the last, the map's own
@@ -21,7 +38,7 @@ ivec2 levelPlace(int k) {
                 (k > 3 ? w3 * w3 / 2 : 0) + (k > 4 ? w4 * w4 / 2 : 0) + (k > 5 ? w5 * w5 / 2 : 0) +
                 (k > 6 ? w6 * w6 / 2 : 0);
     int width = k == 0 ? w0 : k == 1 ? w1 : k == 2 ? w2 : k == 3 ? w3 : k == 4 ? w4 : k == 5 ? w5 : k == 6 ? w6
-                                                                                                   : int(frame.environment.z);
+                                                                                                   : int(environmentFrame.settings.z);
     return ivec2(first, width);
 }
 
@@ -65,10 +82,9 @@ vec3 environmentRadiance(vec3 d) { return sampleLevel(ILLUM_ENVIRONMENT_LEVELS -
 // times their harmonics' constants (EnvironmentBuffers::describe), so that
 // each pixel's nine terms are a product and an add each.
 vec3 environmentIrradiance(vec3 N) {
-    vec3 E = frame.irradiance[0].rgb + N.y * frame.irradiance[1].rgb + N.z * frame.irradiance[2].rgb +
-             N.x * frame.irradiance[3].rgb + (N.x * N.y) * frame.irradiance[4].rgb +
-             (N.y * N.z) * frame.irradiance[5].rgb + (3.0 * N.z * N.z - 1.0) * frame.irradiance[6].rgb +
-             (N.x * N.z) * frame.irradiance[7].rgb + (N.x * N.x - N.y * N.y) * frame.irradiance[8].rgb;
+    vec3 c[9] = environmentFrame.irradiance;
+    vec3 E = c[0] + N.y * c[1] + N.z * c[2] + N.x * c[3] + (N.x * N.y) * c[4] + (N.y * N.z) * c[5] +
+             (3.0 * N.z * N.z - 1.0) * c[6] + (N.x * N.z) * c[7] + (N.x * N.x - N.y * N.y) * c[8];
     return max(E, vec3(0.0));
 }
 
@@ -79,13 +95,29 @@ float lobeLevel(float exponent) {
     return 7.0 - 1024.0 / exponent;
 }
 
+// One read of the ladder: along `direction` at a fractional `level`, times
+// `weight` (0: nothing to add). The shading pass makes one per pixel, for
+// Phong's specular term or for the background: Mesa 22.3 runs every side of
+// a branch, so each place that samples the ladder cost every pixel
+// (docs/benchmarks.md, "Environment light").
+struct EnvironmentLookup {
+    vec3 direction;
+    float level;
+    vec3 weight;
+};
+
+const EnvironmentLookup kNoEnvironmentLookup = EnvironmentLookup(vec3(0.0, 0.0, 1.0), 0.0, vec3(0.0));
+
+vec3 lookUp(EnvironmentLookup look) { return look.weight * sampleEnvironment(look.direction, look.level); }
+
 // The model's specular sum over the environment at a point of normal N
-// seen along V (toward the eye), for the frame's specular term.
-vec3 environmentSpecular(vec3 N, vec3 V, float ns) {
+// seen along V (toward the eye), for the frame's specular term: the lobe's
+// energy times the ladder at its level around the reflection vector.
+EnvironmentLookup specularLookup(vec3 N, vec3 V, float ns) {
     vec3 R = 2.0 * dot(N, V) * N - V;
     bool phong = SPECULAR == ILLUM_SPECULAR_PHONG;
     float energy = phong ? 2.0 / (ns + 1.0) : 8.0 * (1.0 - exp2(-(ns + 2.0) / 2.0)) / (ns + 2.0);
-    return energy * sampleEnvironment(R, lobeLevel(phong ? ns : ns / 4.0));
+    return EnvironmentLookup(R, lobeLevel(phong ? ns : ns / 4.0), vec3(energy));
 }
 
 // The ambient light at a normal: E(N) with an environment, else the scene's I_a.
@@ -93,14 +125,14 @@ vec3 ambientLight(vec3 N) { return ENVIRONMENT ? environmentIrradiance(N) : fram
 
 // The environment's specular sum added to the lights' (none without one).
 void addEnvironmentSpecular(inout LightSums sums, vec3 N, vec3 V, float ns) {
-    if (ENVIRONMENT) sums.specular += environmentSpecular(N, V, ns);
+    if (ENVIRONMENT) sums.specular += lookUp(specularLookup(N, V, ns));
 }
 
-// What a pixel whose ray meets nothing shows: the environment at the
-// background's level, a whole one (Frame::environment), or the scene's colour.
-vec3 backgroundAlong(vec3 d) {
-    if (!ENVIRONMENT || frame.environment.x == 0.0) return frame.background.rgb;
-    return sampleLevel(int(frame.environment.y), equirectCoordinates(d));
-}
+// True where a pixel whose ray meets nothing shows the environment, else the
+// scene's background colour.
+bool backgroundShowsEnvironment() { return ENVIRONMENT && environmentFrame.settings.x != 0.0; }
+
+// The environment such a pixel shows along d: the background's level, a whole one (Frame::environment).
+EnvironmentLookup backgroundLookup(vec3 d) { return EnvironmentLookup(d, environmentFrame.settings.y, vec3(1.0)); }
 
 #endif

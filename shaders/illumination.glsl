@@ -107,4 +107,10 @@ vec3 viewedColour(Coefficients c, LightSums sums, vec3 ambientLight) {
                                          : c.emission + ambient + diffuse + specular;
 }
 
+// What the view shows of a specular sum: k_s times it, or nothing in the
+// ambient and diffuse views (viewedColour).
+vec3 shownSpecular(Coefficients c) {
+    return VIEW == ILLUM_VIEW_AMBIENT || VIEW == ILLUM_VIEW_DIFFUSE ? vec3(0.0) : c.ks;
+}
+
 #endif

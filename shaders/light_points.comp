@@ -45,6 +45,7 @@ layout(local_size_x = ILLUM_POINTS_GROUP) in;
 #include "environment.glsl"
 
 void main() {
+    readEnvironmentFrame();
     // Large meshes are dispatched as a 2-D grid of groups (maxComputeWorkGroupCount).
     uint i = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * ILLUM_POINTS_GROUP + gl_GlobalInvocationID.x;
     vec3 P, N;

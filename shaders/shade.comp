@@ -118,15 +118,18 @@ void writePixel(uvec2 pixel, vec3 value) {
     imageStore(displayImage, ivec2(pixel), vec4(OUTPUT == ILLUM_OUTPUT_SRGB_BGRA ? encoded.bgr : encoded, 1.0));
 }
 
-// The pixel's colour; false where this dispatch leaves the pixel to another:
-// the light sums to the next block's (Phong's blocks), or an overflowing
-// tile to the dispatch over those (OVERFLOWING_TILES).
-bool shadePixel(uvec2 pixel, out vec3 colour) {
+// The pixel's colour, but for what it reads of the environment: `look`
+// says that, and main() adds it, so that the ladder is sampled in one place
+// (environment.glsl, EnvironmentLookup). False where this dispatch leaves the
+// pixel to another: the light sums to the next block's (Phong's blocks), or
+// an overflowing tile to the dispatch over those (OVERFLOWING_TILES).
+bool shadePixel(uvec2 pixel, out vec3 colour, inout EnvironmentLookup look) {
     uint id = imageLoad(visibility, ivec2(pixel)).r;
     if (id == 0u) {
         vec3 origin, direction;
         cameraRay(pixel, origin, direction);
-        colour = backgroundAlong(direction);
+        colour = backgroundShowsEnvironment() ? vec3(0.0) : frame.background.rgb;
+        if (backgroundShowsEnvironment()) look = backgroundLookup(direction);
         return true;
     }
     if (isStroke(id)) {
@@ -239,7 +242,10 @@ bool shadePixel(uvec2 pixel, out vec3 colour) {
     } else {
         ambient = ambientLight(N);
     }
-    if (PER_PIXEL) addEnvironmentSpecular(sums, N, viewVector(P), c.ns);
+    if (ENVIRONMENT && PER_PIXEL) {
+        look = specularLookup(N, viewVector(P), c.ns);
+        look.weight *= shownSpecular(c);
+    }
     colour = viewedColour(c, sums, ambient);
 #if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
     // The primary ray's direction from the eye to P, under either camera.
@@ -262,13 +268,18 @@ void countRays() {
 #endif
 
 void main() {
+    readEnvironmentFrame();
     uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel()
                                     : gl_WorkGroupID.xy * uvec2(ILLUM_SHADE_GROUP_X, ILLUM_SHADE_GROUP_Y) + pixelInGroup();
     if (any(greaterThanEqual(pixel, frame.counts.xy))) return;
     // One store (and sRGB encoding) in one place: lavapipe runs every side of
     // a branch, so a store on each early way out cost each (docs/benchmarks.md).
     vec3 colour;
-    if (shadePixel(pixel, colour)) writePixel(pixel, colour);
+    EnvironmentLookup look = kNoEnvironmentLookup;
+    if (shadePixel(pixel, colour, look)) {
+        if (ENVIRONMENT) colour += lookUp(look);
+        writePixel(pixel, colour);
+    }
 #if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
     if (SHADING == ILLUM_SHADING_WHITTED) countRays();
 #endif

@@ -278,6 +278,10 @@ TEST_F(EnvironmentTest, AConstantEnvironmentIsTheAmbientItReplacesPlusASpecularT
         settings.view = View::Shaded;
         Renderer renderer(*context_, constant);
         expectRenderMatchesReference(renderer, constant, settings, 500, kTolerance);
+        // The specular view shows the environment's term with the lights'
+        // (Phong adds it after the rest of the pixel, shade.comp).
+        settings.view = View::Specular;
+        expectRenderMatchesReference(renderer, constant, settings, 500, kTolerance);
     }
 }
 
