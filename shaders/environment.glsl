@@ -8,6 +8,14 @@
 
 const float kPi = 3.14159265358979;
 
+// int(x) for a whole number x below 2^22 in magnitude, read from the bits of
+// x + 1.5 * 2^23, whose last 23 bits then hold x + 2^22: Mesa 25's lavapipe
+// converts a vector of floats to integers one lane at a time.
+int wholeToInt(float x) {
+    precise float biased = x + 12582912.0;
+    return floatBitsToInt(biased) - 0x4B400000;
+}
+
 // The frame's environment values (Frame::irradiance, Frame::environment),
 // which readEnvironmentFrame() copies here at the top of main(). Read where
 // they are used, inside the shading's branches, lavapipe 22.3 loaded each
@@ -16,6 +24,7 @@ const float kPi = 3.14159265358979;
 struct EnvironmentFrame {
     vec3 irradiance[9];
     vec4 settings;
+    int mapWidth;  // the ladder's last level's, settings.z
 };
 EnvironmentFrame environmentFrame;
 
@@ -23,6 +32,7 @@ void readEnvironmentFrame() {
     if (!ENVIRONMENT) return;
     for (int i = 0; i < 9; ++i) environmentFrame.irradiance[i] = frame.irradiance[i].rgb;
     environmentFrame.settings = frame.environment;
+    environmentFrame.mapWidth = wholeToInt(frame.environment.z);
 }
 
 // Where level k of the ladder lies in ILLUM_BINDING_ENVIRONMENT: (first
@@ -38,14 +48,18 @@ ivec2 levelPlace(int k) {
                 (k > 3 ? w3 * w3 / 2 : 0) + (k > 4 ? w4 * w4 / 2 : 0) + (k > 5 ? w5 * w5 / 2 : 0) +
                 (k > 6 ? w6 * w6 / 2 : 0);
     int width = k == 0 ? w0 : k == 1 ? w1 : k == 2 ? w2 : k == 3 ? w3 : k == 4 ? w4 : k == 5 ? w5 : k == 6 ? w6
-                                                                                                   : int(environmentFrame.settings.z);
+                                                                                                   : environmentFrame.mapWidth;
     return ivec2(first, width);
 }
 
 // Where unit direction d falls on the equirectangular levels (environment.h,
 // equirectCoordinates). The polar angle by atan: lavapipe's acos is coarse
-// enough to move a sharp level's sample visibly.
-vec2 equirectCoordinates(vec3 d) { return vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), atan(length(d.xz), d.y) / kPi); }
+// enough to move a sharp level's sample visibly. Times 1 / pi, as a
+// division by pi stays a division on lavapipe.
+vec2 equirectCoordinates(vec3 d) {
+    const float inversePi = 1.0 / kPi;
+    return vec2(0.5 + atan(d.x, -d.z) * (0.5 * inversePi), atan(length(d.xz), d.y) * inversePi);
+}
 
 // Level k bilinearly at uv: x wraps around, y clamps at the poles. uv is in
 // [0, 1], so a tap is at most one texel off either edge, and a select wraps
@@ -56,7 +70,7 @@ vec3 sampleLevel(int k, vec2 uv) {
     vec2 coord = uv * vec2(w, h) - 0.5;
     vec2 base = floor(coord);
     vec2 f = coord - base;
-    int x0 = int(base.x), y0 = int(base.y);
+    int x0 = wholeToInt(base.x), y0 = wholeToInt(base.y);
     int x1 = x0 + 1;
     x0 = x0 < 0 ? x0 + w : x0;
     x1 = x1 >= w ? x1 - w : x1;
@@ -70,7 +84,7 @@ vec3 sampleLevel(int k, vec2 uv) {
 // blended (environment.h, sampleEnvironment).
 vec3 sampleEnvironment(vec3 d, float level) {
     level = clamp(level, 0.0, float(ILLUM_ENVIRONMENT_LEVELS - 1));
-    int lower = min(int(floor(level)), ILLUM_ENVIRONMENT_LEVELS - 2);
+    int lower = min(wholeToInt(floor(level)), ILLUM_ENVIRONMENT_LEVELS - 2);
     vec2 uv = equirectCoordinates(d);
     return mix(sampleLevel(lower, uv), sampleLevel(lower + 1, uv), level - float(lower));
 }
