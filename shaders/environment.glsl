@@ -19,7 +19,7 @@ int wholeToInt(float x) {
 // The frame's environment values (Frame::irradiance, Frame::environment),
 // which readEnvironmentFrame() copies here at the top of main(). Read where
 // they are used, inside the shading's branches, lavapipe 22.3 loaded each
-// per lane, a gather for every one of E's 27 numbers (docs/benchmarks.md,
+// per lane, a gather for every one of E's 27 numbers (docs/design.md,
 // "Environment light").
 struct EnvironmentFrame {
     vec3 irradiance[9];
@@ -113,7 +113,7 @@ float lobeLevel(float exponent) {
 // `weight` (0: nothing to add). The shading pass makes one per pixel, for
 // Phong's specular term or for the background: Mesa 22.3 runs every side of
 // a branch, so each place that samples the ladder cost every pixel
-// (docs/benchmarks.md, "Environment light").
+// (docs/design.md, "Environment light").
 struct EnvironmentLookup {
     vec3 direction;
     float level;
