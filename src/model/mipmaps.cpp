@@ -63,4 +63,11 @@ std::vector<bool> texturesReadAsColour(const std::vector<Material>& materials, s
     return colour;
 }
 
+double texcoordTriangleArea(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    const glm::dvec2 e1 = b - a, e2 = c - a;
+    return 0.5 * std::abs(e1.x * e2.y - e1.y * e2.x);
+}
+
+double pointFootprintWidth(double area) { return std::sqrt(2.0 * area); }
+
 }  // namespace illum

@@ -18,4 +18,10 @@ std::vector<Texture> mipChain(const Texture& texture, bool srgb);
 // and gets that chain in both).
 std::vector<bool> texturesReadAsColour(const std::vector<Material>& materials, size_t textureCount);
 
+// Where flat and Gouraud read a texture (docs/design.md, "Textures at the
+// points"): a triangle's area in texture coordinates, and the width of the
+// square footprint of a point that stands for an area A, sqrt(2 A).
+double texcoordTriangleArea(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+double pointFootprintWidth(double area);
+
 }  // namespace illum

@@ -173,8 +173,7 @@ Texcoords centroidTexcoords(const Scene& scene, const uint32_t* corners) {
             const Vertex& v = scene.vertices[corners[k]];
             uv[k] = glm::dvec2(set == 1 ? v.texcoord1 : v.texcoord);
         }
-        const glm::dvec2 e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
-        const double width = std::sqrt(std::abs(e1.x * e2.y - e1.y * e2.x));
+        const double width = pointFootprintWidth(texcoordTriangleArea(uv[0], uv[1], uv[2]));
         t.at[set] = (uv[0] + uv[1] + uv[2]) / 3.0;
         t.dx[set] = {width, 0.0};
         t.dy[set] = {0.0, width};

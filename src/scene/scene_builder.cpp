@@ -5,6 +5,7 @@
 
 #include "errors.h"
 #include "material_mapping.h"
+#include "mipmaps.h"
 #include "scene_checks.h"
 
 namespace illum {
@@ -103,12 +104,11 @@ void setTexcoordFootprints(Scene& scene) {
             const Vertex& v = scene.vertices[idx[k]];
             return glm::dvec2(m.metallicRoughnessTexture.texCoord == 1 ? v.texcoord1 : v.texcoord);
         };
-        glm::dvec2 e1 = uv(1) - uv(0), e2 = uv(2) - uv(0);
-        double faceArea = 0.5 * std::abs(e1.x * e2.y - e1.y * e2.x);
+        const double faceArea = texcoordTriangleArea(uv(0), uv(1), uv(2));
         for (int k = 0; k < 3; ++k) area[idx[k]] += faceArea, ++faces[idx[k]];
     }
     for (size_t i = 0; i < scene.vertices.size(); ++i)
-        scene.vertices[i].texcoordFootprint = faces[i] ? float(std::sqrt(2.0 * area[i] / faces[i])) : 0.0f;
+        scene.vertices[i].texcoordFootprint = faces[i] ? float(pointFootprintWidth(area[i] / faces[i])) : 0.0f;
 }
 
 }  // namespace
