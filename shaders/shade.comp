@@ -128,8 +128,12 @@ bool shadePixel(uvec2 pixel, out vec3 colour, inout EnvironmentLookup look) {
     if (id == 0u) {
         vec3 origin, direction;
         cameraRay(pixel, origin, direction);
-        colour = backgroundShowsEnvironment() ? vec3(0.0) : frame.background.rgb;
-        if (backgroundShowsEnvironment()) look = backgroundLookup(direction);
+        if (backgroundShowsEnvironment()) {
+            colour = vec3(0.0);
+            look = backgroundLookup(direction);
+        } else {
+            colour = frame.background.rgb;
+        }
         return true;
     }
     if (isStroke(id)) {
