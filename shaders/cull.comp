@@ -46,6 +46,7 @@ void append(uint light, uint base) {
 }
 
 void main() {
+    readCameraFrame();
     const uint threads = ILLUM_TILE_SIZE * ILLUM_TILE_SIZE / 16;
     uint local = gl_LocalInvocationIndex;
     uint tile = gl_WorkGroupID.y * frame.tiles.x + gl_WorkGroupID.x;

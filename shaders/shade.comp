@@ -273,6 +273,7 @@ void countRays() {
 
 void main() {
     readEnvironmentFrame();
+    readCameraFrame();
     uvec2 pixel = OVERFLOWING_TILES ? overflowingTilePixel()
                                     : gl_WorkGroupID.xy * uvec2(ILLUM_SHADE_GROUP_X, ILLUM_SHADE_GROUP_Y) + pixelInGroup();
     if (any(greaterThanEqual(pixel, frame.counts.xy))) return;

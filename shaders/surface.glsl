@@ -45,18 +45,36 @@ bool seenFromBehind(Triangle t) {
     return dot(n, toEye) < 0.0;
 }
 
+// The camera's rays (Frame::eye, forward, right, up and the image's size),
+// which readCameraFrame() copies here at the top of main(), as
+// environment.glsl's EnvironmentFrame: read where the rays are made, inside
+// the shading's branches, lavapipe 22.3 loaded each number lane by lane.
+// Every pass that makes a camera ray (cameraRayAt) calls readCameraFrame().
+struct CameraFrame {
+    vec3 eye;
+    bool orthographic;
+    vec3 forward, right, up;
+    vec2 imageSize;
+};
+CameraFrame cameraFrame;
+
+void readCameraFrame() {
+    cameraFrame = CameraFrame(frame.eye.xyz, frame.eye.w > 0.5, frame.forward.xyz, frame.right.xyz, frame.up.xyz,
+                              vec2(frame.counts.xy));
+}
+
 // The ray through `position` on the image, in pixels (pixel centres are at
 // +0.5): a pixel's own ray, or a neighbour's for a texture's footprint.
 void cameraRayAt(vec2 position, out vec3 origin, out vec3 direction) {
-    vec2 ndc = position / vec2(frame.counts.xy) * 2.0 - 1.0;
+    vec2 ndc = position / cameraFrame.imageSize * 2.0 - 1.0;
     // Image row 0 is the top: +y in NDC points down in Vulkan.
-    vec3 offset = ndc.x * frame.right.xyz - ndc.y * frame.up.xyz;
-    if (frame.eye.w > 0.5) {
-        origin = frame.eye.xyz + offset;
-        direction = frame.forward.xyz;
+    vec3 offset = ndc.x * cameraFrame.right - ndc.y * cameraFrame.up;
+    if (cameraFrame.orthographic) {
+        origin = cameraFrame.eye + offset;
+        direction = cameraFrame.forward;
     } else {
-        origin = frame.eye.xyz;
-        direction = normalize(frame.forward.xyz + offset);
+        origin = cameraFrame.eye;
+        direction = normalize(cameraFrame.forward + offset);
     }
 }
 
