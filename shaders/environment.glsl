@@ -36,20 +36,19 @@ void readEnvironmentFrame() {
 }
 
 // Where level k of the ladder lies in ILLUM_BINDING_ENVIRONMENT: (first
-// texel, width); its height is half. The widths are fixed
-// (ILLUM_ENVIRONMENT_WIDTH_*) but the last, the map's own
-// (Frame::environment.z), so the place is arithmetic: an array in the frame
-// uniform indexed per lane cost lavapipe a gather for each use.
+// texel, width); its height is half. Each level but the last has a slot of
+// its own (ILLUM_ENVIRONMENT_SLOT) and a fixed width, a power of 2, whose
+// log2 a 4-bit field of log2Widths holds; the last's width is the map's
+// (Frame::environment.z). Levels packed end to end cost lavapipe a chain of
+// selects to place, and a table in the frame uniform indexed per lane a
+// gather for each use.
 ivec2 levelPlace(int k) {
-    const int w0 = ILLUM_ENVIRONMENT_WIDTH_0, w1 = ILLUM_ENVIRONMENT_WIDTH_1, w2 = ILLUM_ENVIRONMENT_WIDTH_2,
-              w3 = ILLUM_ENVIRONMENT_WIDTH_3, w4 = ILLUM_ENVIRONMENT_WIDTH_4, w5 = ILLUM_ENVIRONMENT_WIDTH_5,
-              w6 = ILLUM_ENVIRONMENT_WIDTH_6;
-    int first = (k > 0 ? w0 * w0 / 2 : 0) + (k > 1 ? w1 * w1 / 2 : 0) + (k > 2 ? w2 * w2 / 2 : 0) +
-                (k > 3 ? w3 * w3 / 2 : 0) + (k > 4 ? w4 * w4 / 2 : 0) + (k > 5 ? w5 * w5 / 2 : 0) +
-                (k > 6 ? w6 * w6 / 2 : 0);
-    int width = k == 0 ? w0 : k == 1 ? w1 : k == 2 ? w2 : k == 3 ? w3 : k == 4 ? w4 : k == 5 ? w5 : k == 6 ? w6
-                                                                                                   : environmentFrame.mapWidth;
-    return ivec2(first, width);
+    const int log2Widths = findLSB(ILLUM_ENVIRONMENT_WIDTH_0) | findLSB(ILLUM_ENVIRONMENT_WIDTH_1) << 4 |
+                           findLSB(ILLUM_ENVIRONMENT_WIDTH_2) << 8 | findLSB(ILLUM_ENVIRONMENT_WIDTH_3) << 12 |
+                           findLSB(ILLUM_ENVIRONMENT_WIDTH_4) << 16 | findLSB(ILLUM_ENVIRONMENT_WIDTH_5) << 20 |
+                           findLSB(ILLUM_ENVIRONMENT_WIDTH_6) << 24;
+    int width = k == ILLUM_ENVIRONMENT_LEVELS - 1 ? environmentFrame.mapWidth : 1 << ((log2Widths >> (4 * k)) & 15);
+    return ivec2(k * ILLUM_ENVIRONMENT_SLOT, width);
 }
 
 // Where unit direction d falls on the equirectangular levels (environment.h,

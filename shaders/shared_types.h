@@ -122,8 +122,10 @@ using mat4 = glm::mat4;
 
 // The environment's ladder of prefiltered levels (src/model/environment.h,
 // kEnvironmentLevels), and the widths of all but the last (the map's own),
-// whose heights are half: fixed, so that a shader finds a level's texels by
-// arithmetic (environment.glsl, levelPlace).
+// whose heights are half: fixed powers of 2, so that a shader finds a
+// level's texels by arithmetic (environment.glsl, levelPlace). In the
+// buffer each of those levels has a slot the size of the largest, and the
+// last follows them: level k starts at texel k * ILLUM_ENVIRONMENT_SLOT.
 #define ILLUM_ENVIRONMENT_LEVELS 8
 #define ILLUM_ENVIRONMENT_WIDTH_0 16
 #define ILLUM_ENVIRONMENT_WIDTH_1 32
@@ -132,6 +134,7 @@ using mat4 = glm::mat4;
 #define ILLUM_ENVIRONMENT_WIDTH_4 64
 #define ILLUM_ENVIRONMENT_WIDTH_5 128
 #define ILLUM_ENVIRONMENT_WIDTH_6 256
+#define ILLUM_ENVIRONMENT_SLOT (ILLUM_ENVIRONMENT_WIDTH_6 * ILLUM_ENVIRONMENT_WIDTH_6 / 2)
 
 // Where the shading pass writes each pixel (ILLUM_CONST_OUTPUT, RenderSettings::output):
 // linear 32-bit floats (the files, the readback); or, for a window whose

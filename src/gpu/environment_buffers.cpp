@@ -8,9 +8,13 @@ EnvironmentBuffers::EnvironmentBuffers(const VulkanContext& context, std::shared
     : environment_(std::move(environment)) {
     std::vector<glm::vec4> texels;
     if (environment_) {
-        // One after the other, as environment.glsl's levelPlace finds them.
-        for (const EnvironmentLevel& level : environment_->levels)
-            texels.insert(texels.end(), level.texels.begin(), level.texels.end());
+        // Each level but the last in a slot of ILLUM_ENVIRONMENT_SLOT texels,
+        // and the last after them, as environment.glsl's levelPlace finds them.
+        for (size_t k = 0; k < environment_->levels.size(); ++k) {
+            const std::vector<glm::vec4>& level = environment_->levels[k].texels;
+            texels.insert(texels.end(), level.begin(), level.end());
+            if (k + 1 < environment_->levels.size()) texels.resize((k + 1) * ILLUM_ENVIRONMENT_SLOT, glm::vec4(0.0f));
+        }
     } else {
         texels.push_back(glm::vec4(0.0f));
     }

@@ -18,6 +18,12 @@ constexpr std::array<uint32_t, kEnvironmentLevels - 1> kLevelWidths = {
     ILLUM_ENVIRONMENT_WIDTH_0, ILLUM_ENVIRONMENT_WIDTH_1, ILLUM_ENVIRONMENT_WIDTH_2, ILLUM_ENVIRONMENT_WIDTH_3,
     ILLUM_ENVIRONMENT_WIDTH_4, ILLUM_ENVIRONMENT_WIDTH_5, ILLUM_ENVIRONMENT_WIDTH_6};
 static_assert(kEnvironmentLevels == ILLUM_ENVIRONMENT_LEVELS, "the shaders' ladder is the model's");
+// environment.glsl's levelPlace: each width a power of 2 whose level fits its slot.
+static_assert(std::all_of(kLevelWidths.begin(), kLevelWidths.end(),
+                          [](uint32_t w) {
+                              return w > 0 && (w & (w - 1)) == 0 && w * (w / 2) <= ILLUM_ENVIRONMENT_SLOT;
+                          }),
+              "the shaders place the levels by their widths' log2, each in its slot");
 
 // A level's texel at (x, y): x wraps around, y clamps at the poles.
 glm::dvec3 texelAt(const EnvironmentLevel& level, int x, int y) {
