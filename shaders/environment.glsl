@@ -6,15 +6,9 @@
 #ifndef ILLUM_ENVIRONMENT_GLSL
 #define ILLUM_ENVIRONMENT_GLSL
 
-const float kPi = 3.14159265358979;
+#include "whole_numbers.glsl"
 
-// int(x) for a whole number x below 2^22 in magnitude, read from the bits of
-// x + 1.5 * 2^23, whose last 23 bits then hold x + 2^22: Mesa 25's lavapipe
-// converts a vector of floats to integers one lane at a time.
-int wholeToInt(float x) {
-    precise float biased = x + 12582912.0;
-    return floatBitsToInt(biased) - 0x4B400000;
-}
+const float kPi = 3.14159265358979;
 
 // The frame's environment values (Frame::irradiance, Frame::environment),
 // which readEnvironmentFrame() copies here at the top of main(). Read where

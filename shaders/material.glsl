@@ -7,6 +7,7 @@
 #define ILLUM_MATERIAL_GLSL
 
 #include "textures.glsl"
+#include "whole_numbers.glsl"
 
 struct Coefficients {
     vec3 ka;
@@ -20,6 +21,12 @@ struct Coefficients {
     float ior;
 };
 
+// The material's kind (ILLUM_MATERIAL_*) and its flags (ILLUM_ALPHA_*,
+// ILLUM_DOUBLE_SIDED), which its texels hold as floats (Material::kd.w and
+// normalScale.w).
+int materialKind(Material m) { return wholeToInt(m.kd.w); }
+uint materialFlags(Material m) { return uint(wholeToInt(m.normalScale.w)); }
+
 // A metallic-roughness material's k_r and k_t (material_mapping.cpp):
 // F0 x (1 - roughness)^2, and the transmission factor x the base colour.
 void metallicRoughnessRays(Material m, vec3 base, vec3 f0, float roughness, inout Coefficients c) {
@@ -30,7 +37,7 @@ void metallicRoughnessRays(Material m, vec3 base, vec3 f0, float roughness, inou
 Coefficients materialCoefficients(Material m) {
     Coefficients c = Coefficients(m.ka.rgb, m.kd.rgb, m.ksShininess.rgb, m.ksShininess.w, m.emission.rgb,
                                   m.reflectIor.rgb, m.transmit.rgb, m.reflectIor.w);
-    if (int(m.kd.w) == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
+    if (materialKind(m) == ILLUM_MATERIAL_METALLIC_ROUGHNESS) {
         vec3 f0 = mix(vec3(ILLUM_DIELECTRIC_F0), m.baseColor.rgb, m.baseColor.w);
         metallicRoughnessRays(m, m.baseColor.rgb, f0, m.emission.w, c);
         // The host's k_a keeps F0's share (gpu_types.cpp), which an
@@ -97,7 +104,7 @@ struct PointShininess {
 };
 
 PointShininess pointShininess(Material m, PixelTexcoords texcoords) {
-    if (int(m.kd.w) != ILLUM_MATERIAL_METALLIC_ROUGHNESS || !hasTexture(m, ILLUM_SLOT_METALLIC_ROUGHNESS))
+    if (materialKind(m) != ILLUM_MATERIAL_METALLIC_ROUGHNESS || !hasTexture(m, ILLUM_SLOT_METALLIC_ROUGHNESS))
         return PointShininess(m.ksShininess.w, 1.0);
     float roughness = m.emission.w * sampleSlot(m, ILLUM_SLOT_METALLIC_ROUGHNESS, texcoords, false).g;
     float ns = shininessForRoughness(roughness);
@@ -112,7 +119,7 @@ Coefficients pixelCoefficients(Material m, PixelTexcoords texcoords, vec3 vertex
     Coefficients c = materialCoefficients(m);
     vec3 surface = sampleSlot(m, ILLUM_SLOT_BASE_COLOR, texcoords, true).rgb * vertexColour;
     c.emission *= sampleSlot(m, ILLUM_SLOT_EMISSION, texcoords, true).rgb;
-    int kind = int(m.kd.w);
+    int kind = materialKind(m);
     if (kind == ILLUM_MATERIAL_COEFFICIENTS) {
         c.ka *= surface;
         c.kd *= surface;
@@ -145,7 +152,7 @@ float pixelAlpha(Material m, PixelTexcoords texcoords, float vertexAlpha) {
 // opaque always; masked where alpha >= the cutoff; blended with probability
 // alpha, against `threshold`, uniform in [0, 1) (stochastic transparency).
 bool alphaKeeps(Material m, float alpha, float threshold) {
-    uint flags = uint(m.normalScale.w);
+    uint flags = materialFlags(m);
     if ((flags & ILLUM_ALPHA_MASK) != 0u) return alpha >= m.normalScale.z;
     if ((flags & ILLUM_ALPHA_BLEND) != 0u) return alpha > threshold;
     return true;
@@ -165,6 +172,6 @@ float blendThreshold(uvec2 pixel, uint triangle) {
     return float(h >> 8) * (1.0 / 16777216.0);
 }
 
-bool doubleSided(Material m) { return (uint(m.normalScale.w) & ILLUM_DOUBLE_SIDED) != 0u; }
+bool doubleSided(Material m) { return (materialFlags(m) & ILLUM_DOUBLE_SIDED) != 0u; }
 
 #endif

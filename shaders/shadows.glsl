@@ -32,7 +32,7 @@ bool candidateStops(uint triangle, vec2 hit) {
     vec3 b = vec3(1.0 - hit.x - hit.y, hit.x, hit.y);
     uint corner[3] = {indices[3 * triangle], indices[3 * triangle + 1], indices[3 * triangle + 2]};
     Material m = materialAt(uint(vertices[corner[0]].normal.w));
-    uint flags = uint(m.normalScale.w);
+    uint flags = materialFlags(m);
     if ((flags & (ILLUM_ALPHA_MASK | ILLUM_ALPHA_BLEND)) == 0u) return true;
     PixelTexcoords uv = PixelTexcoords(vec4(0.0), vec4(0.0), vec4(0.0));
     float vertexAlpha = 0.0;
