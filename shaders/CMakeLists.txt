@@ -9,24 +9,38 @@ illum_add_shaders(
 illum_add_shaders(
   TARGET illum_shadow_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
-  VARIANT _shadows DEFINE ILLUM_RAY_QUERIES
+  VARIANT _shadows DEFINES ILLUM_RAY_QUERIES
   SOURCES light_points.comp shade.comp)
 illum_add_shaders(
   TARGET illum_bvh_shadow_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
-  VARIANT _bvh_shadows DEFINE ILLUM_BVH_RAYS
+  VARIANT _bvh_shadows DEFINES ILLUM_BVH_RAYS
   SOURCES light_points.comp shade.comp)
+# Whitted's shading pass, by either ray path, a build of its own
+# (ILLUM_WHITTED, whitted.glsl): its ray tree is most of what the driver
+# compiles, and in the shadow builds behind a constant it made every
+# shadowing Phong pipeline take twice as long to create.
+illum_add_shaders(
+  TARGET illum_whitted_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _whitted DEFINES ILLUM_RAY_QUERIES ILLUM_WHITTED
+  SOURCES shade.comp)
+illum_add_shaders(
+  TARGET illum_bvh_whitted_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _bvh_whitted DEFINES ILLUM_BVH_RAYS ILLUM_WHITTED
+  SOURCES shade.comp)
 # The raster pass again for the attributes G-buffer (ILLUM_WRITE_ATTRIBUTES):
 # it also interpolates and writes the position and the normal.
 illum_add_shaders(
   TARGET illum_attribute_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
-  VARIANT _attributes DEFINE ILLUM_WRITE_ATTRIBUTES
+  VARIANT _attributes DEFINES ILLUM_WRITE_ATTRIBUTES
   SOURCES gbuffer.vert gbuffer.frag strokes.vert strokes.frag)
 # And for Gouraud's colours under the attributes layout (ILLUM_WRITE_COLOURS):
 # it interpolates the vertices' colours instead of the position and normal.
 illum_add_shaders(
   TARGET illum_colour_shaders
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
-  VARIANT _colours DEFINE ILLUM_WRITE_COLOURS
+  VARIANT _colours DEFINES ILLUM_WRITE_COLOURS
   SOURCES gbuffer.vert gbuffer.frag strokes.vert strokes.frag)

@@ -93,13 +93,6 @@ LightSums uniformLightSums(uint first, uint end, vec3 P, vec3 N, vec3 V, float n
     return sums;
 }
 
-// Every light: from the uniform buffer when they fit one block, else from
-// the texel buffer (LIGHT_SOURCE says which, shared_types.h).
-LightSums lightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    if (LIGHT_SOURCE == ILLUM_LIGHTS_TEXELS) return texelLightSums(P, N, V, ns);
-    return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
-}
-
 // One light from another invocation of the subgroup.
 Light shuffledLight(Light light, uint invocation) {
     return Light(subgroupShuffle(light.positionType, invocation), subgroupShuffle(light.directionCosCutoff, invocation),
@@ -164,28 +157,47 @@ LightSums lightSumsInTile(vec3 P, vec3 N, vec3 V, float ns, uint tile, uvec4 cou
     return sums;
 }
 
-// The same sum at one point P over the lights that can reach it, for the
-// per-face and per-vertex passes under culling: the lights without a range,
-// and those the world-space light grid lists in P's cell. A light is listed
+// Where P's cell of the world-space light grid lists its lights in
+// gridLights: (first, count), or (0, 0) outside the grid. A light is listed
 // in every cell its range sphere's box touches, so a light within range of P
 // is in P's cell; the rest are beyond their range, where the window makes
-// them exactly 0. A cell with more than ILLUM_LIGHT_CHUNK lights in all takes
-// the chunked sum over every light instead, as an overflowing tile does.
-#define ILLUM_GLOBAL_LIGHT(K) texelLight(globalLights[K])
-#define ILLUM_CELL_LIGHT(K) texelLight(gridLights[entry.x + (K)])
-LightSums lightSumsInCell(vec3 P, vec3 N, vec3 V, float ns) {
-    uint global = frame.gridDims.w;
+// them exactly 0.
+uvec2 lightGridCell(vec3 P) {
     ivec3 dims = ivec3(frame.gridDims.xyz);
     vec3 g = (P - frame.gridMin.xyz) / frame.gridCell.xyz;  // in cells
     // Within rounding of the grid (light_grid.cpp widens cells by 1e-3 for the same reason).
     bool inGrid = all(greaterThanEqual(g, vec3(-1e-3))) && all(lessThanEqual(g, vec3(dims) + 1e-3));
     ivec3 at = clamp(ivec3(floor(g)), ivec3(0), dims - 1);
-    uvec2 entry = inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
-    if (global + entry.y > ILLUM_LIGHT_CHUNK) return texelLightSums(P, N, V, ns);
+    return inGrid ? gridCells[uint(at.x + dims.x * (at.y + dims.y * at.z))] : uvec2(0u);
+}
+
+// The sum over the lights without a range and those a light-grid cell
+// lists (`entry`, lightGridCell's), in one run.
+#define ILLUM_GLOBAL_LIGHT(K) texelLight(globalLights[K])
+#define ILLUM_CELL_LIGHT(K) texelLight(gridLights[entry.x + (K)])
+LightSums cellLightSums(uvec2 entry, vec3 P, vec3 N, vec3 V, float ns) {
     LightSums chunk = LightSums(vec3(0.0), vec3(0.0));
-    ILLUM_LIGHT_LOOP(global, ILLUM_GLOBAL_LIGHT, ILLUM_LIGHT_ANY)
+    ILLUM_LIGHT_LOOP(frame.gridDims.w, ILLUM_GLOBAL_LIGHT, ILLUM_LIGHT_ANY)
     ILLUM_LIGHT_LOOP(entry.y, ILLUM_CELL_LIGHT, ILLUM_LIGHT_ANY)
     return chunk;
+}
+
+// The sum at one point P (a face's, a vertex's, a secondary ray's hit) over
+// every light: from the uniform buffer when they fit one block, else from
+// the texel buffer (LIGHT_SOURCE says which, shared_types.h). Under
+// `cellCulling` (a constant), over the lights that can reach P instead: its
+// light-grid cell's; a cell with more than ILLUM_LIGHT_CHUNK lights in all
+// takes the chunked sum over every light, as an overflowing tile does.
+// Each loop has one call site: a driver inlines every call before it drops
+// the branches a constant leaves out, so each site costs compile time (and
+// with shadows each holds a whole BVH traversal).
+LightSums lightSumsAt(vec3 P, vec3 N, vec3 V, float ns, bool cellCulling) {
+    uvec2 entry = cellCulling ? lightGridCell(P) : uvec2(0u);
+    bool everyLightFromTexels =
+        cellCulling ? frame.gridDims.w + entry.y > ILLUM_LIGHT_CHUNK : LIGHT_SOURCE == ILLUM_LIGHTS_TEXELS;
+    if (everyLightFromTexels) return texelLightSums(P, N, V, ns);
+    if (cellCulling) return cellLightSums(entry, P, N, V, ns);
+    return uniformLightSums(0u, frame.counts.z, P, N, V, ns);
 }
 
 #endif

@@ -81,7 +81,7 @@ void main() {
     // Without textures or vertex colours (MATERIAL_INPUTS false) no material reads a roughness texture.
     PointShininess shininess = MATERIAL_INPUTS ? pointShininess(m, texcoords) : PointShininess(m.ksShininess.w, 1.0);
     float ns = shininess.ns;
-    LightSums sums = CULLING ? lightSumsInCell(P, N, viewVector(P), ns) : lightSums(P, N, viewVector(P), ns);
+    LightSums sums = lightSumsAt(P, N, viewVector(P), ns, CULLING);
     // The environment's specular sum at the point, as the lights'; its
     // irradiance is the shading pass's, which has the material's k_a.
     addEnvironmentSpecular(sums, N, viewVector(P), ns);

@@ -7,7 +7,8 @@
 // material varies per pixel, else the two sums, which the pixel's
 // coefficients scale; Phong evaluates the lights here, with the normal
 // interpolated and renormalised; Whitted as Phong, then adds what its
-// reflected and refracted rays bring back (whitted.glsl).
+// reflected and refracted rays bring back (whitted.glsl, in the *_whitted
+// builds only: SHADING is Whitted's there and nowhere else).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_shuffle : require
@@ -210,29 +211,31 @@ bool shadePixel(uvec2 pixel, out vec3 colour, inout EnvironmentLookup look) {
             sums.diffuse += b[k] * pointLighting[2u * (backHalf + t.index[k])].rgb;
             sums.specular += b[k] * pointLighting[2u * (backHalf + t.index[k]) + 1u].rgb;
         }
-    } else if (CULLING && OVERFLOWING_TILES) {
+    } else if (CULLING ? OVERFLOWING_TILES : LIGHT_SOURCE == ILLUM_LIGHTS_TEXELS) {
+        // Every light from the texel buffer. (One call site a loop, here as in
+        // lightSumsAt: each site is compiled before the constants drop it.)
         sums = texelLightSums(P, N, viewVector(P), c.ns);
     } else if (CULLING) {
         uint tile = tileOf(pixel);
         uvec4 counts = tileCounts[tile];
         if (counts.x == ILLUM_TILE_OVERFLOW) return false;  // the pixel is the other dispatch's
         sums = lightSumsInTile(P, N, viewVector(P), c.ns, tile, counts);
-    } else if (LIGHT_SOURCE == ILLUM_LIGHTS_BLOCKS) {
-        // One block of lights a dispatch (shared_types.h): add to the sums so far, and
-        // leave them for the next pass unless this is the last.
-        sums = uniformLightSums(lightPass.x, lightPass.y, P, N, viewVector(P), c.ns);
+    } else {
+        // Every light from the uniform buffer, or in blocks, one a dispatch
+        // (shared_types.h): then add to the sums so far, and leave them for
+        // the next pass unless this is the last.
+        const bool blocks = LIGHT_SOURCE == ILLUM_LIGHTS_BLOCKS;
+        sums = uniformLightSums(blocks ? lightPass.x : 0u, blocks ? lightPass.y : frame.counts.z, P, N, viewVector(P), c.ns);
         uint slot = 2u * (pixel.y * frame.counts.x + pixel.x);
-        if ((lightPass.z & ILLUM_PASS_FIRST) == 0u) {
+        if (blocks && (lightPass.z & ILLUM_PASS_FIRST) == 0u) {
             sums.diffuse += partialSums[slot].rgb;
             sums.specular += partialSums[slot + 1u].rgb;
         }
-        if ((lightPass.z & ILLUM_PASS_LAST) == 0u) {
+        if (blocks && (lightPass.z & ILLUM_PASS_LAST) == 0u) {
             partialSums[slot] = vec4(sums.diffuse, 0.0);
             partialSums[slot + 1u] = vec4(sums.specular, 0.0);
             return false;
         }
-    } else {
-        sums = lightSums(P, N, viewVector(P), c.ns);
     }
     // The ambient light where the method evaluates the model: Phong's at the
     // pixel, flat's at the face, Gouraud's interpolated from its vertices
@@ -251,7 +254,7 @@ bool shadePixel(uvec2 pixel, out vec3 colour, inout EnvironmentLookup look) {
         look.weight *= shownSpecular(c);
     }
     colour = viewedColour(c, sums, ambient);
-#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+#ifdef ILLUM_WHITTED
     // The primary ray's direction from the eye to P, under either camera.
     if (SHADING == ILLUM_SHADING_WHITTED && VIEW == ILLUM_VIEW_SHADED && frame.counts2.w > 0u)
         colour += tracedLight(P, N, geometricNormal(t), normalize(P - frame.eye.xyz), c);
@@ -259,7 +262,7 @@ bool shadePixel(uvec2 pixel, out vec3 colour, inout EnvironmentLookup look) {
     return true;
 }
 
-#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+#ifdef ILLUM_WHITTED
 // Adds this invocation's rays to the frame's counts (the benchmark reports
 // them): a sum over the subgroup, and one atomic add for it.
 void countRays() {
@@ -285,7 +288,7 @@ void main() {
         if (ENVIRONMENT) colour += lookUp(look);
         writePixel(pixel, colour);
     }
-#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+#ifdef ILLUM_WHITTED
     if (SHADING == ILLUM_SHADING_WHITTED) countRays();
 #endif
 }

@@ -3,14 +3,15 @@
 // refracted rays bring back, each hit lit by the same model in turn
 // (shared/docs/illumination.md; docs/design.md, "Whitted ray tracing").
 // src/reference/reference_rays.cpp is the same ray tree in C++ (double
-// precision). Only the SPIR-V with rays has it (shadows.glsl). Needs
+// precision). Only the *_whitted SPIR-V has it (ILLUM_WHITTED, with one of
+// the ray paths' defines: shadows.glsl). Needs
 // bindings.glsl, material.glsl, surface.glsl, shadows.glsl,
 // illumination.glsl, light_loops.glsl and environment.glsl before inclusion, and the
 // constants CULLING and MATERIAL_INPUTS declared.
 #ifndef ILLUM_WHITTED_GLSL
 #define ILLUM_WHITTED_GLSL
 
-#if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
+#ifdef ILLUM_WHITTED
 
 // The nearest triangle the ray (origin, unit direction) meets with t in
 // (0, tMax), from either side and whatever its material: its index and the
@@ -95,14 +96,6 @@ void castSecondaryRays(vec3 P, vec3 N, vec3 Ng, vec3 d, Coefficients c, vec3 wei
     }
 }
 
-// The model's light sum at a secondary hit: every light, or under culling
-// the lights of P's light-grid cell (as flat and Gouraud take theirs: a
-// secondary hit is in no screen tile).
-LightSums hitLightSums(vec3 P, vec3 N, vec3 V, float ns) {
-    if (CULLING) return lightSumsInCell(P, N, V, ns);
-    return lightSums(P, N, V, ns);
-}
-
 // What the rays of the primary hit at P bring back: the sum over the ray
 // tree below it of each hit's weight times its local model, with the
 // environment's L(d) (or without one the background colour) for a ray that
@@ -141,7 +134,9 @@ vec3 tracedLight(vec3 P, vec3 N, vec3 Ng, vec3 d, Coefficients c) {
             hitC = pixelCoefficients(m, texcoords, colour, true);
         }
         if (SHADOWS) shadowLift = liftToSmoothSurface(t, b, hitP, 1.0);
-        LightSums hitSums = hitLightSums(hitP, hitN, -ray.direction, hitC.ns);
+        // Every light, or under culling the lights of P's light-grid cell (as
+        // flat and Gouraud take theirs: a secondary hit is in no screen tile).
+        LightSums hitSums = lightSumsAt(hitP, hitN, -ray.direction, hitC.ns, CULLING);
         addEnvironmentSpecular(hitSums, hitN, -ray.direction, hitC.ns);
         sum += ray.weight * viewedColour(hitC, hitSums, ambientLight(hitN));
         if (ray.depth < depthLimit)

@@ -11,10 +11,12 @@
 #include "commands.h"
 #include "demo.h"
 #include "errors.h"
+#include "startup_phases.h"
 #include "version.h"
 
 int main(int argc, char** argv) {
     using namespace illum;
+    startupPhases().restart();
     std::vector<std::string> args(argv + 1, argv + argc);
     try {
         if (args.empty()) {

@@ -4,6 +4,7 @@
 
 #include <stb_image.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -232,6 +233,37 @@ TEST_F(Cli, SeveralMethodsAreRenderedSideBySide) {
     for (uint32_t y = 0; y < 12; ++y)
         for (uint32_t x = 0; x < 20 * 3; ++x) EXPECT_EQ(a[(y * 40 + 20) * 3 + x], b[y * 20 * 3 + x]);
     EXPECT_NE(a, std::vector<float>(a.size(), a[0]));
+}
+
+// render --verbose's phases cover the run: their sum is the wall time it
+// reports within 10%, which is no more than the test saw. The gallery casts
+// shadows, so most of its time is its ray pipelines' compile: a phase not
+// recorded would leave the sum short.
+TEST_F(Cli, VerbosePhasesAddUpToTheWallTime) {
+    const auto begin = std::chrono::steady_clock::now();
+    Outcome run = illum({"render", "builtin:gallery", "--size", "16x12", "--verbose", "--output", dir_ + "/g.png"});
+    const double seen = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::istringstream lines(run.err);
+    std::regex phaseLine(R"(^  \s*([0-9.]+)  (  )?(\S.*)$)");
+    double serial = 0, sum = -1, wall = -1;
+    bool pipeline = false, frame = false;
+    for (std::string line; std::getline(lines, line);) {
+        std::smatch m;
+        if (!std::regex_match(line, m, phaseLine)) continue;
+        const double seconds = std::stod(m[1].str());
+        const std::string name = m[3].str();
+        if (name.rfind("the phases' sum", 0) == 0) sum = seconds;
+        else if (name.rfind("wall time", 0) == 0) wall = seconds;
+        else if (!m[2].matched) serial += seconds;  // not on a worker thread
+        pipeline |= name.rfind("pipeline shade_bvh_shadows.comp (phong", 0) == 0;
+        frame |= name == "frame phong";
+    }
+    EXPECT_TRUE(pipeline && frame) << run.err;
+    ASSERT_GT(wall, 0.0) << run.err;
+    EXPECT_NEAR(sum, serial, 0.002 * 30) << run.err;  // each line rounded to 1 ms
+    EXPECT_NEAR(sum, wall, 0.1 * wall) << run.err;
+    EXPECT_LE(wall, seen) << run.err;
 }
 
 TEST_F(Cli, ProceduralLightsAndEverySceneKindRender) {

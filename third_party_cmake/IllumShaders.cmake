@@ -2,10 +2,10 @@
 # Compiles each GLSL file to SPIR-V in the build tree with glslangValidator.
 # Each .spv depends on the files its shader includes (glslang's depfile), so
 # editing an included header rebuilds exactly the shaders that use it. With
-# VARIANT, each shader is compiled with -D<macro> into <name><suffix>.<stage>.spv
+# VARIANT, each shader is compiled with -D<macro> for each of DEFINES into <name><suffix>.<stage>.spv
 # (shade.comp -> shade_shadows.comp.spv): a second binary from the same source.
 function(illum_add_shaders)
-  cmake_parse_arguments(ARG "" "TARGET;OUTPUT_DIR;VARIANT;DEFINE" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TARGET;OUTPUT_DIR;VARIANT" "DEFINES;SOURCES" ${ARGN})
   set(outputs)
   foreach(source IN LISTS ARG_SOURCES)
     get_filename_component(name ${source} NAME)
@@ -14,7 +14,7 @@ function(illum_add_shaders)
       get_filename_component(base ${source} NAME_WE)
       get_filename_component(stage ${source} LAST_EXT)
       set(name ${base}${ARG_VARIANT}${stage})
-      set(defines -D${ARG_DEFINE})
+      list(TRANSFORM ARG_DEFINES PREPEND -D OUTPUT_VARIABLE defines)
     endif()
     set(spv ${ARG_OUTPUT_DIR}/${name}.spv)
     add_custom_command(

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -89,7 +90,10 @@ private:
 }  // namespace
 
 int runBench(const BenchCommand& command) {
-    Scene base = loadSceneForCommand(command.scene, command.sceneOptions);
+    Scene base = [&] {
+        PhaseTimer phase("scene " + command.scene);
+        return loadSceneForCommand(command.scene, command.sceneOptions);
+    }();
     base.camera = fittedToView(base.camera, base, command.width, command.height);
     base.lights.clear();  // the benchmark's own lights only
     uint32_t before = validationMessageCount();
@@ -112,15 +116,14 @@ int runBench(const BenchCommand& command) {
                                    "'s lights from its cell of the world-space light grid in the light pass "
                                    "(no cull pass; lights/px is Phong's, per pixel)");
     {
+        std::optional<PhaseTimer> phase(std::in_place, "device");
         VulkanContext context({command.validation, command.device, command.rays});
         report.device = context.chosenDevice().name;
         report.driver = context.chosenDevice().driver;
         Renderer::checkImageSize(context, command.width, command.height);
+        phase.emplace("upload");
         Renderer renderer(context, base);
-        // No compile inside a timed frame.
-        for (GBuffer gbuffer : command.gbuffers)
-            renderer.createAllPipelines(std::count(command.cullings.begin(), command.cullings.end(), Culling::Tiled) > 0,
-                                        gbuffer);
+        phase.reset();
         size_t combinations =
             command.shadings.size() * command.cullings.size() * command.gbuffers.size() * command.lights.size();
         Progress progress(combinations, command.quiet);
@@ -161,17 +164,28 @@ int runBench(const BenchCommand& command) {
             }
             Renderer::TileStats stats = measure(range);
             ranges.push_back(range);
+            // No compile inside a timed frame: this count's pipelines, and only
+            // those, at once (their light loops depend on the count).
+            std::vector<RenderSettings> frames;
+            for (Shading shading : command.shadings)
+                for (Culling culling : command.cullings)
+                    for (GBuffer gbuffer : command.gbuffers) {
+                        RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded,
+                                                culling, gbuffer};
+                        settings.depth = command.depth;
+                        frames.push_back(settings);
+                    }
+            progress.working("compiling the pipelines for " + std::to_string(count) + " lights");
+            renderer.preparePipelines(frames);
             char chosen[96];
             std::snprintf(chosen, sizeof(chosen), "%u lights: range %.4g (%.1f per pixel)", count, range,
                           stats.meanLightsPerPixel);
             progress.finished(chosen, false);
 
-            for (Shading shading : command.shadings)
-                for (Culling culling : command.cullings)
-                for (GBuffer gbuffer : command.gbuffers) {
-                    RenderSettings settings{command.width, command.height, shading, Specular::Blinn, View::Shaded, culling,
-                                            gbuffer};
-                    settings.depth = command.depth;
+            for (const RenderSettings& settings : frames) {
+                    const Shading shading = settings.shading;
+                    const Culling culling = settings.culling;
+                    const GBuffer gbuffer = settings.gbuffer;
                     std::map<std::string, std::vector<double>> times;
                     std::vector<double> cpu;
                     for (uint32_t f = 0; f < command.warmup + command.frames; ++f) {
@@ -213,6 +227,7 @@ int runBench(const BenchCommand& command) {
         }
         report.ranges = ranges;
     }
+    report.startup = startupPhases().phases();
     uint32_t messages = validationMessageCount() - before;
     if (command.validation && messages > 0) {
         std::fprintf(stderr, "illum: the validation layer reported %u message(s)\n", messages);
@@ -289,9 +304,14 @@ std::string benchJson(const BenchReport& report, const BenchCommand& command) {
                         {"max_ms", r.maxMs}, {"mean_lights_per_pixel", r.meanLightsPerPixel},
                         {"max_lights_per_pixel", r.maxLightsPerPixel}, {"cpu_ms", r.cpuMedianMs},
                         {"rays_per_pixel", r.raysPerPixel}, {"rays_per_second", r.raysPerSecond}});
+    nlohmann::json phases = nlohmann::json::array();
+    for (const StartupPhase& phase : report.startup)
+        phases.push_back({{"name", phase.name}, {"seconds", phase.seconds}, {"detail", phase.detail},
+                          {"on_worker_thread", phase.concurrent}});
     nlohmann::json doc = {{"device", report.device}, {"driver", report.driver},   {"scene", report.scene},
                           {"width", report.width},   {"height", report.height}, {"triangles", report.triangles},
-                          {"settings", settings},    {"rows", rows},            {"notes", report.notes}};
+                          {"settings", settings},    {"rows", rows},            {"notes", report.notes},
+                          {"startup", phases}};
     return doc.dump(2) + "\n";
 }
 

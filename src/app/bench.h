@@ -10,6 +10,7 @@
 
 #include "renderer.h"
 #include "scene_loader.h"
+#include "startup_phases.h"
 
 namespace illum {
 
@@ -60,6 +61,9 @@ struct BenchReport {
     std::vector<BenchRow> rows;
     std::vector<float> ranges;  // the lights' range, per light count
     std::vector<std::string> notes;
+    // What the run did besides its timed frames, each phase once (startup_phases.h):
+    // the device, the scene, the upload, the rays' structure, each pipeline.
+    std::vector<StartupPhase> startup;
 };
 
 int runBench(const BenchCommand& command);

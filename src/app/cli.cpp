@@ -244,6 +244,10 @@ void declareRender(CLI::App& app, RenderCommand& command) {
               if (side * side != n) throw UsageError(flag + ": " + v + " is not a square (1, 4, 9, ... 64)");
               command.samples = n;
           });
+    app.add_flag("--verbose", command.verbose,
+                 wrap("also print, on stderr, where the time went before the first frame (the device, the scene's "
+                      "file, its upload, the rays' structure, each pipeline, with the driver's own time) and in "
+                      "each frame, and the wall time; the phases add up to it"));
 }
 
 void declareDemo(CLI::App& app, DemoCommand& command) {

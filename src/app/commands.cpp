@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "errors.h"
 #include "light_animation.h"
 #include "renderer.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
+#include "startup_phases.h"
 #include "vulkan_context.h"
 
 namespace illum {
@@ -30,10 +34,32 @@ Scene sceneForView(const std::string& argument, const SceneOptions& options, uin
     return scene;
 }
 
+namespace {
+
+// render --verbose's report: each phase, in the order they ended, then
+// their sum and the wall time since main() began. The phases on worker
+// threads are indented, above the one that waited for them.
+void printPhases(double wall) {
+    std::vector<StartupPhase> phases = startupPhases().phases();
+    double sum = 0;
+    for (const StartupPhase& phase : phases) sum += phase.concurrent ? 0.0 : phase.seconds;
+    std::fprintf(stderr, "illum: time by phase (s):\n");
+    for (const StartupPhase& phase : phases)
+        std::fprintf(stderr, "  %8.3f  %s%s%s%s\n", phase.seconds, phase.concurrent ? "  " : "", phase.name.c_str(),
+                     phase.detail.empty() ? "" : ": ", phase.detail.c_str());
+    std::fprintf(stderr, "  %8.3f  the phases' sum (those on worker threads overlap and are left out)\n", sum);
+    std::fprintf(stderr, "  %8.3f  wall time since illum started\n", wall);
+}
+
+}  // namespace
+
 int runRender(const RenderCommand& command) {
     // Input first: a bad scene fails before any GPU work.
-    Scene scene = sceneForView(command.scene, command.sceneOptions, command.settings.width, command.settings.height,
-                               command.proceduralLights, command.seed, command.time);
+    Scene scene = [&] {
+        PhaseTimer phase("scene " + command.scene);
+        return sceneForView(command.scene, command.sceneOptions, command.settings.width, command.settings.height,
+                            command.proceduralLights, command.seed, command.time);
+    }();
 
     const uint32_t panels = uint32_t(command.shadings.size());
     if (uint64_t(command.settings.width) * panels > 65536)
@@ -47,6 +73,7 @@ int runRender(const RenderCommand& command) {
     std::vector<RenderResult> results;
     std::string deviceName;
     {
+        std::optional<PhaseTimer> phase(std::in_place, "device");
         VulkanContext context({command.validation, command.device, command.rays});
         deviceName = context.chosenDevice().name;
         try {
@@ -54,14 +81,24 @@ int runRender(const RenderCommand& command) {
         } catch (const Error& e) {
             throw Error(factor > 1 ? "--samples " + std::to_string(command.samples) + ": " + e.what() : e.what());
         }
+        phase.emplace("upload");
         Renderer renderer(context, scene);
+        std::vector<RenderSettings> panels;
         for (Shading shading : command.shadings) {
             RenderSettings settings = command.settings;
             settings.shading = shading;
             settings.width = width * factor;
             settings.height = height * factor;
+            panels.push_back(settings);
+        }
+        // Every panel's pipelines at once, on worker threads.
+        phase.reset();
+        renderer.preparePipelines(panels);
+        for (const RenderSettings& settings : panels) {
+            PhaseTimer frame(std::string("frame ") + shadingName(settings.shading));
             results.push_back(renderer.render(settings));
         }
+        phase.emplace("device teardown");
     }
     if (int status = failOnValidationMessages(command.validation, before)) return status;
 
@@ -74,8 +111,11 @@ int runRender(const RenderCommand& command) {
             std::copy_n(&panel[size_t(y) * width * 4], size_t(width) * 4,
                         &image[(size_t(y) * width * panels + size_t(p) * width) * 4]);
     }
-    writeImage(command.output, width * panels, height, image, command.encoding,
-               command.tone.resolved(scene.source == SceneSource::Model));
+    {
+        PhaseTimer phase("image " + command.output);
+        writeImage(command.output, width * panels, height, image, command.encoding,
+                   command.tone.resolved(scene.source == SceneSource::Model));
+    }
 
     std::string methods;
     for (Shading shading : command.shadings) methods += std::string(methods.empty() ? "" : ",") + shadingName(shading);
@@ -90,6 +130,7 @@ int runRender(const RenderCommand& command) {
                      shadingName(command.shadings[p]), t.total, t.gbuffer, t.lightPoints, t.shade);
     }
     std::fprintf(stderr, "\n");
+    if (command.verbose) printPhases(startupPhases().secondsSinceStart());
     return 0;
 }
 

@@ -8,4 +8,4 @@ illum_layer(illum_gpu
           renderer_passes.cpp scene_buffers.cpp shader_modules.cpp vk_check.cpp vulkan_context.cpp
   LINKS illum_scene Vulkan::Vulkan)
 target_compile_definitions(illum_gpu PRIVATE ILLUM_DEFAULT_SHADER_DIR="${ILLUM_SHADER_DIR}")
-add_dependencies(illum_gpu illum_shaders illum_shadow_shaders illum_bvh_shadow_shaders illum_attribute_shaders illum_colour_shaders)
+add_dependencies(illum_gpu illum_shaders illum_shadow_shaders illum_bvh_shadow_shaders illum_whitted_shaders illum_bvh_whitted_shaders illum_attribute_shaders illum_colour_shaders)

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "material_mapping.h"
 #include "mipmaps.h"
+#include "parallel_for.h"
+#include "startup_phases.h"
 
 namespace illum {
 
@@ -130,8 +133,13 @@ bool anyDoubleSided(const Scene& scene) {
 GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials) {
     GpuTextures out;
     std::vector<bool> colour = texturesReadAsColour(materials, textures.size());
+    std::vector<std::vector<Texture>> chains(textures.size());
+    if (!textures.empty()) {
+        PhaseTimer phase("textures' mip chains: " + std::to_string(textures.size()) + ", on worker threads");
+        parallelFor(textures.size(), [&](size_t i) { chains[i] = mipChain(textures[i], colour[i]); });
+    }
     for (size_t i = 0; i < textures.size(); ++i) {
-        std::vector<Texture> chain = mipChain(textures[i], colour[i]);
+        const std::vector<Texture>& chain = chains[i];
         out.firstLevels.push_back(uint32_t(out.infos.size()));
         for (const Texture& level : chain) {
             out.infos.push_back({glm::uvec4(uint32_t(out.texels.size()), level.width, level.height, uint32_t(chain.size()))});

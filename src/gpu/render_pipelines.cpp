@@ -1,10 +1,16 @@
 #include "render_pipelines.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <functional>
 #include <iterator>
 
 #include "errors.h"
+#include "parallel_for.h"
 #include "shader_modules.h"
+#include "startup_phases.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
 
@@ -85,6 +91,19 @@ static_assert(int(GBuffer::Visibility) == ILLUM_GBUFFER_VISIBILITY && int(GBuffe
 static_assert(int(Output::Linear) == ILLUM_OUTPUT_LINEAR && int(Output::SrgbRgba) == ILLUM_OUTPUT_SRGB_RGBA &&
               int(Output::SrgbBgra) == ILLUM_OUTPUT_SRGB_BGRA);
 
+// What the driver said of a pipeline's creation (VkPipelineCreationFeedback,
+// core in Vulkan 1.3), for the startup log: its own time, and whether a
+// pipeline cache held it. Empty where the driver gave no feedback.
+std::string feedbackDetail(const VkPipelineCreationFeedback& feedback) {
+    if (!(feedback.flags & VK_PIPELINE_CREATION_FEEDBACK_VALID_BIT)) return "";
+    char text[96];
+    std::snprintf(text, sizeof(text), "driver %.3f s%s", double(feedback.duration) * 1e-9,
+                  feedback.flags & VK_PIPELINE_CREATION_FEEDBACK_APPLICATION_PIPELINE_CACHE_HIT_BIT
+                      ? ", from the pipeline cache"
+                      : "");
+    return text;
+}
+
 }  // namespace
 
 RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces,
@@ -98,18 +117,26 @@ RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInpu
     createLayouts();
 }
 
-VkPipeline RenderPipelines::gbuffer(GBuffer layout, bool rasterColours) {
+OwnedPipeline& RenderPipelines::gbufferSlot(GBuffer layout, bool rasterColours) {
     if (layout == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     if (rasterColours && layout != GBuffer::Attributes) throw Error("RenderPipelines: colours are rasterised in the attributes layout only");
-    OwnedPipeline& pipeline = gbuffer_[rasterColours ? 2 : size_t(layout)];
-    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, std::nullopt);
+    return gbuffer_[rasterColours ? 2 : size_t(layout)];
+}
+
+OwnedPipeline& RenderPipelines::strokeSlot(StrokeKind kind, GBuffer layout, bool rasterColours) {
+    gbufferSlot(layout, rasterColours);  // the same checks
+    return (kind == StrokeKind::Points ? points_ : lines_)[rasterColours ? 2 : size_t(layout)];
+}
+
+VkPipeline RenderPipelines::gbuffer(GBuffer layout, bool rasterColours) {
+    OwnedPipeline& pipeline = gbufferSlot(layout, rasterColours);
+    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, std::nullopt, false);
     return pipeline;
 }
 
 VkPipeline RenderPipelines::strokes(StrokeKind kind, GBuffer layout, bool rasterColours) {
-    gbuffer(layout, rasterColours);  // the same checks
-    OwnedPipeline& pipeline = (kind == StrokeKind::Points ? points_ : lines_)[rasterColours ? 2 : size_t(layout)];
-    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, kind);
+    OwnedPipeline& pipeline = strokeSlot(kind, layout, rasterColours);
+    if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, kind, false);
     return pipeline;
 }
 
@@ -171,11 +198,14 @@ void RenderPipelines::createLayouts() {
 }
 
 OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool rasterColours,
-                                                    std::optional<StrokeKind> strokes) const {
+                                                    std::optional<StrokeKind> strokes, bool concurrent) const {
     // The raster pass's three builds (shaders/CMakeLists.txt): the id alone, with the attributes, with Gouraud's colours.
     const bool attributes = layout == GBuffer::Attributes && !rasterColours;
     const std::string build = std::string(strokes ? "strokes" : "gbuffer") +
                               (rasterColours ? "_colours" : attributes ? "_attributes" : "");
+    PhaseTimer phase("pipeline " + build + ".vert + .frag" +
+                     (strokes ? *strokes == StrokeKind::Points ? " (points)" : " (lines)" : ""),
+                     concurrent);
     OwnedShaderModule vert = loadShaderModule(context_.device, build + ".vert");
     OwnedShaderModule frag = loadShaderModule(context_.device, build + ".frag");
     VkPipelineShaderStageCreateInfo stages[2]{};
@@ -242,7 +272,10 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool raster
     rendering.pColorAttachmentFormats = formats;
     rendering.depthAttachmentFormat = kDepthFormat;
 
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    VkPipelineCreationFeedback feedback{};
+    VkPipelineCreationFeedbackCreateInfo feedbackInfo{VK_STRUCTURE_TYPE_PIPELINE_CREATION_FEEDBACK_CREATE_INFO, &rendering};
+    feedbackInfo.pPipelineCreationFeedback = &feedback;
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &feedbackInfo};
     info.stageCount = 2;
     info.pStages = stages;
     info.pVertexInputState = &vertexInput;
@@ -256,27 +289,49 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool raster
     info.layout = gbufferLayout_;
     VkPipeline pipeline;
     VK_CHECK_CREATE(vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    phase.setDetail(feedbackDetail(feedback));
     return OwnedPipeline(context_.device, pipeline);
 }
 
-VkPipeline RenderPipelines::createComputePipeline(const char* shader, const VkSpecializationInfo& specialization) {
-    OwnedShaderModule module = loadShaderModule(context_.device, shader);
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                  module, "main", &specialization};
-    info.layout = computeLayout_;
-    VkPipeline pipeline;
-    VK_CHECK_CREATE(vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-    computePipelines_.emplace_back(context_.device, pipeline);
-    return pipeline;
+namespace {
+
+using Constants = RenderPipelines::ComputeConstants;
+#define ILLUM_CONSTANT_ENTRY(ID, FIELD) VkSpecializationMapEntry{ID, offsetof(Constants, FIELD), 4}
+// (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
+const VkSpecializationMapEntry kConstantEntries[] = {
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_SHADING, shading),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_SPECULAR, specular),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_MATERIAL_INPUTS, materialInputs),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_VIEW, view),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_CULLING, culling),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_SHADOWS, shadows),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_LIGHT_SOURCE, source),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_GBUFFER, gbuffer),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_OUTPUT, output),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_LIGHT_TYPES, lightTypes),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_RASTER_COLOURS, rasterColours),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_OVERFLOWING_TILES, overflowingTiles),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_OPAQUE_OCCLUDERS, opaqueOccluders),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_ENVIRONMENT, environment),
+    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_STROKES, strokes),
+};
+#undef ILLUM_CONSTANT_ENTRY
+static_assert(sizeof(Constants) == std::size(kConstantEntries) * 4, "one 4-byte field per entry, no padding");
+
+}  // namespace
+
+bool RenderPipelines::ComputeRecipe::operator<(const ComputeRecipe& other) const {
+    if (shader != other.shader) return shader < other.shader;
+    return std::memcmp(&constants, &other.constants, sizeof(Constants)) < 0;
 }
 
-// One set per key, made from the same shaders with different specialization
-// constants, once, and kept. With shadows, the passes that evaluate lights
-// are the *_shadows SPIR-V (ray queries) or the *_bvh_shadows (the BVH in compute).
-const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) {
+bool RenderPipelines::ComputeRecipe::operator==(const ComputeRecipe& other) const {
+    return shader == other.shader && std::memcmp(&constants, &other.constants, sizeof(Constants)) == 0;
+}
+
+// What a frame of `key` runs: each pass's SPIR-V and constants.
+RenderPipelines::ComputePlan RenderPipelines::plan(const ComputeKey& key) const {
     if (key.gbuffer == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
-    if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
     const auto [shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes] = key;
 
     // RASTER_COLOURS from the one rule, which reads these three of a frame's settings.
@@ -285,99 +340,142 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     settings.view = view;
     settings.gbuffer = gbuffer;
     const bool rasterColours = rasterInterpolatesColours(settings, materialInputs_);
-    struct Constants {
-        int32_t shading;
-        int32_t specular;
-        VkBool32 materialInputs;
-        int32_t view;
-        VkBool32 culling;
-        VkBool32 shadows;
-        int32_t source;
-        int32_t gbuffer;
-        int32_t output;
-        int32_t lightTypes;
-        VkBool32 rasterColours;
-        VkBool32 overflowingTiles;
-        VkBool32 opaqueOccluders;
-        VkBool32 environment;
-        VkBool32 strokes;
-    } constants{int32_t(shading),   int32_t(specular), materialInputs_ ? VK_TRUE : VK_FALSE,
-                int32_t(view),      culling == Culling::Tiled ? VK_TRUE : VK_FALSE,
-                shadows ? VK_TRUE : VK_FALSE, int32_t(source), int32_t(gbuffer), int32_t(output), int32_t(lightTypes),
-                rasterColours ? VK_TRUE : VK_FALSE, VK_FALSE, opaqueOccluders_ ? VK_TRUE : VK_FALSE,
-                environment_ ? VK_TRUE : VK_FALSE, strokes_ ? VK_TRUE : VK_FALSE};
-    VkSpecializationMapEntry entries[] = {{ILLUM_CONST_SHADING, offsetof(Constants, shading), sizeof(int32_t)},
-                                          {ILLUM_CONST_SPECULAR, offsetof(Constants, specular), sizeof(int32_t)},
-                                          {ILLUM_CONST_MATERIAL_INPUTS, offsetof(Constants, materialInputs), sizeof(VkBool32)},
-                                          {ILLUM_CONST_VIEW, offsetof(Constants, view), sizeof(int32_t)},
-                                          {ILLUM_CONST_CULLING, offsetof(Constants, culling), sizeof(VkBool32)},
-                                          {ILLUM_CONST_SHADOWS, offsetof(Constants, shadows), sizeof(VkBool32)},
-                                          {ILLUM_CONST_LIGHT_SOURCE, offsetof(Constants, source), sizeof(int32_t)},
-                                          {ILLUM_CONST_GBUFFER, offsetof(Constants, gbuffer), sizeof(int32_t)},
-                                          {ILLUM_CONST_OUTPUT, offsetof(Constants, output), sizeof(int32_t)},
-                                          {ILLUM_CONST_LIGHT_TYPES, offsetof(Constants, lightTypes), sizeof(int32_t)},
-                                          {ILLUM_CONST_RASTER_COLOURS, offsetof(Constants, rasterColours), sizeof(VkBool32)},
-                                          {ILLUM_CONST_OVERFLOWING_TILES, offsetof(Constants, overflowingTiles), sizeof(VkBool32)},
-                                          {ILLUM_CONST_OPAQUE_OCCLUDERS, offsetof(Constants, opaqueOccluders), sizeof(VkBool32)},
-                                          {ILLUM_CONST_ENVIRONMENT, offsetof(Constants, environment), sizeof(VkBool32)},
-                                          {ILLUM_CONST_STROKES, offsetof(Constants, strokes), sizeof(VkBool32)}};
-    // (An entry for a constant a shader does not have, SHADOWS in the plain SPIR-V, is ignored.)
-    VkSpecializationInfo specialization{uint32_t(std::size(entries)), entries, sizeof(constants), &constants};
+    Constants constants;
+    constants.shading = int32_t(shading);
+    constants.specular = int32_t(specular);
+    constants.materialInputs = materialInputs_ ? VK_TRUE : VK_FALSE;
+    constants.view = int32_t(view);
+    constants.culling = culling == Culling::Tiled ? VK_TRUE : VK_FALSE;
+    constants.shadows = shadows ? VK_TRUE : VK_FALSE;
+    constants.source = int32_t(source);
+    constants.gbuffer = int32_t(gbuffer);
+    constants.output = int32_t(output);
+    constants.lightTypes = int32_t(lightTypes);
+    constants.rasterColours = rasterColours ? VK_TRUE : VK_FALSE;
+    constants.opaqueOccluders = opaqueOccluders_ ? VK_TRUE : VK_FALSE;
+    constants.environment = environment_ ? VK_TRUE : VK_FALSE;
+    constants.strokes = strokes_ ? VK_TRUE : VK_FALSE;
 
-    // The shaders' three builds (shaders/CMakeLists.txt): no rays, ray queries,
-    // the BVH in compute. Whitted's rays are in the last two, whose SHADOWS
-    // (a constant) may still be off.
+    // The shaders' builds (shaders/CMakeLists.txt): no rays, ray queries, the
+    // BVH in compute; and Whitted's shading pass, by either ray path, whose
+    // SHADOWS (a constant) may still be off.
     const bool rays = shadows || shading == Shading::Whitted;
     const std::string build = !rays ? "" : context_.rayQueries ? "_shadows" : "_bvh_shadows";
-    Compute pipelines;
-    if (!perPixel(shading))
-        pipelines.lightPoints = createComputePipeline(("light_points" + build + ".comp").c_str(), specialization);
+    const std::string shadeBuild = shading != Shading::Whitted ? build : context_.rayQueries ? "_whitted" : "_bvh_whitted";
+    ComputePlan result;
+    if (!perPixel(shading)) result.lightPoints = ComputeRecipe{"light_points" + build + ".comp", constants};
     // Flat and Gouraud cull, cast shadows and loop over the lights in their
     // light pass only; their shading pass is the same whatever the lights,
-    // so those keys share one pipeline.
-    ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
-    anyLights.output = output;
-    const std::string shadeShader = "shade" + build + ".comp";
-    if (!perPixel(shading) && key.tied() != anyLights.tied())
-        pipelines.shade = compute(anyLights).shade;
-    else
-        pipelines.shade = createComputePipeline(shadeShader.c_str(), specialization);
-    if (culling == Culling::Tiled && perPixel(shading)) {
-        VkPipeline& cull = cull_[size_t(gbuffer)];
-        if (!cull) cull = createComputePipeline("cull.comp", specialization);
-        pipelines.cull = cull;
-        constants.overflowingTiles = VK_TRUE;
-        pipelines.shadeOverflowing = createComputePipeline(shadeShader.c_str(), specialization);
+    // so those keys share one pipeline: the constants of no lights at all.
+    if (!perPixel(shading)) {
+        ComputeKey anyLights{shading, specular, view, Culling::None, gbuffer};
+        anyLights.output = output;
+        if (key.tied() != anyLights.tied()) {
+            result.shade = plan(anyLights).shade;
+            return result;
+        }
     }
+    result.shade = ComputeRecipe{"shade" + shadeBuild + ".comp", constants};
+    if (culling == Culling::Tiled && perPixel(shading)) {
+        // cull.comp reads GBUFFER and STROKES alone: one pipeline for every other part of the key.
+        Constants cull;
+        cull.gbuffer = constants.gbuffer;
+        cull.strokes = constants.strokes;
+        result.cull = ComputeRecipe{"cull.comp", cull};
+        constants.overflowingTiles = VK_TRUE;
+        result.shadeOverflowing = ComputeRecipe{result.shade->shader, constants};
+    }
+    return result;
+}
+
+// A name for the startup log: the SPIR-V, and the method and view where it shades.
+std::string RenderPipelines::ComputeRecipe::describe() const {
+    std::string name = shader + " (" + shadingName(Shading(constants.shading)) + ", " +
+                       specularName(Specular(constants.specular)) + ", " + viewName(View(constants.view));
+    if (constants.culling) name += ", tiled";
+    if (constants.overflowingTiles) name += ", overflowing tiles";
+    return name + ")";
+}
+
+OwnedPipeline RenderPipelines::createComputePipeline(const ComputeRecipe& recipe, bool concurrent) const {
+    PhaseTimer phase("pipeline " + recipe.describe(), concurrent);
+    OwnedShaderModule module = loadShaderModule(context_.device, recipe.shader);
+    VkSpecializationInfo specialization{uint32_t(std::size(kConstantEntries)), kConstantEntries, sizeof(Constants),
+                                        &recipe.constants};
+    VkPipelineCreationFeedback feedback{};
+    VkPipelineCreationFeedbackCreateInfo feedbackInfo{VK_STRUCTURE_TYPE_PIPELINE_CREATION_FEEDBACK_CREATE_INFO};
+    feedbackInfo.pPipelineCreationFeedback = &feedback;
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO, &feedbackInfo};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                  module, "main", &specialization};
+    info.layout = computeLayout_;
+    VkPipeline pipeline;
+    VK_CHECK_CREATE(vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    phase.setDetail(feedbackDetail(feedback));
+    return OwnedPipeline(context_.device, pipeline);
+}
+
+VkPipeline RenderPipelines::pipelineFor(const std::optional<ComputeRecipe>& recipe) {
+    if (!recipe) return VK_NULL_HANDLE;
+    OwnedPipeline& pipeline = byRecipe_[*recipe];
+    if (!pipeline) pipeline = createComputePipeline(*recipe, false);
+    return pipeline;
+}
+
+// One set per key, made from the same shaders with different specialization
+// constants, once, and kept.
+const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) {
+    if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
+    const ComputePlan recipes = plan(key);
+    Compute pipelines;
+    pipelines.lightPoints = pipelineFor(recipes.lightPoints);
+    pipelines.shade = pipelineFor(recipes.shade);
+    pipelines.cull = pipelineFor(recipes.cull);
+    pipelines.shadeOverflowing = pipelineFor(recipes.shadeOverflowing);
     return byKey_[key] = pipelines;
 }
 
-void RenderPipelines::createAll(bool culling, GBuffer gbuffer, Output output, uint32_t lightTypes) {
-    for (const auto& shading : kShadingNames) {
-        // Not Whitted's: its shaders (the rays' builds) take seconds each to
-        // compile on lavapipe, which every start of the demo would pay; its
-        // first frame compiles them.
-        if (shading.value == Shading::Whitted) continue;
-        RenderSettings settings;
-        settings.shading = shading.value;
-        settings.gbuffer = gbuffer;
-        const GBuffer layout = layoutOf(settings, materialInputs_);
-        this->gbuffer(layout);
-        if (rasterInterpolatesColours(settings, materialInputs_)) this->gbuffer(layout, true);
-        for (const auto& specular : kSpecularNames)
-            for (const auto& view : kViewNames) {
-                // The loops over one uniform block of lights: past 1,024 lights (the demo's + key)
-                // the first frame compiles the others (made here, they would slow every start).
-                ComputeKey key{shading.value, specular.value, view.value, Culling::None, layout};
-                key.output = output;
-                key.lightTypes = lightTypes;
-                compute(key);
-                if (culling) {
-                    key.culling = Culling::Tiled;
-                    compute(key);
-                }
-            }
+void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) {
+    // The compute pipelines missing, the dearest first, so that none starts
+    // last beside idle workers: Whitted's, then the other ray builds'.
+    std::vector<ComputeRecipe> recipes;
+    for (const ComputeKey& key : keys) {
+        const ComputePlan plan = this->plan(key);
+        for (const std::optional<ComputeRecipe>* recipe : {&plan.lightPoints, &plan.shade, &plan.cull, &plan.shadeOverflowing})
+            if (*recipe && !byRecipe_.count(**recipe) && std::find(recipes.begin(), recipes.end(), **recipe) == recipes.end())
+                recipes.push_back(**recipe);
     }
+    auto cost = [](const ComputeRecipe& r) {
+        return r.shader.find("whitted") != std::string::npos ? 0 : r.shader.find("shadows") != std::string::npos ? 1 : 2;
+    };
+    std::stable_sort(recipes.begin(), recipes.end(),
+                     [&](const ComputeRecipe& a, const ComputeRecipe& b) { return cost(a) < cost(b); });
+    // The raster pipelines missing, each made into its own slot.
+    std::vector<std::function<void()>> rasterJobs;
+    std::vector<const OwnedPipeline*> slots;
+    auto raster = [&](OwnedPipeline& slot, GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes) {
+        if (slot || std::find(slots.begin(), slots.end(), &slot) != slots.end()) return;
+        slots.push_back(&slot);
+        rasterJobs.push_back([=, this, &slot] { slot = createGbufferPipeline(layout, rasterColours, strokes, true); });
+    };
+    for (const RasterKey& r : rasters) {
+        raster(gbufferSlot(r.layout, r.rasterColours), r.layout, r.rasterColours, std::nullopt);
+        if (r.points) raster(strokeSlot(StrokeKind::Points, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Points);
+        if (r.lines) raster(strokeSlot(StrokeKind::Lines, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Lines);
+    }
+
+    // A driver compiles a pipeline on the thread that asks for it (lavapipe
+    // all of it), and Vulkan lets any thread create pipelines.
+    std::vector<OwnedPipeline> made(recipes.size());
+    if (!recipes.empty() || !rasterJobs.empty()) {
+        PhaseTimer phase("pipelines: " + std::to_string(recipes.size() + rasterJobs.size()) + ", on worker threads");
+        parallelFor(recipes.size() + rasterJobs.size(), [&](size_t i) {
+            if (i < recipes.size()) made[i] = createComputePipeline(recipes[i], true);
+            else rasterJobs[i - recipes.size()]();
+        });
+    }
+    for (size_t i = 0; i < recipes.size(); ++i) byRecipe_[recipes[i]] = std::move(made[i]);
+    for (const ComputeKey& key : keys) compute(key);
 }
 
 void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -89,12 +90,35 @@ public:
         auto tied() const { return std::tie(shading, specular, view, culling, gbuffer, shadows, source, output, lightTypes); }
         bool operator<(const ComputeKey& other) const { return tied() < other.tied(); }
     };
+    // The compute shaders' constants, in the order of kConstantEntries. Every
+    // field is 4 bytes, so the bytes compare as the values do.
+    struct ComputeConstants {
+        int32_t shading = ILLUM_SHADING_PHONG;
+        int32_t specular = ILLUM_SPECULAR_BLINN;
+        VkBool32 materialInputs = VK_FALSE;
+        int32_t view = ILLUM_VIEW_SHADED;
+        VkBool32 culling = VK_FALSE;
+        VkBool32 shadows = VK_FALSE;
+        int32_t source = ILLUM_LIGHTS_UNIFORM;
+        int32_t gbuffer = ILLUM_GBUFFER_VISIBILITY;
+        int32_t output = ILLUM_OUTPUT_LINEAR;
+        int32_t lightTypes = ILLUM_LIGHT_TYPES_ALL;
+        VkBool32 rasterColours = VK_FALSE;
+        VkBool32 overflowingTiles = VK_FALSE;
+        VkBool32 opaqueOccluders = VK_FALSE;
+        VkBool32 environment = VK_FALSE;
+        VkBool32 strokes = VK_FALSE;
+    };
     const Compute& compute(const ComputeKey& key);
-    // Every polygon method, term and view now (culled ones too with `culling`), for
-    // `gbuffer` (auto: each method's layoutOf), so that no later frame waits
-    // for a shader compile, for up to
-    // ILLUM_UNIFORM_LIGHTS lights (LightSource::Uniform).
-    void createAll(bool culling, GBuffer gbuffer, Output output, uint32_t lightTypes);
+    // A raster pass a frame runs: gbuffer()'s, and strokes()' where the scene has points or lines.
+    struct RasterKey {
+        GBuffer layout = GBuffer::Visibility;
+        bool rasterColours = false;
+        bool points = false, lines = false;
+    };
+    // Makes every pipeline these frames need that is not made yet, at once,
+    // on worker threads, so that no later frame waits for a shader compile.
+    void prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters);
 
     // Writes every binding: the shaders use them all statically, which Vulkan
     // requires to be valid on every driver (docs/design.md, "Driver quirks").
@@ -113,10 +137,29 @@ public:
     VkDescriptorSet descriptorSet() const { return descriptorSet_; }
 
 private:
+    // A compute pipeline's recipe: its SPIR-V and the constants it is specialised with.
+    struct ComputeRecipe {
+        std::string shader;
+        ComputeConstants constants;
+        bool operator<(const ComputeRecipe& other) const;
+        bool operator==(const ComputeRecipe& other) const;
+        std::string describe() const;  // for the startup log
+    };
+    // What the compute passes of a key run (none where a pass does not).
+    struct ComputePlan {
+        std::optional<ComputeRecipe> lightPoints, cull, shade, shadeOverflowing;
+    };
+    ComputePlan plan(const ComputeKey& key) const;
+
     void createLayouts();
-    // Triangles (std::nullopt) or strokes.
-    OwnedPipeline createGbufferPipeline(GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes) const;
-    VkPipeline createComputePipeline(const char* shader, const VkSpecializationInfo& specialization);
+    OwnedPipeline& gbufferSlot(GBuffer layout, bool rasterColours);
+    OwnedPipeline& strokeSlot(StrokeKind kind, GBuffer layout, bool rasterColours);
+    // Triangles (std::nullopt) or strokes. `concurrent`: made beside others,
+    // on a worker thread (the startup log's StartupPhase::concurrent).
+    OwnedPipeline createGbufferPipeline(GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes,
+                                        bool concurrent) const;
+    OwnedPipeline createComputePipeline(const ComputeRecipe& recipe, bool concurrent) const;
+    VkPipeline pipelineFor(const std::optional<ComputeRecipe>& recipe);
 
     const VulkanContext& context_;
     bool materialInputs_;
@@ -130,9 +173,8 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     // By GBuffer, then the attributes with rasterised colours: the triangles', the points', the lines'.
     std::array<OwnedPipeline, 3> gbuffer_, points_, lines_;
-    std::vector<OwnedPipeline> computePipelines_;  // every one made; compute() hands out views of them
+    std::map<ComputeRecipe, OwnedPipeline> byRecipe_;  // every compute pipeline made; compute() hands out views of them
     std::map<ComputeKey, Compute> byKey_;
-    std::array<VkPipeline, 2> cull_{};             // by GBuffer: the same for every other part of the key
 };
 
 }  // namespace illum

@@ -9,6 +9,7 @@
 #include "errors.h"
 #include "gpu_barriers.h"
 #include "material_mapping.h"
+#include "startup_phases.h"
 #include "vk_check.h"
 
 namespace illum {
@@ -109,6 +110,7 @@ void Renderer::setLights(const std::vector<Light>& lights) {
 
 void Renderer::buildRays() {
     if (raysBuilt()) return;
+    PhaseTimer phase(context_.rayQueries ? "rays: the acceleration structure" : "rays: the BVH");
     if (context_.rayQueries) {
         shadowScene_ = std::make_unique<SceneAccelerationStructure>(context_, scene_.vertices, vertexCount_, scene_.indices,
                                                                     indexCount_ / 3, opaqueOccluders_);
@@ -284,6 +286,47 @@ LightSource Renderer::lightSource(const RenderSettings& settings) const {
     // Tiled Phong reads its tiles' lists from the texel buffer whatever this says: it shares the default's key.
     if (perPixel(settings.shading) && settings.culling == Culling::Tiled) return LightSource::Uniform;
     return lights_.count() > ILLUM_UNIFORM_LIGHTS ? LightSource::Texels : LightSource::Uniform;
+}
+
+RenderPipelines::ComputeKey Renderer::computeKey(const RenderSettings& settings) const {
+    return {settings.shading, settings.specular, settings.view, settings.culling, gbufferLayout(settings), shadows_,
+            lightSource(settings), settings.output, lights_.types()};
+}
+
+RenderPipelines::RasterKey Renderer::rasterKey(const RenderSettings& settings) const {
+    return {gbufferLayout(settings), rasterInterpolatesColours(settings, pipelines_.materialInputs()), pointCount_ > 0,
+            lineCount_ > 0};
+}
+
+void Renderer::preparePipelines(const std::vector<RenderSettings>& frames) {
+    std::vector<RenderPipelines::ComputeKey> keys;
+    std::vector<RenderPipelines::RasterKey> rasters;
+    for (const RenderSettings& settings : frames) {
+        keys.push_back(computeKey(settings));
+        rasters.push_back(rasterKey(settings));
+    }
+    pipelines_.prepare(keys, rasters);
+}
+
+void Renderer::createAllPipelines(bool culling, GBuffer gbuffer, Output output) {
+    std::vector<RenderSettings> frames;
+    for (const auto& shading : kShadingNames) {
+        if (shading.value == Shading::Whitted) continue;
+        for (const auto& specular : kSpecularNames)
+            for (const auto& view : kViewNames)
+                for (Culling c : {Culling::None, Culling::Tiled}) {
+                    if (c == Culling::Tiled && !culling) continue;
+                    RenderSettings settings;
+                    settings.shading = shading.value;
+                    settings.specular = specular.value;
+                    settings.view = view.value;
+                    settings.culling = c;
+                    settings.gbuffer = gbuffer;
+                    settings.output = output;
+                    frames.push_back(settings);
+                }
+    }
+    preparePipelines(frames);
 }
 
 void Renderer::prepareFrame(const RenderSettings& settings) {

@@ -70,14 +70,17 @@ public:
     // pipelines (method, term, view) may differ. passTimes() once the
     // submission has finished.
     static constexpr uint32_t kMaxPanels = 4;
-    // Makes the pipelines of every polygon method, term and view now
-    // (culled ones too with `culling`) for `gbuffer`, `output` and the light
-    // types of now, so that no later frame waits for a shader compile (a
-    // light edited into a type no other light has does, once; Whitted's
-    // first frame does: RenderPipelines::createAll).
-    void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear) {
-        pipelines_.createAll(culling, gbuffer, output, lights_.types());
-    }
+    // Makes the pipelines that frames of these settings run and that are not
+    // made yet, at once, on worker threads, so that none of those frames
+    // waits for a shader compile. The light loops' are the lights' of now: a
+    // light edited into a type no other light has, or past a loop's count,
+    // makes its frame compile once.
+    void preparePipelines(const std::vector<RenderSettings>& frames);
+    // The same for every polygon method, term and view (culled ones too with
+    // `culling`) in `gbuffer` and `output`: the demo's choices. Not
+    // Whitted's: its shaders take seconds to compile on lavapipe, which every
+    // start of the demo would pay; its first frame compiles them.
+    void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear);
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);
@@ -137,6 +140,9 @@ private:
     uint32_t shadePasses(const RenderSettings& settings) const;
     // Where the frame's plain loops read the lights: the pipelines' constant.
     LightSource lightSource(const RenderSettings& settings) const;
+    // What a frame of `settings` runs, in its compute passes and its raster pass.
+    RenderPipelines::ComputeKey computeKey(const RenderSettings& settings) const;
+    RenderPipelines::RasterKey rasterKey(const RenderSettings& settings) const;
     void writeDescriptors();
     // Builds the scene's rays (the acceleration structure or the BVH) the
     // first time a frame needs them; the geometry never changes after. The

@@ -26,9 +26,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd, const RenderSettings& settings, 
     if (settings.width != target_.width || settings.height != target_.height)
         throw Error("recordFrame: prepareFrame was not called for this size");
     const GBuffer layout = gbufferLayout(settings);
-    const RenderPipelines::Compute& pipelines =
-        pipelines_.compute({settings.shading, settings.specular, settings.view, settings.culling, layout, shadows_,
-                            lightSource(settings), settings.output, lights_.types()});
+    const RenderPipelines::Compute& pipelines = pipelines_.compute(computeKey(settings));
     if (settings.output != Output::Linear && !target_.displayed)
         throw Error("recordFrame: prepareFrame was not called for a display output");
     const bool attributes = layout == GBuffer::Attributes;

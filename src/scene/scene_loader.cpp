@@ -18,6 +18,7 @@
 #include "json_depth.h"
 #include "scene_checks.h"
 #include "scene_builder.h"
+#include "startup_phases.h"
 
 namespace illum {
 namespace {
@@ -369,6 +370,7 @@ void withEnvironment(Scene& scene, const std::string& argument, const SceneOptio
                          : scene.source == SceneSource::Model ? "room"
                                                               : "none";
     try {
+        PhaseTimer phase("environment " + choice);
         scene.environment = loadEnvironment(choice);
     } catch (const Error& e) {
         // A file --environment names carries its own name; one a scene file names, the scene's too.
