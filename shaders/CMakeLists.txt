@@ -30,6 +30,29 @@ illum_add_shaders(
   OUTPUT_DIR ${ILLUM_SHADER_DIR}
   VARIANT _bvh_whitted DEFINES ILLUM_BVH_RAYS ILLUM_WHITTED
   SOURCES shade.comp)
+# Each ray build again for a scene where some material's alpha can let a
+# shadow ray through (ILLUM_ALPHA_OCCLUDERS, shadows.glsl): the alpha test is
+# inlined into every traversal, and the scenes without it need none.
+illum_add_shaders(
+  TARGET illum_alpha_shadow_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _shadows_alpha DEFINES ILLUM_RAY_QUERIES ILLUM_ALPHA_OCCLUDERS
+  SOURCES light_points.comp shade.comp)
+illum_add_shaders(
+  TARGET illum_alpha_bvh_shadow_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _bvh_shadows_alpha DEFINES ILLUM_BVH_RAYS ILLUM_ALPHA_OCCLUDERS
+  SOURCES light_points.comp shade.comp)
+illum_add_shaders(
+  TARGET illum_alpha_whitted_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _whitted_alpha DEFINES ILLUM_RAY_QUERIES ILLUM_WHITTED ILLUM_ALPHA_OCCLUDERS
+  SOURCES shade.comp)
+illum_add_shaders(
+  TARGET illum_alpha_bvh_whitted_shaders
+  OUTPUT_DIR ${ILLUM_SHADER_DIR}
+  VARIANT _bvh_whitted_alpha DEFINES ILLUM_BVH_RAYS ILLUM_WHITTED ILLUM_ALPHA_OCCLUDERS
+  SOURCES shade.comp)
 # The raster pass again for the attributes G-buffer (ILLUM_WRITE_ATTRIBUTES):
 # it also interpolates and writes the position and the normal.
 illum_add_shaders(

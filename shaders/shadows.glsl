@@ -21,8 +21,12 @@ vec3 shadowLift = vec3(0.0);
 uint shadowRaysCast = 0u;
 
 #if defined(ILLUM_RAY_QUERIES) || defined(ILLUM_BVH_RAYS)
-// True when no material's alpha can let a shadow ray through: no hit asks candidateStops.
-layout(constant_id = ILLUM_CONST_OPAQUE_OCCLUDERS) const bool OPAQUE_OCCLUDERS = false;
+#ifdef ILLUM_ALPHA_OCCLUDERS
+// The *_alpha builds, for a scene where some material's alpha can let a
+// shadow ray through. The others take every triangle as opaque: this test,
+// a texture read inlined into every traversal, was two thirds of what the
+// driver compiled for a Whitted pipeline, even behind a constant.
+const bool OPAQUE_OCCLUDERS = false;
 
 // Whether the candidate triangle a ray met stops it: its material's alpha at
 // the hit, at the texture's full resolution (a ray has no footprint). MASK
@@ -43,6 +47,11 @@ bool candidateStops(uint triangle, vec2 hit) {
     float alpha = pixelAlpha(m, uv, vertexAlpha);
     return (flags & ILLUM_ALPHA_MASK) != 0u ? alpha >= m.normalScale.z : alpha >= 0.5;
 }
+#else
+// No material's alpha lets a shadow ray through: every triangle met stops it.
+const bool OPAQUE_OCCLUDERS = true;
+bool candidateStops(uint triangle, vec2 hit) { return true; }
+#endif
 
 #ifdef ILLUM_RAY_QUERIES
 layout(set = 0, binding = ILLUM_BINDING_SHADOW_SCENE) uniform accelerationStructureEXT shadowScene;

@@ -116,7 +116,7 @@ using mat4 = glm::mat4;
 #define ILLUM_CONST_OUTPUT 10         // shade.comp: ILLUM_OUTPUT_*
 #define ILLUM_CONST_LIGHT_TYPES 11    // shade.comp and light_points.comp: ILLUM_LIGHT_TYPES_*
 #define ILLUM_CONST_OVERFLOWING_TILES 12  // shade.comp: the dispatch over the overflowing tiles
-#define ILLUM_CONST_OPAQUE_OCCLUDERS 13   // shadows.glsl: no material's alpha lets a shadow ray through
+// (13 was OPAQUE_OCCLUDERS: the *_alpha builds are those that read alpha, shadows.glsl.)
 #define ILLUM_CONST_ENVIRONMENT 14        // shade.comp and light_points.comp: the scene has an environment (environment.glsl)
 #define ILLUM_CONST_STROKES 15            // shade.comp and cull.comp (surface.glsl): the scene has points or lines
 

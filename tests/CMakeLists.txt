@@ -13,6 +13,7 @@ add_executable(illum_tests
   material_test.cpp
   malformed_input_test.cpp
   model_test.cpp
+  pipeline_cache_test.cpp
   point_materials_test.cpp
   reference_render.cpp
   scene_schema_test.cpp

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <signal.h>
@@ -214,6 +215,21 @@ TEST_F(Demo, ShadowsKeyGivesTheHeadlessImages) {
     EXPECT_LE(maxDifference(on, reference({"--size", "96x64", "--shadows", "on"})), kTolerance);
     EXPECT_LE(maxDifference(off, reference({"--size", "96x64"})), kTolerance);
     EXPECT_GT(maxDifference(on, off), 20);  // the shadows show (in 1/255)
+}
+
+// A switch to a method whose pipelines are not made yet (Whitted's, through
+// the gallery's BVH, the dearest) keeps the last image up while a thread of
+// its own compiles them: no frame after the first waits for it.
+TEST_F(Demo, ASwitchToAMethodNotCompiledYetNeverBlocksAFrame) {
+    std::string err;
+    ASSERT_EQ(run({"demo", "builtin:gallery", "--no-ui", "--paused", "--size", "96x64", "--validation", "--at",
+                   "2:key:4", "--frames", "40"},
+                  &err),
+              0)
+        << err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(err, m, std::regex("after the first, the longest took ([0-9.]+) ms"))) << err;
+    EXPECT_LT(std::stod(m[1].str()), 500.0) << err;
 }
 
 TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {

@@ -117,7 +117,7 @@ int runBench(const BenchCommand& command) {
                                    "(no cull pass; lights/px is Phong's, per pixel)");
     {
         std::optional<PhaseTimer> phase(std::in_place, "device");
-        VulkanContext context({command.validation, command.device, command.rays});
+        VulkanContext context({command.validation, command.device, command.rays, {}, {}, command.pipelineCache});
         report.device = context.chosenDevice().name;
         report.driver = context.chosenDevice().driver;
         Renderer::checkImageSize(context, command.width, command.height);

@@ -31,6 +31,7 @@ struct BenchCommand {
     std::string device;
     RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
+    bool pipelineCache = true;  // --no-pipeline-cache: false
     bool quiet = false;  // --quiet: no progress on stderr
 };
 

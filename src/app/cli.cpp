@@ -76,7 +76,7 @@ const char* const kDepthHelp =
     "k < D, so 0 is phong with the same shadows";
 
 // SCENE, --seed, --camera, --scene, --shadows, --environment, --background, --background-blur, --rays,
-// --device and --validation, which every command that renders takes.
+// --device, --validation and --no-pipeline-cache, which every command that renders takes.
 template <typename Command>
 void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_option("SCENE", command.scene, wrap(sceneHelp + " (default " + command.scene + ")"));
@@ -136,6 +136,10 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
           [&](const std::string&, const std::string& v) { command.device = v; });
     app.add_flag("--validation", command.validation,
                  wrap("enable the Khronos validation layer; any message it reports makes the command fail"));
+    app.add_flag_function(
+        "--no-pipeline-cache", [&](std::int64_t) { command.pipelineCache = false; },
+        wrap("neither read nor write the pipelines' cache on disk ($XDG_CACHE_HOME/illum, else ~/.cache/illum: "
+             "what the driver compiled, one file per device, driver and build of illum's shaders)"));
 }
 
 // --depth, which every command that renders takes.

@@ -33,6 +33,7 @@ struct RenderCommand {
     std::string device;
     RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
+    bool pipelineCache = true;  // --no-pipeline-cache: false
     bool verbose = false;  // --verbose: the startup phases and the wall time (startup_phases.h)
 };
 

@@ -74,7 +74,7 @@ int runRender(const RenderCommand& command) {
     std::string deviceName;
     {
         std::optional<PhaseTimer> phase(std::in_place, "device");
-        VulkanContext context({command.validation, command.device, command.rays});
+        VulkanContext context({command.validation, command.device, command.rays, {}, {}, command.pipelineCache});
         deviceName = context.chosenDevice().name;
         try {
             Renderer::checkImageSize(context, width * factor, height * factor);
@@ -139,7 +139,7 @@ int runDevices(const DevicesCommand& command) {
     std::vector<DeviceReport> reports;
     std::string chosen;
     try {
-        VulkanContext context({command.validation, ""});
+        VulkanContext context({command.validation, "", RayPath::Auto, {}, {}, false});  // it makes no pipeline
         reports = context.deviceReports();
         chosen = context.chosenDevice().name;
     } catch (const Error& e) {

@@ -43,6 +43,7 @@ struct DemoCommand {
     std::string device;
     RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
+    bool pipelineCache = true;  // --no-pipeline-cache: false
     VkPresentModeKHR present = VK_PRESENT_MODE_FIFO_KHR;
     bool sharedMemory = true;  // kSharedMemoryNames
     uint32_t frames = 0;     // 0: until the window is closed

@@ -22,7 +22,7 @@ int runExplain(const ExplainCommand& command) {
     uint32_t before = validationMessageCount();
     RenderResult result;
     {
-        VulkanContext context({command.validation, command.device, command.rays});
+        VulkanContext context({command.validation, command.device, command.rays, {}, {}, command.pipelineCache});
         Renderer::checkImageSize(context, settings.width, settings.height);
         Renderer renderer(context, scene);
         result = renderer.render(settings, Renderer::Readback::ColourAndTriangleIds);

@@ -38,6 +38,7 @@ struct ExplainCommand {
     std::string device;
     RayPath rays = RayPath::Auto;  // --rays
     bool validation = false;
+    bool pipelineCache = true;  // --no-pipeline-cache: false
     std::optional<glm::uvec2> pixel;  // --pixel X,Y
     std::optional<uint32_t> row;      // --row Y
     bool json = false;                // --pixel: JSON on stdout

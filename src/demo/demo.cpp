@@ -11,6 +11,7 @@
 
 #include "demo_loop.h"
 #include "errors.h"
+#include "fault_injection.h"
 #include "light_animation.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
@@ -80,9 +81,11 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     state_.environment = scene_.environment ? scene_.environment->name : "";
 
     connectInput();
-    // Switching later never waits for a compile (culling's made on first use, and the
-    // other output's, when a resize or the scale moves between a copy and a blit).
-    renderer_.createAllPipelines(false, command_.settings.gbuffer, frameOutput());
+    // Under the fault sweeps, every polygon method's pipelines now, in one
+    // order; otherwise the first frame makes its own, and the background
+    // thread the others' after it (drawFrame).
+    if (faultPointsCounted())
+        renderer_.preparePipelines(Renderer::everyPolygonMethod(false, command_.settings.gbuffer, frameOutput()));
 }
 
 int Demo::run() {
@@ -128,12 +131,14 @@ int Demo::run() {
     if (command_.frames)
         std::fprintf(stderr,
                      "illum: %u frames; the last shaded each view at %ux%u (scale %.3g); of the last %zu, the "
-                     "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time%s\n",
+                     "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time; after the first, the "
+                     "longest took %.1f ms%s\n",
                      frame, state_.shadedWidth, state_.shadedHeight, state_.scale, state_.frameMs.size(),
                      median(state_.frameMs),
                      std::accumulate(state_.frameMs.begin(), state_.frameMs.end(), 0.0) /
                          double(std::max<size_t>(1, state_.frameMs.size())),
-                     median(state_.gpuMs), swapchain_.copiedToWindow() ? "; shown through X shared memory" : "");
+                     median(state_.gpuMs), state_.longestLaterFrameMs,
+                     swapchain_.copiedToWindow() ? "; shown through X shared memory" : "");
     return 0;
 }
 
@@ -147,6 +152,7 @@ std::unique_ptr<X11ShmPresenter> Demo::openShmPresenter() {
 
 VulkanContext Demo::makeContext() {
     ContextOptions options{command_.validation, command_.device, command_.rays};
+    options.pipelineCache = command_.pipelineCache;
     options.instanceExtensions = Window::requiredInstanceExtensions();
     options.createSurface = [this](VkInstance instance) { return window_.createSurface(instance); };
     return VulkanContext(options);
@@ -211,6 +217,9 @@ void Demo::recordStatistics(uint32_t panels, std::chrono::steady_clock::time_poi
         gpu += state_.lastPasses.back().total;
     }
     state_.lastFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    if (state_.framesDrawn > 0)
+        state_.longestLaterFrameMs = std::max(state_.longestLaterFrameMs, state_.lastFrameMs);
+    ++state_.framesDrawn;
     state_.frameMs.push_back(float(state_.lastFrameMs));
     state_.gpuMs.push_back(float(gpu));
     while (state_.frameMs.size() > DemoState::kHistory) state_.frameMs.pop_front();

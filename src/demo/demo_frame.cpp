@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "demo_loop.h"
+#include "fault_injection.h"
 #include "gpu_barriers.h"
 #include "image_output.h"
 #include "vk_check.h"
@@ -59,12 +60,18 @@ bool Demo::drawFrame(const std::string& screenshot) {
 
     VkExtent2D extent = swapchain_.extent(), shaded = shadedSize();
     const uint32_t panels = this->panels();
-    // Split, the frame is prepared for every method's panel: Whitted's needs
-    // all that Phong's does, and its rays.
-    RenderSettings settings{shaded.width,  shaded.height,  state_.split ? Shading::Whitted : state_.shading,
-                            state_.specular, state_.view, state_.culling, command_.settings.gbuffer, frameOutput()};
+    RenderSettings settings{shaded.width,  shaded.height,  state_.shading,           state_.specular,
+                            state_.view,   state_.culling, command_.settings.gbuffer, frameOutput()};
     settings.depth = state_.depth;
     settings.tone = state_.tone;
+    const Choice shown = shownChoice(settings, !screenshot.empty());
+    settings.shading = shown.shading;
+    settings.specular = shown.specular;
+    settings.view = shown.view;
+    settings.culling = shown.culling;
+    // Split, the frame is prepared for every method's panel: Whitted's needs
+    // all that Phong's does, and its rays.
+    if (state_.split) settings.shading = Shading::Whitted;
     state_.shadedWidth = shaded.width;
     state_.shadedHeight = shaded.height;
     renderer_.prepareFrame(settings);
@@ -182,7 +189,48 @@ bool Demo::drawFrame(const std::string& screenshot) {
     if (capture) saveScreenshot(screenshot, extent);
     recordStatistics(panels, started);
     adjustScale();
+    if (!compiler_ && !faultPointsCounted()) {
+        // After the first frame, the other polygon methods', terms' and views',
+        // a set each, so that a choice a frame asks for waits for one at most.
+        compiler_ = std::make_unique<BackgroundCompiler>(renderer_);
+        for (RenderSettings frame : Renderer::everyPolygonMethod(false, command_.settings.gbuffer, frameOutput())) {
+            frame.width = shaded.width;
+            frame.height = shaded.height;
+            compiler_->request(renderer_.pipelinesFor({frame}));
+        }
+    }
     return true;
+}
+
+std::vector<RenderSettings> Demo::panelSettings(const RenderSettings& frame) const {
+    if (!state_.split) return {frame};
+    std::vector<RenderSettings> panels;
+    for (Shading method : kSplitMethods) {
+        panels.push_back(frame);
+        panels.back().shading = method;
+    }
+    return panels;
+}
+
+Demo::Choice Demo::shownChoice(const RenderSettings& frame, bool screenshot) {
+    const Choice wanted{frame.shading, frame.specular, frame.view, frame.culling};
+    if (compiler_) compiler_->rethrowFailure();
+    if (compiler_ && shown_ && !screenshot && !state_.split) {
+        const Renderer::PipelineSet set = renderer_.pipelinesFor(panelSettings(frame));
+        if (!renderer_.pipelinesReady(set)) {
+            if (requested_ != wanted) {
+                compiler_->request(set, true);
+                requested_ = wanted;
+            }
+            state_.compiling = std::string("compiling ") + shadingName(wanted.shading) + ", " +
+                               specularName(wanted.specular) + " specular, " + viewName(wanted.view) +
+                               (wanted.culling == Culling::Tiled ? ", tiled" : "") + "...";
+            return *shown_;
+        }
+    }
+    state_.compiling.clear();
+    shown_ = wanted;
+    return wanted;
 }
 
 void Demo::saveScreenshot(const std::string& path, VkExtent2D extent) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "background_compiler.h"
 #include "demo_command.h"
 #include "demo_state.h"
 #include "demo_ui.h"
@@ -115,6 +116,23 @@ private:
     void update();
 
     bool drawFrame(const std::string& screenshot);
+    // What a frame shows of the controls' choices: the method, term, view and culling.
+    struct Choice {
+        Shading shading;
+        Specular specular;
+        View view;
+        Culling culling;
+        bool operator==(const Choice& o) const {
+            return shading == o.shading && specular == o.specular && view == o.view && culling == o.culling;
+        }
+    };
+    // The choice this frame shows: the controls', or, while the background
+    // thread makes its pipelines, the last one shown (state_.compiling says
+    // so). A frame that saves a screenshot, the first frame, and the split
+    // view (whose panels have no last choice to fall back on) wait instead.
+    Choice shownChoice(const RenderSettings& frame, bool screenshot);
+    // The frame's settings for each panel: one, or the split view's four.
+    std::vector<RenderSettings> panelSettings(const RenderSettings& frame) const;
 
     // --target-ms: every 30 frames, the scale moves toward the one that
     // would give the target if the time went with the pixels shaded, by at
@@ -150,6 +168,11 @@ private:
     std::optional<reference::MipChains> textureChains_;  // for explain(), made at the first Ctrl+click
     uint32_t proceduralFor_ = 0;
     double lastAngle_ = 0.0;
+    std::optional<Choice> shown_, requested_;  // the last choice a frame showed, and asked the compiler for
+    // Made after the first frame; none where the fault sweeps count calls
+    // (their order must not vary), which make every pipeline up front. Last:
+    // it goes first, before the renderer it uses.
+    std::unique_ptr<BackgroundCompiler> compiler_;
 };
 
 }  // namespace illum

@@ -57,6 +57,11 @@ struct DemoState {
     };
     std::optional<Explained> explained;
 
+    // "compiling gouraud, phong specular, shaded..." while the choice's
+    // pipelines are made on the background thread, the last one staying up
+    // meanwhile; "" otherwise.
+    std::string compiling;
+
     bool lightsChanged = true;  // lights or procedural count edited: upload again
     bool materialsChanged = false;
     bool screenshotRequested = false;
@@ -66,6 +71,8 @@ struct DemoState {
     std::deque<float> frameMs, gpuMs;
     std::vector<PassTimes> lastPasses;  // one per panel
     double lastFrameMs = 0.0;
+    uint32_t framesDrawn = 0;
+    double longestLaterFrameMs = 0.0;  // the longest frame after the first (which makes its pipelines)
 };
 
 }  // namespace illum

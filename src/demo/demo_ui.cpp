@@ -46,6 +46,7 @@ void plot(const char* label, const std::deque<float>& values) {
 // Frame time, the scale and each view's passes: first in the panel, so
 // that opening a section never pushes them out of sight.
 void statistics(DemoState& s) {
+    if (!s.compiling.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f), "%s", s.compiling.c_str());
     ImGui::Text("frame %.2f ms (%.1f fps)", s.lastFrameMs, s.lastFrameMs > 0 ? 1000.0 / s.lastFrameMs : 0.0);
     ImGui::Text("shaded at %ux%u a view (scale %.2f)", s.shadedWidth, s.shadedHeight, s.scale);
     if (s.targetMs > 0.0f) {

@@ -72,5 +72,8 @@ bool due(FaultPoint& point, const char* call, const char* site) {
 bool allocationFaultDue(const char* call, const char* site) { return due(allocations(), call, site); }
 bool submitFaultDue(const char* call, const char* site) { return due(submissions(), call, site); }
 const char* injectedFaultName() { return lastInjected.c_str(); }
+bool faultPointsCounted() {
+    return allocations().failAt || submissions().failAt || allocations().census;
+}
 
 }  // namespace illum

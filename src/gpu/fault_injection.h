@@ -27,5 +27,8 @@ bool allocationFaultDue(const char* call, const char* site);
 bool submitFaultDue(const char* call, const char* site);
 // "ILLUM_FAIL_ALLOCATION=7" when the last failure was injected, else "".
 const char* injectedFaultName();
+// True where a variable above is set: the calls' order must then be the
+// same in every run (work that could run on worker threads runs on one).
+bool faultPointsCounted();
 
 }  // namespace illum

@@ -1,6 +1,7 @@
 #include "render_pipelines.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <iterator>
 
 #include "errors.h"
+#include "fault_injection.h"
 #include "parallel_for.h"
 #include "shader_modules.h"
 #include "startup_phases.h"
@@ -117,24 +119,29 @@ RenderPipelines::RenderPipelines(const VulkanContext& context, bool materialInpu
     createLayouts();
 }
 
-OwnedPipeline& RenderPipelines::gbufferSlot(GBuffer layout, bool rasterColours) {
+size_t RenderPipelines::rasterSlot(GBuffer layout, bool rasterColours) {
     if (layout == GBuffer::Auto) throw Error("RenderPipelines: resolve the auto G-buffer with layoutOf first");
     if (rasterColours && layout != GBuffer::Attributes) throw Error("RenderPipelines: colours are rasterised in the attributes layout only");
-    return gbuffer_[rasterColours ? 2 : size_t(layout)];
+    return rasterColours ? 2 : size_t(layout);
+}
+
+OwnedPipeline& RenderPipelines::gbufferSlot(GBuffer layout, bool rasterColours) {
+    return gbuffer_[rasterSlot(layout, rasterColours)];
 }
 
 OwnedPipeline& RenderPipelines::strokeSlot(StrokeKind kind, GBuffer layout, bool rasterColours) {
-    gbufferSlot(layout, rasterColours);  // the same checks
-    return (kind == StrokeKind::Points ? points_ : lines_)[rasterColours ? 2 : size_t(layout)];
+    return (kind == StrokeKind::Points ? points_ : lines_)[rasterSlot(layout, rasterColours)];
 }
 
 VkPipeline RenderPipelines::gbuffer(GBuffer layout, bool rasterColours) {
+    std::lock_guard<std::mutex> lock(mutex_);
     OwnedPipeline& pipeline = gbufferSlot(layout, rasterColours);
     if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, std::nullopt, false);
     return pipeline;
 }
 
 VkPipeline RenderPipelines::strokes(StrokeKind kind, GBuffer layout, bool rasterColours) {
+    std::lock_guard<std::mutex> lock(mutex_);
     OwnedPipeline& pipeline = strokeSlot(kind, layout, rasterColours);
     if (!pipeline) pipeline = createGbufferPipeline(layout, rasterColours, kind, false);
     return pipeline;
@@ -288,7 +295,7 @@ OwnedPipeline RenderPipelines::createGbufferPipeline(GBuffer layout, bool raster
     info.pDynamicState = &dynamic;
     info.layout = gbufferLayout_;
     VkPipeline pipeline;
-    VK_CHECK_CREATE(vkCreateGraphicsPipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK_CREATE(vkCreateGraphicsPipelines(context_.device, context_.pipelineCache(), 1, &info, nullptr, &pipeline));
     phase.setDetail(feedbackDetail(feedback));
     return OwnedPipeline(context_.device, pipeline);
 }
@@ -311,7 +318,6 @@ const VkSpecializationMapEntry kConstantEntries[] = {
     ILLUM_CONSTANT_ENTRY(ILLUM_CONST_LIGHT_TYPES, lightTypes),
     ILLUM_CONSTANT_ENTRY(ILLUM_CONST_RASTER_COLOURS, rasterColours),
     ILLUM_CONSTANT_ENTRY(ILLUM_CONST_OVERFLOWING_TILES, overflowingTiles),
-    ILLUM_CONSTANT_ENTRY(ILLUM_CONST_OPAQUE_OCCLUDERS, opaqueOccluders),
     ILLUM_CONSTANT_ENTRY(ILLUM_CONST_ENVIRONMENT, environment),
     ILLUM_CONSTANT_ENTRY(ILLUM_CONST_STROKES, strokes),
 };
@@ -352,16 +358,18 @@ RenderPipelines::ComputePlan RenderPipelines::plan(const ComputeKey& key) const 
     constants.output = int32_t(output);
     constants.lightTypes = int32_t(lightTypes);
     constants.rasterColours = rasterColours ? VK_TRUE : VK_FALSE;
-    constants.opaqueOccluders = opaqueOccluders_ ? VK_TRUE : VK_FALSE;
     constants.environment = environment_ ? VK_TRUE : VK_FALSE;
     constants.strokes = strokes_ ? VK_TRUE : VK_FALSE;
 
     // The shaders' builds (shaders/CMakeLists.txt): no rays, ray queries, the
-    // BVH in compute; and Whitted's shading pass, by either ray path, whose
-    // SHADOWS (a constant) may still be off.
+    // BVH in compute; Whitted's shading pass, by either ray path, whose
+    // SHADOWS (a constant) may still be off; each ray build again as _alpha
+    // where a material's alpha can let a shadow ray through.
     const bool rays = shadows || shading == Shading::Whitted;
-    const std::string build = !rays ? "" : context_.rayQueries ? "_shadows" : "_bvh_shadows";
-    const std::string shadeBuild = shading != Shading::Whitted ? build : context_.rayQueries ? "_whitted" : "_bvh_whitted";
+    const std::string alpha = opaqueOccluders_ ? "" : "_alpha";
+    const std::string build = !rays ? "" : (context_.rayQueries ? "_shadows" : "_bvh_shadows") + alpha;
+    const std::string shadeBuild =
+        shading != Shading::Whitted ? build : (context_.rayQueries ? "_whitted" : "_bvh_whitted") + alpha;
     ComputePlan result;
     if (!perPixel(shading)) result.lightPoints = ComputeRecipe{"light_points" + build + ".comp", constants};
     // Flat and Gouraud cull, cast shadows and loop over the lights in their
@@ -410,7 +418,7 @@ OwnedPipeline RenderPipelines::createComputePipeline(const ComputeRecipe& recipe
                   module, "main", &specialization};
     info.layout = computeLayout_;
     VkPipeline pipeline;
-    VK_CHECK_CREATE(vkCreateComputePipelines(context_.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK_CREATE(vkCreateComputePipelines(context_.device, context_.pipelineCache(), 1, &info, nullptr, &pipeline));
     phase.setDetail(feedbackDetail(feedback));
     return OwnedPipeline(context_.device, pipeline);
 }
@@ -425,6 +433,11 @@ VkPipeline RenderPipelines::pipelineFor(const std::optional<ComputeRecipe>& reci
 // One set per key, made from the same shaders with different specialization
 // constants, once, and kept.
 const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return computeLocked(key);
+}
+
+const RenderPipelines::Compute& RenderPipelines::computeLocked(const ComputeKey& key) {
     if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
     const ComputePlan recipes = plan(key);
     Compute pipelines;
@@ -435,47 +448,86 @@ const RenderPipelines::Compute& RenderPipelines::compute(const ComputeKey& key) 
     return byKey_[key] = pipelines;
 }
 
-void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) {
-    // The compute pipelines missing, the dearest first, so that none starts
-    // last beside idle workers: Whitted's, then the other ray builds'.
-    std::vector<ComputeRecipe> recipes;
-    for (const ComputeKey& key : keys) {
-        const ComputePlan plan = this->plan(key);
-        for (const std::optional<ComputeRecipe>* recipe : {&plan.lightPoints, &plan.shade, &plan.cull, &plan.shadeOverflowing})
-            if (*recipe && !byRecipe_.count(**recipe) && std::find(recipes.begin(), recipes.end(), **recipe) == recipes.end())
-                recipes.push_back(**recipe);
+bool RenderPipelines::ready(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const ComputeKey& key : keys)
+        if (!byKey_.count(key)) {
+            const ComputePlan plan = this->plan(key);
+            for (const std::optional<ComputeRecipe>* r : {&plan.lightPoints, &plan.shade, &plan.cull, &plan.shadeOverflowing})
+                if (*r && !byRecipe_.count(**r)) return false;
+        }
+    for (const RasterKey& r : rasters) {
+        const size_t slot = rasterSlot(r.layout, r.rasterColours);
+        if (!gbuffer_[slot] || (r.points && !points_[slot]) || (r.lines && !lines_[slot])) return false;
     }
+    return true;
+}
+
+void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
+                              const std::atomic<bool>* cancel) {
+    // What is missing, looked up under the lock; made without it, so that
+    // frames go on meanwhile where prepare runs on a thread of its own.
+    std::vector<ComputeRecipe> recipes;
+    struct Raster {
+        GBuffer layout;
+        bool rasterColours;
+        std::optional<StrokeKind> strokes;
+        OwnedPipeline* slot;
+    };
+    std::vector<Raster> missingRasters;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const ComputeKey& key : keys) {
+            if (byKey_.count(key)) continue;
+            const ComputePlan plan = this->plan(key);
+            for (const std::optional<ComputeRecipe>* r : {&plan.lightPoints, &plan.shade, &plan.cull, &plan.shadeOverflowing})
+                if (*r && !byRecipe_.count(**r) && std::find(recipes.begin(), recipes.end(), **r) == recipes.end())
+                    recipes.push_back(**r);
+        }
+        auto raster = [&](OwnedPipeline& slot, GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes) {
+            if (slot || std::any_of(missingRasters.begin(), missingRasters.end(), [&](const Raster& m) { return m.slot == &slot; }))
+                return;
+            missingRasters.push_back({layout, rasterColours, strokes, &slot});
+        };
+        for (const RasterKey& r : rasters) {
+            raster(gbufferSlot(r.layout, r.rasterColours), r.layout, r.rasterColours, std::nullopt);
+            if (r.points) raster(strokeSlot(StrokeKind::Points, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Points);
+            if (r.lines) raster(strokeSlot(StrokeKind::Lines, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Lines);
+        }
+    }
+    // The dearest first, so that none starts last beside idle workers: Whitted's, then the other ray builds'.
     auto cost = [](const ComputeRecipe& r) {
         return r.shader.find("whitted") != std::string::npos ? 0 : r.shader.find("shadows") != std::string::npos ? 1 : 2;
     };
     std::stable_sort(recipes.begin(), recipes.end(),
                      [&](const ComputeRecipe& a, const ComputeRecipe& b) { return cost(a) < cost(b); });
-    // The raster pipelines missing, each made into its own slot.
-    std::vector<std::function<void()>> rasterJobs;
-    std::vector<const OwnedPipeline*> slots;
-    auto raster = [&](OwnedPipeline& slot, GBuffer layout, bool rasterColours, std::optional<StrokeKind> strokes) {
-        if (slot || std::find(slots.begin(), slots.end(), &slot) != slots.end()) return;
-        slots.push_back(&slot);
-        rasterJobs.push_back([=, this, &slot] { slot = createGbufferPipeline(layout, rasterColours, strokes, true); });
-    };
-    for (const RasterKey& r : rasters) {
-        raster(gbufferSlot(r.layout, r.rasterColours), r.layout, r.rasterColours, std::nullopt);
-        if (r.points) raster(strokeSlot(StrokeKind::Points, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Points);
-        if (r.lines) raster(strokeSlot(StrokeKind::Lines, r.layout, r.rasterColours), r.layout, r.rasterColours, StrokeKind::Lines);
-    }
 
     // A driver compiles a pipeline on the thread that asks for it (lavapipe
     // all of it), and Vulkan lets any thread create pipelines.
-    std::vector<OwnedPipeline> made(recipes.size());
-    if (!recipes.empty() || !rasterJobs.empty()) {
-        PhaseTimer phase("pipelines: " + std::to_string(recipes.size() + rasterJobs.size()) + ", on worker threads");
-        parallelFor(recipes.size() + rasterJobs.size(), [&](size_t i) {
-            if (i < recipes.size()) made[i] = createComputePipeline(recipes[i], true);
-            else rasterJobs[i - recipes.size()]();
-        });
+    std::vector<OwnedPipeline> made(recipes.size() + missingRasters.size());
+    if (!made.empty()) {
+        PhaseTimer phase("pipelines: " + std::to_string(made.size()) + ", on worker threads");
+        parallelFor(
+            made.size(),
+            [&](size_t i) {
+                if (cancel && *cancel) return;
+                if (i < recipes.size()) {
+                    made[i] = createComputePipeline(recipes[i], true);
+                } else {
+                    const Raster& r = missingRasters[i - recipes.size()];
+                    made[i] = createGbufferPipeline(r.layout, r.rasterColours, r.strokes, true);
+                }
+            },
+            faultPointsCounted() ? 1 : SIZE_MAX);  // the fault sweeps' points in one order
     }
-    for (size_t i = 0; i < recipes.size(); ++i) byRecipe_[recipes[i]] = std::move(made[i]);
-    for (const ComputeKey& key : keys) compute(key);
+    std::lock_guard<std::mutex> lock(mutex_);
+    // (A frame may have made one meanwhile: the first made is kept.)
+    for (size_t i = 0; i < recipes.size(); ++i)
+        if (made[i] && !byRecipe_.count(recipes[i])) byRecipe_[recipes[i]] = std::move(made[i]);
+    for (size_t i = 0; i < missingRasters.size(); ++i)
+        if (OwnedPipeline& m = made[recipes.size() + i]; m && !*missingRasters[i].slot) *missingRasters[i].slot = std::move(m);
+    if (cancel && *cancel) return;
+    for (const ComputeKey& key : keys) computeLocked(key);
 }
 
 void RenderPipelines::writeDescriptorSet(const DescriptorContents& contents) {

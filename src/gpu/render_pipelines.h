@@ -7,7 +7,9 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -63,7 +65,7 @@ public:
     // `materialInputs`: whether any material varies per pixel (needsMaterialInputs, a specialization constant).
     // `faces`: how the G-buffer pass culls and tests its fragments (faceRules).
     // `opaqueOccluders`: no material's alpha can let a shadow ray through
-    // (a specialization constant: the BVH's rays then test no alpha).
+    // (the shaders' builds without _alpha, whose rays test no alpha).
     // `environment`: the scene has one (ENVIRONMENT, environment.glsl).
     // `strokes`: the scene has points or lines (STROKES, surface.glsl).
     RenderPipelines(const VulkanContext& context, bool materialInputs, FaceRules faces, bool opaqueOccluders,
@@ -105,7 +107,6 @@ public:
         int32_t lightTypes = ILLUM_LIGHT_TYPES_ALL;
         VkBool32 rasterColours = VK_FALSE;
         VkBool32 overflowingTiles = VK_FALSE;
-        VkBool32 opaqueOccluders = VK_FALSE;
         VkBool32 environment = VK_FALSE;
         VkBool32 strokes = VK_FALSE;
     };
@@ -118,7 +119,12 @@ public:
     };
     // Makes every pipeline these frames need that is not made yet, at once,
     // on worker threads, so that no later frame waits for a shader compile.
-    void prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters);
+    // It may run on a thread of its own while frames are recorded (every
+    // member here takes the same lock); `cancel`, once true, starts no more.
+    void prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
+                 const std::atomic<bool>* cancel = nullptr);
+    // Whether every pipeline of these keys is made: a frame of them waits for no compile.
+    bool ready(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) const;
 
     // Writes every binding: the shaders use them all statically, which Vulkan
     // requires to be valid on every driver (docs/design.md, "Driver quirks").
@@ -152,6 +158,7 @@ private:
     ComputePlan plan(const ComputeKey& key) const;
 
     void createLayouts();
+    static size_t rasterSlot(GBuffer layout, bool rasterColours);  // the index in gbuffer_, points_, lines_
     OwnedPipeline& gbufferSlot(GBuffer layout, bool rasterColours);
     OwnedPipeline& strokeSlot(StrokeKind kind, GBuffer layout, bool rasterColours);
     // Triangles (std::nullopt) or strokes. `concurrent`: made beside others,
@@ -160,6 +167,7 @@ private:
                                         bool concurrent) const;
     OwnedPipeline createComputePipeline(const ComputeRecipe& recipe, bool concurrent) const;
     VkPipeline pipelineFor(const std::optional<ComputeRecipe>& recipe);
+    const Compute& computeLocked(const ComputeKey& key);  // compute(), with mutex_ held
 
     const VulkanContext& context_;
     bool materialInputs_;
@@ -173,6 +181,8 @@ private:
     OwnedPipelineLayout computeLayout_, gbufferLayout_;
     // By GBuffer, then the attributes with rasterised colours: the triangles', the points', the lines'.
     std::array<OwnedPipeline, 3> gbuffer_, points_, lines_;
+    // Guards the pipelines made (the three arrays above, and these maps): prepare() may run on another thread.
+    mutable std::mutex mutex_;
     std::map<ComputeRecipe, OwnedPipeline> byRecipe_;  // every compute pipeline made; compute() hands out views of them
     std::map<ComputeKey, Compute> byKey_;
 };

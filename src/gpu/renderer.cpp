@@ -298,17 +298,16 @@ RenderPipelines::RasterKey Renderer::rasterKey(const RenderSettings& settings) c
             lineCount_ > 0};
 }
 
-void Renderer::preparePipelines(const std::vector<RenderSettings>& frames) {
-    std::vector<RenderPipelines::ComputeKey> keys;
-    std::vector<RenderPipelines::RasterKey> rasters;
+Renderer::PipelineSet Renderer::pipelinesFor(const std::vector<RenderSettings>& frames) const {
+    PipelineSet set;
     for (const RenderSettings& settings : frames) {
-        keys.push_back(computeKey(settings));
-        rasters.push_back(rasterKey(settings));
+        set.keys.push_back(computeKey(settings));
+        set.rasters.push_back(rasterKey(settings));
     }
-    pipelines_.prepare(keys, rasters);
+    return set;
 }
 
-void Renderer::createAllPipelines(bool culling, GBuffer gbuffer, Output output) {
+std::vector<RenderSettings> Renderer::everyPolygonMethod(bool culling, GBuffer gbuffer, Output output) {
     std::vector<RenderSettings> frames;
     for (const auto& shading : kShadingNames) {
         if (shading.value == Shading::Whitted) continue;
@@ -326,7 +325,7 @@ void Renderer::createAllPipelines(bool culling, GBuffer gbuffer, Output output) 
                     frames.push_back(settings);
                 }
     }
-    preparePipelines(frames);
+    return frames;
 }
 
 void Renderer::prepareFrame(const RenderSettings& settings) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <cstdint>
 #include <vector>
@@ -75,12 +76,24 @@ public:
     // waits for a shader compile. The light loops' are the lights' of now: a
     // light edited into a type no other light has, or past a loop's count,
     // makes its frame compile once.
-    void preparePipelines(const std::vector<RenderSettings>& frames);
-    // The same for every polygon method, term and view (culled ones too with
-    // `culling`) in `gbuffer` and `output`: the demo's choices. Not
-    // Whitted's: its shaders take seconds to compile on lavapipe, which every
-    // start of the demo would pay; its first frame compiles them.
-    void createAllPipelines(bool culling, GBuffer gbuffer, Output output = Output::Linear);
+    void preparePipelines(const std::vector<RenderSettings>& frames) { preparePipelines(pipelinesFor(frames)); }
+    // The same in two steps, for a caller that makes them on a thread of its
+    // own while it renders: what the frames need (read on the renderer's
+    // thread: it depends on the lights), then making it (on any thread;
+    // `cancel`, once true, starts no more), and whether it is all made.
+    struct PipelineSet {
+        std::vector<RenderPipelines::ComputeKey> keys;
+        std::vector<RenderPipelines::RasterKey> rasters;
+    };
+    PipelineSet pipelinesFor(const std::vector<RenderSettings>& frames) const;
+    void preparePipelines(const PipelineSet& set, const std::atomic<bool>* cancel = nullptr) {
+        pipelines_.prepare(set.keys, set.rasters, cancel);
+    }
+    bool pipelinesReady(const PipelineSet& set) const { return pipelines_.ready(set.keys, set.rasters); }
+    // The frames of every polygon method, term and view (culled ones too
+    // with `culling`) in `gbuffer` and `output`: the demo's choices. Not
+    // Whitted's: its pipelines take the longest, and are made when asked for.
+    static std::vector<RenderSettings> everyPolygonMethod(bool culling, GBuffer gbuffer, Output output);
     // The triangle id (0: background, else triangle + 1) the last frame left
     // at pixel (x, y) of its panel size. Waits for the GPU.
     uint32_t triangleAt(uint32_t x, uint32_t y);

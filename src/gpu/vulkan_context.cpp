@@ -65,6 +65,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     if (options.createSurface) surface = OwnedSurface(instance, options.createSurface(instance));
     selectDevice(options.device);
     createDevice(resolveRays(options.rays, chosenDevice()));
+    pipelineCache_ = std::make_unique<PipelineCacheFile>(device, properties, options.pipelineCache);
 }
 
 VulkanContext::~VulkanContext() {

@@ -7,11 +7,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "device_report.h"
 #include "driver_quirks.h"
+#include "pipeline_cache.h"
 #include "render_settings.h"
 #include "vk_handle.h"
 
@@ -26,6 +28,8 @@ struct ContextOptions {
     // must then present to that surface and have VK_KHR_swapchain.
     std::vector<std::string> instanceExtensions;
     std::function<VkSurfaceKHR(VkInstance)> createSurface;
+    // The pipelines' cache on disk (pipeline_cache.h); false: --no-pipeline-cache.
+    bool pipelineCache = true;
 };
 
 // Messages the debug messenger has reported (warnings and errors) in this
@@ -67,6 +71,8 @@ public:
     bool rayQueries = false;
     VkDriverId driverId = VkDriverId(0);
     DriverQuirks quirks;
+    // What every pipeline is created through: the cache on disk, or an empty one in memory.
+    VkPipelineCache pipelineCache() const { return pipelineCache_->handle(); }
 
 private:
     void createInstance(bool validation, const std::vector<std::string>& extensions);
@@ -75,6 +81,7 @@ private:
 
     std::vector<DeviceReport> reports_;
     size_t chosen_ = 0;
+    std::unique_ptr<PipelineCacheFile> pipelineCache_;  // declared after the device: it goes first
 };
 
 // Lists the devices without creating a logical device (for `illum devices`).

@@ -1,0 +1,58 @@
+#include "background_compiler.h"
+
+#include <utility>
+
+namespace illum {
+
+BackgroundCompiler::BackgroundCompiler(Renderer& renderer) : renderer_(renderer), thread_([this] { work(); }) {}
+
+BackgroundCompiler::~BackgroundCompiler() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+}
+
+void BackgroundCompiler::request(Renderer::PipelineSet set, bool next) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (next) queue_.push_front(std::move(set));
+        else queue_.push_back(std::move(set));
+    }
+    wake_.notify_all();
+}
+
+size_t BackgroundCompiler::pending() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return queue_.size() + underWay_;
+}
+
+void BackgroundCompiler::rethrowFailure() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+}
+
+void BackgroundCompiler::work() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return stop_ || (!queue_.empty() && !failure_); });
+        if (stop_) return;
+        Renderer::PipelineSet set = std::move(queue_.front());
+        queue_.pop_front();
+        ++underWay_;
+        lock.unlock();
+        std::exception_ptr failed;
+        try {
+            renderer_.preparePipelines(set, &stop_);
+        } catch (...) {
+            failed = std::current_exception();
+        }
+        lock.lock();
+        --underWay_;
+        if (failed && !failure_) failure_ = failed;
+    }
+}
+
+}  // namespace illum

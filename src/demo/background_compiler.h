@@ -1,0 +1,49 @@
+// The demo's pipelines made on a thread of their own while it shows frames:
+// the sets it asks for, one after the other, so that a switch of method,
+// term or view never freezes the window (docs/design.md, "What a pipeline
+// costs to create"). Each set is made as Renderer::preparePipelines makes
+// one, on worker threads; what the renderer already has is skipped.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "renderer.h"
+
+namespace illum {
+
+class BackgroundCompiler {
+public:
+    explicit BackgroundCompiler(Renderer& renderer);
+    // Starts no more pipelines, and waits for those under way (a second or so on lavapipe).
+    ~BackgroundCompiler();
+    BackgroundCompiler(const BackgroundCompiler&) = delete;
+    BackgroundCompiler& operator=(const BackgroundCompiler&) = delete;
+
+    // Queues a set (Renderer::pipelinesFor, read on the renderer's thread):
+    // last, or with `next` before the others still waiting (what a frame
+    // asks for goes ahead of what is made in advance).
+    void request(Renderer::PipelineSet set, bool next = false);
+    // The sets queued or under way.
+    size_t pending() const;
+    // Throws, on the caller's thread, the first failure a set met (then none is made after it).
+    void rethrowFailure();
+
+private:
+    void work();
+
+    Renderer& renderer_;
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    std::deque<Renderer::PipelineSet> queue_;
+    size_t underWay_ = 0;
+    std::exception_ptr failure_;
+    std::atomic<bool> stop_{false};
+    std::thread thread_;  // last: it starts once the rest is there
+};
+
+}  // namespace illum
