@@ -320,8 +320,8 @@ Without a screen (CI), run it under xvfb-run. Exit status as for 'illum render'.
                for (const std::string& a : actions) command.actions.push_back(parseDemoAction(a));
            },
            wrap("scripted input, for tests and recordings; repeatable. ACTION is key:NAME (1 2 3 4 b plus minus space r "
-                "p f12 s h v u c escape), resize:WxH, screenshot:FILE.png, memory:LABEL (prints the resident memory "
-                "on stdout), or explain:X,Y (a Ctrl+click at that pixel; the explanation also goes to stdout)"))
+                "p f12 s h v u c escape), resize:WxH, screenshot:FILE.png (that frame waits for any pipeline it needs), "
+                "memory:LABEL (prints the resident memory on stdout, once no pipeline is being compiled), or explain:X,Y (a Ctrl+click at that pixel; the explanation also goes to stdout)"))
         ->type_name("FRAME:ACTION")
         ->allow_extra_args(false);
 }

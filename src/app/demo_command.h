@@ -18,8 +18,9 @@ namespace illum {
 
 // A scripted action, for tests and recorded demos: at frame F (0-based),
 // press a key, resize the window, save a screenshot, print the process's
-// resident memory on stdout ("illum: frame F (LABEL): resident memory N KiB"),
-// or Ctrl+click a pixel (the panel explains it, and stdout gets the text).
+// resident memory on stdout ("illum: frame F (LABEL): resident memory N KiB",
+// once the background compiler is idle), or Ctrl+click a pixel (the panel
+// explains it, and stdout gets the text).
 struct DemoAction {
     enum class Kind { Key, Resize, Screenshot, Memory, Explain } kind = Kind::Key;
     uint32_t frame = 0;

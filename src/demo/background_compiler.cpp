@@ -29,6 +29,11 @@ size_t BackgroundCompiler::pending() const {
     return queue_.size() + underWay_;
 }
 
+void BackgroundCompiler::waitUntilIdle() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [&] { return failure_ || (queue_.empty() && underWay_ == 0); });
+}
+
 void BackgroundCompiler::rethrowFailure() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
@@ -52,6 +57,7 @@ void BackgroundCompiler::work() {
         lock.lock();
         --underWay_;
         if (failed && !failure_) failure_ = failed;
+        idle_.notify_all();
     }
 }
 

@@ -30,6 +30,9 @@ public:
     void request(Renderer::PipelineSet set, bool next = false);
     // The sets queued or under way.
     size_t pending() const;
+    // Returns once none is (or a set failed): for a reading of the frames'
+    // own memory, which the pipelines being made would move.
+    void waitUntilIdle();
     // Throws, on the caller's thread, the first failure a set met (then none is made after it).
     void rethrowFailure();
 
@@ -38,7 +41,7 @@ private:
 
     Renderer& renderer_;
     mutable std::mutex mutex_;
-    std::condition_variable wake_;
+    std::condition_variable wake_, idle_;
     std::deque<Renderer::PipelineSet> queue_;
     size_t underWay_ = 0;
     std::exception_ptr failure_;

@@ -106,6 +106,7 @@ int Demo::run() {
                 explain(a.width, a.height);
                 if (state_.explained) std::fputs(state_.explained->text.c_str(), stdout);
             }
+            if (a.kind == DemoAction::Kind::Memory && compiler_) compiler_->waitUntilIdle();
             if (a.kind == DemoAction::Kind::Memory)
                 std::printf("illum: frame %u (%s): resident memory %llu KiB\n", frame, a.label.c_str(),
                             static_cast<unsigned long long>(residentMemoryKiB()));
