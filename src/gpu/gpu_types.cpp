@@ -138,6 +138,11 @@ GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<
         PhaseTimer phase("textures' mip chains: " + std::to_string(textures.size()) + ", on worker threads");
         parallelFor(textures.size(), [&](size_t i) { chains[i] = mipChain(textures[i], colour[i]); });
     }
+    size_t texels = 0, levels = 0;  // reserved once: each growth would copy them all again
+    for (const std::vector<Texture>& chain : chains)
+        for (const Texture& level : chain) texels += level.texels.size(), ++levels;
+    out.texels.reserve(texels);
+    out.infos.reserve(levels);
     for (size_t i = 0; i < textures.size(); ++i) {
         const std::vector<Texture>& chain = chains[i];
         out.firstLevels.push_back(uint32_t(out.infos.size()));
