@@ -9,8 +9,12 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "gltf_reading.h"
+#include "parallel_for.h"
+#include "startup_phases.h"
 
 namespace illum::gltf {
 namespace {
@@ -22,6 +26,7 @@ public:
     Materials read() {
         Materials out;
         for (size_t i = 0; i < gltf_.materials.size(); ++i) out.materials.push_back(readMaterial(int(i)));
+        decodeImages();
         out.textures = std::move(textures_);
         return out;
     }
@@ -180,7 +185,8 @@ private:
         return out;
     }
 
-    // Decodes the image behind glTF texture `index` (once) and returns its slot.
+    // The slot of the image behind glTF texture `index`, checked here and
+    // decoded with the others at the end (decodeImages), once.
     int textureFor(int index) {
         checkIndex(index, gltf_.textures, "texture");
         int source = gltf_.textures[size_t(index)].source;
@@ -201,19 +207,42 @@ private:
         if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels)) fail(path_, name + " is not an image illum can decode");
         if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide || uint64_t(w) * uint64_t(h) > kMaxImagePixels)
             fail(path_, name + " is " + std::to_string(w) + " x " + std::to_string(h) + ", over the limit of 64 Mpixels");
-        unsigned char* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
-        if (!pixels) fail(path_, name + " could not be decoded: " + stbi_failure_reason());
-        Texture texture;
-        texture.width = uint32_t(w);
-        texture.height = uint32_t(h);
-        texture.texels.resize(size_t(w) * size_t(h));
-        std::memcpy(texture.texels.data(), pixels, texture.texels.size() * 4);
-        stbi_image_free(pixels);
-        textures_.push_back(std::move(texture));
+        images_.push_back({bytes, size, name});
+        textures_.emplace_back();
         decoded_[source] = int(textures_.size()) - 1;
         return decoded_[source];
     }
 
+    // Every image textureFor found, on worker threads (stb_image keeps its
+    // failure reason per thread); a failure names the first image, in the
+    // file's order, that could not be decoded.
+    void decodeImages() {
+        std::vector<std::string> failures(images_.size());
+        PhaseTimer phase(path_ + ": " + std::to_string(images_.size()) + " images decoded, on worker threads");
+        parallelFor(images_.size(), [&](size_t i) {
+            int w = 0, h = 0, channels = 0;
+            unsigned char* pixels = stbi_load_from_memory(images_[i].bytes, int(images_[i].size), &w, &h, &channels, 4);
+            if (!pixels) {
+                failures[i] = images_[i].name + " could not be decoded: " + stbi_failure_reason();
+                return;
+            }
+            Texture& texture = textures_[i];
+            texture.width = uint32_t(w);
+            texture.height = uint32_t(h);
+            texture.texels.resize(size_t(w) * size_t(h));
+            std::memcpy(texture.texels.data(), pixels, texture.texels.size() * 4);
+            stbi_image_free(pixels);
+        });
+        for (const std::string& failure : failures)
+            if (!failure.empty()) fail(path_, failure);
+    }
+
+    struct EncodedImage {
+        const unsigned char* bytes;  // in the file's buffers, which outlive the reader
+        size_t size;
+        std::string name;
+    };
+    std::vector<EncodedImage> images_;  // textures_[i]'s, until decodeImages
     std::vector<Texture> textures_;
     std::map<int, int> decoded_;
 };

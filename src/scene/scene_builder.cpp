@@ -155,10 +155,19 @@ std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<
 }
 
 Scene sceneFromModel(const Model& model, const std::string& cameraChoice) {
+    return sceneFromModel(Model(model), cameraChoice);
+}
+
+Scene sceneFromModel(Model&& model, const std::string& cameraChoice) {
+    // The textures (a model's 2048 x 2048 images are 16 MB each) move to the
+    // scene rather than being copied: the builder's one model, their indices stay.
+    std::vector<Texture> textures = std::move(model.textures);
+    model.textures.clear();
     SceneBuilder builder;
     builder.addModel(model, glm::mat4(1.0f), std::nullopt);
     Scene scene;
     builder.finish(scene);
+    scene.textures = std::move(textures);
     const std::vector<ModelCamera>& cameras = builder.modelCameras();
     if (std::optional<Camera> chosen = chosenCamera(cameraChoice, cameras, scene))
         scene.camera = *chosen;

@@ -45,6 +45,7 @@ std::optional<Camera> chosenCamera(const std::string& choice, const std::vector<
 // A scene of one model as it is: its own camera (or the one `cameraChoice`
 // names, as chosenCamera) and lights, or fitted ones.
 Scene sceneFromModel(const Model& model, const std::string& cameraChoice = "");
+Scene sceneFromModel(Model&& model, const std::string& cameraChoice = "");  // its textures moved, not copied
 
 // A perspective camera that frames the scene's vertices, from the front and
 // a little above, in a view `aspect` (width / height) wide: the model spans

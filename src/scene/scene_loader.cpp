@@ -349,7 +349,7 @@ Scene builtinSceneWithCamera(const std::string& argument, const SceneOptions& op
 Scene gltfScene(const std::string& argument, const SceneOptions& options) {
     Model model = loadGltf(argument, GltfOptions{options.scene});
     try {
-        return sceneFromModel(model, options.camera);
+        return sceneFromModel(std::move(model), options.camera);
     } catch (const Error& e) {
         throw Error(argument + ": " + e.what());
     }
