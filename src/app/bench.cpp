@@ -175,8 +175,14 @@ int runBench(const BenchCommand& command) {
                         settings.depth = command.depth;
                         frames.push_back(settings);
                     }
-            progress.working("compiling the pipelines for " + std::to_string(count) + " lights");
-            renderer.preparePipelines(frames);
+            // On a terminal, a line once compiling has taken half a second
+            // (its seconds count in the wall time bench reports).
+            const auto compileStart = std::chrono::steady_clock::now();
+            renderer.preparePipelines(renderer.pipelinesFor(frames), nullptr, [&](size_t done, size_t total) {
+                if (std::chrono::steady_clock::now() - compileStart < std::chrono::milliseconds(500)) return;
+                progress.working("compiling " + std::to_string(done) + "/" + std::to_string(total) + " pipelines for " +
+                                 std::to_string(count) + " lights");
+            });
             char chosen[96];
             std::snprintf(chosen, sizeof(chosen), "%u lights: range %.4g (%.1f per pixel)", count, range,
                           stats.meanLightsPerPixel);

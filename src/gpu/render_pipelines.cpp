@@ -464,7 +464,7 @@ bool RenderPipelines::ready(const std::vector<ComputeKey>& keys, const std::vect
 }
 
 void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
-                              const std::atomic<bool>* cancel) {
+                              const std::atomic<bool>* cancel, const Progress& madeOne) {
     // What is missing, looked up under the lock; made without it, so that
     // frames go on meanwhile where prepare runs on a thread of its own.
     std::vector<ComputeRecipe> recipes;
@@ -505,6 +505,8 @@ void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::ve
     // A driver compiles a pipeline on the thread that asks for it (lavapipe
     // all of it), and Vulkan lets any thread create pipelines.
     std::vector<OwnedPipeline> made(recipes.size() + missingRasters.size());
+    std::mutex progressMutex;
+    size_t done = 0;
     if (!made.empty()) {
         PhaseTimer phase("pipelines: " + std::to_string(made.size()) + ", on worker threads");
         parallelFor(
@@ -516,6 +518,10 @@ void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::ve
                 } else {
                     const Raster& r = missingRasters[i - recipes.size()];
                     made[i] = createGbufferPipeline(r.layout, r.rasterColours, r.strokes, true);
+                }
+                if (madeOne) {
+                    std::lock_guard<std::mutex> lock(progressMutex);
+                    madeOne(++done, made.size());
                 }
             },
             faultPointsCounted() ? 1 : SIZE_MAX);  // the fault sweeps' points in one order

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -121,8 +122,11 @@ public:
     // on worker threads, so that no later frame waits for a shader compile.
     // It may run on a thread of its own while frames are recorded (every
     // member here takes the same lock); `cancel`, once true, starts no more.
+    // `madeOne(done, total)`, where given, is called after each pipeline, on
+    // the worker thread that made it, one call at a time.
+    using Progress = std::function<void(size_t done, size_t total)>;
     void prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
-                 const std::atomic<bool>* cancel = nullptr);
+                 const std::atomic<bool>* cancel = nullptr, const Progress& madeOne = nullptr);
     // Whether every pipeline of these keys is made: a frame of them waits for no compile.
     bool ready(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) const;
 

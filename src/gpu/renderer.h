@@ -86,8 +86,9 @@ public:
         std::vector<RenderPipelines::RasterKey> rasters;
     };
     PipelineSet pipelinesFor(const std::vector<RenderSettings>& frames) const;
-    void preparePipelines(const PipelineSet& set, const std::atomic<bool>* cancel = nullptr) {
-        pipelines_.prepare(set.keys, set.rasters, cancel);
+    void preparePipelines(const PipelineSet& set, const std::atomic<bool>* cancel = nullptr,
+                          const RenderPipelines::Progress& madeOne = nullptr) {
+        pipelines_.prepare(set.keys, set.rasters, cancel, madeOne);
     }
     bool pipelinesReady(const PipelineSet& set) const { return pipelines_.ready(set.keys, set.rasters); }
     // The frames of every polygon method, term and view (culled ones too
