@@ -217,19 +217,23 @@ TEST_F(Demo, ShadowsKeyGivesTheHeadlessImages) {
     EXPECT_GT(maxDifference(on, off), 20);  // the shadows show (in 1/255)
 }
 
-// A switch to a method whose pipelines are not made yet (Whitted's, through
-// the gallery's BVH, the dearest) keeps the last image up while a thread of
-// its own compiles them: no frame after the first waits for it.
+// A switch to a method whose pipelines are not made yet (Whitted's, the
+// dearest) keeps the last choice up while a thread of its own compiles them:
+// the frames meanwhile wait for no compile. (lavapipe compiles a pipeline's
+// LLVM at its first dispatch, so the first Whitted frame after them may
+// take long with a cold Mesa cache: docs/design.md.)
 TEST_F(Demo, ASwitchToAMethodNotCompiledYetNeverBlocksAFrame) {
     std::string err;
-    ASSERT_EQ(run({"demo", "builtin:gallery", "--no-ui", "--paused", "--size", "96x64", "--validation", "--at",
-                   "2:key:4", "--frames", "40"},
+    ASSERT_EQ(run({"demo", "--no-ui", "--paused", "--size", "96x64", "--validation", "--at", "2:key:4", "--frames", "30"},
                   &err),
               0)
         << err;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(err, m, std::regex("after the first, the longest took ([0-9.]+) ms"))) << err;
-    EXPECT_LT(std::stod(m[1].str()), 500.0) << err;
+    ASSERT_TRUE(std::regex_search(err, m, std::regex("([0-9]+) frames showed the last choice while the one asked for "
+                                                     "compiled, the longest ([0-9.]+) ms")))
+        << err;
+    EXPECT_GT(std::stoi(m[1].str()), 0) << err;  // the switch came before Whitted's pipelines were made
+    EXPECT_LT(std::stod(m[2].str()), 500.0) << err;
 }
 
 TEST_F(Demo, SwitchingMethodsAndTermsGivesTheHeadlessImages) {

@@ -50,7 +50,8 @@ void BackgroundCompiler::work() {
         lock.unlock();
         std::exception_ptr failed;
         try {
-            renderer_.preparePipelines(set, &stop_);
+            // One pipeline at a time: the frames keep the other cores.
+            renderer_.preparePipelines(set, &stop_, nullptr, 1);
         } catch (...) {
             failed = std::current_exception();
         }

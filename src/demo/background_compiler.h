@@ -2,7 +2,8 @@
 // the sets it asks for, one after the other, so that a switch of method,
 // term or view never freezes the window (docs/design.md, "What a pipeline
 // costs to create"). Each set is made as Renderer::preparePipelines makes
-// one, on worker threads; what the renderer already has is skipped.
+// one, but a pipeline at a time, so that the frames keep the other cores;
+// what the renderer already has is skipped.
 #pragma once
 
 #include <atomic>

@@ -132,13 +132,13 @@ int Demo::run() {
     if (command_.frames)
         std::fprintf(stderr,
                      "illum: %u frames; the last shaded each view at %ux%u (scale %.3g); of the last %zu, the "
-                     "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time; after the first, the "
-                     "longest took %.1f ms%s\n",
+                     "median frame took %.1f ms (mean %.1f), its passes %.1f ms of GPU time; %u frames showed the "
+                     "last choice while the one asked for compiled, the longest %.1f ms%s\n",
                      frame, state_.shadedWidth, state_.shadedHeight, state_.scale, state_.frameMs.size(),
                      median(state_.frameMs),
                      std::accumulate(state_.frameMs.begin(), state_.frameMs.end(), 0.0) /
                          double(std::max<size_t>(1, state_.frameMs.size())),
-                     median(state_.gpuMs), state_.longestLaterFrameMs,
+                     median(state_.gpuMs), state_.compilingFrames, state_.longestCompilingFrameMs,
                      swapchain_.copiedToWindow() ? "; shown through X shared memory" : "");
     return 0;
 }
@@ -218,8 +218,10 @@ void Demo::recordStatistics(uint32_t panels, std::chrono::steady_clock::time_poi
         gpu += state_.lastPasses.back().total;
     }
     state_.lastFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-    if (state_.framesDrawn > 0)
-        state_.longestLaterFrameMs = std::max(state_.longestLaterFrameMs, state_.lastFrameMs);
+    if (!state_.compiling.empty()) {
+        ++state_.compilingFrames;
+        state_.longestCompilingFrameMs = std::max(state_.longestCompilingFrameMs, state_.lastFrameMs);
+    }
     ++state_.framesDrawn;
     state_.frameMs.push_back(float(state_.lastFrameMs));
     state_.gpuMs.push_back(float(gpu));

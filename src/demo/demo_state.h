@@ -72,7 +72,9 @@ struct DemoState {
     std::vector<PassTimes> lastPasses;  // one per panel
     double lastFrameMs = 0.0;
     uint32_t framesDrawn = 0;
-    double longestLaterFrameMs = 0.0;  // the longest frame after the first (which makes its pipelines)
+    // The frames drawn with the last choice while the one asked for compiled, and the longest of them.
+    uint32_t compilingFrames = 0;
+    double longestCompilingFrameMs = 0.0;
 };
 
 }  // namespace illum

@@ -464,7 +464,7 @@ bool RenderPipelines::ready(const std::vector<ComputeKey>& keys, const std::vect
 }
 
 void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
-                              const std::atomic<bool>* cancel, const Progress& madeOne) {
+                              const std::atomic<bool>* cancel, const Progress& madeOne, size_t workers) {
     // What is missing, looked up under the lock; made without it, so that
     // frames go on meanwhile where prepare runs on a thread of its own.
     std::vector<ComputeRecipe> recipes;
@@ -524,7 +524,7 @@ void RenderPipelines::prepare(const std::vector<ComputeKey>& keys, const std::ve
                     madeOne(++done, made.size());
                 }
             },
-            faultPointsCounted() ? 1 : SIZE_MAX);  // the fault sweeps' points in one order
+            faultPointsCounted() ? 1 : workers);  // the fault sweeps' points in one order
     }
     std::lock_guard<std::mutex> lock(mutex_);
     // (A frame may have made one meanwhile: the first made is kept.)

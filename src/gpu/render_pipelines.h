@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <cstdint>
 #include <atomic>
 #include <functional>
 #include <map>
@@ -125,8 +126,10 @@ public:
     // `madeOne(done, total)`, where given, is called after each pipeline, on
     // the worker thread that made it, one call at a time.
     using Progress = std::function<void(size_t done, size_t total)>;
+    // `workers`: at most this many threads at once (all cores by default).
     void prepare(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters,
-                 const std::atomic<bool>* cancel = nullptr, const Progress& madeOne = nullptr);
+                 const std::atomic<bool>* cancel = nullptr, const Progress& madeOne = nullptr,
+                 size_t workers = SIZE_MAX);
     // Whether every pipeline of these keys is made: a frame of them waits for no compile.
     bool ready(const std::vector<ComputeKey>& keys, const std::vector<RasterKey>& rasters) const;
 

@@ -87,8 +87,8 @@ public:
     };
     PipelineSet pipelinesFor(const std::vector<RenderSettings>& frames) const;
     void preparePipelines(const PipelineSet& set, const std::atomic<bool>* cancel = nullptr,
-                          const RenderPipelines::Progress& madeOne = nullptr) {
-        pipelines_.prepare(set.keys, set.rasters, cancel, madeOne);
+                          const RenderPipelines::Progress& madeOne = nullptr, size_t workers = SIZE_MAX) {
+        pipelines_.prepare(set.keys, set.rasters, cancel, madeOne, workers);
     }
     bool pipelinesReady(const PipelineSet& set) const { return pipelines_.ready(set.keys, set.rasters); }
     // The frames of every polygon method, term and view (culled ones too
