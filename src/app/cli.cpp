@@ -139,7 +139,7 @@ void addCommon(CLI::App& app, Command& command, const std::string& sceneHelp) {
     app.add_flag_function(
         "--no-pipeline-cache", [&](std::int64_t) { command.pipelineCache = false; },
         wrap("neither read nor write the pipelines' cache on disk ($XDG_CACHE_HOME/illum, else ~/.cache/illum: "
-             "what the driver compiled, one file per device, driver and build of illum's shaders)"));
+             "what the driver compiled, one file per device and driver, remade when illum's shaders change)"));
 }
 
 // --depth, which every command that renders takes.
