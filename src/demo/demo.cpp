@@ -222,7 +222,6 @@ void Demo::recordStatistics(uint32_t panels, std::chrono::steady_clock::time_poi
         ++state_.compilingFrames;
         state_.longestCompilingFrameMs = std::max(state_.longestCompilingFrameMs, state_.lastFrameMs);
     }
-    ++state_.framesDrawn;
     state_.frameMs.push_back(float(state_.lastFrameMs));
     state_.gpuMs.push_back(float(gpu));
     while (state_.frameMs.size() > DemoState::kHistory) state_.frameMs.pop_front();

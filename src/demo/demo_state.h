@@ -71,7 +71,6 @@ struct DemoState {
     std::deque<float> frameMs, gpuMs;
     std::vector<PassTimes> lastPasses;  // one per panel
     double lastFrameMs = 0.0;
-    uint32_t framesDrawn = 0;
     // The frames drawn with the last choice while the one asked for compiled, and the longest of them.
     uint32_t compilingFrames = 0;
     double longestCompilingFrameMs = 0.0;
