@@ -77,15 +77,13 @@ set(ILLUM_FULL_TIER_TESTS
   # same on smaller meshes.
   Bvh.AMillionTrianglesBuildWithinTheDepthAndHitAsABruteForceLoopDoes)
 set(ILLUM_FULL_TIER_DEMO_TESTS
-  Demo.EveryAllocationCanFailCleanlyFirstHalf
-  Demo.EveryAllocationCanFailCleanlySecondHalf
+  Demo.EveryAllocationCanFailCleanly
   Demo.ALostDeviceAtAnySubmissionEndsItCleanly
   Demo.TwoThousandFramesWithResizesKeepMemoryFlatAndValidationQuiet
-  # Each starts the demo (some 60 pipelines compiled up front: 7 s on
-  # lavapipe) for one more scenario; the quick tier's demo tests show every
-  # method and term against the headless render, the split view, what the
-  # window shows on both ways of presenting, resizes, the panel and every
-  # debug view.
+  # Each starts the demo for one more scenario; the quick tier's demo tests
+  # show every method and term against the headless render, the split view,
+  # what the window shows on both ways of presenting, resizes, the panel and
+  # every debug view.
   Demo.ScreenshotMatchesTheHeadlessRender
   Demo.SharedMemoryAndTheSwapchainShowTheSameFrames
   Demo.AnimatedLightsMatchRenderAtTheSameTime
@@ -108,16 +106,13 @@ function(illum_discover target filter label cost)
 endfunction()
 list(JOIN ILLUM_FULL_TIER_TESTS ":" full)
 list(JOIN ILLUM_FULL_TIER_DEMO_TESTS ":" full_demo)
-# The demo's allocation sweep, in halves that start first, one on each core: about 2.5 minutes each.
-set(longest "Demo.EveryAllocationCanFailCleanlyFirstHalf:Demo.EveryAllocationCanFailCleanlySecondHalf")
 # Each compiles pipelines with rays: about 3 s apiece on Mesa 25 (the
 # ray-query path skips on Mesa 22.3).
 set(shadows "Rays/ShadowsTest.*:RayPaths.*")
 illum_discover(illum_tests "${full}" full 20)
 illum_discover(illum_tests "${shadows}-${full}" quick 50)
 illum_discover(illum_tests "-${full}:${shadows}" quick 1)
-illum_discover(illum_demo_tests "${longest}" full 100)
-illum_discover(illum_demo_tests "${full_demo}-${longest}" full 20)
+illum_discover(illum_demo_tests "${full_demo}" full 20)
 illum_discover(illum_demo_tests "-${full_demo}" quick 10)
 
 if(ILLUM_SANITIZE)

@@ -509,8 +509,10 @@ TEST_F(Demo, FourHundredFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
 }
 
 // The demo's own objects (window, swapchain, frame sync, panel, frames) on
-// every failure path: each allocation in turn, with the pipelines it compiles
-// up front sampled (fault_sweep.h), and a lost device at each submission.
+// every failure path: each allocation in turn, with the pipelines that the
+// background compiler makes after the first frame sampled (fault_sweep.h),
+// and a lost device at each submission. Under the sweeps that compiler works
+// on the frames' thread, so that the points keep one order.
 // `sharedMemory`: auto (under Xvfb on lavapipe, no swapchain: the frames go
 // through X shared memory) or off (the Vulkan swapchain).
 std::vector<std::string> demoSweepCommand(const std::string& shot, const char* sharedMemory) {
@@ -520,47 +522,28 @@ std::vector<std::string> demoSweepCommand(const std::string& shot, const char* s
 
 // Each sweep's `Every` form is in the full tier, its `Sample` form in the
 // quick one (tests/README.md, "Tiers").
-// `part` of `parts`: SweepSampling's.
-void demoAllocationsFailCleanly(Sweep kind, const std::string& dir, int part = 0, int parts = 1) {
+void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
     std::string shot = dir + "/shot.png";
     // The swapchain's path, the one with more objects of its own (the shared-memory
     // path's one image is an Image like the renderer's, which this sweep fails too).
-    // The sample ends at the first pipeline the demo compiles up front (7 s on
-    // lavapipe): after it come the pipelines, then the frames' targets and
-    // buffers, whose sites the render sweeps' samples fail, and a failure
-    // in the frame loop unwinds as the lost-device sample's does.
-    SweepResult allocations = sweepFaults(kind, "ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir,
-                                          {{"vkCreateShaderModule", "vkCreateComputePipelines"}, 8, true, part, parts});
+    // The sample ends at the first frame's first pipeline: the window's
+    // objects and the frames' targets come before it; after it come the
+    // pipelines, whose sites the render sweeps' samples fail, and the
+    // second frame, whose failure unwinds as the lost-device sample's does.
+    SweepResult allocations =
+        sweepFaults(kind, "ILLUM_FAIL_ALLOCATION", demoSweepCommand(shot, "off"), shot, dir, "vkCreateShaderModule");
     EXPECT_GE(allocations.faultPoints, 100);  // the renderer's, the pipelines', the window's
-    // The window's own objects are among the points (each run checks that its failure names its call).
+    // The window's own objects are among the points, and each one's failure was tried.
     for (const char* call : {"vkCreateSwapchainKHR", "vkCreateSemaphore", "vkCreateFence", "vkCreateFramebuffer",
                              "vkAllocateCommandBuffers", "vkCreateRenderPass"}) {
         EXPECT_TRUE(allocations.calls.count(call)) << call;
-        if (parts == 1) {
-            EXPECT_TRUE(anyContains(allocations.errors, std::string(call) + " returned")) << call;
-        }
+        EXPECT_TRUE(anyContains(allocations.errors, std::string(call) + " returned")) << call;
     }
     std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
 }
 
-// The exhaustive sweep in two halves, every other point each, which ctest
-// runs side by side: whole, it took 5 minutes, most of CI's full part. (116
-// runs, 38 of them after compiling some 60 pipelines. Under the sanitizers
-// each demo start takes twice as long, and their preset runs the sample.)
-TEST_F(Demo, EveryAllocationCanFailCleanlyFirstHalf) {
-#ifdef ILLUM_SANITIZE
-    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
-#endif
-    demoAllocationsFailCleanly(Sweep::Every, dir_, 0, 2);
-}
-
-TEST_F(Demo, EveryAllocationCanFailCleanlySecondHalf) {
-#ifdef ILLUM_SANITIZE
-    GTEST_SKIP() << "the demo's allocation sweep runs in the default build";
-#endif
-    demoAllocationsFailCleanly(Sweep::Every, dir_, 1, 2);
-}
-
+// Every point: some 115 runs, about 25 s.
+TEST_F(Demo, EveryAllocationCanFailCleanly) { demoAllocationsFailCleanly(Sweep::Every, dir_); }
 TEST_F(Demo, SampledAllocationsFailCleanly) { demoAllocationsFailCleanly(Sweep::Sample, dir_); }
 
 void aLostDeviceEndsTheDemoCleanly(Sweep kind, const std::string& dir) {

@@ -43,20 +43,9 @@ struct SweepResult {
     std::set<std::string> calls;  // every call the census lists
 };
 
-// Where an exhaustive sweep may still skip: a run of consecutive points at
-// calls named in `calls` (say, the pipelines the demo compiles up front),
-// which each unwind the same objects, is tried every `stride`-th and at its
-// last point. With `sampleEndsAtCalls`, a sample ends at the first point at
-// one of `calls`: for a command whose later points are all at call sites
-// that other samples fail, behind a costly step (the demo's compile).
-// With `parts` over 1, the sweep tries only every parts-th of its points,
-// from the `part`-th: a long sweep split into tests that ctest runs side by side.
-struct SweepSampling {
-    std::vector<std::string> calls;
-    int stride = 1;
-    bool sampleEndsAtCalls = false;
-    int part = 0, parts = 1;
-};
+// A sample may end at the first point at one call (`sampleEndsAt`, say the
+// demo's first vkCreateShaderModule): for a command whose later points are
+// all at call sites that other samples fail, behind a costly step.
 
 // How far apart a sample's evenly spaced points are.
 inline constexpr int kSampleEvery = 16;
@@ -85,31 +74,18 @@ inline std::vector<FaultPoint> faultCensus(const std::string& variable, const st
 }
 
 // The points (counting from 1) that a sweep of `kind` tries.
-inline std::vector<int> pointsToTry(const std::vector<FaultPoint>& points, Sweep kind, const SweepSampling& sampling) {
+inline std::vector<int> pointsToTry(const std::vector<FaultPoint>& points, Sweep kind, const std::string& sampleEndsAt) {
     std::vector<int> chosen;
     int count = int(points.size());
-    auto strided = [&](int i) {
-        return std::find(sampling.calls.begin(), sampling.calls.end(), points[i].call) != sampling.calls.end();
-    };
     if (kind == Sweep::Every) {
-        for (int i = 0; i < count; ++i) {
-            if (!strided(i) || sampling.stride <= 1) {
-                chosen.push_back(i + 1);
-                continue;
-            }
-            int start = i;
-            while (i + 1 < count && strided(i + 1)) ++i;  // the run is [start, i]
-            for (int j = start; j < i; j += sampling.stride) chosen.push_back(j + 1);
-            chosen.push_back(i + 1);
-        }
+        for (int i = 1; i <= count; ++i) chosen.push_back(i);
         return chosen;
     }
-    if (sampling.sampleEndsAtCalls)
-        for (int i = 0; i < count; ++i)
-            if (strided(i)) {
-                count = i + 1;
-                break;
-            }
+    for (int i = 0; i < count && !sampleEndsAt.empty(); ++i)
+        if (points[i].call == sampleEndsAt) {
+            count = i + 1;
+            break;
+        }
     std::set<std::string> sites;
     for (int i = 0; i < count; ++i)
         if (sites.insert(points[i].site).second) chosen.push_back(i + 1);
@@ -121,25 +97,17 @@ inline std::vector<int> pointsToTry(const std::vector<FaultPoint>& points, Sweep
 
 // `command` is illum's arguments, --validation included; it must write `output`.
 inline SweepResult sweepFaults(Sweep kind, const std::string& variable, const std::vector<std::string>& command,
-                               const std::string& output, const std::string& dir, const SweepSampling& sampling = {}) {
+                               const std::string& output, const std::string& dir, const std::string& sampleEndsAt = "") {
     SweepResult result;
     std::vector<FaultPoint> points = faultCensus(variable, command, output, dir);
     result.faultPoints = int(points.size());
     if (testing::Test::HasFailure()) return result;
     for (const FaultPoint& p : points) result.calls.insert(p.call);
-    std::vector<int> chosen = pointsToTry(points, kind, sampling);
-    if (sampling.parts > 1) {
-        std::vector<int> part;
-        for (size_t i = size_t(sampling.part); i < chosen.size(); i += size_t(sampling.parts)) part.push_back(chosen[i]);
-        chosen = std::move(part);
-    }
+    std::vector<int> chosen = pointsToTry(points, kind, sampleEndsAt);
     std::string how = kind == Sweep::Every ? "every one"
                                            : "each call site's first, every " + std::to_string(kSampleEvery) +
                                                  "th from seed " + std::to_string(sweepSeed());
-    if (kind == Sweep::Every && sampling.stride > 1) how += ", runs of like calls every " + std::to_string(sampling.stride) + "th";
-    if (kind == Sweep::Sample && sampling.sampleEndsAtCalls) how += ", up to the first " + sampling.calls.front();
-    if (sampling.parts > 1)
-        how += ", part " + std::to_string(sampling.part + 1) + " of " + std::to_string(sampling.parts) + " of them";
+    if (kind == Sweep::Sample && !sampleEndsAt.empty()) how += ", up to the first " + sampleEndsAt;
     std::printf("sweep: %s, %zu fault points, trying %zu: %s; up to point %d\n", variable.c_str(), points.size(),
                 chosen.size(), how.c_str(), chosen.empty() ? 0 : chosen.back());
     for (int n : chosen) {

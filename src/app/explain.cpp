@@ -3,6 +3,7 @@
 #include "explain.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "errors.h"

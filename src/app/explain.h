@@ -4,7 +4,7 @@
 // chart and CSV (docs/explain.md shows both).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <glm/glm.hpp>
 

@@ -4,9 +4,14 @@
 
 namespace illum {
 
-BackgroundCompiler::BackgroundCompiler(Renderer& renderer) : renderer_(renderer), thread_([this] { work(); }) {}
+BackgroundCompiler::BackgroundCompiler(Renderer& renderer, Where where) : renderer_(renderer), where_(where) {
+    if (where_ == Where::OwnThread) thread_ = std::thread([this] { work(); });
+}
 
-BackgroundCompiler::~BackgroundCompiler() {
+BackgroundCompiler::~BackgroundCompiler() { stopThread(); }
+
+void BackgroundCompiler::stopThread() {
+    if (!thread_.joinable()) return;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;
@@ -24,6 +29,12 @@ void BackgroundCompiler::request(Renderer::PipelineSet set, bool next) {
     wake_.notify_all();
 }
 
+void BackgroundCompiler::frameStarts() {
+    if (where_ != Where::FramesThread) return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    makeNext(lock);
+}
+
 size_t BackgroundCompiler::pending() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return queue_.size() + underWay_;
@@ -31,6 +42,9 @@ size_t BackgroundCompiler::pending() const {
 
 void BackgroundCompiler::waitUntilIdle() {
     std::unique_lock<std::mutex> lock(mutex_);
+    if (where_ == Where::FramesThread)
+        while (makeNext(lock)) {
+        }
     idle_.wait(lock, [&] { return failure_ || (queue_.empty() && underWay_ == 0); });
 }
 
@@ -39,27 +53,38 @@ void BackgroundCompiler::rethrowFailure() {
     if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
+void BackgroundCompiler::finish() {
+    stopThread();
+    rethrowFailure();
+}
+
 void BackgroundCompiler::work() {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
         wake_.wait(lock, [&] { return stop_ || (!queue_.empty() && !failure_); });
         if (stop_) return;
-        Renderer::PipelineSet set = std::move(queue_.front());
-        queue_.pop_front();
-        ++underWay_;
-        lock.unlock();
-        std::exception_ptr failed;
-        try {
-            // One pipeline at a time: the frames keep the other cores.
-            renderer_.preparePipelines(set, &stop_, nullptr, 1);
-        } catch (...) {
-            failed = std::current_exception();
-        }
-        lock.lock();
-        --underWay_;
-        if (failed && !failure_) failure_ = failed;
-        idle_.notify_all();
+        makeNext(lock);
     }
+}
+
+bool BackgroundCompiler::makeNext(std::unique_lock<std::mutex>& lock) {
+    if (queue_.empty() || failure_) return false;
+    Renderer::PipelineSet set = std::move(queue_.front());
+    queue_.pop_front();
+    ++underWay_;
+    lock.unlock();
+    std::exception_ptr failed;
+    try {
+        // One pipeline at a time: the frames keep the other cores.
+        renderer_.preparePipelines(set, &stop_, nullptr, 1);
+    } catch (...) {
+        failed = std::current_exception();
+    }
+    lock.lock();
+    --underWay_;
+    if (failed && !failure_) failure_ = failed;
+    idle_.notify_all();
+    return !failed;
 }
 
 }  // namespace illum

@@ -4,6 +4,9 @@
 // costs to create"). Each set is made as Renderer::preparePipelines makes
 // one, but a pipeline at a time, so that the frames keep the other cores;
 // what the renderer already has is skipped.
+// Under the fault sweeps (faultPointsCounted) the sets are made on the
+// frames' thread instead, one a frame, so that the calls keep one order in
+// every run; a failure is kept and rethrown just the same.
 #pragma once
 
 #include <atomic>
@@ -19,7 +22,8 @@ namespace illum {
 
 class BackgroundCompiler {
 public:
-    explicit BackgroundCompiler(Renderer& renderer);
+    enum class Where { OwnThread, FramesThread };
+    explicit BackgroundCompiler(Renderer& renderer, Where where = Where::OwnThread);
     // Starts no more pipelines, and waits for those under way (a second or so on lavapipe).
     ~BackgroundCompiler();
     BackgroundCompiler(const BackgroundCompiler&) = delete;
@@ -29,6 +33,8 @@ public:
     // last, or with `next` before the others still waiting (what a frame
     // asks for goes ahead of what is made in advance).
     void request(Renderer::PipelineSet set, bool next = false);
+    // Once a frame, before it: on the frames' thread, makes the next set waiting; with a thread of its own, nothing.
+    void frameStarts();
     // The sets queued or under way.
     size_t pending() const;
     // Returns once none is (or a set failed): for a reading of the frames'
@@ -36,11 +42,18 @@ public:
     void waitUntilIdle();
     // Throws, on the caller's thread, the first failure a set met (then none is made after it).
     void rethrowFailure();
+    // Starts no more pipelines, waits for those under way, then throws as
+    // rethrowFailure does: at the demo's end, so that no failure goes unsaid.
+    void finish();
 
 private:
     void work();
+    void stopThread();
+    // Takes the next set and makes it, keeping its failure; false where none waits (or one failed).
+    bool makeNext(std::unique_lock<std::mutex>& lock);
 
     Renderer& renderer_;
+    const Where where_;
     mutable std::mutex mutex_;
     std::condition_variable wake_, idle_;
     std::deque<Renderer::PipelineSet> queue_;

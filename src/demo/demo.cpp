@@ -11,7 +11,6 @@
 
 #include "demo_loop.h"
 #include "errors.h"
-#include "fault_injection.h"
 #include "light_animation.h"
 #include "scene_builder.h"
 #include "scene_loader.h"
@@ -81,11 +80,8 @@ Demo::Demo(const DemoCommand& command, Scene scene, std::vector<Light> filedLigh
     state_.environment = scene_.environment ? scene_.environment->name : "";
 
     connectInput();
-    // Under the fault sweeps, every polygon method's pipelines now, in one
-    // order; otherwise the first frame makes its own, and the background
-    // thread the others' after it (drawFrame).
-    if (faultPointsCounted())
-        renderer_.preparePipelines(Renderer::everyPolygonMethod(false, command_.settings.gbuffer, frameOutput()));
+    // The first frame makes its own pipelines, and the background compiler
+    // the other methods' after it (drawFrame).
 }
 
 int Demo::run() {
@@ -128,6 +124,7 @@ int Demo::run() {
         if (!state_.paused) state_.time += kAnimationStep;
         ++frame;
     }
+    if (compiler_) compiler_->finish();
     vkDeviceWaitIdle(context_.device);
     if (command_.frames)
         std::fprintf(stderr,

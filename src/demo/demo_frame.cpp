@@ -45,6 +45,8 @@ OwnedSemaphore FrameSync::semaphore() const {
 
 bool Demo::drawFrame(const std::string& screenshot) {
     auto started = std::chrono::steady_clock::now();
+    // Before this frame's choice (shownChoice), so that a failure stops the frame.
+    if (compiler_) compiler_->frameStarts();
     update();
     const uint32_t docked = dockedPanelPixels();
     if (ui_ && state_.showUi) ui_->build(state_, context_.chosenDevice().name.c_str(), docked > 0);
@@ -189,10 +191,12 @@ bool Demo::drawFrame(const std::string& screenshot) {
     if (capture) saveScreenshot(screenshot, extent);
     recordStatistics(panels, started);
     adjustScale();
-    if (!compiler_ && !faultPointsCounted()) {
+    if (!compiler_) {
         // After the first frame, the other polygon methods', terms' and views',
         // a set each, so that a choice a frame asks for waits for one at most.
-        compiler_ = std::make_unique<BackgroundCompiler>(renderer_);
+        compiler_ = std::make_unique<BackgroundCompiler>(renderer_, faultPointsCounted()
+                                                                        ? BackgroundCompiler::Where::FramesThread
+                                                                        : BackgroundCompiler::Where::OwnThread);
         for (RenderSettings frame : Renderer::everyPolygonMethod(false, command_.settings.gbuffer, frameOutput())) {
             frame.width = shaded.width;
             frame.height = shaded.height;
