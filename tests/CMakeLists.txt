@@ -1,3 +1,14 @@
+# The tests' own code is optimised for debugging, with debug information,
+# in an optimised build too: optimised as illum is, it was half of the
+# build's time, and a test's time is illum's and the CPU reference's, which
+# keep their optimisation. gcc's -Og compiles it in 70% of -O2's time;
+# clang's -Og is -O1, no quicker to compile than -O2 (under the
+# sanitizers), so clang builds it unoptimised.
+function(illum_test_optimisation target)
+  target_compile_options(${target} PRIVATE
+    $<$<CONFIG:RelWithDebInfo,Release>:$<IF:$<CXX_COMPILER_ID:Clang>,-O0,-Og>>)
+endfunction()
+
 add_executable(illum_tests
   bench_test.cpp
   bvh_shader_test.cpp
@@ -24,6 +35,9 @@ add_executable(illum_tests
   whitted_test.cpp)
 target_link_libraries(illum_tests PRIVATE illum_demo GTest::gtest_main)
 target_compile_options(illum_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+illum_test_optimisation(illum_tests)
+# The CPU reference of whole images, which the tests run for seconds: optimised as illum is.
+set_source_files_properties(reference_render.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O2>")
 # ../shared (the real glTF models) sits beside the checkout; tests skip without it.
 get_filename_component(ILLUM_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(illum_tests PRIVATE
@@ -47,6 +61,7 @@ add_dependencies(illum_tests illum_test_shaders)
 add_executable(illum_demo_tests demo_test.cpp x11_window_grab.cpp)
 target_link_libraries(illum_demo_tests PRIVATE illum_demo GTest::gtest)
 target_compile_options(illum_demo_tests PRIVATE -Wall -Wextra)
+illum_test_optimisation(illum_demo_tests)
 target_compile_definitions(illum_demo_tests PRIVATE ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   $<$<BOOL:${ILLUM_SANITIZE}>:ILLUM_SANITIZE>)

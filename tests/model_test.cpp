@@ -350,7 +350,9 @@ TEST(ToneMapping, KhronosPbrNeutralKeepsItsGuarantees) {
     for (double v = 0.0; v <= 4.0; v += 1.0 / 1024.0) {
         double out = khronosPbrNeutral(glm::dvec3(v)).r;
         EXPECT_GT(out, previous) << v;
-        if (previous >= 0.0) EXPECT_LT(out - previous, 1.0 / 1024.0 + 1e-12) << v;
+        if (previous >= 0.0) {
+            EXPECT_LT(out - previous, 1.0 / 1024.0 + 1e-12) << v;
+        }
         previous = out;
     }
     // Negative and NaN channels count as 0.

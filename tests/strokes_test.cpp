@@ -154,7 +154,9 @@ TEST_F(StrokesTest, ExplainNamesAPointOrALineAndItsColour) {
         EXPECT_EQ(doc["background"], false);
         for (int k = 0; k < 3; ++k)
             EXPECT_NEAR(doc["total"]["linear"][k].get<double>(), result.rgba[4 * i + k], 1e-4) << doc.dump();
-        if (isLine) EXPECT_NEAR(doc["stroke"]["along"].get<double>(), 0.5, 0.02) << doc.dump();
+        if (isLine) {
+            EXPECT_NEAR(doc["stroke"]["along"].get<double>(), 0.5, 0.02) << doc.dump();
+        }
     }
     // explain --row's CSV names the line where the row crosses it.
     const uint32_t row = uint32_t(middle.y);
