@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <unistd.h>
+
 #include "demo_loop.h"
 #include "fault_injection.h"
 #include "gpu_barriers.h"
@@ -71,6 +73,7 @@ bool Demo::drawFrame(const std::string& screenshot) {
     settings.specular = shown.specular;
     settings.view = shown.view;
     settings.culling = shown.culling;
+    if (!compiler_) prepareFirstFrame(settings);
     // Split, the frame is prepared for every method's panel: Whitted's needs
     // all that Phong's does, and its rays.
     if (state_.split) settings.shading = Shading::Whitted;
@@ -214,6 +217,18 @@ std::vector<RenderSettings> Demo::panelSettings(const RenderSettings& frame) con
         panels.back().shading = method;
     }
     return panels;
+}
+
+void Demo::prepareFirstFrame(const RenderSettings& frame) {
+    const bool terminal = isatty(fileno(stderr));
+    const auto start = std::chrono::steady_clock::now();
+    bool shown = false;
+    renderer_.preparePipelines(renderer_.pipelinesFor(panelSettings(frame)), nullptr, [&](size_t done, size_t total) {
+        if (!terminal || std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500)) return;
+        std::fprintf(stderr, "\r\033[Killum: compiling %zu/%zu pipelines for the first frame", done, total);
+        shown = true;
+    });
+    if (shown) std::fputc('\n', stderr);
 }
 
 Demo::Choice Demo::shownChoice(const RenderSettings& frame, bool screenshot) {

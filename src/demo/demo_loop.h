@@ -133,6 +133,9 @@ private:
     Choice shownChoice(const RenderSettings& frame, bool screenshot);
     // The frame's settings for each panel: one, or the split view's four.
     std::vector<RenderSettings> panelSettings(const RenderSettings& frame) const;
+    // The first frame's pipelines, made before it on worker threads; on a
+    // terminal, a line that counts them once they have taken half a second.
+    void prepareFirstFrame(const RenderSettings& frame);
 
     // --target-ms: every 30 frames, the scale moves toward the one that
     // would give the target if the time went with the pixels shaded, by at
