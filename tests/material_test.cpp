@@ -15,6 +15,7 @@
 #include "camera.h"
 #include "colour_encoding.h"
 #include "gpu_test.h"
+#include "gpu_types.h"
 #include "material_mapping.h"
 #include "mipmaps.h"
 #include "model.h"
@@ -206,6 +207,30 @@ TEST(Mipmaps, LevelsAverageInLinearLightForColour) {
     ASSERT_EQ(chain.size(), 2u);
     EXPECT_EQ(chain[1].width, 1u);
     EXPECT_EQ(chain[1].texels[0], 0xff000080u);  // texels 0 and 1: R (255 + 0) / 2, rounded
+}
+
+// The chain written back to back (where the GPU buffer's bytes go) is
+// mipChain's levels, texel for texel, where textureLayout says they start,
+// for colour and data, odd and even sizes, wide and tall.
+TEST(Mipmaps, AChainWrittenBackToBackIsTheLevelsOneAfterAnother) {
+    for (auto [width, height] : {std::pair{5u, 3u}, std::pair{8u, 8u}, std::pair{1u, 7u}, std::pair{1u, 1u}})
+        for (bool srgb : {true, false}) {
+            Texture t{width, height, {}};
+            for (uint32_t i = 0; i < width * height; ++i) t.texels.push_back(0x9e3779b9u * (i + 1));
+            const std::vector<Texture> levels = mipChain(t, srgb);
+            std::vector<uint32_t> expected;
+            for (const Texture& level : levels) expected.insert(expected.end(), level.texels.begin(), level.texels.end());
+            const TextureLayout layout = textureLayout({t});
+            ASSERT_EQ(layout.texels, expected.size()) << width << "x" << height;
+            ASSERT_EQ(layout.infos.size(), levels.size()) << width << "x" << height;
+            for (size_t i = 0, start = 0; i < levels.size(); start += levels[i].texels.size(), ++i)
+                EXPECT_EQ(layout.infos[i].offsetSize, glm::uvec4(start, levels[i].width, levels[i].height, levels.size()));
+            std::vector<uint32_t> written(expected.size() + 1, 0xdeadbeefu);  // one past the end, untouched
+            writeMipChain(t, srgb, written.data());
+            EXPECT_EQ(written.back(), 0xdeadbeefu) << width << "x" << height;
+            written.pop_back();
+            EXPECT_EQ(written, expected) << width << "x" << height << (srgb ? " colour" : " data");
+        }
 }
 
 // A black and white checker of 64 x 64 texels, `cell` texels a square,

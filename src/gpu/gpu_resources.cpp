@@ -118,14 +118,20 @@ OwnedBufferView texelView(const VulkanContext& context, const Buffer& buffer, Vk
 }
 
 void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes) {
+    fillBuffer(context, buffer, bytes, [&](void* destination) { std::memcpy(destination, data, bytes); });
+}
+
+void fillBuffer(const VulkanContext& context, Buffer& buffer, size_t bytes,
+                const std::function<void(void* destination)>& fill) {
     if (bytes == 0) return;
-    if (bytes > buffer.size()) throw Error("updateBuffer: " + std::to_string(bytes) + " bytes do not fit");
+    if (bytes > buffer.size())
+        throw Error("a buffer write of " + std::to_string(bytes) + " bytes into " + std::to_string(buffer.size()));
     if (buffer.mapped()) {  // unified memory (lavapipe, integrated GPUs): no copy needed
-        std::memcpy(buffer.mapped(), data, bytes);
+        fill(buffer.mapped());
         return;
     }
     Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
-    std::memcpy(staging.mapped(), data, bytes);
+    fill(staging.mapped());
     context.submitAndWait([&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);

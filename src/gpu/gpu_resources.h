@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,6 +80,10 @@ OwnedBufferView texelView(const VulkanContext& context, const Buffer& buffer, Vk
 // Writes `bytes` into the start of `buffer`: directly when it is mapped, else
 // through a staging copy (waits for it). The buffer must not be in use.
 void updateBuffer(const VulkanContext& context, Buffer& buffer, const void* data, size_t bytes);
+// The same, with `fill` writing the bytes where they go: into the buffer's
+// own memory when it is mapped, else into the staging buffer's.
+void fillBuffer(const VulkanContext& context, Buffer& buffer, size_t bytes,
+                const std::function<void(void* destination)>& fill);
 
 class Image {
 public:

@@ -1,6 +1,7 @@
 #include "gpu_types.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -130,28 +131,30 @@ bool anyDoubleSided(const Scene& scene) {
     return false;
 }
 
-GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials) {
-    GpuTextures out;
-    std::vector<bool> colour = texturesReadAsColour(materials, textures.size());
-    std::vector<std::vector<Texture>> chains(textures.size());
-    if (!textures.empty()) {
-        PhaseTimer phase("textures' mip chains: " + std::to_string(textures.size()) + ", on worker threads");
-        parallelFor(textures.size(), [&](size_t i) { chains[i] = mipChain(textures[i], colour[i]); });
-    }
-    size_t texels = 0, levels = 0;  // reserved once: each growth would copy them all again
-    for (const std::vector<Texture>& chain : chains)
-        for (const Texture& level : chain) texels += level.texels.size(), ++levels;
-    out.texels.reserve(texels);
-    out.infos.reserve(levels);
-    for (size_t i = 0; i < textures.size(); ++i) {
-        const std::vector<Texture>& chain = chains[i];
-        out.firstLevels.push_back(uint32_t(out.infos.size()));
-        for (const Texture& level : chain) {
-            out.infos.push_back({glm::uvec4(uint32_t(out.texels.size()), level.width, level.height, uint32_t(chain.size()))});
-            out.texels.insert(out.texels.end(), level.texels.begin(), level.texels.end());
+TextureLayout textureLayout(const std::vector<Texture>& textures) {
+    TextureLayout layout;
+    for (const Texture& texture : textures) {
+        layout.firstLevels.push_back(uint32_t(layout.infos.size()));
+        const size_t levels = std::bit_width(std::max(texture.width, texture.height));
+        uint32_t width = texture.width, height = texture.height;
+        for (size_t level = 0; level < levels; ++level) {
+            layout.infos.push_back({glm::uvec4(uint32_t(layout.texels), width, height, uint32_t(levels))});
+            layout.texels += size_t(width) * height;
+            width = std::max(1u, width / 2);
+            height = std::max(1u, height / 2);
         }
     }
-    return out;
+    return layout;
+}
+
+void writeTextureTexels(const std::vector<Texture>& textures, const std::vector<Material>& materials,
+                        const TextureLayout& layout, uint32_t* out) {
+    if (textures.empty()) return;
+    std::vector<bool> colour = texturesReadAsColour(materials, textures.size());
+    PhaseTimer phase("textures' mip chains: " + std::to_string(textures.size()) + ", on worker threads");
+    parallelFor(textures.size(), [&](size_t i) {
+        writeMipChain(textures[i], colour[i], out + layout.infos[layout.firstLevels[i]].offsetSize.x);
+    });
 }
 
 }  // namespace illum

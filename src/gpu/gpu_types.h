@@ -18,7 +18,7 @@ static_assert(ILLUM_SHADE_GROUP_X % 4 == 0 && ILLUM_SHADE_GROUP_Y % 2 == 0, "sha
 
 std::vector<gpu::Vertex> gpuVertices(const Scene& scene);
 std::vector<gpu::Light> gpuLights(const std::vector<Light>& lights);
-// `textureFirstLevels`: GpuTextures::firstLevels, where each texture's levels start.
+// `textureFirstLevels`: TextureLayout::firstLevels, where each texture's levels start.
 std::vector<gpu::Material> gpuMaterials(const std::vector<Material>& materials,
                                         const std::vector<uint32_t>& textureFirstLevels);
 
@@ -45,11 +45,15 @@ bool anyDoubleSided(const Scene& scene);
 // All textures in one buffer of RGBA8 texels, each followed by its mip
 // levels (mipmaps.h), and one TextureInfo per level: a texture's levels
 // are consecutive infos, from firstLevels[texture].
-struct GpuTextures {
-    std::vector<uint32_t> texels;
+struct TextureLayout {
     std::vector<gpu::TextureInfo> infos;
     std::vector<uint32_t> firstLevels;
+    size_t texels = 0;  // in the buffer, all textures' levels
 };
-GpuTextures gpuTextures(const std::vector<Texture>& textures, const std::vector<Material>& materials);
+TextureLayout textureLayout(const std::vector<Texture>& textures);
+// Every texture's chain, made on worker threads straight into `out`
+// (layout.texels texels: the buffer's own memory, where it is mapped).
+void writeTextureTexels(const std::vector<Texture>& textures, const std::vector<Material>& materials,
+                        const TextureLayout& layout, uint32_t* out);
 
 }  // namespace illum

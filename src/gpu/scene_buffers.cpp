@@ -36,12 +36,18 @@ Buffer materialBuffer(const VulkanContext& context, const std::vector<Material>&
 
 SceneBuffers::SceneBuffers(const VulkanContext& context, const Scene& scene)
     : vertices(vertexBuffer(context, scene)), indices(indexBuffer(context, scene)) {
-    GpuTextures textures = gpuTextures(scene.textures, scene.materials);
-    textureFirstLevels = std::move(textures.firstLevels);
+    TextureLayout textures = textureLayout(scene.textures);
+    textureFirstLevels = textures.firstLevels;
     materials = materialBuffer(context, scene.materials, textureFirstLevels);
     materialTexels = texelView(context, materials, VK_FORMAT_R32G32B32A32_UINT);
-    checkStorageRange(context, textures.texels.size() * 4ull, "the textures");
-    texels = uploadBuffer(context, textures.texels, kStorage);
+    const size_t texelBytes = textures.texels * sizeof(uint32_t);
+    checkStorageRange(context, texelBytes, "the textures");
+    // The mip chains are made where the buffer's bytes go, not copied there
+    // (a model with five 2048 x 2048 textures has 112 MB of them).
+    texels = Buffer(context, texelBytes, kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    fillBuffer(context, texels, texelBytes, [&](void* destination) {
+        writeTextureTexels(scene.textures, scene.materials, textures, static_cast<uint32_t*>(destination));
+    });
     textureInfos = uploadBuffer(context, textures.infos, kStorage);
 }
 

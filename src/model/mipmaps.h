@@ -12,6 +12,9 @@ namespace illum {
 
 // Level 0 (the texture itself) and every level down to 1 x 1.
 std::vector<Texture> mipChain(const Texture& texture, bool srgb);
+// The same levels written back to back into `out`, with no level copied on
+// the way (gpu_types.h's textureLayout says where each starts).
+void writeMipChain(const Texture& texture, bool srgb, uint32_t* out);
 
 // Whether a colour slot (base colour, emission) reads each texture: its
 // chain is then made in linear light (a texture read both ways is rare,
