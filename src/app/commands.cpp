@@ -91,7 +91,10 @@ int runRender(const RenderCommand& command) {
             settings.height = height * factor;
             panels.push_back(settings);
         }
-        // Every panel's pipelines at once, on worker threads.
+        // Every panel's targets and buffers, then their pipelines at once, on
+        // worker threads: a failure to allocate comes before the compile.
+        phase.emplace("targets");
+        for (const RenderSettings& settings : panels) renderer.prepareFrame(settings);
         phase.reset();
         renderer.preparePipelines(panels);
         for (const RenderSettings& settings : panels) {
