@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -13,6 +14,7 @@
 #include "environment_sources.h"
 #include "errors.h"
 #include "gpu_test.h"
+#include "image_output.h"
 #include "reference_render.h"
 #include "run_illum.h"
 #include "scene_loader.h"
@@ -154,13 +156,30 @@ TEST(Environment, BadHdrFilesGetOneLineNamingTheFileAndExitOne) {
     std::ofstream(dir + "/huge.hdr", std::ios::binary) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 9000 +X 20000\n"
                                                        << std::string(64, '\0');
     std::ofstream(dir + "/not.hdr", std::ios::binary) << "P6\n2 2\n255\n" << std::string(12, 'x');
+    // Run-length data that ends in a count of 0 (Debian 12's stb_image looped
+    // on it for ever), and a count that overruns its 8-pixel scanline.
+    const std::string oneScanline = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
+    std::ofstream(dir + "/zero-count.hdr", std::ios::binary) << oneScanline << std::string("\x02\x02\x00\x08\x00", 5);
+    std::ofstream(dir + "/overrun.hdr", std::ios::binary) << oneScanline << std::string("\x02\x02\x00\x08\x64", 5);
+    // Flat RGBE texels: (255, 0, 0, 255) is about 1.7e38 red, whose sums
+    // overflow a float; (255, 255, 255, 227) is 6.3e29, under the limit.
+    auto flatMap = [&](const std::string& file, std::string texel) {
+        std::ofstream out(dir + "/" + file, std::ios::binary);
+        out << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n";
+        for (int i = 0; i < 8; ++i) out << texel;
+    };
+    flatMap("red-1e38.hdr", std::string("\xff\x00\x00\xff", 4));
+    flatMap("white-6e29.hdr", std::string("\xff\xff\xff\xe3", 4));
     struct Bad {
         const char* file;
         const char* says;
     };
     for (const Bad& bad : {Bad{"truncated.hdr", "truncated"}, Bad{"empty.hdr", "empty"},
                            Bad{"huge.hdr", "larger than illum takes"}, Bad{"not.hdr", "not a Radiance HDR"},
-                           Bad{"missing.hdr", "no such file"}}) {
+                           Bad{"missing.hdr", "no such file"},
+                           Bad{"zero-count.hdr", "bad run-length data in scanline 1: a count of 0"},
+                           Bad{"overrun.hdr", "a count of 100 where 8 pixels are left"},
+                           Bad{"red-1e38.hdr", "not finite or over 1e30"}}) {
         Outcome run = runIllum({"render", "builtin:default", "--size", "32x24", "--environment", bad.file, "-o",
                                 "out.png"},
                                dir);
@@ -170,6 +189,17 @@ TEST(Environment, BadHdrFilesGetOneLineNamingTheFileAndExitOne) {
         EXPECT_NE(run.err.find(bad.says), std::string::npos) << run.err;
         EXPECT_FALSE(std::filesystem::exists(dir + "/out.png")) << bad.file;
     }
+    // The brightest map illum takes renders with every value finite, in every method.
+    ASSERT_EQ(runIllum({"render", "builtin:gallery", "--size", "32x24", "--environment", "white-6e29.hdr", "--shading",
+                        "flat,gouraud,phong,whitted", "-o", "bright.pfm"},
+                       dir)
+                  .status,
+              0);
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgb;
+    ASSERT_TRUE(readPfm(dir + "/bright.pfm", width, height, rgb));
+    EXPECT_TRUE(std::all_of(rgb.begin(), rgb.end(), [](float v) { return std::isfinite(v); }));
+    EXPECT_GT(*std::max_element(rgb.begin(), rgb.end()), 1e29f);  // the map's light reached the image
     // Both encodings read back as written (RGBE keeps 8 bits of mantissa).
     for (const char* file : {"good.hdr", "flat.hdr"}) {
         EquirectMap read = readHdrMap(dir + "/" + file);

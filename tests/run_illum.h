@@ -62,6 +62,8 @@ inline Outcome runIllum(const std::vector<std::string>& args, const std::string&
     run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     run.out = slurp(base + ".out");
     run.err = slurp(base + ".err");
+    std::filesystem::remove(base + ".out");  // a test run made thousands of them in /tmp
+    std::filesystem::remove(base + ".err");
     return run;
 }
 

@@ -14,6 +14,10 @@ namespace {
 
 constexpr uint32_t kMaxHdrWidth = 16384, kMaxHdrHeight = 8192;
 constexpr uint64_t kMaxHdrBytes = uint64_t(1) << 30;
+// The largest radiance a texel may hold: the sums of prefiltering and of
+// the shading pass stay finite in float (up to 3.4e38) for any map of the
+// largest size.
+constexpr float kMaxHdrRadiance = 1e30f;
 
 // The room's inside: a box around the viewer at the origin (y up), and
 // its panels of light, each a rectangle on one face, in that face's two
@@ -64,39 +68,45 @@ glm::dvec3 roomRadiance(const glm::dvec3& d) {
     return radiance;
 }
 
-// Whether the pixel data after the header holds every scanline: stb_image
-// reads past the end of a truncated file as zeros, without a word. The
-// scanlines are as stb_image decodes them: flat RGBE (width below 8 or over
-// 32767, or from a scanline that does not start 2, 2, as on), or each
-// channel run-length encoded apart.
-bool hdrDataComplete(const std::vector<unsigned char>& bytes, uint32_t width, uint32_t height) {
+// What is wrong with the pixel data after the header, or "" where it holds
+// every scanline as stb_image decodes them: flat RGBE (width below 8 or
+// over 32767, or from a scanline that does not start 2, 2, as on), or each
+// channel run-length encoded apart. stb_image reads past the end of a
+// truncated file as zeros without a word, and Debian 12's loops for ever
+// on a count of 0, so both are refused here, as is a count that overruns
+// its scanline.
+std::string hdrDataProblem(const std::vector<unsigned char>& bytes, uint32_t width, uint32_t height) {
+    const std::string truncated = "truncated: its " + std::to_string(width) + " x " + std::to_string(height) +
+                                  " pixels end before the last scanline";
     const std::string text(bytes.begin(), bytes.end());
     size_t at = text.find("\n\n");
-    if (at == std::string::npos) return false;
+    if (at == std::string::npos) return truncated;
     at = text.find('\n', at + 2);  // the end of the resolution line
-    if (at == std::string::npos) return false;
+    if (at == std::string::npos) return truncated;
     ++at;
     const uint64_t pixels = uint64_t(width) * height;
-    auto flatFrom = [&](uint64_t pixel) { return bytes.size() - at >= (pixels - pixel) * 4; };
+    auto flatFrom = [&](uint64_t pixel) { return bytes.size() - at >= (pixels - pixel) * 4 ? "" : truncated; };
     if (width < 8 || width > 0x7fff) return flatFrom(0);
     for (uint32_t row = 0; row < height; ++row) {
-        if (bytes.size() - at < 4) return false;
+        if (bytes.size() - at < 4) return truncated;
         if (bytes[at] != 2 || bytes[at + 1] != 2 || (bytes[at + 2] & 0x80)) return flatFrom(uint64_t(row) * width);
         at += 4;
         for (int channel = 0; channel < 4; ++channel)
             for (uint32_t filled = 0; filled < width;) {
-                if (at >= bytes.size()) return false;
+                if (at >= bytes.size()) return truncated;
                 uint32_t count = bytes[at++];
-                if (count == 0) return true;  // bad data, which stb_image itself refuses
                 const bool run = count > 128;
                 if (run) count -= 128;
+                if (count == 0 || count > width - filled)
+                    return "bad run-length data in scanline " + std::to_string(row + 1) + ": a count of " +
+                           std::to_string(count) + " where " + std::to_string(width - filled) + " pixels are left";
                 const uint64_t need = run ? 1 : count;
-                if (bytes.size() - at < need) return false;
+                if (bytes.size() - at < need) return truncated;
                 at += size_t(need);
                 filled += count;
             }
     }
-    return true;
+    return "";
 }
 
 }  // namespace
@@ -132,21 +142,20 @@ EquirectMap readHdrMap(const std::string& path) {
     if (uint32_t(w) > kMaxHdrWidth || uint32_t(h) > kMaxHdrHeight)
         throw Error(path + ": " + std::to_string(w) + " x " + std::to_string(h) + " is larger than illum takes (" +
                     std::to_string(kMaxHdrWidth) + " x " + std::to_string(kMaxHdrHeight) + ")");
-    if (!hdrDataComplete(bytes, uint32_t(w), uint32_t(h)))
-        throw Error(path + ": truncated: its " + std::to_string(w) + " x " + std::to_string(h) +
-                    " pixels end before the last scanline");
+    if (std::string problem = hdrDataProblem(bytes, uint32_t(w), uint32_t(h)); !problem.empty())
+        throw Error(path + ": " + problem);
     float* pixels = stbi_loadf_from_memory(bytes.data(), size, &w, &h, &channels, 3);
     if (!pixels) throw Error(path + ": could not be decoded: " + stbi_failure_reason());
     EquirectMap map{uint32_t(w), uint32_t(h), {}};
     map.texels.resize(size_t(w) * size_t(h));
-    bool finite = true;
+    bool bounded = true;  // each channel: NaN fails the comparison too
     for (size_t i = 0; i < map.texels.size(); ++i) {
         map.texels[i] = glm::vec3(pixels[3 * i], pixels[3 * i + 1], pixels[3 * i + 2]);
-        finite &= std::isfinite(map.texels[i].x + map.texels[i].y + map.texels[i].z);
+        for (int k = 0; k < 3; ++k) bounded &= map.texels[i][k] <= kMaxHdrRadiance;
         map.texels[i] = glm::max(map.texels[i], glm::vec3(0.0f));
     }
     stbi_image_free(pixels);
-    if (!finite) throw Error(path + ": holds radiance that is not finite");
+    if (!bounded) throw Error(path + ": holds radiance that is not finite or over 1e30, which illum refuses");
     return map;
 }
 
