@@ -21,7 +21,7 @@
 #                 a render from another folder equal to the build's
 #   sanitize      clang's AddressSanitizer and UndefinedBehaviorSanitizer
 #                 build, and the quick tier and the fuzz corpora under it
-#   fuzz          each loader's fuzzer for 60 s, the three at once
+#   fuzz          each loader's fuzzer for 60 s, the four at once
 #                 (needs the sanitize part's build)
 set -euo pipefail
 cd "$(dirname "$0")/.."

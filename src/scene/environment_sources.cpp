@@ -131,7 +131,11 @@ EquirectMap roomMap() {
 }
 
 EquirectMap readHdrMap(const std::string& path) {
-    std::vector<unsigned char> bytes = readInputFile(path, kMaxHdrBytes, "larger than 1 GiB");
+    return decodeHdrMap(readInputFile(path, kMaxHdrBytes, "larger than 1 GiB"), path);
+}
+
+EquirectMap decodeHdrMap(const std::vector<unsigned char>& bytes, const std::string& path) {
+    if (bytes.size() > kMaxHdrBytes) throw Error(path + ": larger than 1 GiB");
     if (bytes.empty()) throw Error(path + ": empty file, not a Radiance HDR image");
     const int size = int(bytes.size());
     if (!stbi_is_hdr_from_memory(bytes.data(), size))

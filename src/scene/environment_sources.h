@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "environment.h"
 
@@ -17,8 +18,11 @@ EquirectMap roomMap();
 
 // An equirectangular .hdr (Radiance RGBE) read with stb_image. Throws
 // Error "<path>: <problem>" for a file that is missing, empty, not HDR,
-// truncated or larger than 16384 x 8192.
+// truncated, with bad run-length data, larger than 16384 x 8192, or with
+// radiance that is not finite or over 1e30.
 EquirectMap readHdrMap(const std::string& path);
+// The same for a file's bytes already read (`path` names it in errors).
+EquirectMap decodeHdrMap(const std::vector<unsigned char>& bytes, const std::string& path);
 
 // "none" (nullptr), "room" (made once per process, and shared), or a
 // .hdr's path, read and prefiltered.

@@ -1,7 +1,7 @@
 # libFuzzer targets, one per loader (ILLUM_FUZZ: the 'sanitize' preset).
 # tests/fuzz/run.sh fuzzes each for a bounded time; ctest replays each
 # corpus, regression files included, once.
-set(ILLUM_FUZZ_TARGETS scene_json_fuzzer gltf_fuzzer builtin_fuzzer)
+set(ILLUM_FUZZ_TARGETS scene_json_fuzzer gltf_fuzzer builtin_fuzzer hdr_fuzzer)
 foreach(target ${ILLUM_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE illum_scene)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes each loader for a bounded time under AddressSanitizer and
-# UndefinedBehaviorSanitizer, in the 'sanitize' preset's build, the three
+# UndefinedBehaviorSanitizer, in the 'sanitize' preset's build, the four
 # targets at once (each prints its own log when it ends):
 #   cmake --preset sanitize && cmake --build --preset sanitize
 #   tests/fuzz/run.sh [SECONDS per target, default 60]
@@ -36,7 +36,7 @@ fuzz_target() {
     -artifact_prefix="$build/findings/$target-" >"$build/$target.log" 2>&1
 }
 
-targets=(scene_json gltf builtin)
+targets=(scene_json gltf builtin hdr)
 pids=()
 for target in "${targets[@]}"; do
   echo "fuzz: $target for ${seconds}s"
