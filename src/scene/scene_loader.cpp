@@ -156,7 +156,9 @@ Material readMaterial(const Reader& r) {
     m.reflect = r.nonNegative3("reflect", m.reflect);
     m.transmit = r.nonNegative3("transmit", m.transmit);
     m.ior = float(r.number("ior", m.ior));
-    if (!(m.ior > 0.0f)) r.failAt("ior", "must be > 0");
+    // Past these a refracted ray's direction cancels to nothing in float
+    // (and in explain's double) where it meets the surface head-on.
+    if (!(m.ior >= 1e-6f && m.ior <= 1e6f)) r.failAt("ior", "must be between 0.000001 and 1000000");
     return m;
 }
 
