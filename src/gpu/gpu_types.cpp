@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "errors.h"
 #include "material_mapping.h"
 #include "mipmaps.h"
 #include "parallel_for.h"
@@ -134,6 +135,11 @@ bool anyDoubleSided(const Scene& scene) {
 TextureLayout textureLayout(const std::vector<Texture>& textures) {
     TextureLayout layout;
     for (const Texture& texture : textures) {
+        // writeMipChain writes width x height texels into its level 0, no more.
+        if (texture.width == 0 || texture.height == 0 || texture.texels.size() != size_t(texture.width) * texture.height)
+            throw Error("texture " + std::to_string(layout.firstLevels.size()) + " is " + std::to_string(texture.width) +
+                        " x " + std::to_string(texture.height) + " but holds " + std::to_string(texture.texels.size()) +
+                        " texels");
         layout.firstLevels.push_back(uint32_t(layout.infos.size()));
         const size_t levels = std::bit_width(std::max(texture.width, texture.height));
         uint32_t width = texture.width, height = texture.height;
