@@ -1,9 +1,9 @@
 # The tests' own code is optimised for debugging, with debug information,
 # in an optimised build too: optimised as illum is, it was half of the
 # build's time, and a test's time is illum's and the CPU reference's, which
-# keep their optimisation. gcc's -Og compiles it in 70% of -O2's time;
-# clang's -Og is -O1, no quicker to compile than -O2 (under the
-# sanitizers), so clang builds it unoptimised.
+# keep their optimisation (tests/README.md, "CI", has the times). gcc's -Og
+# compiles it much sooner than -O2; clang's -Og is -O1, no quicker to
+# compile than -O2 under the sanitizers, so clang builds it unoptimised.
 function(illum_test_optimisation target)
   target_compile_options(${target} PRIVATE
     $<$<CONFIG:RelWithDebInfo,Release>:$<IF:$<CXX_COMPILER_ID:Clang>,-O0,-Og>>)

@@ -509,9 +509,9 @@ TEST_F(Demo, FourHundredFramesWithResizesKeepMemoryFlatAndValidationQuiet) {
 }
 
 // The demo's own objects (window, swapchain, frame sync, panel, frames) on
-// every failure path: each allocation in turn, with the pipelines that the
-// background compiler makes after the first frame sampled (fault_sweep.h),
-// and a lost device at each submission. Under the sweeps that compiler works
+// every failure path: each allocation in turn (fault_sweep.h), the
+// background compiler's pipelines among them, and a lost device at each
+// submission. Under the sweeps that compiler works
 // on the frames' thread, so that the points keep one order.
 // `sharedMemory`: auto (under Xvfb on lavapipe, no swapchain: the frames go
 // through X shared memory) or off (the Vulkan swapchain).
@@ -542,7 +542,7 @@ void demoAllocationsFailCleanly(Sweep kind, const std::string& dir) {
     std::printf("demo: %d allocation fault points, %d tried\n", allocations.faultPoints, allocations.runs);
 }
 
-// Every point: some 115 runs, about 25 s.
+// Every point, some 115 runs.
 TEST_F(Demo, EveryAllocationCanFailCleanly) { demoAllocationsFailCleanly(Sweep::Every, dir_); }
 TEST_F(Demo, SampledAllocationsFailCleanly) { demoAllocationsFailCleanly(Sweep::Sample, dir_); }
 

@@ -43,10 +43,6 @@ struct SweepResult {
     std::set<std::string> calls;  // every call the census lists
 };
 
-// A sample may end at the first point at one call (`sampleEndsAt`, say the
-// demo's first vkCreateShaderModule): for a command whose later points are
-// all at call sites that other samples fail, behind a costly step.
-
 // How far apart a sample's evenly spaced points are.
 inline constexpr int kSampleEvery = 16;
 
@@ -96,6 +92,9 @@ inline std::vector<int> pointsToTry(const std::vector<FaultPoint>& points, Sweep
 }
 
 // `command` is illum's arguments, --validation included; it must write `output`.
+// A sample may end at the first point at one call (`sampleEndsAt`, say the
+// demo's first vkCreateShaderModule): for a command whose later points are
+// all at call sites that other samples fail, behind a costly step.
 inline SweepResult sweepFaults(Sweep kind, const std::string& variable, const std::vector<std::string>& command,
                                const std::string& output, const std::string& dir, const std::string& sampleEndsAt = "") {
     SweepResult result;

@@ -277,7 +277,7 @@ public:
         // tinygltf gives a mode the file leaves out as triangles (4), so a
         // negative one is the file's own, as invalid as 7.
         const int mode = prim.mode;
-        if (mode < 0 || mode > 6) fail(path_, "primitive mode " + std::to_string(prim.mode) + " is not valid (0 to 6)");
+        if (mode < 0 || mode > 6) fail(path_, "primitive mode " + std::to_string(mode) + " is not valid (0 to 6)");
         if (strokeMode(mode)) return std::nullopt;  // readStrokePrimitive's
         MeshPart part;
         part.positions = primitivePositions(prim);

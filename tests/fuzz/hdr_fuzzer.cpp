@@ -1,7 +1,6 @@
 // Radiance .hdr files through decodeHdrMap, as `--environment FILE` reads
 // them: each is refused or decodes to a map whose every value is finite,
 // at least 0 and at most the 1e30 that the reader promises.
-#include <cmath>
 #include <stdexcept>
 #include <vector>
 
